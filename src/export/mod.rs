@@ -1,0 +1,2 @@
+//! Scene export to other renderers.
+pub mod mitsuba;

@@ -1,0 +1,363 @@
+//! Collects what a loader reads (local geometry + f64 transforms) and bakes it into a [`Scene`].
+
+use std::sync::Arc;
+
+use glam::{DMat4, DVec3, Vec2, Vec3};
+
+use super::{spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere};
+use crate::{Error, Result};
+
+/// A mesh in its own (object) space, shared by every node that instances it.
+#[derive(Clone, Debug, Default)]
+pub struct LocalMesh {
+    pub name: String,
+    pub positions: Vec<Vec3>,
+    /// Per-vertex normals or empty (then flat shading from the triangles).
+    pub normals: Vec<Vec3>,
+    pub uvs: Vec<Vec2>,
+    pub indices: Vec<[u32; 3]>,
+    pub material: u32,
+}
+
+/// Why a mesh instance is (or may be) a sphere.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SphereHint {
+    /// Tagged by the file (`extras.sphere` truthy): fit a sphere unless it is an ellipsoid.
+    Tagged,
+    /// Not tagged: becomes a sphere only if detection is on and it passes the tests.
+    Detect,
+}
+
+struct Instance {
+    mesh: Arc<LocalMesh>,
+    transform: DMat4,
+    hint: SphereHint,
+    name: String,
+}
+
+struct PendingCamera {
+    name: String,
+    transform: DMat4,
+    yfov: f32,
+    aspect: Option<f32>,
+}
+
+/// Builds a [`Scene`]; see the module docs of [`crate::scene`].
+pub struct SceneBuilder {
+    source: String,
+    opts: LoadOptions,
+    materials: Vec<Material>,
+    instances: Vec<Instance>,
+    spheres: Vec<(String, DVec3, f64, u32)>,
+    lights: Vec<(Light, DMat4)>,
+    cameras: Vec<PendingCamera>,
+    warnings: Vec<String>,
+    background: Vec3,
+}
+
+impl SceneBuilder {
+    /// A builder for the file named `source` (used in messages).
+    pub fn new(source: impl Into<String>, opts: &LoadOptions) -> Self {
+        SceneBuilder {
+            source: source.into(),
+            opts: opts.clone(),
+            materials: Vec::new(),
+            instances: Vec::new(),
+            spheres: Vec::new(),
+            lights: Vec::new(),
+            cameras: Vec::new(),
+            warnings: Vec::new(),
+            background: Vec3::ZERO,
+        }
+    }
+
+    /// The load options this builder was made with.
+    pub fn options(&self) -> &LoadOptions {
+        &self.opts
+    }
+
+    /// Adds a material and returns its index.
+    pub fn add_material(&mut self, m: Material) -> u32 {
+        self.materials.push(m);
+        (self.materials.len() - 1) as u32
+    }
+
+    /// Number of materials so far.
+    pub fn material_count(&self) -> usize {
+        self.materials.len()
+    }
+
+    /// Adds one instance of `mesh` placed by `transform` (object → world).
+    /// `name` names the instance (node name), `hint` says whether the file tags it as a sphere.
+    pub fn add_mesh(
+        &mut self,
+        mesh: Arc<LocalMesh>,
+        transform: DMat4,
+        name: impl Into<String>,
+        hint: SphereHint,
+    ) {
+        self.instances.push(Instance {
+            mesh,
+            transform,
+            hint,
+            name: name.into(),
+        });
+    }
+
+    /// Adds an analytic sphere given directly in world space.
+    pub fn add_sphere(
+        &mut self,
+        name: impl Into<String>,
+        center: DVec3,
+        radius: f64,
+        material: u32,
+    ) {
+        self.spheres.push((name.into(), center, radius, material));
+    }
+
+    /// Adds a light given in the local frame of `transform` (positions are points, directions
+    /// are vectors; glTF lights sit at the local origin and shine down local −Z).
+    pub fn add_light(&mut self, light: Light, transform: DMat4) {
+        self.lights.push((light, transform));
+    }
+
+    /// Adds a camera at the origin of `transform`, looking down local −Z with local +Y up.
+    pub fn add_camera(
+        &mut self,
+        name: impl Into<String>,
+        transform: DMat4,
+        yfov: f32,
+        aspect: Option<f32>,
+    ) {
+        self.cameras.push(PendingCamera {
+            name: name.into(),
+            transform,
+            yfov,
+            aspect,
+        });
+    }
+
+    /// Records a non-fatal finding.
+    pub fn warn(&mut self, msg: impl Into<String>) {
+        self.warnings.push(msg.into());
+    }
+
+    /// Sets the constant environment radiance.
+    pub fn set_background(&mut self, radiance: Vec3) {
+        self.background = radiance;
+    }
+
+    /// Bakes everything into world space relative to the centre of the scene's bounds.
+    pub fn finish(self) -> Result<Scene> {
+        let SceneBuilder {
+            source,
+            opts,
+            mut materials,
+            instances,
+            spheres: direct_spheres,
+            lights,
+            cameras,
+            mut warnings,
+            background,
+        } = self;
+
+        // ---- world bounds in f64, to choose the re-centring offset ----
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for inst in &instances {
+            for p in &inst.mesh.positions {
+                let w = inst.transform.transform_point3(p.as_dvec3());
+                lo = lo.min(w);
+                hi = hi.max(w);
+            }
+        }
+        for (_, c, r, _) in &direct_spheres {
+            lo = lo.min(*c - DVec3::splat(*r));
+            hi = hi.max(*c + DVec3::splat(*r));
+        }
+        if !(lo.x <= hi.x) {
+            return Err(Error::bad(
+                &source,
+                "scene",
+                "the scene has no geometry (no triangles, no spheres)",
+            ));
+        }
+        let offset = (lo + hi) * 0.5;
+        let to_local = |p: DVec3| (p - offset).as_vec3();
+
+        if materials.is_empty() {
+            materials.push(Material::default_grey());
+        }
+        let mut scene = Scene {
+            source: source.clone(),
+            world_offset: offset,
+            background,
+            ..Default::default()
+        };
+
+        // ---- meshes: bake, or replace by spheres ----
+        let mut degenerate = 0usize;
+        for inst in instances {
+            let m = &inst.mesh;
+            let xf = inst.transform;
+            let world: Vec<DVec3> = m
+                .positions
+                .iter()
+                .map(|p| xf.transform_point3(p.as_dvec3()))
+                .collect();
+            let normal_xf = xf.inverse().transpose();
+            let world_n: Vec<DVec3> = m
+                .normals
+                .iter()
+                .map(|n| {
+                    normal_xf
+                        .transform_vector3(n.as_dvec3())
+                        .normalize_or_zero()
+                })
+                .collect();
+
+            let want_sphere = match inst.hint {
+                SphereHint::Tagged => true,
+                SphereHint::Detect => opts.auto_spheres,
+            };
+            if want_sphere {
+                let fit = match inst.hint {
+                    SphereHint::Tagged => spheres::fit_tagged(&world),
+                    SphereHint::Detect => spheres::detect(&world, &world_n, &m.indices),
+                };
+                match fit {
+                    Ok((c, r)) => {
+                        scene.spheres.push(Sphere {
+                            name: inst.name.clone(),
+                            center: to_local(c),
+                            radius: r as f32,
+                            material: m.material,
+                        });
+                        continue;
+                    }
+                    Err(why) if inst.hint == SphereHint::Tagged => {
+                        warnings.push(format!(
+                            "node '{}' is tagged as a sphere but stays a mesh: {why}",
+                            inst.name
+                        ));
+                    }
+                    Err(_) => {}
+                }
+            }
+
+            let flip = xf.determinant() < 0.0;
+            let positions: Vec<Vec3> = world.iter().map(|p| to_local(*p)).collect();
+            let mut indices = Vec::with_capacity(m.indices.len());
+            for t in &m.indices {
+                if t.iter().any(|&i| i as usize >= positions.len()) {
+                    return Err(Error::bad(
+                        &source,
+                        format!("mesh '{}'", m.name),
+                        "triangle index out of range",
+                    ));
+                }
+                let [a, b, c] = t.map(|i| positions[i as usize]);
+                if (b - a).cross(c - a).length_squared() == 0.0
+                    || !(a.is_finite() && b.is_finite() && c.is_finite())
+                {
+                    degenerate += 1;
+                    continue;
+                }
+                indices.push(if flip { [t[0], t[2], t[1]] } else { *t });
+            }
+            if indices.is_empty() {
+                continue;
+            }
+            scene.meshes.push(Mesh {
+                name: inst.name,
+                positions,
+                normals: world_n.iter().map(|n| n.as_vec3()).collect(),
+                uvs: m.uvs.clone(),
+                indices,
+                material: m.material,
+            });
+        }
+        if degenerate > 0 {
+            warnings.push(format!(
+                "{degenerate} degenerate (zero-area) triangles dropped"
+            ));
+        }
+        for (name, c, r, mat) in direct_spheres {
+            scene.spheres.push(Sphere {
+                name,
+                center: to_local(c),
+                radius: r as f32,
+                material: mat,
+            });
+        }
+
+        // ---- lights and cameras ----
+        for (light, xf) in lights {
+            let pt = |p: Vec3| to_local(xf.transform_point3(p.as_dvec3()));
+            let dir = |d: Vec3| xf.transform_vector3(d.as_dvec3()).normalize().as_vec3();
+            scene.lights.push(match light {
+                Light::Point {
+                    position,
+                    intensity,
+                } => Light::Point {
+                    position: pt(position),
+                    intensity,
+                },
+                Light::Spot {
+                    position,
+                    direction,
+                    intensity,
+                    inner,
+                    outer,
+                } => Light::Spot {
+                    position: pt(position),
+                    direction: dir(direction),
+                    intensity,
+                    inner,
+                    outer,
+                },
+                Light::Directional {
+                    direction,
+                    irradiance,
+                } => Light::Directional {
+                    direction: dir(direction),
+                    irradiance,
+                },
+            });
+        }
+        for cam in cameras {
+            let xf = cam.transform;
+            let forward = xf.transform_vector3(DVec3::NEG_Z).normalize();
+            let up_hint = xf.transform_vector3(DVec3::Y);
+            let right = forward.cross(up_hint).normalize();
+            let up = right.cross(forward);
+            if !(forward.is_finite() && up.is_finite()) {
+                return Err(Error::bad(
+                    &source,
+                    format!("camera '{}'", cam.name),
+                    "degenerate camera transform",
+                ));
+            }
+            scene.cameras.push(Camera {
+                name: cam.name,
+                position: to_local(xf.transform_point3(DVec3::ZERO)),
+                forward: forward.as_vec3(),
+                up: up.as_vec3(),
+                yfov: cam.yfov,
+                aspect: cam.aspect,
+            });
+        }
+        scene.materials = materials;
+        for (i, m) in scene.meshes.iter().enumerate() {
+            if m.material as usize >= scene.materials.len() {
+                return Err(Error::bad(
+                    &source,
+                    format!("mesh {i} '{}'", m.name),
+                    "material index out of range",
+                ));
+            }
+        }
+        scene.warnings = warnings;
+        Ok(scene)
+    }
+}

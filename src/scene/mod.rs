@@ -1,0 +1,261 @@
+//! The scene IR: plain data that every loader produces and every later stage reads.
+//!
+//! Loaders (`gltf`, `obj`) never build this directly: they feed a [`SceneBuilder`] with
+//! local-space geometry and f64 world transforms. The builder composes in f64, re-centres the
+//! world on the centre of its bounds and only then converts to f32, so a scene placed 1e5 units
+//! from the origin keeps the precision of one placed at it. It also turns meshes that are
+//! spheres (tagged, or detected) into analytic [`Sphere`]s.
+
+pub mod builder;
+pub mod gltf;
+pub mod obj;
+pub mod spheres;
+
+pub use builder::SceneBuilder;
+
+use glam::{DVec3, Vec2, Vec3};
+
+/// Everything a render needs, in world space relative to [`Scene::world_offset`].
+#[derive(Clone, Debug, Default)]
+pub struct Scene {
+    /// Triangle meshes, vertices already in (re-centred) world space.
+    pub meshes: Vec<Mesh>,
+    /// Analytic spheres, in (re-centred) world space.
+    pub spheres: Vec<Sphere>,
+    /// Materials referenced by index from meshes and spheres.
+    pub materials: Vec<Material>,
+    /// Punctual lights (area lights are emissive materials on shapes).
+    pub lights: Vec<Light>,
+    /// Cameras found in the file, in file order.
+    pub cameras: Vec<Camera>,
+    /// Constant environment radiance seen by rays that leave the scene (black by default).
+    pub background: Vec3,
+    /// The f64 world position that (0,0,0) of this scene stands for.
+    pub world_offset: DVec3,
+    /// Where the scene came from, for messages.
+    pub source: String,
+    /// Non-fatal findings of the loader (dropped triangles, skipped primitives, …), one line each.
+    pub warnings: Vec<String>,
+}
+
+/// A triangle mesh in world space. One material per mesh.
+#[derive(Clone, Debug, Default)]
+pub struct Mesh {
+    /// Name for `snell info` and messages (node name, or OBJ object name).
+    pub name: String,
+    pub positions: Vec<Vec3>,
+    /// Per-vertex shading normals (unit length), or empty: then the geometric normal shades.
+    pub normals: Vec<Vec3>,
+    /// Per-vertex texture coordinates, or empty.
+    pub uvs: Vec<Vec2>,
+    /// Counter-clockwise triangles (front face by the right-hand rule).
+    pub indices: Vec<[u32; 3]>,
+    pub material: u32,
+}
+
+/// An analytic sphere in world space.
+#[derive(Clone, Debug)]
+pub struct Sphere {
+    pub name: String,
+    pub center: Vec3,
+    pub radius: f32,
+    pub material: u32,
+}
+
+/// The closed set of surface scattering models snell renders.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bsdf {
+    /// Lambertian reflection with the given albedo.
+    Diffuse { albedo: Vec3 },
+    /// Perfect specular reflection times a colour.
+    Mirror { color: Vec3 },
+    /// Smooth dielectric interface (reflection + refraction by exact Fresnel).
+    /// `tint` multiplies transmitted light.
+    Dielectric { ior: f32, tint: Vec3 },
+}
+
+/// A material: one BSDF plus optional emission.
+#[derive(Clone, Debug)]
+pub struct Material {
+    pub name: String,
+    pub bsdf: Bsdf,
+    /// Emitted radiance [W/(m²·sr)], black if none. Emits from the front side only,
+    /// unless `double_sided`.
+    pub emission: Vec3,
+    /// Whether the back face shades like the front (glTF `doubleSided`; OBJ: always).
+    pub double_sided: bool,
+    /// How the source material was mapped onto [`Bsdf`], when the mapping lost something
+    /// (e.g. "roughness 0.4 rendered as smooth"). Shown by `snell info`.
+    pub notes: Vec<String>,
+}
+
+impl Material {
+    /// A grey diffuse default (albedo 0.8), used when a file gives no material.
+    pub fn default_grey() -> Self {
+        Material {
+            name: "default".into(),
+            bsdf: Bsdf::Diffuse {
+                albedo: Vec3::splat(0.8),
+            },
+            emission: Vec3::ZERO,
+            double_sided: true,
+            notes: Vec::new(),
+        }
+    }
+
+    /// Whether the material emits light.
+    pub fn is_emissive(&self) -> bool {
+        self.emission.max_element() > 0.0
+    }
+}
+
+/// Punctual lights, in radiometric units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Light {
+    /// Isotropic point light; `intensity` is radiant intensity [W/sr].
+    Point { position: Vec3, intensity: Vec3 },
+    /// Spot light along `direction` (unit); full intensity inside `inner` (radians from the
+    /// axis), falling off linearly in angle to zero at `outer` (Mitsuba's `spot`).
+    Spot {
+        position: Vec3,
+        direction: Vec3,
+        intensity: Vec3,
+        inner: f32,
+        outer: f32,
+    },
+    /// Directional light; `direction` is where the light travels (unit), `irradiance` [W/m²]
+    /// on a surface facing it.
+    Directional { direction: Vec3, irradiance: Vec3 },
+}
+
+/// A perspective pinhole camera.
+#[derive(Clone, Debug)]
+pub struct Camera {
+    pub name: String,
+    pub position: Vec3,
+    /// Unit view direction.
+    pub forward: Vec3,
+    /// Unit up vector, orthogonal to `forward`.
+    pub up: Vec3,
+    /// Vertical field of view [radians].
+    pub yfov: f32,
+    /// Width / height, when the file states it.
+    pub aspect: Option<f32>,
+}
+
+impl Camera {
+    /// A camera at `from` looking at `at` with a given up hint and vertical fov in radians.
+    /// Returns `None` when `from == at` or `up` is parallel to the view direction.
+    pub fn look_at(name: &str, from: Vec3, at: Vec3, up: Vec3, yfov: f32) -> Option<Camera> {
+        let forward = (at - from).try_normalize()?;
+        let right = forward.cross(up).try_normalize()?;
+        Some(Camera {
+            name: name.into(),
+            position: from,
+            forward,
+            up: right.cross(forward),
+            yfov,
+            aspect: None,
+        })
+    }
+
+    /// Unit right vector.
+    pub fn right(&self) -> Vec3 {
+        self.forward.cross(self.up).normalize()
+    }
+}
+
+impl Scene {
+    /// World-space bounds of all geometry `(min, max)`; `None` for an empty scene.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        let mut lo = Vec3::splat(f32::INFINITY);
+        let mut hi = Vec3::splat(f32::NEG_INFINITY);
+        for m in &self.meshes {
+            for p in &m.positions {
+                lo = lo.min(*p);
+                hi = hi.max(*p);
+            }
+        }
+        for s in &self.spheres {
+            lo = lo.min(s.center - Vec3::splat(s.radius));
+            hi = hi.max(s.center + Vec3::splat(s.radius));
+        }
+        (lo.x <= hi.x).then_some((lo, hi))
+    }
+
+    /// Total triangle count.
+    pub fn triangle_count(&self) -> usize {
+        self.meshes.iter().map(|m| m.indices.len()).sum()
+    }
+
+    /// Whether anything in the scene emits or lights.
+    pub fn has_light(&self) -> bool {
+        !self.lights.is_empty()
+            || self.background.max_element() > 0.0
+            || self.materials.iter().any(|m| m.is_emissive())
+    }
+
+    /// A camera that frames the scene bounds from the +Z side, looking down −Z, 40° fov.
+    pub fn auto_camera(&self) -> Option<Camera> {
+        let (lo, hi) = self.bounds()?;
+        let center = (lo + hi) * 0.5;
+        let radius = ((hi - lo).length() * 0.5).max(1e-6);
+        let yfov = 40f32.to_radians();
+        let dist = radius / (yfov * 0.5).sin();
+        Camera::look_at(
+            "auto",
+            center + Vec3::new(0.0, 0.0, dist),
+            center,
+            Vec3::Y,
+            yfov,
+        )
+    }
+}
+
+/// How to read light intensities in the file.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LightUnits {
+    /// glTF as specified: candela and lux; divided by 683 lm/W.
+    #[default]
+    Photometric,
+    /// The numbers are already W/sr and W/m².
+    Radiometric,
+}
+
+/// Options every loader honours.
+#[derive(Clone, Debug)]
+pub struct LoadOptions {
+    /// glTF: which scene of the file; `None` = the default scene (or scene 0).
+    pub scene_index: Option<usize>,
+    pub light_units: LightUnits,
+    /// Detect meshes that are spheres and replace them by analytic spheres.
+    pub auto_spheres: bool,
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        LoadOptions {
+            scene_index: None,
+            light_units: LightUnits::Photometric,
+            auto_spheres: true,
+        }
+    }
+}
+
+/// Loads a scene file, choosing the loader by extension (`.gltf`, `.glb`, `.obj`).
+pub fn load(path: &std::path::Path, opts: &LoadOptions) -> crate::Result<Scene> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase())
+        .unwrap_or_default();
+    match ext.as_str() {
+        "gltf" | "glb" => gltf::load(path, opts),
+        "obj" => obj::load(path, opts),
+        _ => Err(crate::Error::bad(
+            path,
+            "file name",
+            "unknown scene format (expected .gltf, .glb or .obj)",
+        )),
+    }
+}
