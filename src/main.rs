@@ -1,1 +1,399 @@
-fn main() {}
+//! The `snell` command line: render, info, export-mitsuba, compare.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context as _;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use glam::{DVec3, Vec3};
+
+use snell::output::exr::Aovs;
+use snell::render::{IntegratorKind, RenderOptions, SetupOptions};
+use snell::scene::{self, LightUnits, LoadOptions, Scene};
+
+/// The default scene, embedded so that `snell` works from any directory.
+const DEFAULT_GLTF: &[u8] = include_bytes!("../models/room.gltf");
+const DEFAULT_BIN: &[u8] = include_bytes!("../models/room.bin");
+
+#[derive(Parser)]
+#[command(
+    name = "snell",
+    version,
+    about = "A CPU raytracer for glTF and OBJ scenes that writes linear HDR EXR",
+    long_about = "A CPU raytracer for glTF and OBJ scenes that writes linear HDR EXR.\n\n\
+                  Without a subcommand, renders the built-in default scene to render.exr and render.png."
+)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Option<Cmd>,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Render a scene to EXR (and optionally PNG).
+    Render(RenderArgs),
+    /// Print what snell reads from a scene: counts, bounds, cameras, lights, materials, spheres.
+    Info(InfoArgs),
+    /// Write the scene as Mitsuba 3 XML + PLY meshes, describing exactly what snell renders.
+    ExportMitsuba(ExportArgs),
+    /// Compare two EXRs (beauty R,G,B): RMSE, relMSE, MAE, brightness ratio, block error.
+    Compare(CompareArgs),
+}
+
+#[derive(Copy, Clone, ValueEnum, PartialEq, Eq)]
+enum IntegratorArg {
+    Whitted,
+    Path,
+}
+
+#[derive(Copy, Clone, ValueEnum)]
+enum UnitsArg {
+    Photometric,
+    Radiometric,
+}
+
+/// What to load and how to see it: shared by `render`, `info` and `export-mitsuba`.
+#[derive(Args, Clone)]
+struct SceneArgs {
+    /// Scene file (.gltf, .glb, .obj). Default: the built-in room.
+    scene: Option<PathBuf>,
+    /// glTF scene index (default: the file's default scene).
+    #[arg(long = "scene")]
+    scene_index: Option<usize>,
+    /// How to read light intensities: photometric (cd, lux; glTF's units) or radiometric (W/sr, W/m²).
+    #[arg(long, value_enum, default_value = "photometric")]
+    light_units: UnitsArg,
+    /// Keep sphere-shaped meshes as meshes.
+    #[arg(long)]
+    no_auto_spheres: bool,
+}
+
+#[derive(Args, Clone)]
+struct ViewArgs {
+    /// Image width (alone: the height follows the camera's aspect ratio).
+    #[arg(long)]
+    width: Option<u32>,
+    /// Image height.
+    #[arg(long)]
+    height: Option<u32>,
+    /// Samples per pixel.
+    #[arg(long)]
+    spp: Option<u32>,
+    /// Light transport algorithm.
+    #[arg(long, value_enum, default_value = "path")]
+    integrator: IntegratorArg,
+    /// Whitted: specular bounces (default 8). Path: longest path in segments (default 16).
+    #[arg(long)]
+    max_depth: Option<u32>,
+    /// Seed of the sample streams.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Camera by name or index.
+    #[arg(long)]
+    camera: Option<String>,
+    /// Camera position X,Y,Z (with --look-at).
+    #[arg(long, value_parser = parse_dvec3, allow_hyphen_values = true)]
+    look_from: Option<DVec3>,
+    /// Point the camera looks at X,Y,Z.
+    #[arg(long, value_parser = parse_dvec3, allow_hyphen_values = true)]
+    look_at: Option<DVec3>,
+    /// Camera up vector X,Y,Z (default 0,1,0).
+    #[arg(long, value_parser = parse_dvec3, allow_hyphen_values = true)]
+    up: Option<DVec3>,
+    /// Vertical field of view in degrees.
+    #[arg(long)]
+    fov: Option<f32>,
+    /// Add a point light X,Y,Z,I or X,Y,Z,R,G,B in W/sr (repeatable).
+    #[arg(long, value_parser = parse_point_light, allow_hyphen_values = true)]
+    point_light: Vec<(DVec3, Vec3)>,
+    /// Constant environment radiance R,G,B (also a light for the path tracer).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    background: Option<Vec3>,
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    #[command(flatten)]
+    view: ViewArgs,
+    /// Output EXR.
+    #[arg(short, long, default_value = "render.exr")]
+    output: PathBuf,
+    /// Also write an sRGB PNG preview.
+    #[arg(long)]
+    png: Option<PathBuf>,
+    /// Worker threads (default: all cores). The image does not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar and no summary line.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(Args)]
+struct InfoArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+}
+
+#[derive(Args)]
+struct ExportArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    #[command(flatten)]
+    view: ViewArgs,
+    /// Output directory (scene.xml + meshes/).
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+#[derive(Args)]
+struct CompareArgs {
+    /// The image under test.
+    test: PathBuf,
+    /// The reference image.
+    reference: PathBuf,
+    /// Print the metrics as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Write a false-colour PNG of the per-pixel relative error.
+    #[arg(long)]
+    heatmap: Option<PathBuf>,
+    /// Exit with code 3 when the relative MSE exceeds this.
+    #[arg(long)]
+    max_relmse: Option<f64>,
+}
+
+fn parse_floats(s: &str, n: &[usize]) -> Result<Vec<f64>, String> {
+    let v: Result<Vec<f64>, _> = s.split(',').map(|t| t.trim().parse::<f64>()).collect();
+    let v = v.map_err(|_| format!("'{s}': expected comma-separated numbers"))?;
+    if !n.contains(&v.len()) {
+        return Err(format!(
+            "'{s}': expected {} numbers",
+            n.iter()
+                .map(|k| k.to_string())
+                .collect::<Vec<_>>()
+                .join(" or ")
+        ));
+    }
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(format!("'{s}': numbers must be finite"));
+    }
+    Ok(v)
+}
+
+fn parse_dvec3(s: &str) -> Result<DVec3, String> {
+    let v = parse_floats(s, &[3])?;
+    Ok(DVec3::new(v[0], v[1], v[2]))
+}
+
+fn parse_vec3(s: &str) -> Result<Vec3, String> {
+    let v = parse_floats(s, &[3])?;
+    if v.iter().any(|x| *x < 0.0) {
+        return Err(format!("'{s}': must not be negative"));
+    }
+    Ok(Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32))
+}
+
+fn parse_point_light(s: &str) -> Result<(DVec3, Vec3), String> {
+    let v = parse_floats(s, &[4, 6])?;
+    let p = DVec3::new(v[0], v[1], v[2]);
+    let i = if v.len() == 4 {
+        Vec3::splat(v[3] as f32)
+    } else {
+        Vec3::new(v[3] as f32, v[4] as f32, v[5] as f32)
+    };
+    if i.min_element() < 0.0 {
+        return Err(format!("'{s}': intensity must not be negative"));
+    }
+    Ok((p, i))
+}
+
+fn load_scene(a: &SceneArgs) -> snell::Result<Scene> {
+    let opts = LoadOptions {
+        scene_index: a.scene_index,
+        light_units: match a.light_units {
+            UnitsArg::Photometric => LightUnits::Photometric,
+            UnitsArg::Radiometric => LightUnits::Radiometric,
+        },
+        auto_spheres: !a.no_auto_spheres,
+    };
+    match &a.scene {
+        Some(p) => scene::load(p, &opts),
+        None => scene::gltf::load_from_memory(
+            "built-in room.gltf",
+            DEFAULT_GLTF,
+            &|uri| (uri == "room.bin").then(|| DEFAULT_BIN.to_vec()),
+            &opts,
+        ),
+    }
+}
+
+fn setup_options(v: &ViewArgs) -> SetupOptions {
+    SetupOptions {
+        width: v.width,
+        height: v.height,
+        spp: v.spp,
+        integrator: match v.integrator {
+            IntegratorArg::Whitted => IntegratorKind::Whitted,
+            IntegratorArg::Path => IntegratorKind::Path,
+        },
+        max_depth: v.max_depth,
+        seed: v.seed,
+        camera: v.camera.clone(),
+        look_from: v.look_from,
+        look_at: v.look_at,
+        up: v.up,
+        fov: v.fov,
+        point_lights: v.point_light.clone(),
+        background: v.background,
+    }
+}
+
+fn print_warnings(scene: &Scene) {
+    for w in &scene.warnings {
+        eprintln!("warning: {}: {w}", scene.source);
+    }
+}
+
+fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
+    let scene = load_scene(&a.scene)?;
+    if !a.quiet {
+        print_warnings(&scene);
+    }
+    let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
+    let opts = RenderOptions {
+        threads: a.threads,
+        progress: !a.quiet,
+        ..Default::default()
+    };
+    let (film, stats) = snell::render::render(&setup, &opts)?;
+    snell::output::exr::write_exr(&a.output, &film, Aovs::default(), false)?;
+    if let Some(png) = &a.png {
+        snell::output::png::write_png(png, &film)?;
+    }
+    if stats.dropped_samples > 0 {
+        eprintln!(
+            "warning: {} samples with non-finite radiance were dropped",
+            stats.dropped_samples
+        );
+    }
+    if !a.quiet {
+        eprintln!(
+            "{}×{}, {} spp, {}: {:.2} s (BVH {:.2} s), {:.2} M rays/s → {}",
+            setup.width,
+            setup.height,
+            setup.spp,
+            match setup.integrator {
+                IntegratorKind::Whitted => "whitted",
+                IntegratorKind::Path => "path",
+            },
+            stats.render_seconds,
+            stats.build_seconds,
+            stats.rays as f64 / stats.render_seconds.max(1e-9) / 1e6,
+            a.output.display()
+        );
+    }
+    Ok(())
+}
+
+fn cmd_info(a: &InfoArgs) -> anyhow::Result<()> {
+    let scene = load_scene(&a.scene)?;
+    print!("{}", snell::scene::info::describe(&scene));
+    Ok(())
+}
+
+fn cmd_export(a: &ExportArgs) -> anyhow::Result<()> {
+    let scene = load_scene(&a.scene)?;
+    print_warnings(&scene);
+    let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
+    let _ = &setup; anyhow::bail!("export-mitsuba: not built yet"); // EXPORT_CALL
+    eprintln!("wrote {}", a.output.join("scene.xml").display());
+    Ok(())
+}
+
+fn cmd_compare(a: &CompareArgs) -> anyhow::Result<ExitCode> {
+    let (w, h, test) = snell::compare::read_rgb_exr(&a.test)?;
+    let (rw, rh, reference) = snell::compare::read_rgb_exr(&a.reference)?;
+    if (w, h) != (rw, rh) {
+        anyhow::bail!(
+            "{} is {w}×{h} but {} is {rw}×{rh}: images must have the same size",
+            a.test.display(),
+            a.reference.display()
+        );
+    }
+    let m = snell::compare::compare(&test, &reference, w, h);
+    if a.json {
+        println!("{}", m.to_json());
+    } else {
+        println!("{m}");
+    }
+    if let Some(hm) = &a.heatmap {
+        snell::compare::write_heatmap(&test, &reference, w, h, hm)
+            .with_context(|| format!("writing {}", hm.display()))?;
+    }
+    if let Some(max) = a.max_relmse {
+        if !(m.rel_mse <= max) {
+            eprintln!("relative MSE {:.6} exceeds --max-relmse {max}", m.rel_mse);
+            return Ok(ExitCode::from(3));
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn exit_code(e: &anyhow::Error) -> ExitCode {
+    match e.downcast_ref::<snell::Error>() {
+        Some(se) if se.is_bad_input() => ExitCode::from(2),
+        _ => ExitCode::from(1),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.cmd {
+        None => {
+            let args = RenderArgs {
+                scene: SceneArgs {
+                    scene: None,
+                    scene_index: None,
+                    light_units: UnitsArg::Photometric,
+                    no_auto_spheres: false,
+                },
+                view: ViewArgs {
+                    width: None,
+                    height: None,
+                    spp: None,
+                    integrator: IntegratorArg::Path,
+                    max_depth: None,
+                    seed: 0,
+                    camera: None,
+                    look_from: None,
+                    look_at: None,
+                    up: None,
+                    fov: None,
+                    point_light: Vec::new(),
+                    background: None,
+                },
+                output: PathBuf::from("render.exr"),
+                png: Some(PathBuf::from("render.png")),
+                threads: None,
+                quiet: false,
+            };
+            cmd_render(&args).map(|_| ExitCode::SUCCESS)
+        }
+        Some(Cmd::Render(a)) => cmd_render(a).map(|_| ExitCode::SUCCESS),
+        Some(Cmd::Info(a)) => cmd_info(a).map(|_| ExitCode::SUCCESS),
+        Some(Cmd::ExportMitsuba(a)) => cmd_export(a).map(|_| ExitCode::SUCCESS),
+        Some(Cmd::Compare(a)) => cmd_compare(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            // One line: the chain of causes joined.
+            let msg: Vec<String> = e.chain().map(|c| c.to_string()).collect();
+            eprintln!("error: {}", msg.join(": "));
+            exit_code(&e)
+        }
+    }
+}

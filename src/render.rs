@@ -1,8 +1,20 @@
 //! What to render (resolved camera, size, sampling) and the parallel pixel loop that renders it.
+//!
+//! Tiles are rendered in parallel, but every pixel's samples are drawn from streams keyed by
+//! (pixel, sample index, seed) and summed in sample order, so the image does not depend on the
+//! thread count, the tile order, the window or how the sample range is split.
 
-use glam::Vec3;
+use std::time::Instant;
 
-use crate::scene::{Camera, Scene};
+use glam::{DVec3, Vec2, Vec3};
+use rayon::prelude::*;
+
+use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
+use crate::film::Film;
+use crate::integrator::Context;
+use crate::sampling::Sampler;
+use crate::scene::{Camera, Light, Scene};
+use crate::{Error, Result};
 
 /// Which light-transport algorithm to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -12,6 +24,16 @@ pub enum IntegratorKind {
     /// Unbiased path tracing with next-event estimation and MIS.
     #[default]
     Path,
+}
+
+impl IntegratorKind {
+    /// The default `--max-depth` of this integrator.
+    pub fn default_max_depth(self) -> u32 {
+        match self {
+            IntegratorKind::Whitted => 8,
+            IntegratorKind::Path => 16,
+        }
+    }
 }
 
 /// A scene with everything needed to render it, resolved from files and flags.
@@ -27,10 +49,363 @@ pub struct Setup {
     pub seed: u64,
 }
 
-/// Convenience for tests and tools: a point light in W/sr.
-pub fn point_light(position: Vec3, intensity: Vec3) -> crate::scene::Light {
-    crate::scene::Light::Point {
-        position,
-        intensity,
+/// Render choices as the user states them; [`resolve`] turns them into a [`Setup`].
+#[derive(Clone, Debug, Default)]
+pub struct SetupOptions {
+    pub width: Option<u32>,
+    pub height: Option<u32>,
+    pub spp: Option<u32>,
+    pub integrator: IntegratorKind,
+    pub max_depth: Option<u32>,
+    pub seed: u64,
+    /// Camera by name or index.
+    pub camera: Option<String>,
+    /// World-space (file) coordinates.
+    pub look_from: Option<DVec3>,
+    pub look_at: Option<DVec3>,
+    pub up: Option<DVec3>,
+    /// Vertical field of view [degrees].
+    pub fov: Option<f32>,
+    /// Extra point lights: world position and radiant intensity [W/sr].
+    pub point_lights: Vec<(DVec3, Vec3)>,
+    /// Constant environment radiance.
+    pub background: Option<Vec3>,
+}
+
+/// Default samples per pixel.
+pub const DEFAULT_SPP: u32 = 64;
+/// Default image width when neither width nor height is given.
+pub const DEFAULT_WIDTH: u32 = 512;
+/// Bytes the film holds per pixel (beauty, albedo, normal, depth) plus the output copies.
+const BYTES_PER_PIXEL: u64 = 4 * 4 + 3 * 4 + 3 * 4 + 4 + 48;
+/// Largest film snell agrees to allocate.
+const MAX_FILM_BYTES: u64 = 8 << 30;
+
+/// Resolves camera, size and lights for `scene` from the options.
+pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
+    let off = scene.world_offset;
+    for (p, i) in &o.point_lights {
+        scene.lights.push(Light::Point {
+            position: (*p - off).as_vec3(),
+            intensity: *i,
+        });
+    }
+    if let Some(bg) = o.background {
+        scene.background = bg;
+    }
+    if !scene.has_light() {
+        return Err(Error::Usage(format!(
+            "{}: the scene has no light and nothing emits: add one with --point-light X,Y,Z,W_PER_SR, \
+             --background R,G,B, or an emissive material",
+            scene.source
+        )));
+    }
+
+    // ---- camera ----
+    let mut camera = match (o.look_from, o.look_at) {
+        (Some(from), Some(at)) => {
+            let up = o.up.unwrap_or(DVec3::Y).as_vec3();
+            Camera::look_at("look-from", (from - off).as_vec3(), (at - off).as_vec3(), up, 40f32.to_radians())
+                .ok_or_else(|| Error::Usage("--look-from and --look-at must differ, and --up must not be parallel to the view".into()))?
+        }
+        (Some(_), None) | (None, Some(_)) => {
+            return Err(Error::Usage("--look-from and --look-at go together".into()));
+        }
+        (None, None) => match &o.camera {
+            Some(sel) => {
+                let found = match sel.parse::<usize>() {
+                    Ok(i) => scene.cameras.get(i),
+                    Err(_) => scene.cameras.iter().find(|c| &c.name == sel),
+                };
+                found.cloned().ok_or_else(|| {
+                    let names: Vec<String> = scene
+                        .cameras
+                        .iter()
+                        .map(|c| format!("'{}'", c.name))
+                        .collect();
+                    Error::Usage(format!(
+                        "{}: no camera {sel} (the scene has {})",
+                        scene.source,
+                        if names.is_empty() {
+                            "none".to_string()
+                        } else {
+                            names.join(", ")
+                        }
+                    ))
+                })?
+            }
+            None => match scene.cameras.first() {
+                Some(c) => c.clone(),
+                None => scene.auto_camera().ok_or_else(|| {
+                    Error::Usage(format!("{}: cannot frame an empty scene", scene.source))
+                })?,
+            },
+        },
+    };
+    if let Some(fov) = o.fov {
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(Error::Usage(format!(
+                "--fov {fov}: must be between 0 and 180 degrees"
+            )));
+        }
+        camera.yfov = fov.to_radians();
+    }
+
+    // ---- size: an unspecified side follows the camera's aspect ratio ----
+    let aspect = camera
+        .aspect
+        .filter(|a| a.is_finite() && *a > 0.0)
+        .unwrap_or(1.0);
+    let (width, height) = match (o.width, o.height) {
+        (Some(w), Some(h)) => (w, h),
+        (Some(w), None) => (w, ((w as f32 / aspect).round() as u32).max(1)),
+        (None, Some(h)) => (((h as f32 * aspect).round() as u32).max(1), h),
+        (None, None) => (
+            DEFAULT_WIDTH,
+            ((DEFAULT_WIDTH as f32 / aspect).round() as u32).max(1),
+        ),
+    };
+    check_size(width, height)?;
+    let spp = o.spp.unwrap_or(DEFAULT_SPP);
+    if spp == 0 || spp > 1 << 24 {
+        return Err(Error::Usage(format!(
+            "--spp {spp}: must be between 1 and {}",
+            1u32 << 24
+        )));
+    }
+    let max_depth = o.max_depth.unwrap_or(o.integrator.default_max_depth());
+    if max_depth > 1024 {
+        return Err(Error::Usage(format!(
+            "--max-depth {max_depth}: at most 1024"
+        )));
+    }
+    Ok(Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: o.integrator,
+        max_depth,
+        seed: o.seed,
+    })
+}
+
+/// Refuses sizes that are zero or whose film would not fit in memory, before allocating.
+pub fn check_size(width: u32, height: u32) -> Result<()> {
+    if width == 0 || height == 0 {
+        return Err(Error::Usage(format!(
+            "image size {width}×{height}: both sides must be at least 1"
+        )));
+    }
+    let bytes = width as u64 * height as u64 * BYTES_PER_PIXEL;
+    if width > 1 << 16 || height > 1 << 16 || bytes > MAX_FILM_BYTES {
+        return Err(Error::Usage(format!(
+            "image size {width}×{height} would need {:.1} GiB for the film (limit {} GiB, sides at most 65536)",
+            bytes as f64 / (1u64 << 30) as f64,
+            MAX_FILM_BYTES >> 30
+        )));
+    }
+    Ok(())
+}
+
+/// How to run a render (not what it shows).
+#[derive(Clone, Debug, Default)]
+pub struct RenderOptions {
+    /// Worker threads; `None` = all cores.
+    pub threads: Option<usize>,
+    /// Show a progress bar on stderr (hidden anyway when stderr is not a terminal).
+    pub progress: bool,
+    pub offset: RayOffset,
+    pub triangle_test: TriangleTest,
+    /// Render only this window `[x0, y0, x1, y1)` of the image.
+    pub window: Option<[u32; 4]>,
+    /// Render only samples `a..b` of each pixel's stream (default `0..spp`).
+    pub sample_range: Option<(u32, u32)>,
+}
+
+/// What a render measured.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RenderStats {
+    pub build_seconds: f64,
+    pub render_seconds: f64,
+    /// Rays traced (camera, secondary and shadow).
+    pub rays: u64,
+    /// Camera samples whose radiance was not finite and was dropped.
+    pub dropped_samples: u64,
+}
+
+/// The primary ray through film position (`x`, `y`) in pixels (top-left origin).
+#[inline]
+pub fn camera_ray(cam: &Camera, width: u32, height: u32, pos: Vec2) -> Ray {
+    let tan = (cam.yfov * 0.5).tan();
+    let aspect = width as f32 / height as f32;
+    let sx = (2.0 * pos.x / width as f32 - 1.0) * tan * aspect;
+    let sy = (1.0 - 2.0 * pos.y / height as f32) * tan;
+    let d = (cam.forward + cam.right() * sx + cam.up * sy).normalize();
+    Ray::new(cam.position, d)
+}
+
+const TILE: u32 = 16;
+
+/// Renders `setup`.
+pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)> {
+    let window = opts.window.unwrap_or([0, 0, setup.width, setup.height]);
+    let [x0, y0, x1, y1] = window;
+    if x0 >= x1 || y0 >= y1 || x1 > setup.width || y1 > setup.height {
+        return Err(Error::Usage(format!(
+            "window {x0},{y0},{x1},{y1} is empty or outside the {}×{} image",
+            setup.width, setup.height
+        )));
+    }
+    let (s0, s1) = opts.sample_range.unwrap_or((0, setup.spp));
+    if s0 >= s1 {
+        return Err(Error::Usage(format!("sample range {s0}..{s1} is empty")));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| Error::Other(format!("cannot start worker threads: {e}")))?;
+
+    let t_build = Instant::now();
+    let mut accel = Accel::build(&setup.scene);
+    accel.triangle_test = opts.triangle_test;
+    let build_seconds = t_build.elapsed().as_secs_f64();
+    let mut ctx = Context::new(&accel, setup.integrator, setup.max_depth);
+    ctx.offset = opts.offset;
+
+    let mut tiles = Vec::new();
+    for ty in (y0..y1).step_by(TILE as usize) {
+        for tx in (x0..x1).step_by(TILE as usize) {
+            tiles.push([tx, ty, (tx + TILE).min(x1), (ty + TILE).min(y1)]);
+        }
+    }
+    let bar = if opts.progress {
+        let b = indicatif::ProgressBar::new(tiles.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} rendering [{bar:40}] {percent}% {elapsed_precise} (eta {eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+
+    let t_render = Instant::now();
+    let n = (s1 - s0) as f64;
+    let results: Vec<(usize, [u32; 4], Vec<Pixel>, u64)> = pool.install(|| {
+        tiles
+            .par_iter()
+            .enumerate()
+            .map(|(i, t)| {
+                let mut dropped = 0;
+                let mut px = Vec::with_capacity(((t[2] - t[0]) * (t[3] - t[1])) as usize);
+                for y in t[1]..t[3] {
+                    for x in t[0]..t[2] {
+                        px.push(render_pixel(setup, &ctx, x, y, s0, s1, n, &mut dropped));
+                    }
+                }
+                bar.inc(1);
+                (i, *t, px, dropped)
+            })
+            .collect()
+    });
+    let rays: u64 = pool
+        .broadcast(|_| crate::accel::take_ray_count())
+        .into_iter()
+        .sum();
+    bar.finish_and_clear();
+    let render_seconds = t_render.elapsed().as_secs_f64();
+
+    let mut film = Film::new(setup.width, setup.height, window);
+    film.spp = s1 - s0;
+    film.first_sample = s0;
+    let fw = film.width();
+    let mut dropped_samples = 0;
+    for (_, t, px, dropped) in results {
+        dropped_samples += dropped;
+        let mut k = 0;
+        for y in t[1]..t[3] {
+            for x in t[0]..t[2] {
+                let idx = ((y - y0) * fw + (x - x0)) as usize;
+                let p = &px[k];
+                film.beauty[idx] = p.beauty;
+                film.albedo[idx] = p.albedo;
+                film.normal[idx] = p.normal;
+                film.depth[idx] = p.depth;
+                k += 1;
+            }
+        }
+    }
+    Ok((
+        film,
+        RenderStats {
+            build_seconds,
+            render_seconds,
+            rays,
+            dropped_samples,
+        },
+    ))
+}
+
+struct Pixel {
+    beauty: [f32; 4],
+    albedo: [f32; 3],
+    normal: [f32; 3],
+    depth: f32,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn render_pixel(
+    setup: &Setup,
+    ctx: &Context,
+    x: u32,
+    y: u32,
+    s0: u32,
+    s1: u32,
+    n: f64,
+    dropped: &mut u64,
+) -> Pixel {
+    let pixel = y as u64 * setup.width as u64 + x as u64;
+    let mut sum = [0.0f64; 4];
+    let mut alb = [0.0f64; 3];
+    let mut nrm = Vec3::ZERO;
+    let mut depth = 0.0f64;
+    let mut hits = 0u32;
+    for s in s0..s1 {
+        let mut sampler = Sampler::new(pixel, s as u64, setup.seed);
+        let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
+        let ray = camera_ray(&setup.camera, setup.width, setup.height, pos);
+        let r = ctx.sample(ray, &mut sampler);
+        if r.radiance.is_finite() {
+            for c in 0..3 {
+                sum[c] += r.radiance[c] as f64;
+            }
+        } else {
+            *dropped += 1;
+        }
+        sum[3] += r.alpha as f64;
+        if r.alpha > 0.0 {
+            hits += 1;
+            for c in 0..3 {
+                alb[c] += r.albedo[c] as f64;
+            }
+            nrm += r.normal;
+            depth += r.depth as f64;
+        }
+    }
+    let h = hits.max(1) as f64;
+    Pixel {
+        beauty: sum.map(|v| (v / n) as f32),
+        albedo: alb.map(|v| (v / n) as f32),
+        normal: nrm.normalize_or_zero().to_array(),
+        depth: if hits > 0 {
+            (depth / h) as f32
+        } else {
+            f32::INFINITY
+        },
     }
 }

@@ -1,1 +1,139 @@
-//! TODO
+//! Light transport: the Whitted and path integrators and what they share (scene queries,
+//! BSDFs, the emitter table, the specular helpers).
+
+pub mod bsdf;
+pub mod lights;
+pub mod path;
+pub mod specular;
+pub mod whitted;
+
+use glam::Vec3;
+
+use crate::accel::{Accel, Hit, Ray, RayOffset};
+use crate::render::IntegratorKind;
+use crate::sampling::Sampler;
+use crate::scene::{Bsdf, Material, Scene};
+use bsdf::Frame;
+use lights::LightSet;
+
+/// What one camera sample returns: radiance plus the first-hit data compositors want.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SampleResult {
+    pub radiance: Vec3,
+    /// 1 if the camera ray hit geometry.
+    pub alpha: f32,
+    /// Albedo of the first hit's material (0 on a miss).
+    pub albedo: Vec3,
+    /// World-space shading normal at the first hit (0 on a miss).
+    pub normal: Vec3,
+    /// Distance from the camera to the first hit (∞ on a miss).
+    pub depth: f32,
+}
+
+/// Everything an integrator reads while tracing.
+pub struct Context<'a> {
+    pub accel: &'a Accel<'a>,
+    pub scene: &'a Scene,
+    pub kind: IntegratorKind,
+    /// Whitted: specular bounces; path: Mitsuba's `max_depth` (path segments; 1 = only
+    /// directly visible emitters).
+    pub max_depth: u32,
+    /// Path depth from which Russian roulette starts (Mitsuba's `rr_depth`).
+    pub rr_depth: u32,
+    pub offset: RayOffset,
+    /// All emitters (path tracer NEE).
+    pub lights: LightSet,
+    /// Only area emitters (Whitted handles punctual lights deterministically).
+    pub area_lights: LightSet,
+}
+
+impl<'a> Context<'a> {
+    /// A context for `accel`'s scene.
+    pub fn new(accel: &'a Accel<'a>, kind: IntegratorKind, max_depth: u32) -> Self {
+        let scene = accel.scene();
+        Context {
+            accel,
+            scene,
+            kind,
+            max_depth,
+            rr_depth: 5,
+            offset: RayOffset::ErrorBounds,
+            lights: LightSet::new(scene, true),
+            area_lights: LightSet::new(scene, false),
+        }
+    }
+
+    /// Radiance along the camera ray.
+    pub fn sample(&self, ray: Ray, sampler: &mut Sampler) -> SampleResult {
+        match self.kind {
+            IntegratorKind::Whitted => whitted::sample(self, ray, sampler),
+            IntegratorKind::Path => path::sample(self, ray, sampler),
+        }
+    }
+
+    #[inline]
+    pub(crate) fn material(&self, hit: &Hit) -> &Material {
+        &self.scene.materials[hit.material as usize]
+    }
+
+    /// Whether a shadow ray from `hit` towards the light sample reaches it.
+    #[inline]
+    pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
+        match target {
+            Some(q) => match hit.spawn_to(q, self.offset) {
+                Some((ray, _)) => !self.accel.occluded(&ray),
+                None => false,
+            },
+            None => !self.accel.occluded(&hit.spawn(wi, self.offset)),
+        }
+    }
+}
+
+/// The BSDF frame at `hit` for a ray travelling along `d`: both normals turned towards the
+/// ray, so that inside an object the normal is flipped.
+#[inline]
+pub(crate) fn frame(hit: &Hit, d: Vec3) -> Frame {
+    let s = if hit.front { 1.0 } else { -1.0 };
+    Frame {
+        wo: -d,
+        ns: hit.ns * s,
+        ng: hit.ng * s,
+        front: hit.front,
+    }
+}
+
+/// Whether the surface scatters light from this side: one-sided materials are black from the
+/// back (Mitsuba's convention without `twosided`); dielectrics are two-sided by nature.
+#[inline]
+pub(crate) fn scatters_from(m: &Material, front: bool) -> bool {
+    front || m.double_sided || matches!(m.bsdf, Bsdf::Dielectric { .. })
+}
+
+/// The albedo a compositor's albedo layer shows for a material.
+pub(crate) fn albedo_of(b: &Bsdf) -> Vec3 {
+    match *b {
+        Bsdf::Diffuse { albedo } => albedo,
+        Bsdf::Mirror { color } => color,
+        Bsdf::Dielectric { tint, .. } => tint,
+    }
+}
+
+/// Fills the first-hit fields of a sample.
+#[inline]
+pub(crate) fn first_hit(res: &mut SampleResult, hit: &Hit, m: &Material) {
+    res.alpha = 1.0;
+    res.albedo = albedo_of(&m.bsdf);
+    res.normal = hit.ns;
+    res.depth = hit.t;
+}
+
+/// Power heuristic (β = 2), as Mitsuba's path tracer.
+#[inline]
+pub(crate) fn mis(a: f32, b: f32) -> f32 {
+    let (a2, b2) = (a * a, b * b);
+    if a2 + b2 > 0.0 {
+        a2 / (a2 + b2)
+    } else {
+        0.0
+    }
+}

@@ -8,6 +8,7 @@
 
 pub mod builder;
 pub mod gltf;
+pub mod info;
 pub mod obj;
 pub mod spheres;
 

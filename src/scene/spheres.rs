@@ -70,11 +70,16 @@ pub fn detect(
 /// Whether every edge, after welding vertices at equal positions (UV seams split them), is
 /// shared by exactly two triangles.
 fn is_closed(world: &[DVec3], indices: &[[u32; 3]]) -> bool {
-    let mut weld: HashMap<[u64; 3], u32> = HashMap::new();
+    // Seam vertices computed as cos(0) and cos(2π) differ in the last bits: weld on a grid of
+    // 1e-7 of the mesh size.
+    let (lo, hi) = bounds(world);
+    let cell = ((hi - lo).max_element() * 1e-7).max(f64::MIN_POSITIVE);
+    let mut weld: HashMap<[i64; 3], u32> = HashMap::new();
     let ids: Vec<u32> = world
         .iter()
         .map(|p| {
-            let key = [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+            let q = ((*p - lo) / cell).round();
+            let key = [q.x as i64, q.y as i64, q.z as i64];
             let next = weld.len() as u32;
             *weld.entry(key).or_insert(next)
         })

@@ -1,0 +1,440 @@
+//! Ray queries against the scene: one obvhs CWBVH over the boxes of every triangle and sphere,
+//! with snell's own intersection tests in the traversal callback.
+//!
+//! The BVH knows no materials: a hit reports geometry (point, error bound, normals, uv) and the
+//! material index; the integrator decides what it means. Primitive data is stored in BVH leaf
+//! order, so the callback reads slot `i` directly instead of going through
+//! `primitive_indices` (obvhs passes slots, not original ids).
+
+pub mod sphere;
+pub mod triangle;
+
+use std::cell::Cell;
+use std::time::{Duration, Instant};
+
+use glam::{Vec2, Vec3, Vec3A};
+use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::RayHit, BvhBuildParams};
+
+use crate::scene::Scene;
+use triangle::RayShear;
+
+thread_local! {
+    static RAYS: Cell<u64> = const { Cell::new(0) };
+}
+
+/// Rays this thread traced since the last call (counted per thread, without contention).
+pub fn take_ray_count() -> u64 {
+    RAYS.with(|c| c.replace(0))
+}
+
+#[inline]
+fn count_ray() {
+    RAYS.with(|c| c.set(c.get() + 1));
+}
+
+/// A ray with unit direction `d`, valid for t in (0, `tmax`).
+#[derive(Clone, Copy, Debug)]
+pub struct Ray {
+    pub o: Vec3,
+    pub d: Vec3,
+    pub tmax: f32,
+}
+
+impl Ray {
+    /// An unbounded ray.
+    pub fn new(o: Vec3, d: Vec3) -> Self {
+        Ray {
+            o,
+            d,
+            tmax: f32::INFINITY,
+        }
+    }
+}
+
+/// Which ray–triangle test to use (the textbook one is kept for the stability charts).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum TriangleTest {
+    #[default]
+    Watertight,
+    MollerTrumbore,
+}
+
+/// A surface hit.
+#[derive(Clone, Copy, Debug)]
+pub struct Hit {
+    pub t: f32,
+    /// The hit point and its absolute floating-point error bound.
+    pub p: Vec3,
+    pub p_err: Vec3,
+    /// Unit geometric normal by winding (triangles) or outward (spheres); not flipped.
+    pub ng: Vec3,
+    /// Unit shading normal (interpolated vertex normal), on the same side as `ng`.
+    pub ns: Vec3,
+    pub uv: Vec2,
+    pub material: u32,
+    /// The ray arrived on the side `ng` points to.
+    pub front: bool,
+    /// What was hit.
+    pub prim: PrimRef,
+}
+
+/// A primitive of the scene: triangle `index` of mesh `mesh`, or sphere `index` when
+/// `mesh == PrimRef::SPHERE`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PrimRef {
+    pub mesh: u32,
+    pub index: u32,
+}
+
+impl PrimRef {
+    pub const SPHERE: u32 = u32::MAX;
+}
+
+/// The scene's acceleration structure and ray queries.
+pub struct Accel<'s> {
+    scene: &'s Scene,
+    bvh: CwBvh,
+    /// Per BVH slot: triangle vertices, or `[centre, (radius, 0, 0), 0]` for a sphere.
+    data: Vec<[Vec3; 3]>,
+    prims: Vec<PrimRef>,
+    /// Which triangle test the callback runs.
+    pub triangle_test: TriangleTest,
+    /// Time spent building.
+    pub build_time: Duration,
+}
+
+impl<'s> Accel<'s> {
+    /// Builds the BVH over all of `scene`'s primitives (medium obvhs preset).
+    pub fn build(scene: &'s Scene) -> Self {
+        Self::build_with(scene, BvhBuildParams::medium_build())
+    }
+
+    /// Builds with explicit obvhs parameters (the benchmark compares presets).
+    pub fn build_with(scene: &'s Scene, params: BvhBuildParams) -> Self {
+        let start = Instant::now();
+        let mut prims = Vec::with_capacity(scene.triangle_count() + scene.spheres.len());
+        let mut data = Vec::with_capacity(prims.capacity());
+        for (mi, m) in scene.meshes.iter().enumerate() {
+            for (ti, t) in m.indices.iter().enumerate() {
+                prims.push(PrimRef {
+                    mesh: mi as u32,
+                    index: ti as u32,
+                });
+                data.push(t.map(|i| m.positions[i as usize]));
+            }
+        }
+        for (si, s) in scene.spheres.iter().enumerate() {
+            prims.push(PrimRef {
+                mesh: PrimRef::SPHERE,
+                index: si as u32,
+            });
+            data.push([s.center, Vec3::new(s.radius, 0.0, 0.0), Vec3::ZERO]);
+        }
+        let aabbs: Vec<Aabb> = data
+            .iter()
+            .zip(&prims)
+            .map(|(d, p)| {
+                if p.mesh == PrimRef::SPHERE {
+                    let r = Vec3A::splat(d[1].x);
+                    Aabb::new(Vec3A::from(d[0]) - r, Vec3A::from(d[0]) + r)
+                } else {
+                    let lo = d[0].min(d[1]).min(d[2]);
+                    let hi = d[0].max(d[1]).max(d[2]);
+                    Aabb::new(lo.into(), hi.into())
+                }
+            })
+            .collect();
+        let mut core = Duration::default();
+        let bvh = obvhs::cwbvh::builder::build_cwbvh(&aabbs, params, &mut core);
+        // Reorder once so that slot i holds the data of the primitive the BVH stores there.
+        let data = bvh
+            .primitive_indices
+            .iter()
+            .map(|&i| data[i as usize])
+            .collect();
+        let prims = bvh
+            .primitive_indices
+            .iter()
+            .map(|&i| prims[i as usize])
+            .collect();
+        Accel {
+            scene,
+            bvh,
+            data,
+            prims,
+            triangle_test: TriangleTest::Watertight,
+            build_time: start.elapsed(),
+        }
+    }
+
+    /// The scene this structure indexes.
+    pub fn scene(&self) -> &'s Scene {
+        self.scene
+    }
+
+    /// Bytes held by the BVH and the per-primitive arrays.
+    pub fn memory_bytes(&self) -> usize {
+        self.bvh.nodes.len() * std::mem::size_of::<obvhs::cwbvh::node::CwBvhNode>()
+            + self.bvh.primitive_indices.len() * 4
+            + self.data.len() * std::mem::size_of::<[Vec3; 3]>()
+            + self.prims.len() * std::mem::size_of::<PrimRef>()
+    }
+
+    #[inline]
+    fn test_slot(&self, slot: usize, o: Vec3, d: Vec3, sh: &RayShear, tmax: f32) -> f32 {
+        let v = &self.data[slot];
+        let hit = if self.prims[slot].mesh == PrimRef::SPHERE {
+            sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax)
+        } else {
+            match self.triangle_test {
+                TriangleTest::Watertight => {
+                    triangle::intersect_watertight(o, sh, v, 0.0, tmax).map(|h| h.t)
+                }
+                TriangleTest::MollerTrumbore => {
+                    triangle::intersect_moller_trumbore(o, d, v, 0.0, tmax).map(|h| h.t)
+                }
+            }
+        };
+        hit.unwrap_or(f32::INFINITY)
+    }
+
+    /// The closest hit along `ray`, if any.
+    pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        count_ray();
+        let sh = RayShear::new(ray.d);
+        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        let mut rh = RayHit::none();
+        if !self.bvh.ray_traverse(r, &mut rh, |r, slot| {
+            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax)
+        }) {
+            return None;
+        }
+        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t))
+    }
+
+    /// Whether anything blocks `ray` before its `tmax`.
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        count_ray();
+        let sh = RayShear::new(ray.d);
+        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        !self
+            .bvh
+            .ray_traverse_miss(r, |r, slot| self.test_slot(slot, ray.o, ray.d, &sh, r.tmax))
+    }
+
+    /// Reconstructs the full hit record of the closest hit (done once per ray, not per test).
+    fn hit_record(&self, ray: &Ray, sh: &RayShear, slot: usize, t: f32) -> Hit {
+        let pr = self.prims[slot];
+        let v = &self.data[slot];
+        if pr.mesh == PrimRef::SPHERE {
+            let s = &self.scene.spheres[pr.index as usize];
+            let (p, n, p_err) = sphere::hit_point(ray.o, ray.d, t, s.center, s.radius);
+            let uv = Vec2::new(
+                0.5 + n.z.atan2(n.x) / (2.0 * std::f32::consts::PI),
+                n.y.clamp(-1.0, 1.0).acos() / std::f32::consts::PI,
+            );
+            return Hit {
+                t,
+                p,
+                p_err,
+                ng: n,
+                ns: n,
+                uv,
+                material: s.material,
+                front: ray.d.dot(n) < 0.0,
+                prim: pr,
+            };
+        }
+        let mesh = &self.scene.meshes[pr.mesh as usize];
+        let b = match self.triangle_test {
+            TriangleTest::Watertight => {
+                triangle::intersect_watertight(ray.o, sh, v, 0.0, f32::INFINITY)
+            }
+            TriangleTest::MollerTrumbore => {
+                triangle::intersect_moller_trumbore(ray.o, ray.d, v, 0.0, f32::INFINITY)
+            }
+        }
+        .map(|h| h.b)
+        .unwrap_or([1.0 / 3.0; 3]);
+        let (p, p_err) = triangle::hit_point(v, b);
+        let ng = (v[1] - v[0]).cross(v[2] - v[0]).normalize_or(Vec3::Z);
+        let idx = mesh.indices[pr.index as usize];
+        let mut ns = ng;
+        if !mesh.normals.is_empty() {
+            let n = mesh.normals[idx[0] as usize] * b[0]
+                + mesh.normals[idx[1] as usize] * b[1]
+                + mesh.normals[idx[2] as usize] * b[2];
+            if let Some(n) = n.try_normalize() {
+                // A vertex normal may point against the winding (bad export): keep it on ng's side.
+                ns = if n.dot(ng) < 0.0 { -n } else { n };
+            }
+        }
+        let uv = if mesh.uvs.is_empty() {
+            Vec2::new(b[1], b[2])
+        } else {
+            mesh.uvs[idx[0] as usize] * b[0]
+                + mesh.uvs[idx[1] as usize] * b[1]
+                + mesh.uvs[idx[2] as usize] * b[2]
+        };
+        Hit {
+            t,
+            p,
+            p_err,
+            ng,
+            ns,
+            uv,
+            material: mesh.material,
+            front: ray.d.dot(ng) < 0.0,
+            prim: pr,
+        }
+    }
+}
+
+/// How secondary-ray origins leave the surface.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum RayOffset {
+    /// Along the geometric normal by the floating-point error bound of the hit point, then one
+    /// ulp outward (pbrt-v4 `OffsetRayOrigin`): correct at any scene scale.
+    #[default]
+    ErrorBounds,
+    /// The textbook fixed ε·n, kept for the stability charts.
+    Fixed(f32),
+}
+
+/// The origin for a ray leaving `p` (error bound `err`, unit geometric normal `ng`) in direction
+/// `w`: pushed to the side of the surface `w` points to.
+#[inline]
+pub fn offset_origin(p: Vec3, err: Vec3, ng: Vec3, w: Vec3, mode: RayOffset) -> Vec3 {
+    let n = if w.dot(ng) < 0.0 { -ng } else { ng };
+    match mode {
+        RayOffset::Fixed(eps) => p + n * eps,
+        RayOffset::ErrorBounds => {
+            let d = ng.abs().dot(err);
+            let po = p + n * d;
+            // Round away from p: the addition itself may have rounded back towards the surface.
+            let step = |x: f32, dir: f32| {
+                if dir > 0.0 {
+                    x.next_up()
+                } else if dir < 0.0 {
+                    x.next_down()
+                } else {
+                    x
+                }
+            };
+            Vec3::new(step(po.x, n.x), step(po.y, n.y), step(po.z, n.z))
+        }
+    }
+}
+
+impl Hit {
+    /// A ray leaving this hit in unit direction `w`.
+    #[inline]
+    pub fn spawn(&self, w: Vec3, mode: RayOffset) -> Ray {
+        Ray::new(offset_origin(self.p, self.p_err, self.ng, w, mode), w)
+    }
+
+    /// A shadow ray from this hit towards point `target`, stopping short of it by the relative
+    /// amount `1e-4` (the target may itself be a surface with its own error).
+    #[inline]
+    pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
+        let o = offset_origin(self.p, self.p_err, self.ng, target - self.p, mode);
+        let v = target - o;
+        let dist = v.length();
+        if !(dist > 0.0) || !dist.is_finite() {
+            return None;
+        }
+        let d = v / dist;
+        Some((
+            Ray {
+                o,
+                d,
+                tmax: dist * (1.0 - 1e-4),
+            },
+            dist,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Mesh, Sphere};
+
+    fn scene_with(tris: usize) -> Scene {
+        // A grid of small triangles in z = 0 plus one sphere.
+        let mut m = Mesh::default();
+        let n = (tris as f32).sqrt().ceil() as u32;
+        for j in 0..n {
+            for i in 0..n {
+                let b = m.positions.len() as u32;
+                let (x, y) = (i as f32 * 0.1, j as f32 * 0.1);
+                m.positions
+                    .push(Vec3::new(x, y, (i * 7 + j * 3) as f32 % 5.0 * 0.01));
+                m.positions.push(Vec3::new(x + 0.09, y, 0.0));
+                m.positions.push(Vec3::new(x, y + 0.09, 0.02));
+                m.indices.push([b, b + 1, b + 2]);
+            }
+        }
+        Scene {
+            meshes: vec![m],
+            spheres: vec![Sphere {
+                name: "s".into(),
+                center: Vec3::new(0.5, 0.5, 0.5),
+                radius: 0.2,
+                material: 0,
+            }],
+            materials: vec![crate::scene::Material::default_grey()],
+            ..Default::default()
+        }
+    }
+
+    /// Oracle: the BVH must return what brute force over every primitive returns.
+    #[test]
+    fn bvh_matches_brute_force() {
+        let scene = scene_with(400);
+        let accel = Accel::build(&scene);
+        let mut s = crate::sampling::Sampler::new(0, 0, 42);
+        for _ in 0..5000 {
+            let o = Vec3::new(s.next_f32() * 2.0 - 0.2, s.next_f32() * 2.0 - 0.2, 1.5);
+            let target = Vec3::new(s.next_f32() * 2.0 - 0.2, s.next_f32() * 2.0 - 0.2, -0.5);
+            let ray = Ray::new(o, (target - o).normalize());
+            let sh = RayShear::new(ray.d);
+            let mut best = f32::INFINITY;
+            let m = &scene.meshes[0];
+            for t in &m.indices {
+                let v = t.map(|i| m.positions[i as usize]);
+                if let Some(h) = triangle::intersect_watertight(ray.o, &sh, &v, 0.0, best) {
+                    best = h.t;
+                }
+            }
+            let sp = &scene.spheres[0];
+            if let Some(t) = sphere::intersect(ray.o, ray.d, sp.center, sp.radius, 0.0, best) {
+                best = t;
+            }
+            let got = accel.intersect(&ray).map(|h| h.t).unwrap_or(f32::INFINITY);
+            assert_eq!(got, best);
+            assert_eq!(accel.occluded(&ray), best.is_finite());
+        }
+    }
+
+    #[test]
+    fn offset_origin_leaves_the_surface_at_any_scale() {
+        for scale in [1e-4f32, 1.0, 1e5] {
+            let v = [
+                Vec3::new(0.0, 0.0, 0.0) * scale + Vec3::splat(1e5 * (scale > 1.0) as i32 as f32),
+                Vec3::new(1.0, 0.0, 0.2) * scale + Vec3::splat(1e5 * (scale > 1.0) as i32 as f32),
+                Vec3::new(0.0, 1.0, 0.1) * scale + Vec3::splat(1e5 * (scale > 1.0) as i32 as f32),
+            ];
+            let (p, err) = triangle::hit_point(&v, [0.3, 0.3, 0.4]);
+            let ng = (v[1] - v[0]).cross(v[2] - v[0]).normalize();
+            for w in [ng, -ng, (ng + Vec3::X).normalize()] {
+                let o = offset_origin(p, err, ng, w, RayOffset::ErrorBounds);
+                let sh = RayShear::new(w);
+                assert!(
+                    triangle::intersect_watertight(o, &sh, &v, 0.0, f32::INFINITY).is_none(),
+                    "scale {scale}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,277 @@
+//! Ray–triangle intersection: the watertight test of Woop, Benthin and Wald (JCGT 2013), and
+//! Möller–Trumbore kept for comparison.
+//!
+//! Möller–Trumbore computes each edge test with its own rounding, so a ray through a shared
+//! edge can miss both triangles (measured: 2–4 leaks per million rays from inside a closed
+//! mesh). The watertight test shears the triangle into ray space, where the three edge functions
+//! of neighbouring triangles are evaluated on identical inputs, and falls back to f64 when an
+//! edge function rounds to exactly zero.
+
+use glam::{DVec3, Vec3};
+
+/// Per-ray constants of the watertight test.
+#[derive(Clone, Copy, Debug)]
+pub struct RayShear {
+    pub kx: usize,
+    pub ky: usize,
+    pub kz: usize,
+    pub sx: f32,
+    pub sy: f32,
+    pub sz: f32,
+}
+
+impl RayShear {
+    /// Precomputes the shear for direction `d` (need not be unit length, must be non-zero).
+    #[inline]
+    pub fn new(d: Vec3) -> Self {
+        let a = d.abs();
+        let kz = if a.x > a.y {
+            if a.x > a.z {
+                0
+            } else {
+                2
+            }
+        } else if a.y > a.z {
+            1
+        } else {
+            2
+        };
+        let mut kx = (kz + 1) % 3;
+        let mut ky = (kx + 1) % 3;
+        if d[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        RayShear {
+            kx,
+            ky,
+            kz,
+            sx: d[kx] / d[kz],
+            sy: d[ky] / d[kz],
+            sz: 1.0 / d[kz],
+        }
+    }
+}
+
+/// A hit on a triangle: distance and barycentrics of v0, v1, v2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriHit {
+    pub t: f32,
+    pub b: [f32; 3],
+}
+
+/// Watertight intersection of the ray (`o`, shear of its direction) with triangle `v` in
+/// the open interval (`tmin`, `tmax`).
+#[inline]
+pub fn intersect_watertight(
+    o: Vec3,
+    sh: &RayShear,
+    v: &[Vec3; 3],
+    tmin: f32,
+    tmax: f32,
+) -> Option<TriHit> {
+    let a = v[0] - o;
+    let b = v[1] - o;
+    let c = v[2] - o;
+    let (kx, ky, kz) = (sh.kx, sh.ky, sh.kz);
+    let ax = a[kx] - sh.sx * a[kz];
+    let ay = a[ky] - sh.sy * a[kz];
+    let bx = b[kx] - sh.sx * b[kz];
+    let by = b[ky] - sh.sy * b[kz];
+    let cx = c[kx] - sh.sx * c[kz];
+    let cy = c[ky] - sh.sy * c[kz];
+    let mut u = cx * by - cy * bx;
+    let mut vv = ax * cy - ay * cx;
+    let mut w = bx * ay - by * ax;
+    if u == 0.0 || vv == 0.0 || w == 0.0 {
+        // An edge function is exactly zero in f32: decide the edge in f64, where the products
+        // of f32 values are exact, so both triangles sharing the edge agree.
+        let f = |p: f32, q: f32, r: f32, s: f32| (p as f64 * q as f64 - r as f64 * s as f64) as f32;
+        u = f(cx, by, cy, bx);
+        vv = f(ax, cy, ay, cx);
+        w = f(bx, ay, by, ax);
+    }
+    if (u < 0.0 || vv < 0.0 || w < 0.0) && (u > 0.0 || vv > 0.0 || w > 0.0) {
+        return None;
+    }
+    let det = u + vv + w;
+    if det == 0.0 {
+        return None;
+    }
+    let az = sh.sz * a[kz];
+    let bz = sh.sz * b[kz];
+    let cz = sh.sz * c[kz];
+    let t_scaled = u * az + vv * bz + w * cz;
+    let inv = 1.0 / det;
+    let t = t_scaled * inv;
+    if !(t > tmin && t < tmax) {
+        return None;
+    }
+    Some(TriHit {
+        t,
+        b: [u * inv, vv * inv, w * inv],
+    })
+}
+
+/// Möller–Trumbore (the textbook test). Not watertight; kept for the stability charts.
+#[inline]
+pub fn intersect_moller_trumbore(
+    o: Vec3,
+    d: Vec3,
+    v: &[Vec3; 3],
+    tmin: f32,
+    tmax: f32,
+) -> Option<TriHit> {
+    let e1 = v[1] - v[0];
+    let e2 = v[2] - v[0];
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    if det.abs() < f32::MIN_POSITIVE {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = o - v[0];
+    let b1 = s.dot(p) * inv;
+    if !(0.0..=1.0).contains(&b1) {
+        return None;
+    }
+    let q = s.cross(e1);
+    let b2 = d.dot(q) * inv;
+    if b2 < 0.0 || b1 + b2 > 1.0 {
+        return None;
+    }
+    let t = e2.dot(q) * inv;
+    if !(t > tmin && t < tmax) {
+        return None;
+    }
+    Some(TriHit {
+        t,
+        b: [1.0 - b1 - b2, b1, b2],
+    })
+}
+
+/// pbrt-v4's γ(n) = nε/(1 − nε), ε = half an ulp of 1.
+#[inline]
+pub fn gamma(n: i32) -> f32 {
+    let e = f32::EPSILON * 0.5;
+    (n as f32 * e) / (1.0 - n as f32 * e)
+}
+
+/// The hit point from barycentrics and its absolute floating-point error bound
+/// (pbrt-v4: γ(7)·Σ|bᵢ pᵢ|).
+#[inline]
+pub fn hit_point(v: &[Vec3; 3], b: [f32; 3]) -> (Vec3, Vec3) {
+    let p = v[0] * b[0] + v[1] * b[1] + v[2] * b[2];
+    let err = ((v[0] * b[0]).abs() + (v[1] * b[1]).abs() + (v[2] * b[2]).abs()) * gamma(7);
+    (p, err)
+}
+
+/// Exact (f64) reference: does the ray hit the closed triangle? For tests.
+pub fn hits_exact(o: Vec3, d: Vec3, v: &[Vec3; 3]) -> bool {
+    let o = o.as_dvec3();
+    let d = d.as_dvec3();
+    let [a, b, c]: [DVec3; 3] = v.map(|p| p.as_dvec3());
+    let e1 = b - a;
+    let e2 = c - a;
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    if det == 0.0 {
+        return false;
+    }
+    let s = o - a;
+    let u = s.dot(p) / det;
+    let q = s.cross(e1);
+    let w = d.dot(q) / det;
+    u >= 0.0 && w >= 0.0 && u + w <= 1.0 && e2.dot(q) / det > 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TRI: [Vec3; 3] = [
+        Vec3::new(-1.0, -1.0, 0.0),
+        Vec3::new(1.0, -1.0, 0.0),
+        Vec3::new(0.0, 1.0, 0.0),
+    ];
+
+    #[test]
+    fn hits_the_middle_with_the_right_distance_and_barycentrics() {
+        let o = Vec3::new(0.0, 0.0, 2.0);
+        let d = Vec3::new(0.0, 0.0, -1.0);
+        let h = intersect_watertight(o, &RayShear::new(d), &TRI, 0.0, f32::INFINITY).unwrap();
+        assert!((h.t - 2.0).abs() < 1e-6);
+        let (p, _) = hit_point(&TRI, h.b);
+        assert!(p.length() < 1e-6);
+        assert!((h.b.iter().sum::<f32>() - 1.0).abs() < 1e-6);
+        let m = intersect_moller_trumbore(o, d, &TRI, 0.0, f32::INFINITY).unwrap();
+        assert!((m.t - h.t).abs() < 1e-6);
+    }
+
+    #[test]
+    fn misses_outside_and_respects_the_interval() {
+        let d = Vec3::new(0.0, 0.0, -1.0);
+        let sh = RayShear::new(d);
+        assert!(
+            intersect_watertight(Vec3::new(2.0, 0.0, 1.0), &sh, &TRI, 0.0, f32::INFINITY).is_none()
+        );
+        assert!(intersect_watertight(Vec3::new(0.0, 0.0, 1.0), &sh, &TRI, 0.0, 0.5).is_none());
+        assert!(
+            intersect_watertight(Vec3::new(0.0, 0.0, -1.0), &sh, &TRI, 0.0, f32::INFINITY)
+                .is_none()
+        );
+    }
+
+    #[test]
+    fn back_faces_are_hit_too() {
+        let o = Vec3::new(0.0, 0.0, -2.0);
+        let d = Vec3::new(0.0, 0.0, 1.0);
+        assert!(intersect_watertight(o, &RayShear::new(d), &TRI, 0.0, f32::INFINITY).is_some());
+    }
+
+    #[test]
+    fn rays_parallel_to_the_plane_miss_without_nan() {
+        let o = Vec3::new(-5.0, 0.0, 0.0);
+        let d = Vec3::new(1.0, 0.0, 0.0);
+        let h = intersect_watertight(o, &RayShear::new(d), &TRI, 0.0, f32::INFINITY);
+        assert!(h.map_or(true, |h| h.t.is_finite()));
+    }
+
+    #[test]
+    fn a_ray_through_a_shared_edge_hits_one_of_the_two_triangles() {
+        // Two triangles sharing the diagonal of a quad; rays aimed exactly at points of the edge.
+        let a = Vec3::new(0.1, 0.2, 0.3);
+        let b = Vec3::new(1.3, 0.1, 0.35);
+        let c = Vec3::new(1.2, 1.1, 0.2);
+        let d = Vec3::new(0.0, 1.3, 0.25);
+        let t1 = [a, b, c];
+        let t2 = [a, c, d];
+        let o = Vec3::new(0.55, 0.61, 3.0);
+        let mut misses = 0;
+        // Interior points of the edge (its end points round off the quad).
+        for i in 1..1000 {
+            let s = i as f32 / 1000.0;
+            let target = a + (c - a) * s;
+            let dir = target - o;
+            let sh = RayShear::new(dir);
+            let h1 = intersect_watertight(o, &sh, &t1, 0.0, f32::INFINITY);
+            let h2 = intersect_watertight(o, &sh, &t2, 0.0, f32::INFINITY);
+            if h1.is_none() && h2.is_none() {
+                misses += 1;
+            }
+        }
+        assert_eq!(misses, 0);
+    }
+
+    #[test]
+    fn error_bound_covers_the_exact_point() {
+        let v = [
+            Vec3::new(1e4, 2e4, 3e4),
+            Vec3::new(1e4 + 1.0, 2e4, 3e4),
+            Vec3::new(1e4, 2e4 + 1.0, 3e4 + 0.5),
+        ];
+        let b = [0.2, 0.3, 0.5];
+        let (p, err) = hit_point(&v, b);
+        let exact = v[0].as_dvec3() * 0.2 + v[1].as_dvec3() * 0.3 + v[2].as_dvec3() * 0.5;
+        assert!(((p.as_dvec3() - exact).abs() - err.as_dvec3()).max_element() <= 0.0);
+    }
+}

@@ -1,0 +1,101 @@
+//! Unbiased path tracing with next-event estimation, multiple importance sampling for area
+//! lights (power heuristic) and Russian roulette, structured as Mitsuba 3's `path` so the two
+//! agree sample for sample in expectation: same depth convention, same RR rule, same radiance
+//! scaling through dielectrics.
+
+use glam::Vec3;
+
+use super::{bsdf, first_hit, frame, mis, scatters_from, Context, SampleResult};
+use crate::accel::Ray;
+use crate::sampling::Sampler;
+
+/// One camera sample.
+pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResult {
+    let mut res = SampleResult {
+        depth: f32::INFINITY,
+        ..Default::default()
+    };
+    let mut l = Vec3::ZERO;
+    let mut throughput = Vec3::ONE;
+    let mut eta = 1.0f32;
+    // The previous vertex and its BSDF sample, for MIS on emitters hit by BSDF sampling.
+    let mut prev_p = ray.o;
+    let mut prev_pdf = 1.0f32;
+    let mut prev_delta = true;
+
+    for depth in 0.. {
+        // ---- intersect; escaped rays see the environment ----
+        let Some(hit) = ctx.accel.intersect(&ray) else {
+            l += throughput * ctx.scene.background;
+            break;
+        };
+        let m = ctx.material(&hit);
+        if depth == 0 {
+            first_hit(&mut res, &hit, m);
+        }
+
+        // ---- emission found by BSDF sampling, MIS-weighted against light sampling ----
+        if hit.front && m.is_emissive() {
+            let w = if depth == 0 || prev_delta {
+                1.0
+            } else {
+                mis(prev_pdf, ctx.lights.pdf_hit(ctx.scene, prev_p, &hit))
+            };
+            l += throughput * m.emission * w;
+        }
+        if depth + 1 >= ctx.max_depth || !scatters_from(m, hit.front) {
+            break;
+        }
+        let f = frame(&hit, ray.d);
+        let is_delta = !matches!(m.bsdf, crate::scene::Bsdf::Diffuse { .. });
+
+        // ---- next-event estimation ----
+        if !is_delta && !ctx.lights.is_empty() {
+            let u = sampler.next_f32();
+            let u2 = sampler.next_2d();
+            if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u, u2) {
+                let (fc, pdf_b) = bsdf::eval(&m.bsdf, &f, ls.wi);
+                if fc.max_element() > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
+                    let w = if ls.pdf == 0.0 {
+                        1.0
+                    } else {
+                        mis(ls.pdf, pdf_b)
+                    };
+                    l += throughput * fc * ls.weight * w;
+                }
+            }
+        } else {
+            // Keep the sample stream aligned whatever the material (not required, but keeps
+            // neighbouring pixels' noise comparable).
+            sampler.next_f32();
+            sampler.next_2d();
+        }
+
+        // ---- BSDF sampling ----
+        let u1 = sampler.next_f32();
+        let u2 = sampler.next_2d();
+        let Some(bs) = bsdf::sample(&m.bsdf, &f, u1, u2) else {
+            break;
+        };
+        throughput *= bs.weight;
+        eta *= bs.eta;
+        prev_p = hit.p;
+        prev_pdf = bs.pdf;
+        prev_delta = bs.delta;
+        ray = hit.spawn(bs.wi, ctx.offset);
+
+        // ---- Russian roulette (Mitsuba: from rr_depth on, survive with min(max(β)·η², 0.95)) ----
+        if depth + 1 >= ctx.rr_depth {
+            let q = (throughput.max_element() * eta * eta).min(0.95);
+            if !(sampler.next_f32() < q) {
+                break;
+            }
+            throughput /= q;
+        }
+        if throughput.max_element() <= 0.0 {
+            break;
+        }
+    }
+    res.radiance = l;
+    res
+}

@@ -1,0 +1,118 @@
+//! Whitted ray tracing, physically consistent: direct light at diffuse hits with hard shadows
+//! from punctual lights (and one sample of the area lights), delta BSDFs followed recursively
+//! with exact Fresnel splitting for glass, no indirect diffuse light.
+//!
+//! It equals, in expectation, a Mitsuba path tracer that stops at the first diffuse hit after
+//! taking its direct light (see `scripts/snell_whitted.py`).
+
+use glam::Vec3;
+
+use super::{bsdf, first_hit, frame, scatters_from, Context, SampleResult};
+use crate::accel::Ray;
+use crate::sampling::Sampler;
+use crate::scene::Bsdf;
+
+/// Branches whose weight falls below this are not traced: a glass ball splits every ray in
+/// two at each interface, so the tree would otherwise grow as 2^depth.
+const MIN_BRANCH_WEIGHT: f32 = 1e-5;
+
+/// One camera sample.
+pub fn sample(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
+    let mut res = SampleResult {
+        depth: f32::INFINITY,
+        ..Default::default()
+    };
+    res.radiance = trace(ctx, ray, 0, 1.0, sampler, Some(&mut res));
+    res
+}
+
+fn trace(
+    ctx: &Context,
+    ray: Ray,
+    depth: u32,
+    weight: f32,
+    sampler: &mut Sampler,
+    first: Option<&mut SampleResult>,
+) -> Vec3 {
+    let Some(hit) = ctx.accel.intersect(&ray) else {
+        return ctx.scene.background;
+    };
+    let m = ctx.material(&hit);
+    if let Some(res) = first {
+        first_hit(res, &hit, m);
+    }
+    // Area emitters emit from their front side only (as Mitsuba's `area`).
+    let mut l = if hit.front { m.emission } else { Vec3::ZERO };
+    if !scatters_from(m, hit.front) {
+        return l;
+    }
+    let f = frame(&hit, ray.d);
+    match m.bsdf {
+        Bsdf::Diffuse { albedo } => {
+            // ---- direct light: every punctual light exactly, one sample of the area lights ----
+            for light in &ctx.scene.lights {
+                let Some((ls, _)) = super::lights::sample_punctual(light, hit.p, 0.0) else {
+                    continue;
+                };
+                let c = f.cos_above(ls.wi);
+                if c > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
+                    l += albedo * std::f32::consts::FRAC_1_PI * c * ls.weight;
+                }
+            }
+            if !ctx.area_lights.is_empty() {
+                let u = sampler.next_f32();
+                if let Some(ls) = ctx
+                    .area_lights
+                    .sample(ctx.scene, hit.p, u, sampler.next_2d())
+                {
+                    let c = f.cos_above(ls.wi);
+                    if c > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
+                        l += albedo * std::f32::consts::FRAC_1_PI * c * ls.weight;
+                    }
+                }
+            }
+        }
+        Bsdf::Mirror { color } => {
+            if depth < ctx.max_depth && weight * color.max_element() > MIN_BRANCH_WEIGHT {
+                if let Some(s) = bsdf::sample(&m.bsdf, &f, 0.0, glam::Vec2::ZERO) {
+                    let w = weight * color.max_element();
+                    l += color
+                        * trace(
+                            ctx,
+                            hit.spawn(s.wi, ctx.offset),
+                            depth + 1,
+                            w,
+                            sampler,
+                            None,
+                        );
+                }
+            }
+        }
+        Bsdf::Dielectric { ior, tint } => {
+            if depth < ctx.max_depth {
+                // Real glass reflects and refracts: trace both branches, weighted by Fresnel.
+                let ((r, fr), t) = bsdf::dielectric_branches(&f, ior);
+                if weight * fr > MIN_BRANCH_WEIGHT {
+                    l += fr
+                        * trace(
+                            ctx,
+                            hit.spawn(r, ctx.offset),
+                            depth + 1,
+                            weight * fr,
+                            sampler,
+                            None,
+                        );
+                }
+                if let Some((t, ft, scale)) = t {
+                    let w = weight * ft * tint.max_element();
+                    if w > MIN_BRANCH_WEIGHT {
+                        l += tint
+                            * (ft * scale)
+                            * trace(ctx, hit.spawn(t, ctx.offset), depth + 1, w, sampler, None);
+                    }
+                }
+            }
+        }
+    }
+    l
+}

@@ -1,0 +1,124 @@
+//! The human-readable summary `snell info` prints.
+
+use std::fmt::Write;
+
+use super::{Bsdf, Light, Scene};
+
+/// Describes counts, bounds, cameras, lights, materials (with how they were mapped) and
+/// which meshes became analytic spheres.
+pub fn describe(s: &Scene) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "scene: {}", s.source);
+    let _ = writeln!(
+        o,
+        "geometry: {} meshes, {} triangles, {} analytic spheres",
+        s.meshes.len(),
+        s.triangle_count(),
+        s.spheres.len()
+    );
+    if let Some((lo, hi)) = s.bounds() {
+        let off = s.world_offset;
+        let _ = writeln!(
+            o,
+            "bounds: ({:.4}, {:.4}, {:.4}) .. ({:.4}, {:.4}, {:.4})",
+            lo.x as f64 + off.x,
+            lo.y as f64 + off.y,
+            lo.z as f64 + off.z,
+            hi.x as f64 + off.x,
+            hi.y as f64 + off.y,
+            hi.z as f64 + off.z
+        );
+    }
+    let w = |v: glam::Vec3| {
+        let p = v.as_dvec3() + s.world_offset;
+        format!("({:.4}, {:.4}, {:.4})", p.x, p.y, p.z)
+    };
+    let _ = writeln!(o, "cameras: {}", s.cameras.len());
+    for (i, c) in s.cameras.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "  [{i}] '{}' at {} looking ({:.3}, {:.3}, {:.3}), yfov {:.2}°{}",
+            c.name,
+            w(c.position),
+            c.forward.x,
+            c.forward.y,
+            c.forward.z,
+            c.yfov.to_degrees(),
+            c.aspect.map(|a| format!(", aspect {a:.4}")).unwrap_or_default()
+        );
+    }
+    let _ = writeln!(o, "lights: {}", s.lights.len());
+    for (i, l) in s.lights.iter().enumerate() {
+        let line = match *l {
+            Light::Point { position, intensity } => format!("point at {} intensity {:?} W/sr", w(position), intensity.to_array()),
+            Light::Spot {
+                position,
+                direction,
+                intensity,
+                inner,
+                outer,
+            } => format!(
+                "spot at {} towards ({:.3}, {:.3}, {:.3}) intensity {:?} W/sr, cone {:.1}°..{:.1}°",
+                w(position),
+                direction.x,
+                direction.y,
+                direction.z,
+                intensity.to_array(),
+                inner.to_degrees(),
+                outer.to_degrees()
+            ),
+            Light::Directional { direction, irradiance } => format!(
+                "directional towards ({:.3}, {:.3}, {:.3}) irradiance {:?} W/m²",
+                direction.x,
+                direction.y,
+                direction.z,
+                irradiance.to_array()
+            ),
+        };
+        let _ = writeln!(o, "  [{i}] {line}");
+    }
+    if s.background.max_element() > 0.0 {
+        let _ = writeln!(o, "background: {:?}", s.background.to_array());
+    }
+    let _ = writeln!(o, "materials: {}", s.materials.len());
+    for (i, m) in s.materials.iter().enumerate() {
+        let kind = match m.bsdf {
+            Bsdf::Diffuse { albedo } => format!("diffuse albedo {:?}", albedo.to_array()),
+            Bsdf::Mirror { color } => format!("mirror colour {:?}", color.to_array()),
+            Bsdf::Dielectric { ior, tint } => format!("dielectric ior {ior} tint {:?}", tint.to_array()),
+        };
+        let emit = if m.is_emissive() {
+            format!(", emits {:?} W/(m²·sr)", m.emission.to_array())
+        } else {
+            String::new()
+        };
+        let sides = if m.double_sided { "two-sided" } else { "one-sided" };
+        let _ = writeln!(o, "  [{i}] '{}': {kind}{emit}, {sides}", m.name);
+        for n in &m.notes {
+            let _ = writeln!(o, "       note: {n}");
+        }
+    }
+    if !s.spheres.is_empty() {
+        let _ = writeln!(o, "analytic spheres:");
+        for sp in &s.spheres {
+            let _ = writeln!(
+                o,
+                "  '{}' centre {} radius {:.6} material {}",
+                sp.name,
+                w(sp.center),
+                sp.radius,
+                sp.material
+            );
+        }
+    }
+    for m in &s.meshes {
+        let _ = writeln!(o, "mesh '{}': {} triangles, material {}", m.name, m.indices.len(), m.material);
+    }
+    if !s.warnings.is_empty() {
+        let _ = writeln!(o, "warnings:");
+        for wn in &s.warnings {
+            let _ = writeln!(o, "  {wn}");
+        }
+    }
+    o
+}

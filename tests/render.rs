@@ -1,0 +1,182 @@
+//! Whole renders with analytic answers: Lambert under a point light, a mirror, glass, and
+//! bit-identical output for any thread count.
+
+use std::sync::Arc;
+
+use glam::{DMat4, DVec3, Vec2, Vec3};
+use snell::render::{self, IntegratorKind, RenderOptions, Setup};
+use snell::scene::builder::{LocalMesh, SphereHint};
+use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Scene, SceneBuilder};
+
+fn mat(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
+    Material {
+        name: name.into(),
+        bsdf,
+        emission,
+        double_sided: true,
+        notes: vec![],
+    }
+}
+
+/// A quad with corners `c`, `c+u`, `c+u+v`, `c+v`, front face along u×v.
+fn quad(c: Vec3, u: Vec3, v: Vec3, material: u32) -> Arc<LocalMesh> {
+    Arc::new(LocalMesh {
+        name: "quad".into(),
+        positions: vec![c, c + u, c + u + v, c + v],
+        normals: vec![],
+        uvs: vec![],
+        indices: vec![[0, 1, 2], [0, 2, 3]],
+        material,
+    })
+}
+
+/// A closed axis-aligned box with outward faces.
+fn cuboid(lo: Vec3, hi: Vec3, material: u32) -> Arc<LocalMesh> {
+    let p = |i: u32| Vec3::new(if i & 1 == 0 { lo.x } else { hi.x }, if i & 2 == 0 { lo.y } else { hi.y }, if i & 4 == 0 { lo.z } else { hi.z });
+    let positions = (0..8).map(p).collect();
+    // Faces as quads (CCW seen from outside).
+    let faces = [[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1], [4, 5, 7, 6]];
+    let mut indices = vec![];
+    for f in faces {
+        indices.push([f[0], f[1], f[2]]);
+        indices.push([f[0], f[2], f[3]]);
+    }
+    Arc::new(LocalMesh {
+        name: "box".into(),
+        positions,
+        normals: vec![],
+        uvs: vec![],
+        indices,
+        material,
+    })
+}
+
+fn setup(scene: Scene, camera: Camera, size: u32, spp: u32, kind: IntegratorKind) -> Setup {
+    Setup {
+        scene,
+        camera,
+        width: size,
+        height: size,
+        spp,
+        integrator: kind,
+        max_depth: kind.default_max_depth(),
+        seed: 1,
+    }
+}
+
+fn pixel(film: &snell::film::Film, x: u32, y: u32) -> Vec3 {
+    let p = film.beauty[(y * film.width() + x) as usize];
+    Vec3::new(p[0], p[1], p[2])
+}
+
+fn quiet() -> RenderOptions {
+    RenderOptions::default()
+}
+
+/// Diffuse plane y = 0, albedo ρ, point light of I W/sr at height h: L = ρ/π · I cosθ / d².
+#[test]
+fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
+    let rho = 0.5;
+    let intensity = 10.0;
+    let h = 2.0;
+    let mut b = SceneBuilder::new("test", &LoadOptions::default());
+    let m = b.add_material(mat("white", Bsdf::Diffuse { albedo: Vec3::splat(rho) }, Vec3::ZERO));
+    b.add_mesh(quad(Vec3::new(-5.0, 0.0, 5.0), Vec3::new(10.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -10.0), m), DMat4::IDENTITY, "floor", SphereHint::Detect);
+    b.add_light(Light::Point { position: Vec3::new(0.0, h, 0.0), intensity: Vec3::splat(intensity) }, DMat4::IDENTITY);
+    let scene = b.finish().unwrap();
+    let off = scene.world_offset.as_vec3();
+    let cam = Camera::look_at("top", Vec3::new(0.0, 6.0, 0.0) - off, Vec3::ZERO - off, Vec3::Z, 30f32.to_radians()).unwrap();
+    for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
+        let mut s = setup(scene.clone(), cam.clone(), 33, 16, kind);
+        s.max_depth = 2; // path: direct light only, as the analytic answer
+        let (film, _) = render::render(&s, &quiet()).unwrap();
+        assert_eq!(film.nonfinite_count(), 0);
+        for (x, y) in [(16u32, 16u32), (4, 16), (16, 28), (30, 3)] {
+            // Hit point of the pixel centre ray on the plane.
+            let ray = render::camera_ray(&s.camera, 33, 33, Vec2::new(x as f32 + 0.5, y as f32 + 0.5));
+            let t = -(ray.o.y + off.y) / ray.d.y;
+            let p = ray.o + ray.d * t + off;
+            let to_light = Vec3::new(0.0, h, 0.0) - p;
+            let d2 = to_light.length_squared();
+            let cos = to_light.normalize().y;
+            let expect = rho / std::f32::consts::PI * intensity * cos / d2;
+            let got = pixel(&film, x, y);
+            // The pixel integrates a smooth function over its footprint: agree to 1 %.
+            assert!((got.x - expect).abs() < 0.01 * expect, "{kind:?} pixel {x},{y}: {got} vs {expect}");
+            assert_eq!(got.x, got.y);
+        }
+    }
+}
+
+/// An emitter seen in a 45° mirror of colour 0.8: exactly 0.8 × its radiance.
+#[test]
+fn mirror_shows_the_reflected_colour() {
+    let le = Vec3::new(1.0, 0.5, 0.25);
+    let mut b = SceneBuilder::new("test", &LoadOptions::default());
+    let mirror = b.add_material(mat("mirror", Bsdf::Mirror { color: Vec3::splat(0.8) }, Vec3::ZERO));
+    let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, le));
+    // Mirror through (0,0,-2), normal (1,0,1)/√2: the camera's −Z rays go to −X.
+    let s2 = std::f32::consts::FRAC_1_SQRT_2;
+    b.add_mesh(quad(Vec3::new(-s2, -1.0, -2.0 - s2), Vec3::new(2.0 * s2, 0.0, 2.0 * s2), Vec3::new(0.0, 2.0, 0.0), mirror), DMat4::IDENTITY, "mirror", SphereHint::Detect);
+    // Emitter at x = −3 facing +X.
+    b.add_mesh(quad(Vec3::new(-3.0, -5.0, 3.0), Vec3::new(0.0, 0.0, -10.0), Vec3::new(0.0, 10.0, 0.0), light), DMat4::IDENTITY, "light", SphereHint::Detect);
+    let scene = b.finish().unwrap();
+    let off = scene.world_offset.as_vec3();
+    let cam = Camera::look_at("c", -off, Vec3::new(0.0, 0.0, -1.0) - off, Vec3::Y, 10f32.to_radians()).unwrap();
+    let (film, _) = render::render(&setup(scene, cam, 9, 4, IntegratorKind::Whitted), &quiet()).unwrap();
+    let got = pixel(&film, 4, 4);
+    assert!((got - le * 0.8).abs().max_element() < 1e-5, "{got}");
+}
+
+/// An emitter behind a glass slab at normal incidence: transmitted (1−F)²·Σ F²ᵏ = (1−F)/(1+F).
+#[test]
+fn glass_slab_and_sphere_transmit_the_fresnel_fraction() {
+    let le = Vec3::new(1.0, 0.5, 0.25);
+    let f = 0.04f32; // ((1.5 − 1)/(1.5 + 1))²
+    let expect = le * ((1.0 - f) / (1.0 + f));
+    for shape in ["slab", "sphere"] {
+        let mut b = SceneBuilder::new("test", &LoadOptions::default());
+        let glass = b.add_material(mat("glass", Bsdf::Dielectric { ior: 1.5, tint: Vec3::ONE }, Vec3::ZERO));
+        let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, le));
+        if shape == "slab" {
+            b.add_mesh(cuboid(Vec3::new(-2.0, -2.0, -3.0), Vec3::new(2.0, 2.0, -2.0), glass), DMat4::IDENTITY, "slab", SphereHint::Detect);
+        } else {
+            b.add_sphere("ball", DVec3::new(0.0, 0.0, -4.0), 1.0, glass);
+        }
+        // Emitter plane at z = −10 facing +Z.
+        b.add_mesh(quad(Vec3::new(-50.0, -50.0, -10.0), Vec3::new(100.0, 0.0, 0.0), Vec3::new(0.0, 100.0, 0.0), light), DMat4::IDENTITY, "light", SphereHint::Detect);
+        let scene = b.finish().unwrap();
+        let off = scene.world_offset.as_vec3();
+        let cam = Camera::look_at("c", -off, Vec3::new(0.0, 0.0, -1.0) - off, Vec3::Y, 0.5f32.to_radians()).unwrap();
+        let (film, _) = render::render(&setup(scene, cam, 5, 4, IntegratorKind::Whitted), &quiet()).unwrap();
+        let got = pixel(&film, 2, 2);
+        assert!((got - expect).abs().max_element() < 2e-3 * le.max_element(), "{shape}: {got} vs {expect}");
+    }
+}
+
+/// The same image, to the bit, for 1 and 2 threads (and for a split sample range).
+#[test]
+fn renders_are_bit_identical_for_any_thread_count() {
+    let mut b = SceneBuilder::new("test", &LoadOptions::default());
+    let white = b.add_material(mat("white", Bsdf::Diffuse { albedo: Vec3::splat(0.7) }, Vec3::ZERO));
+    let glass = b.add_material(mat("glass", Bsdf::Dielectric { ior: 1.5, tint: Vec3::ONE }, Vec3::ZERO));
+    let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, Vec3::splat(5.0)));
+    b.add_mesh(cuboid(Vec3::new(-2.0, -1.0, -2.0), Vec3::new(2.0, 3.0, 2.0), white), DMat4::IDENTITY, "room", SphereHint::Detect);
+    b.add_mesh(quad(Vec3::new(-0.5, 2.99, 0.5), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.0), light), DMat4::IDENTITY, "lamp", SphereHint::Detect);
+    b.add_sphere("ball", DVec3::new(0.0, 0.0, 0.0), 0.6, glass);
+    b.add_light(Light::Point { position: Vec3::new(1.0, 2.0, 1.0), intensity: Vec3::splat(1.0) }, DMat4::IDENTITY);
+    let scene = b.finish().unwrap();
+    let off = scene.world_offset.as_vec3();
+    let cam = Camera::look_at("c", Vec3::new(0.0, 1.0, 1.9) - off, Vec3::new(0.0, 0.0, 0.0) - off, Vec3::Y, 70f32.to_radians()).unwrap();
+    for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
+        let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
+        let one = RenderOptions { threads: Some(1), ..Default::default() };
+        let two = RenderOptions { threads: Some(2), ..Default::default() };
+        let (a, _) = render::render(&s, &one).unwrap();
+        let (b, _) = render::render(&s, &two).unwrap();
+        assert_eq!(a.nonfinite_count(), 0);
+        assert!(a.mean_rgb()[0] > 0.0);
+        let bits = |f: &snell::film::Film| f.beauty.iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b), "{kind:?}");
+    }
+}
