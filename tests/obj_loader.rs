@@ -1,0 +1,764 @@
+//! Tests of the OBJ + MTL loader (`snell::scene::obj::load`): small files written by each test,
+//! the Cornell boxes in `../shared/scenes`, and the project's own `models/room.obj`.
+
+use std::path::{Path, PathBuf};
+
+use glam::{DVec3, Vec3};
+use snell::scene::{obj, spheres, Bsdf, LoadOptions, Material, Scene};
+
+/// A fresh directory for one test's files.
+fn temp_dir(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("snell-obj-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create temp dir");
+    dir
+}
+
+/// Writes `scene.obj` (and `scene.mtl` when given) and returns the OBJ path.
+fn write(test: &str, obj_text: &str, mtl_text: Option<&str>) -> PathBuf {
+    let dir = temp_dir(test);
+    if let Some(m) = mtl_text {
+        std::fs::write(dir.join("scene.mtl"), m).unwrap();
+    }
+    let p = dir.join("scene.obj");
+    std::fs::write(&p, obj_text).unwrap();
+    p
+}
+
+fn load(p: &Path) -> Scene {
+    obj::load(p, &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("loading {} failed: {e}", p.display()))
+}
+
+fn material<'a>(s: &'a Scene, name: &str) -> &'a Material {
+    s.materials
+        .iter()
+        .find(|m| m.name == name)
+        .unwrap_or_else(|| panic!("no material '{name}' in {:?}", names(s)))
+}
+
+fn names(s: &Scene) -> Vec<&str> {
+    s.materials.iter().map(|m| m.name.as_str()).collect()
+}
+
+fn has_warning(s: &Scene, needle: &str) -> bool {
+    s.warnings.iter().any(|w| w.contains(needle))
+}
+
+fn close(a: Vec3, b: Vec3) -> bool {
+    (a - b).abs().max_element() < 1e-5
+}
+
+/// One triangle per material, each after its `usemtl`.
+fn obj_with_materials(mats: &[&str]) -> String {
+    let mut s = String::from("mtllib scene.mtl\n");
+    for (i, m) in mats.iter().enumerate() {
+        let x = i as f32 * 2.0;
+        s += &format!(
+            "o obj_{m}\nv {x} 0 0\nv {} 0 0\nv {x} 1 0\nusemtl {m}\nf -3 -2 -1\n",
+            x + 1.0
+        );
+    }
+    s
+}
+
+#[test]
+fn classic_mtl_maps_illum_to_diffuse_mirror_and_glass() {
+    let mtl = "\
+newmtl plastic
+Kd 0.5 0.4 0.3
+Ks 0.7 0.7 0.7
+Ns 32
+illum 2
+
+newmtl chrome
+Kd 0.1 0.1 0.1
+Ks 0.9 0.8 0.7
+illum 3
+
+newmtl fresnel_mirror
+Ks 0.95
+illum 5
+
+newmtl glass
+Kd 0 0 0
+Ni 1.33
+Tf 0.9 1 0.8
+illum 7
+
+newmtl clear
+Ni 1.5
+illum 4
+
+newmtl lamp
+Kd 0.78 0.78 0.78
+Ke 17 12 4
+illum 2
+";
+    let p = write(
+        "classic",
+        &obj_with_materials(&[
+            "plastic",
+            "chrome",
+            "fresnel_mirror",
+            "glass",
+            "clear",
+            "lamp",
+        ]),
+        Some(mtl),
+    );
+    let s = load(&p);
+    assert_eq!(s.meshes.len(), 6);
+
+    let plastic = material(&s, "plastic");
+    assert_eq!(
+        plastic.bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::new(0.5, 0.4, 0.3)
+        }
+    );
+    assert!(
+        plastic
+            .notes
+            .iter()
+            .any(|n| n.contains("Ks 0.7 Ns 32 glossy highlight not modelled")),
+        "{:?}",
+        plastic.notes
+    );
+    assert!(plastic.double_sided && !plastic.is_emissive());
+
+    assert_eq!(
+        material(&s, "chrome").bsdf,
+        Bsdf::Mirror {
+            color: Vec3::new(0.9, 0.8, 0.7)
+        }
+    );
+    assert_eq!(
+        material(&s, "fresnel_mirror").bsdf,
+        Bsdf::Mirror {
+            color: Vec3::splat(0.95)
+        }
+    );
+    assert_eq!(
+        material(&s, "glass").bsdf,
+        Bsdf::Dielectric {
+            ior: 1.33,
+            tint: Vec3::new(0.9, 1.0, 0.8)
+        }
+    );
+    assert_eq!(
+        material(&s, "clear").bsdf,
+        Bsdf::Dielectric {
+            ior: 1.5,
+            tint: Vec3::ONE
+        }
+    );
+    let lamp = material(&s, "lamp");
+    assert!(close(lamp.emission, Vec3::new(17.0, 12.0, 4.0)));
+    assert_eq!(
+        lamp.bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.78)
+        }
+    );
+    assert!(s.has_light());
+    assert!(s
+        .meshes
+        .iter()
+        .all(|m| (m.material as usize) < s.materials.len()));
+}
+
+#[test]
+fn blender_pbr_fields_decide_over_illum() {
+    // As Blender's OBJ exporter writes them with PBR extensions (illum says plastic).
+    let mtl = "\
+newmtl metal
+Kd 0.9 0.6 0.2
+Ks 0.5 0.5 0.5
+Pr 0.000000
+Pm 1.000000
+illum 2
+
+newmtl rough_metal
+Kd 0.8 0.8 0.8
+Pr 0.3
+Pm 0.7
+illum 2
+
+newmtl glass
+Kd 0.8 0.9 1.0
+Ni 1.45
+Pr 0.0
+Pm 0.0
+Tf 1.0 1.0 1.0
+illum 2
+
+newmtl paint
+Kd 0.2 0.3 0.4
+Ks 0.5 0.5 0.5
+Pr 0.3
+Pm 0.0
+illum 3
+
+newmtl glass_looking_but_pbr
+Kd 0.5 0.5 0.5
+Pr 0.5
+d 1.0
+";
+    let p = write(
+        "pbr",
+        &obj_with_materials(&[
+            "metal",
+            "rough_metal",
+            "glass",
+            "paint",
+            "glass_looking_but_pbr",
+        ]),
+        Some(mtl),
+    );
+    let s = load(&p);
+    assert_eq!(
+        material(&s, "metal").bsdf,
+        Bsdf::Mirror {
+            color: Vec3::new(0.9, 0.6, 0.2)
+        }
+    );
+    let rough = material(&s, "rough_metal");
+    assert_eq!(
+        rough.bsdf,
+        Bsdf::Mirror {
+            color: Vec3::splat(0.8)
+        }
+    );
+    assert!(rough.notes.iter().any(|n| n == "Pr 0.3 rendered smooth"));
+    assert!(rough.notes.iter().any(|n| n.contains("Pm 0.7")));
+    assert_eq!(
+        material(&s, "glass").bsdf,
+        Bsdf::Dielectric {
+            ior: 1.45,
+            tint: Vec3::new(0.8, 0.9, 1.0)
+        }
+    );
+    let paint = material(&s, "paint");
+    assert_eq!(
+        paint.bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::new(0.2, 0.3, 0.4)
+        }
+    );
+    assert!(paint.notes.iter().any(|n| n.contains("specular layer")));
+    // The glass warning is for classic materials only: PBR says what it is.
+    assert!(!has_warning(&s, "looks like glass"), "{:?}", s.warnings);
+}
+
+#[test]
+fn ambient_above_one_without_ke_is_emission_with_a_warning() {
+    let mtl = "newmtl light\nKa 20 20 20\nKd 1 1 1\nKs 0 0 0\n\nnewmtl wall\nKa 0.5 0.5 0.5\nKd 0.5 0.5 0.5\n";
+    let s = load(&write(
+        "ka",
+        &obj_with_materials(&["light", "wall"]),
+        Some(mtl),
+    ));
+    assert!(close(material(&s, "light").emission, Vec3::splat(20.0)));
+    assert!(!material(&s, "wall").is_emissive());
+    assert!(
+        has_warning(&s, "Ka 20 above 1 with no Ke: interpreted as emission"),
+        "{:?}",
+        s.warnings
+    );
+}
+
+#[test]
+fn classic_material_that_looks_like_glass_warns() {
+    let mtl = "newmtl Window_Glass\nKd 0.8 0.8 0.8\nillum 2\n\nnewmtl veil\nKd 0.5 0.5 0.5\nd 0.4\n\nnewmtl ok_glass\nNi 1.5\nd 0.5\nillum 7\n";
+    let s = load(&write(
+        "glasswarn",
+        &obj_with_materials(&["Window_Glass", "veil", "ok_glass"]),
+        Some(mtl),
+    ));
+    assert!(has_warning(
+        &s,
+        "'Window_Glass' looks like glass (its name)"
+    ));
+    assert!(has_warning(&s, "'veil' looks like glass (d 0.4)"));
+    assert!(!has_warning(&s, "'ok_glass' looks like glass"));
+    assert!(material(&s, "veil")
+        .notes
+        .iter()
+        .any(|n| n.contains("partial opacity")));
+}
+
+#[test]
+fn quads_and_ngons_are_triangulated() {
+    let obj = "\
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 3 0 0
+v 4 0 0
+v 4.5 1 0
+v 3.5 2 0
+v 2.5 1 0
+o quad
+f 1 2 3 4
+o pentagon
+f 5 6 7 8 9
+";
+    let s = load(&write("ngons", obj, None));
+    assert_eq!(s.triangle_count(), 2 + 3);
+    assert_eq!(s.meshes.len(), 2);
+    // No mtllib: the default material, and nothing to warn about.
+    assert_eq!(s.materials.len(), 1);
+    assert_eq!(s.materials[0].name, "default");
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+}
+
+#[test]
+fn missing_mtl_is_a_warning_and_a_grey_default() {
+    let obj = "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+    let s = load(&write("nomtl", obj, None));
+    assert!(
+        has_warning(&s, "nowhere.mtl' (mtllib at line 1) not found"),
+        "{:?}",
+        s.warnings
+    );
+    assert!(has_warning(&s, "'red' (line 5)"), "{:?}", s.warnings);
+    assert_eq!(s.meshes.len(), 1);
+    let m = &s.materials[s.meshes[0].material as usize];
+    assert_eq!(m.name, "default");
+    assert_eq!(
+        m.bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.8)
+        }
+    );
+}
+
+#[test]
+fn faces_before_any_usemtl_get_the_default() {
+    let obj = "mtllib scene.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl red\nf 3 2 1\n";
+    let s = load(&write("nousemtl", obj, Some("newmtl red\nKd 1 0 0\n")));
+    let used: Vec<&str> = s
+        .meshes
+        .iter()
+        .map(|m| s.materials[m.material as usize].name.as_str())
+        .collect();
+    assert_eq!(used.len(), 2);
+    assert!(
+        used.contains(&"default") && used.contains(&"red"),
+        "{used:?}"
+    );
+}
+
+#[test]
+fn a_face_referencing_a_missing_vertex_names_its_line() {
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n# comment\nf 1 2 3\nf 1 2 9\n";
+    let e = obj::load(&write("badref", obj, None), &LoadOptions::default()).unwrap_err();
+    let msg = e.to_string();
+    assert!(e.is_bad_input());
+    assert!(msg.contains("line 6"), "{msg}");
+    assert!(msg.contains("vertex 9"), "{msg}");
+
+    for (bad, line) in [
+        ("v 0 0 0\nv 1 0 0\nf 1 2 -3\n", 3),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 4),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n", 4),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n", 4),
+        ("v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\n", 2),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n", 4),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf a b c\n", 4),
+    ] {
+        let e = obj::load(&write("badref2", bad, None), &LoadOptions::default()).unwrap_err();
+        assert!(
+            e.to_string().contains(&format!("line {line}:")),
+            "{bad:?}: {e}"
+        );
+    }
+}
+
+#[test]
+fn non_finite_or_malformed_numbers_name_their_line() {
+    for (bad, line) in [
+        ("v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n", 2),
+        ("v 0 0 0\nv 1 0 inf\nv 0 1 0\nf 1 2 3\n", 2),
+        ("v 0 0 0\nv 1 0 1e39\nv 0 1 0\nf 1 2 3\n", 2),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 NaN\nf 1 2 3\n", 4),
+        ("v 0 0\n", 1),
+        ("v 0 0 x\n", 1),
+        ("v 0 0 0 0\n", 1),
+    ] {
+        let e = obj::load(&write("nan", bad, None), &LoadOptions::default()).unwrap_err();
+        assert!(e.is_bad_input());
+        assert!(
+            e.to_string().contains(&format!("line {line}:")),
+            "{bad:?}: {e}"
+        );
+    }
+}
+
+#[test]
+fn malformed_mtl_names_its_file_and_line() {
+    let obj = "mtllib scene.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
+    for (mtl, line) in [
+        ("newmtl a\nKd 0.5 0.5\n", 2),
+        ("newmtl a\n\nNs ten\n", 3),
+        ("newmtl a\nillum 2.5\n", 2),
+        ("newmtl a\nKd spectral foo.rfl\n", 2),
+        ("newmtl a\nKe 1 nan 1\n", 2),
+        ("newmtl\n", 1),
+    ] {
+        let e = obj::load(&write("badmtl", obj, Some(mtl)), &LoadOptions::default()).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains("scene.mtl") && msg.contains(&format!("line {line}:")),
+            "{mtl:?}: {msg}"
+        );
+    }
+}
+
+#[test]
+fn unreadable_file_is_an_io_error() {
+    let dir = temp_dir("missing");
+    let e = obj::load(&dir.join("absent.obj"), &LoadOptions::default()).unwrap_err();
+    assert!(!e.is_bad_input());
+    assert!(e.to_string().contains("absent.obj"));
+}
+
+#[test]
+fn legal_forms_tobj_dislikes_are_accepted() {
+    // Inline comments, `Kd r`, `vt u`, vertex colours on some vertices, a tab after usemtl,
+    // a polyline (`l`, skipped, not made a face), Latin-1 bytes in a comment.
+    // Also two libraries on one mtllib line.
+    let mut obj = b"mtllib scene.mtl more.mtl # libraries\n# caf\xe9\n".to_vec();
+    obj.extend_from_slice(
+        b"v 0 0 0 # origin\nv 1 0 0 1 0 0\nv 0 1 0\nvt 0.5\nusemtl\tgrey\nf 1/1 2/1 3/1 # tri\nl 1 2 3\np 1\n",
+    );
+    let dir = temp_dir("legal");
+    std::fs::write(
+        dir.join("scene.mtl"),
+        "newmtl grey\nKd 0.25 # dark\nNs 10 # x\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("more.mtl"), "newmtl blue # comment\nKd 0 0 1\n").unwrap();
+    std::fs::write(dir.join("scene.obj"), obj).unwrap();
+    let s = load(&dir.join("scene.obj"));
+    assert_eq!(s.triangle_count(), 1);
+    assert_eq!(
+        material(&s, "grey").bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.25)
+        }
+    );
+    assert_eq!(s.materials[s.meshes[0].material as usize].name, "grey");
+    assert!(matches!(material(&s, "blue").bsdf, Bsdf::Diffuse { .. }));
+    assert!(has_warning(
+        &s,
+        "line elements ('l') skipped (first at line 9)"
+    ));
+    assert!(has_warning(&s, "point elements ('p')"));
+    assert!(has_warning(&s, "vertices carry colours"));
+    // Texture coordinates follow the scene's glTF convention (v down).
+    assert_eq!(s.meshes[0].uvs.len(), 3);
+    assert!((s.meshes[0].uvs[0].y - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn normals_are_used_and_mixed_normals_are_reported() {
+    let obj = "\
+v 0 0 0
+v 1 0 0
+v 0 1 0
+vn 0 0 2
+o smooth
+f 1//1 2//1 3//1
+o mixed
+f 1//1 2//1 3
+o flat
+f 3 2 1
+";
+    let s = load(&write("normals", obj, None));
+    let mesh = |n: &str| s.meshes.iter().find(|m| m.name == n).unwrap();
+    let smooth = mesh("smooth");
+    assert_eq!(smooth.normals.len(), 3);
+    assert!(close(smooth.normals[0], Vec3::Z), "normals are unit length");
+    assert!(mesh("mixed").normals.is_empty());
+    assert!(mesh("flat").normals.is_empty());
+    assert!(
+        has_warning(
+            &s,
+            "mesh 'mixed': some faces have vn normals and others do not"
+        ),
+        "{:?}",
+        s.warnings
+    );
+    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
+}
+
+/// Writes a smooth UV sphere as OBJ text (positions, radial normals, 1-based faces).
+fn sphere_obj(c: DVec3, r: f64) -> String {
+    let (p, n, t) = spheres::uv_sphere(c, r, 32, 16);
+    let mut s = String::from("o ball\n");
+    for q in &p {
+        s += &format!("v {} {} {}\n", q.x, q.y, q.z);
+    }
+    for q in &n {
+        s += &format!("vn {} {} {}\n", q.x, q.y, q.z);
+    }
+    for f in &t {
+        let [a, b, c] = f.map(|i| i + 1);
+        s += &format!("f {a}//{a} {b}//{b} {c}//{c}\n");
+    }
+    s
+}
+
+#[test]
+fn a_smooth_closed_sphere_mesh_becomes_an_analytic_sphere() {
+    let c = DVec3::new(0.5, -1.0, 2.0);
+    let p = write("sphere", &sphere_obj(c, 0.75), None);
+    let s = load(&p);
+    assert_eq!(s.spheres.len(), 1, "{:?}", s.warnings);
+    assert!(s.meshes.is_empty());
+    let sp = &s.spheres[0];
+    let world = sp.center.as_dvec3() + s.world_offset;
+    assert!(world.distance(c) < 1e-5, "{world}");
+    assert!((sp.radius - 0.75).abs() < 1e-5);
+    assert_eq!(sp.name, "ball");
+
+    let off = obj::load(
+        &p,
+        &LoadOptions {
+            auto_spheres: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(off.spheres.is_empty());
+    assert_eq!(off.meshes.len(), 1);
+}
+
+fn shared(rel: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/scenes")
+        .join(rel);
+    assert!(p.exists(), "test scene {} is missing", p.display());
+    p
+}
+
+#[test]
+fn mcguire_cornell_box_original() {
+    let s = load(&shared("cornell-box-mcguire/CornellBox-Original.obj"));
+    let light = material(&s, "light");
+    assert!(close(light.emission, Vec3::new(17.0, 12.0, 4.0)));
+    assert_eq!(
+        material(&s, "leftWall").bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::new(0.63, 0.065, 0.05)
+        }
+    );
+    assert!(s.spheres.is_empty());
+    // 8 objects: floor, ceiling, back, left and right walls, two boxes, light.
+    assert_eq!(s.meshes.len(), 8, "{:?}", s.warnings);
+    assert!(s.triangle_count() >= 30);
+    assert!(s.meshes.iter().all(|m| m.normals.is_empty()));
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+}
+
+#[test]
+fn mcguire_cornell_box_sphere() {
+    let s = load(&shared("cornell-box-mcguire/CornellBox-Sphere.obj"));
+    assert_eq!(
+        material(&s, "leftSphere").bsdf,
+        Bsdf::Mirror {
+            color: Vec3::splat(0.95)
+        }
+    );
+    assert_eq!(
+        material(&s, "rightSphere").bsdf,
+        Bsdf::Dielectric {
+            ior: 2.5,
+            tint: Vec3::splat(0.1)
+        }
+    );
+    assert!(close(material(&s, "light").emission, Vec3::splat(10.0)));
+    // Both spheres are smooth, closed and round to the file's 4 decimals: analytic.
+    let mut got: Vec<&str> = s.spheres.iter().map(|s| s.name.as_str()).collect();
+    got.sort();
+    assert_eq!(got, ["leftSphere", "rightSphere"], "{:?}", s.warnings);
+    for sp in &s.spheres {
+        assert!(
+            sp.radius > 0.2 && sp.radius < 0.4,
+            "{}: {}",
+            sp.name,
+            sp.radius
+        );
+    }
+}
+
+#[test]
+fn tinyobj_cornell_box_light_comes_from_ka() {
+    let s = load(&shared("cornell-box-tinyobj/cornell_box.obj"));
+    assert!(close(material(&s, "light").emission, Vec3::splat(20.0)));
+    assert!(has_warning(&s, "'light': Ka 20 above 1 with no Ke"));
+    assert!(s.has_light());
+}
+
+/// `models/room.obj` (written by `cargo run --example gen_models`): the walls stay meshes, the
+/// two untagged smooth spheres are detected, the materials map as the README says.
+#[test]
+fn the_generated_room_obj_loads() {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/room.obj");
+    assert!(p.exists(), "{} is missing", p.display());
+    let s = load(&p);
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    assert_eq!(s.meshes.len(), 5);
+    assert_eq!(s.triangle_count(), 10);
+    assert_eq!(
+        material(&s, "mirror").bsdf,
+        Bsdf::Mirror {
+            color: Vec3::splat(0.95)
+        }
+    );
+    assert_eq!(
+        material(&s, "glass").bsdf,
+        Bsdf::Dielectric {
+            ior: 1.5,
+            tint: Vec3::ONE
+        }
+    );
+    assert_eq!(
+        material(&s, "red").bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::new(0.63, 0.065, 0.05)
+        }
+    );
+    assert!(s.materials.iter().all(|m| m.notes.is_empty()));
+    let (lo, hi) = s.bounds().unwrap();
+    let size = hi - lo;
+    assert!(close(size, Vec3::splat(2.0)), "{size}");
+    for (name, centre, mat) in [
+        ("mirror_sphere", DVec3::new(-0.45, 0.35, -0.3), "mirror"),
+        ("glass_sphere", DVec3::new(0.45, 0.35, 0.25), "glass"),
+    ] {
+        let sp = s.spheres.iter().find(|x| x.name == name).unwrap();
+        let c = sp.center.as_dvec3() + s.world_offset;
+        assert!(c.distance(centre) < 1e-5, "{name}: {c}");
+        assert!((sp.radius - 0.35).abs() < 1e-5);
+        assert_eq!(s.materials[sp.material as usize].name, mat);
+    }
+}
+
+/// `models/room.gltf` and `models/room.obj` describe the same room: same bounds, spheres and
+/// materials (the glTF adds the camera and the point light, 1366 cd = 2 W/sr).
+#[test]
+fn the_generated_gltf_and_obj_rooms_agree() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+    let o = load(&dir.join("room.obj"));
+    let g = snell::scene::load(&dir.join("room.gltf"), &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("room.gltf: {e}"));
+    assert!(g.warnings.is_empty(), "{:?}", g.warnings);
+    let (olo, ohi) = o.bounds().unwrap();
+    let (glo, ghi) = g.bounds().unwrap();
+    let shift = (o.world_offset - g.world_offset).as_vec3();
+    assert!(close(olo + shift, glo) && close(ohi + shift, ghi));
+    assert_eq!(o.triangle_count(), g.triangle_count());
+    assert_eq!(g.spheres.len(), 2);
+    for sg in &g.spheres {
+        let so = o.spheres.iter().find(|s| s.name == sg.name).unwrap();
+        assert!(close(so.center + shift, sg.center) && (so.radius - sg.radius).abs() < 1e-5);
+        assert_eq!(
+            o.materials[so.material as usize].bsdf, g.materials[sg.material as usize].bsdf,
+            "{}",
+            sg.name
+        );
+    }
+    assert_eq!(g.cameras.len(), 1);
+    let cam = &g.cameras[0];
+    let pos = cam.position.as_dvec3() + g.world_offset;
+    assert!(pos.distance(DVec3::new(0.0, 1.0, 3.4)) < 1e-5);
+    assert!(close(cam.forward, Vec3::NEG_Z) && (cam.yfov - 40f32.to_radians()).abs() < 1e-6);
+    match g.lights.as_slice() {
+        [snell::scene::Light::Point {
+            position,
+            intensity,
+        }] => {
+            let p = position.as_dvec3() + g.world_offset;
+            assert!(p.distance(DVec3::new(0.0, 1.8, 0.0)) < 1e-5);
+            assert!(close(*intensity, Vec3::splat(2.0)), "{intensity}");
+        }
+        l => panic!("expected one point light, got {l:?}"),
+    }
+    let e = snell::scene::load(&dir.join("room-emissive.gltf"), &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("room-emissive.gltf: {e}"));
+    assert!(e.lights.is_empty() && e.spheres.len() == 2);
+    let light = e.materials.iter().find(|m| m.name == "light").unwrap();
+    assert!(close(light.emission, Vec3::splat(15.0)));
+    assert_eq!(light.bsdf, Bsdf::Diffuse { albedo: Vec3::ZERO });
+}
+
+/// Mangled copies of a small OBJ + MTL (deterministic pseudo-random edits) load or fail
+/// cleanly: never a panic.
+#[test]
+fn mangled_files_never_panic() {
+    let obj = "mtllib scene.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvn 0 0 1\n\
+               o a\nusemtl m\nf 1/1/1 2/2/1 3/1/1 4/2/1\ng b\nusemtl n\nf -4 -3 -2\nl 1 2\n";
+    let mtl = "newmtl m\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 10\nillum 7\nNi 1.5\nTf 1 1 1\n\
+               newmtl n\nKe 1 1 1\nPr 0.5\nPm 1\nd 0.5\nmap_Kd t.png\n";
+    let pieces = [
+        "",
+        " ",
+        "/",
+        "//",
+        "-",
+        "0",
+        "-9",
+        "99999999999999999999",
+        "1e40",
+        "nan",
+        "#",
+        "\t",
+        "f",
+        "v",
+        "vt",
+        "vn",
+        "l",
+        "Kd",
+        "illum",
+        "\n",
+        "é",
+        "-1",
+    ];
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move |n: usize| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % n as u64) as usize
+    };
+    let dir = temp_dir("mangled");
+    let mut loaded = 0;
+    for round in 0..400 {
+        let mut texts = [obj.to_string(), mtl.to_string()];
+        for _ in 0..3 {
+            let t = &mut texts[next(2)];
+            let cuts: Vec<usize> = (0..=t.len()).filter(|&i| t.is_char_boundary(i)).collect();
+            let a = cuts[next(cuts.len())];
+            let b = cuts[next(cuts.len())].max(a).min(a + 4);
+            let b = if t.is_char_boundary(b) { b } else { a };
+            t.replace_range(a..b, pieces[next(pieces.len())]);
+        }
+        std::fs::write(dir.join("scene.obj"), &texts[0]).unwrap();
+        std::fs::write(dir.join("scene.mtl"), &texts[1]).unwrap();
+        let r =
+            std::panic::catch_unwind(|| obj::load(&dir.join("scene.obj"), &LoadOptions::default()));
+        match r {
+            Ok(Ok(_)) => loaded += 1,
+            Ok(Err(e)) => assert!(e.to_string().contains("scene."), "round {round}: {e}"),
+            Err(_) => panic!(
+                "round {round} panicked on:\n{}\n---\n{}",
+                texts[0], texts[1]
+            ),
+        }
+    }
+    assert!(loaded > 0);
+}
