@@ -308,7 +308,7 @@ fn cmd_export(a: &ExportArgs) -> anyhow::Result<()> {
     let scene = load_scene(&a.scene)?;
     print_warnings(&scene);
     let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
-    let _ = &setup; anyhow::bail!("export-mitsuba: not built yet"); // EXPORT_CALL
+    snell::export::mitsuba::export(&setup, &a.output)?;
     eprintln!("wrote {}", a.output.join("scene.xml").display());
     Ok(())
 }

@@ -235,15 +235,45 @@ pub struct RenderStats {
     pub dropped_samples: u64,
 }
 
-/// The primary ray through film position (`x`, `y`) in pixels (top-left origin).
-#[inline]
+/// Generates primary rays; the per-image constants are computed once.
+#[derive(Clone, Copy, Debug)]
+pub struct RayGen {
+    origin: Vec3,
+    forward: Vec3,
+    /// Right and up vectors scaled to the film plane at distance 1 per pixel.
+    dx: Vec3,
+    dy: Vec3,
+    /// Film-plane offset of pixel (0, 0)'s corner.
+    corner: Vec3,
+}
+
+impl RayGen {
+    /// The generator for `cam` on a `width`×`height` film (vertical fov, square pixels).
+    pub fn new(cam: &Camera, width: u32, height: u32) -> Self {
+        let tan = (cam.yfov * 0.5).tan();
+        let aspect = width as f32 / height as f32;
+        let right = cam.right() * (tan * aspect);
+        let up = cam.up * tan;
+        RayGen {
+            origin: cam.position,
+            forward: cam.forward,
+            dx: right * (2.0 / width as f32),
+            dy: up * (-2.0 / height as f32),
+            corner: up - right,
+        }
+    }
+
+    /// The ray through film position `pos` in pixels (top-left origin).
+    #[inline]
+    pub fn ray(&self, pos: Vec2) -> Ray {
+        let d = (self.forward + self.corner + self.dx * pos.x + self.dy * pos.y).normalize();
+        Ray::new(self.origin, d)
+    }
+}
+
+/// The primary ray through film position `pos` in pixels (top-left origin).
 pub fn camera_ray(cam: &Camera, width: u32, height: u32, pos: Vec2) -> Ray {
-    let tan = (cam.yfov * 0.5).tan();
-    let aspect = width as f32 / height as f32;
-    let sx = (2.0 * pos.x / width as f32 - 1.0) * tan * aspect;
-    let sy = (1.0 - 2.0 * pos.y / height as f32) * tan;
-    let d = (cam.forward + cam.right() * sx + cam.up * sy).normalize();
-    Ray::new(cam.position, d)
+    RayGen::new(cam, width, height).ray(pos)
 }
 
 const TILE: u32 = 16;
@@ -273,6 +303,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let build_seconds = t_build.elapsed().as_secs_f64();
     let mut ctx = Context::new(&accel, setup.integrator, setup.max_depth);
     ctx.offset = opts.offset;
+    let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
 
     let mut tiles = Vec::new();
     for ty in (y0..y1).step_by(TILE as usize) {
@@ -305,7 +336,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 let mut px = Vec::with_capacity(((t[2] - t[0]) * (t[3] - t[1])) as usize);
                 for y in t[1]..t[3] {
                     for x in t[0]..t[2] {
-                        px.push(render_pixel(setup, &ctx, x, y, s0, s1, n, &mut dropped));
+                        px.push(render_pixel(setup, &ctx, &raygen, x, y, s0, s1, n, &mut dropped));
                     }
                 }
                 bar.inc(1);
@@ -362,6 +393,7 @@ struct Pixel {
 fn render_pixel(
     setup: &Setup,
     ctx: &Context,
+    raygen: &RayGen,
     x: u32,
     y: u32,
     s0: u32,
@@ -378,7 +410,7 @@ fn render_pixel(
     for s in s0..s1 {
         let mut sampler = Sampler::new(pixel, s as u64, setup.seed);
         let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
-        let ray = camera_ray(&setup.camera, setup.width, setup.height, pos);
+        let ray = raygen.ray(pos);
         let r = ctx.sample(ray, &mut sampler);
         if r.radiance.is_finite() {
             for c in 0..3 {

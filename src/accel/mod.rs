@@ -229,17 +229,14 @@ impl<'s> Accel<'s> {
         if pr.mesh == PrimRef::SPHERE {
             let s = &self.scene.spheres[pr.index as usize];
             let (p, n, p_err) = sphere::hit_point(ray.o, ray.d, t, s.center, s.radius);
-            let uv = Vec2::new(
-                0.5 + n.z.atan2(n.x) / (2.0 * std::f32::consts::PI),
-                n.y.clamp(-1.0, 1.0).acos() / std::f32::consts::PI,
-            );
             return Hit {
                 t,
                 p,
                 p_err,
                 ng: n,
                 ns: n,
-                uv,
+                // Spheres carry no texture coordinates (no material of snell's needs them).
+                uv: Vec2::ZERO,
                 material: s.material,
                 front: ray.d.dot(n) < 0.0,
                 prim: pr,
