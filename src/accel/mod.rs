@@ -66,6 +66,10 @@ pub struct Hit {
     /// The hit point and its absolute floating-point error bound.
     pub p: Vec3,
     pub p_err: Vec3,
+    /// The hit point moved onto the smooth surface that the vertex normals imply (Hanika,
+    /// Ray Tracing Gems II ch. 4); equals `p` for spheres and flat-shaded triangles. Shadow
+    /// rays start here, so coarse smooth meshes show no shadow-terminator staircase.
+    pub p_shading: Vec3,
     /// Unit geometric normal by winding (triangles) or outward (spheres); not flipped.
     pub ng: Vec3,
     /// Unit shading normal (interpolated vertex normal), on the same side as `ng`.
@@ -233,6 +237,7 @@ impl<'s> Accel<'s> {
                 t,
                 p,
                 p_err,
+                p_shading: p,
                 ng: n,
                 ns: n,
                 // Spheres carry no texture coordinates (no material of snell's needs them).
@@ -257,13 +262,22 @@ impl<'s> Accel<'s> {
         let ng = (v[1] - v[0]).cross(v[2] - v[0]).normalize_or(Vec3::Z);
         let idx = mesh.indices[pr.index as usize];
         let mut ns = ng;
+        let mut p_shading = p;
         if !mesh.normals.is_empty() {
-            let n = mesh.normals[idx[0] as usize] * b[0]
-                + mesh.normals[idx[1] as usize] * b[1]
-                + mesh.normals[idx[2] as usize] * b[2];
+            let vn = idx.map(|i| mesh.normals[i as usize]);
+            let n = vn[0] * b[0] + vn[1] * b[1] + vn[2] * b[2];
             if let Some(n) = n.try_normalize() {
                 // A vertex normal may point against the winding (bad export): keep it on ng's side.
                 ns = if n.dot(ng) < 0.0 { -n } else { n };
+            }
+            // Project p onto each vertex's tangent plane where it lies below it, and blend.
+            let mut lift = Vec3::ZERO;
+            for k in 0..3 {
+                let d = (p - v[k]).dot(vn[k]).min(0.0);
+                lift -= vn[k] * (d * b[k]);
+            }
+            if lift.is_finite() {
+                p_shading = p + lift;
             }
         }
         let uv = if mesh.uvs.is_empty() {
@@ -277,6 +291,7 @@ impl<'s> Accel<'s> {
             t,
             p,
             p_err,
+            p_shading,
             ng,
             ns,
             uv,
@@ -334,7 +349,11 @@ impl Hit {
     /// amount `1e-4` (the target may itself be a surface with its own error).
     #[inline]
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
-        let o = offset_origin(self.p, self.p_err, self.ng, target - self.p, mode);
+        let w = target - self.p;
+        // From the front, towards the outside, start on the smooth surface (see `p_shading`).
+        let base = if self.front && w.dot(self.ng) > 0.0 { self.p_shading } else { self.p };
+        let err = self.p_err + (base - self.p).abs() * triangle::gamma(3);
+        let o = offset_origin(base, err, self.ng, w, mode);
         let v = target - o;
         let dist = v.length();
         if !(dist > 0.0) || !dist.is_finite() {
