@@ -7,17 +7,17 @@
 //! of neighbouring triangles are evaluated on identical inputs, and falls back to f64 when an
 //! edge function rounds to exactly zero.
 
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Vec3, Vec3A};
 
-/// Per-ray constants of the watertight test.
+/// Per-ray constants of the watertight test: the shear that maps the ray to the +z axis,
+/// written as three row vectors so that every vertex is transformed with dot products instead
+/// of data-dependent component lookups (the zero entries are exact, so the rounding is the
+/// same as Woop's component form, and consistent for every triangle sharing an edge).
 #[derive(Clone, Copy, Debug)]
 pub struct RayShear {
-    pub kx: usize,
-    pub ky: usize,
-    pub kz: usize,
-    pub sx: f32,
-    pub sy: f32,
-    pub sz: f32,
+    rx: Vec3A,
+    ry: Vec3A,
+    rz: Vec3A,
 }
 
 impl RayShear {
@@ -41,14 +41,19 @@ impl RayShear {
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
+        let (sx, sy, sz) = (d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]);
+        let unit = |k: usize| Vec3A::from(Vec3::AXES[k]);
         RayShear {
-            kx,
-            ky,
-            kz,
-            sx: d[kx] / d[kz],
-            sy: d[ky] / d[kz],
-            sz: 1.0 / d[kz],
+            rx: unit(kx) - unit(kz) * sx,
+            ry: unit(ky) - unit(kz) * sy,
+            rz: unit(kz) * sz,
         }
+    }
+
+    /// Ray-space (sheared, origin-relative) coordinates of `p - o`.
+    #[inline(always)]
+    fn apply(&self, a: Vec3A) -> (f32, f32, f32) {
+        (self.rx.dot(a), self.ry.dot(a), self.rz.dot(a))
     }
 }
 
@@ -62,23 +67,11 @@ pub struct TriHit {
 /// Watertight intersection of the ray (`o`, shear of its direction) with triangle `v` in
 /// the open interval (`tmin`, `tmax`).
 #[inline]
-pub fn intersect_watertight(
-    o: Vec3,
-    sh: &RayShear,
-    v: &[Vec3; 3],
-    tmin: f32,
-    tmax: f32,
-) -> Option<TriHit> {
-    let a = v[0] - o;
-    let b = v[1] - o;
-    let c = v[2] - o;
-    let (kx, ky, kz) = (sh.kx, sh.ky, sh.kz);
-    let ax = a[kx] - sh.sx * a[kz];
-    let ay = a[ky] - sh.sy * a[kz];
-    let bx = b[kx] - sh.sx * b[kz];
-    let by = b[ky] - sh.sy * b[kz];
-    let cx = c[kx] - sh.sx * c[kz];
-    let cy = c[ky] - sh.sy * c[kz];
+pub fn intersect_watertight(o: Vec3, sh: &RayShear, v: &[Vec3; 3], tmin: f32, tmax: f32) -> Option<TriHit> {
+    let o = Vec3A::from(o);
+    let (ax, ay, az) = sh.apply(Vec3A::from(v[0]) - o);
+    let (bx, by, bz) = sh.apply(Vec3A::from(v[1]) - o);
+    let (cx, cy, cz) = sh.apply(Vec3A::from(v[2]) - o);
     let mut u = cx * by - cy * bx;
     let mut vv = ax * cy - ay * cx;
     let mut w = bx * ay - by * ax;
@@ -97,9 +90,6 @@ pub fn intersect_watertight(
     if det == 0.0 {
         return None;
     }
-    let az = sh.sz * a[kz];
-    let bz = sh.sz * b[kz];
-    let cz = sh.sz * c[kz];
     let t_scaled = u * az + vv * bz + w * cz;
     let inv = 1.0 / det;
     let t = t_scaled * inv;
