@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use anyhow::Context as _;
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -126,6 +128,21 @@ struct RenderArgs {
     /// Worker threads (default: all cores). The image does not depend on it.
     #[arg(long)]
     threads: Option<usize>,
+    /// Compositing layers besides the beauty: any of albedo,normal,depth, or none.
+    #[arg(long, default_value = "albedo,normal,depth", value_parser = parse_aovs)]
+    aov: Aovs,
+    /// Write float16 channels instead of float32.
+    #[arg(long)]
+    half: bool,
+    /// Render only the pixels X0,Y0,X1,Y1 (half-open) of the image.
+    #[arg(long, value_parser = parse_crop, conflicts_with = "tile")]
+    crop: Option<[u32; 4]>,
+    /// Render tile I of N (horizontal bands, I from 0), for render farms.
+    #[arg(long, value_parser = parse_tile)]
+    tile: Option<(u32, u32)>,
+    /// Render only samples A..B of each pixel's sample stream (for splitting samples across machines).
+    #[arg(long, value_parser = parse_range)]
+    sample_range: Option<(u32, u32)>,
     /// No progress bar and no summary line.
     #[arg(long, short)]
     quiet: bool,
@@ -196,6 +213,48 @@ fn parse_vec3(s: &str) -> Result<Vec3, String> {
     Ok(Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32))
 }
 
+fn parse_aovs(s: &str) -> Result<Aovs, String> {
+    let mut a = Aovs {
+        albedo: false,
+        normal: false,
+        depth: false,
+    };
+    for t in s.split(',').map(str::trim).filter(|t| !t.is_empty()) {
+        match t {
+            "albedo" => a.albedo = true,
+            "normal" => a.normal = true,
+            "depth" => a.depth = true,
+            "none" => {}
+            _ => return Err(format!("unknown layer '{t}' (expected albedo, normal, depth or none)")),
+        }
+    }
+    Ok(a)
+}
+
+fn parse_crop(s: &str) -> Result<[u32; 4], String> {
+    let v: Result<Vec<u32>, _> = s.split(',').map(|t| t.trim().parse::<u32>()).collect();
+    match v.as_deref() {
+        Ok([x0, y0, x1, y1]) if x0 < x1 && y0 < y1 => Ok([*x0, *y0, *x1, *y1]),
+        _ => Err(format!("'{s}': expected X0,Y0,X1,Y1 with X0 < X1 and Y0 < Y1")),
+    }
+}
+
+fn parse_tile(s: &str) -> Result<(u32, u32), String> {
+    let (i, n) = s.split_once('/').ok_or_else(|| format!("'{s}': expected I/N"))?;
+    match (i.trim().parse::<u32>(), n.trim().parse::<u32>()) {
+        (Ok(i), Ok(n)) if n > 0 && i < n => Ok((i, n)),
+        _ => Err(format!("'{s}': expected I/N with 0 <= I < N")),
+    }
+}
+
+fn parse_range(s: &str) -> Result<(u32, u32), String> {
+    let (a, b) = s.split_once("..").ok_or_else(|| format!("'{s}': expected A..B"))?;
+    match (a.trim().parse::<u32>(), b.trim().parse::<u32>()) {
+        (Ok(a), Ok(b)) if a < b => Ok((a, b)),
+        _ => Err(format!("'{s}': expected A..B with A < B")),
+    }
+}
+
 fn parse_point_light(s: &str) -> Result<(DVec3, Vec3), String> {
     let v = parse_floats(s, &[4, 6])?;
     let p = DVec3::new(v[0], v[1], v[2]);
@@ -263,13 +322,33 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         print_warnings(&scene);
     }
     let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
+    let window = match (a.crop, a.tile) {
+        (Some(c), _) => Some(c),
+        (None, Some((i, n))) => Some(snell::render::tile_window(setup.width, setup.height, i, n)?),
+        (None, None) => None,
+    };
+    if let Some((_, b)) = a.sample_range {
+        if b > setup.spp {
+            anyhow::bail!("--sample-range ends at {b}, beyond --spp {}", setup.spp);
+        }
+    }
     let opts = RenderOptions {
         threads: a.threads,
         progress: !a.quiet,
+        window,
+        sample_range: a.sample_range,
+        interrupt: Some(interrupt_flag()),
         ..Default::default()
     };
     let (film, stats) = snell::render::render(&setup, &opts)?;
-    snell::output::exr::write_exr(&a.output, &film, Aovs::default(), false)?;
+    if stats.interrupted {
+        eprintln!(
+            "interrupted: writing the {} of {} samples per pixel taken",
+            film.spp,
+            a.sample_range.map_or(setup.spp, |(s0, s1)| s1 - s0)
+        );
+    }
+    snell::output::exr::write_exr(&a.output, &film, a.aov, a.half)?;
     if let Some(png) = &a.png {
         snell::output::png::write_png(png, &film)?;
     }
@@ -296,6 +375,24 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The first Ctrl-C asks the render to stop after its current sample pass (and write what it
+/// has); a second one exits at once.
+fn interrupt_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let f = flag.clone();
+    let handler = ctrlc::set_handler(move || {
+        if f.swap(true, Ordering::SeqCst) {
+            eprintln!("\ninterrupted twice: exiting without writing");
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: finishing the current sample pass (Ctrl-C again to quit now)");
+    });
+    if let Err(e) = handler {
+        eprintln!("warning: cannot catch Ctrl-C ({e}); an interrupt will lose the render");
+    }
+    flag
 }
 
 fn cmd_info(a: &InfoArgs) -> anyhow::Result<()> {
@@ -378,6 +475,11 @@ fn main() -> ExitCode {
                 output: PathBuf::from("render.exr"),
                 png: Some(PathBuf::from("render.png")),
                 threads: None,
+                aov: Aovs::default(),
+                half: false,
+                crop: None,
+                tile: None,
+                sample_range: None,
                 quiet: false,
             };
             cmd_render(&args).map(|_| ExitCode::SUCCESS)

@@ -4,6 +4,8 @@
 //! (pixel, sample index, seed) and summed in sample order, so the image does not depend on the
 //! thread count, the tile order, the window or how the sample range is split.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Instant;
 
 use glam::{DVec3, Vec2, Vec3};
@@ -209,6 +211,18 @@ pub fn check_size(width: u32, height: u32) -> Result<()> {
     Ok(())
 }
 
+/// The window of tile `i` of `n`: horizontal bands of whole rows, as even as possible.
+pub fn tile_window(width: u32, height: u32, i: u32, n: u32) -> Result<[u32; 4]> {
+    if n == 0 || i >= n || n > height {
+        return Err(Error::Usage(format!(
+            "tile {i}/{n}: need 0 <= I < N <= image height {height}"
+        )));
+    }
+    let y0 = (height as u64 * i as u64 / n as u64) as u32;
+    let y1 = (height as u64 * (i as u64 + 1) / n as u64) as u32;
+    Ok([0, y0, width, y1])
+}
+
 /// How to run a render (not what it shows).
 #[derive(Clone, Debug, Default)]
 pub struct RenderOptions {
@@ -222,6 +236,8 @@ pub struct RenderOptions {
     pub window: Option<[u32; 4]>,
     /// Render only samples `a..b` of each pixel's stream (default `0..spp`).
     pub sample_range: Option<(u32, u32)>,
+    /// When set (e.g. by Ctrl-C), the render stops after the current sample pass.
+    pub interrupt: Option<Arc<AtomicBool>>,
 }
 
 /// What a render measured.
@@ -233,6 +249,8 @@ pub struct RenderStats {
     pub rays: u64,
     /// Camera samples whose radiance was not finite and was dropped.
     pub dropped_samples: u64,
+    /// The render was stopped early; the film holds the samples taken.
+    pub interrupted: bool,
 }
 
 /// Generates primary rays; the per-image constants are computed once.
@@ -311,8 +329,10 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             tiles.push([tx, ty, (tx + TILE).min(x1), (ty + TILE).min(y1)]);
         }
     }
+    let total = (s1 - s0) as u64;
+    let pixels = ((x1 - x0) * (y1 - y0)) as u64;
     let bar = if opts.progress {
-        let b = indicatif::ProgressBar::new(tiles.len() as u64);
+        let b = indicatif::ProgressBar::new(total * pixels);
         b.set_style(
             indicatif::ProgressStyle::with_template(
                 "{spinner} rendering [{bar:40}] {percent}% {elapsed_precise} (eta {eta})",
@@ -325,25 +345,43 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
         indicatif::ProgressBar::hidden()
     };
 
+    // ---- sample passes over the whole window: an interrupt stops between passes ----
+    // Each pixel's samples are still summed in sample order, so the pass size changes nothing.
+    let pass = ((s1 - s0).div_ceil(16)).max(1);
     let t_render = Instant::now();
-    let n = (s1 - s0) as f64;
-    let results: Vec<(usize, [u32; 4], Vec<Pixel>, u64)> = pool.install(|| {
-        tiles
-            .par_iter()
-            .enumerate()
-            .map(|(i, t)| {
-                let mut dropped = 0;
-                let mut px = Vec::with_capacity(((t[2] - t[0]) * (t[3] - t[1])) as usize);
-                for y in t[1]..t[3] {
-                    for x in t[0]..t[2] {
-                        px.push(render_pixel(setup, &ctx, &raygen, x, y, s0, s1, n, &mut dropped));
+    let mut acc: Vec<Vec<Accum>> = tiles
+        .iter()
+        .map(|t| vec![Accum::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize])
+        .collect();
+    let mut done = s0;
+    let mut dropped_samples = 0;
+    let mut interrupted = false;
+    while done < s1 {
+        if done > s0 && opts.interrupt.as_ref().is_some_and(|f| f.load(Ordering::Relaxed)) {
+            interrupted = true;
+            break;
+        }
+        let (a, b) = (done, (done + pass).min(s1));
+        dropped_samples += pool.install(|| {
+            tiles
+                .par_iter()
+                .zip(acc.par_iter_mut())
+                .map(|(t, acc)| {
+                    let mut dropped = 0;
+                    let mut k = 0;
+                    for y in t[1]..t[3] {
+                        for x in t[0]..t[2] {
+                            dropped += accumulate(setup, &ctx, &raygen, x, y, a, b, &mut acc[k]);
+                            k += 1;
+                        }
                     }
-                }
-                bar.inc(1);
-                (i, *t, px, dropped)
-            })
-            .collect()
-    });
+                    bar.inc(k as u64 * (b - a) as u64);
+                    dropped
+                })
+                .sum::<u64>()
+        });
+        done = b;
+    }
     let rays: u64 = pool
         .broadcast(|_| crate::accel::take_ray_count())
         .into_iter()
@@ -352,21 +390,24 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let render_seconds = t_render.elapsed().as_secs_f64();
 
     let mut film = Film::new(setup.width, setup.height, window);
-    film.spp = s1 - s0;
+    film.spp = done - s0;
     film.first_sample = s0;
+    let n = (done - s0) as f64;
     let fw = film.width();
-    let mut dropped_samples = 0;
-    for (_, t, px, dropped) in results {
-        dropped_samples += dropped;
+    for (t, acc) in tiles.iter().zip(&acc) {
         let mut k = 0;
         for y in t[1]..t[3] {
             for x in t[0]..t[2] {
                 let idx = ((y - y0) * fw + (x - x0)) as usize;
-                let p = &px[k];
-                film.beauty[idx] = p.beauty;
-                film.albedo[idx] = p.albedo;
-                film.normal[idx] = p.normal;
-                film.depth[idx] = p.depth;
+                let p = &acc[k];
+                film.beauty[idx] = p.sum.map(|v| (v / n) as f32);
+                film.albedo[idx] = p.alb.map(|v| (v / n) as f32);
+                film.normal[idx] = p.nrm.normalize_or_zero().as_vec3().to_array();
+                film.depth[idx] = if p.hits > 0 {
+                    (p.depth / p.hits as f64) as f32
+                } else {
+                    f32::INFINITY
+                };
                 k += 1;
             }
         }
@@ -378,66 +419,49 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             render_seconds,
             rays,
             dropped_samples,
+            interrupted,
         },
     ))
 }
 
-struct Pixel {
-    beauty: [f32; 4],
-    albedo: [f32; 3],
-    normal: [f32; 3],
-    depth: f32,
+/// Running per-pixel sums over the samples taken so far.
+#[derive(Clone, Debug, Default)]
+struct Accum {
+    sum: [f64; 4],
+    alb: [f64; 3],
+    nrm: glam::DVec3,
+    depth: f64,
+    hits: u32,
 }
 
+/// Adds samples `a..b` of pixel (`x`, `y`) to `acc`; returns how many were dropped as
+/// non-finite.
 #[allow(clippy::too_many_arguments)]
-fn render_pixel(
-    setup: &Setup,
-    ctx: &Context,
-    raygen: &RayGen,
-    x: u32,
-    y: u32,
-    s0: u32,
-    s1: u32,
-    n: f64,
-    dropped: &mut u64,
-) -> Pixel {
+#[inline]
+fn accumulate(setup: &Setup, ctx: &Context, raygen: &RayGen, x: u32, y: u32, a: u32, b: u32, acc: &mut Accum) -> u64 {
     let pixel = y as u64 * setup.width as u64 + x as u64;
-    let mut sum = [0.0f64; 4];
-    let mut alb = [0.0f64; 3];
-    let mut nrm = Vec3::ZERO;
-    let mut depth = 0.0f64;
-    let mut hits = 0u32;
-    for s in s0..s1 {
+    let mut dropped = 0;
+    for s in a..b {
         let mut sampler = Sampler::new(pixel, s as u64, setup.seed);
         let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
-        let ray = raygen.ray(pos);
-        let r = ctx.sample(ray, &mut sampler);
+        let r = ctx.sample(raygen.ray(pos), &mut sampler);
         if r.radiance.is_finite() {
             for c in 0..3 {
-                sum[c] += r.radiance[c] as f64;
+                acc.sum[c] += r.radiance[c] as f64;
             }
         } else {
-            *dropped += 1;
+            dropped += 1;
         }
-        sum[3] += r.alpha as f64;
+        acc.sum[3] += r.alpha as f64;
         if r.alpha > 0.0 {
-            hits += 1;
+            acc.hits += 1;
             for c in 0..3 {
-                alb[c] += r.albedo[c] as f64;
+                acc.alb[c] += r.albedo[c] as f64;
             }
-            nrm += r.normal;
-            depth += r.depth as f64;
+            acc.nrm += r.normal.as_dvec3();
+            acc.depth += r.depth as f64;
         }
     }
-    let h = hits.max(1) as f64;
-    Pixel {
-        beauty: sum.map(|v| (v / n) as f32),
-        albedo: alb.map(|v| (v / n) as f32),
-        normal: nrm.normalize_or_zero().to_array(),
-        depth: if hits > 0 {
-            (depth / h) as f32
-        } else {
-            f32::INFINITY
-        },
-    }
+    dropped
 }
+
