@@ -9,6 +9,7 @@ pub mod error;
 pub mod export;
 pub mod film;
 pub mod integrator;
+pub mod merge;
 pub mod output;
 pub mod render;
 pub mod sampling;

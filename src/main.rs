@@ -40,6 +40,8 @@ enum Cmd {
     ExportMitsuba(ExportArgs),
     /// Compare two EXRs (beauty R,G,B): RMSE, relMSE, MAE, brightness ratio, block error.
     Compare(CompareArgs),
+    /// Assemble tiles and sample batches rendered separately into one EXR.
+    Merge(MergeArgs),
 }
 
 #[derive(Copy, Clone, ValueEnum, PartialEq, Eq)]
@@ -163,6 +165,19 @@ struct ExportArgs {
     /// Output directory (scene.xml + meshes/).
     #[arg(short, long)]
     output: PathBuf,
+}
+
+#[derive(Args)]
+struct MergeArgs {
+    /// Part files written by `snell render --tile/--crop/--sample-range`.
+    #[arg(required = true)]
+    parts: Vec<PathBuf>,
+    /// The merged EXR.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Write float16 channels instead of float32.
+    #[arg(long)]
+    half: bool,
 }
 
 #[derive(Args)]
@@ -395,6 +410,22 @@ fn interrupt_flag() -> Arc<AtomicBool> {
     flag
 }
 
+fn cmd_merge(a: &MergeArgs) -> anyhow::Result<()> {
+    let (film, aovs) = snell::merge::merge(&a.parts)?;
+    snell::output::exr::write_exr(&a.output, &film, aovs, a.half)?;
+    eprintln!(
+        "merged {} parts: {}×{} window of {}×{}, {} spp → {}",
+        a.parts.len(),
+        film.width(),
+        film.height(),
+        film.full_width,
+        film.full_height,
+        film.spp,
+        a.output.display()
+    );
+    Ok(())
+}
+
 fn cmd_info(a: &InfoArgs) -> anyhow::Result<()> {
     let scene = load_scene(&a.scene)?;
     print!("{}", snell::scene::info::describe(&scene));
@@ -488,6 +519,7 @@ fn main() -> ExitCode {
         Some(Cmd::Info(a)) => cmd_info(a).map(|_| ExitCode::SUCCESS),
         Some(Cmd::ExportMitsuba(a)) => cmd_export(a).map(|_| ExitCode::SUCCESS),
         Some(Cmd::Compare(a)) => cmd_compare(a),
+        Some(Cmd::Merge(a)) => cmd_merge(a).map(|_| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

@@ -96,3 +96,90 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
             .map_err(|e| Error::Other(format!("{}: cannot write EXR: {e}", path.display())))
     })
 }
+
+/// Reads an EXR written by snell back into a [`Film`]: beauty, the layers present, and the
+/// sample count and window from the header. Layers the file lacks come back empty
+/// (zero-length vectors) and are reported in the returned [`Aovs`].
+pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
+    let image = read_all_flat_layers_from_file(path).map_err(|e| match e {
+        exr::error::Error::Io(io) => Error::io(path, io),
+        other => Error::bad(path, "EXR", other.to_string()),
+    })?;
+    let layer = image
+        .layer_data
+        .first()
+        .ok_or_else(|| Error::bad(path, "EXR", "the file has no image part"))?;
+    let (w, h) = (layer.size.0, layer.size.1);
+    let n = w * h;
+    let chan = |name: &str| -> Result<Option<Vec<f32>>> {
+        match layer.channel_data.list.iter().find(|c| c.name.eq(name)) {
+            None => Ok(None),
+            Some(c) if c.sample_data.len() == n => Ok(Some(c.sample_data.values_as_f32().collect())),
+            Some(_) => Err(Error::bad(path, format!("channel {name}"), "subsampled channel")),
+        }
+    };
+    let need = |name: &str| -> Result<Vec<f32>> {
+        chan(name)?.ok_or_else(|| Error::bad(path, format!("channel {name}"), "missing (not a snell render?)"))
+    };
+    let attr = |name: &str| layer.attributes.other.get(&Text::from(name));
+    let spp = match attr(ATTR_SPP) {
+        Some(AttributeValue::I32(v)) if *v > 0 => *v as u32,
+        _ => return Err(Error::bad(path, ATTR_SPP, "missing or invalid sample count attribute (not a snell render?)")),
+    };
+    let first_sample = match attr(ATTR_FIRST_SAMPLE) {
+        Some(AttributeValue::I32(v)) if *v >= 0 => *v as u32,
+        _ => 0,
+    };
+    let window_text = match attr(ATTR_WINDOW) {
+        Some(AttributeValue::Text(t)) => t.to_string(),
+        _ => format!("{w} {h} 0 0 {w} {h}"),
+    };
+    let nums: Vec<u32> = window_text.split_whitespace().filter_map(|t| t.parse().ok()).collect();
+    let [fw, fh, x0, y0, x1, y1] = nums[..] else {
+        return Err(Error::bad(path, ATTR_WINDOW, format!("cannot read '{window_text}'")));
+    };
+    if x1 <= x0 || y1 <= y0 || x1 > fw || y1 > fh || ((x1 - x0) as usize, (y1 - y0) as usize) != (w, h) {
+        return Err(Error::bad(path, ATTR_WINDOW, format!("window '{window_text}' does not match the {w}×{h} pixels")));
+    }
+    let (r, g, b, a) = (need("R")?, need("G")?, need("B")?, need("A")?);
+    let mut film = Film::new(fw, fh, [x0, y0, x1, y1]);
+    film.spp = spp;
+    film.first_sample = first_sample;
+    for i in 0..n {
+        film.beauty[i] = [r[i], g[i], b[i], a[i]];
+    }
+    let three = |names: [&str; 3]| -> Result<Option<Vec<[f32; 3]>>> {
+        match (chan(names[0])?, chan(names[1])?, chan(names[2])?) {
+            (Some(x), Some(y), Some(z)) => Ok(Some((0..n).map(|i| [x[i], y[i], z[i]]).collect())),
+            (None, None, None) => Ok(None),
+            _ => Err(Error::bad(path, format!("layer {}", names[0]), "incomplete layer")),
+        }
+    };
+    let mut aovs = Aovs {
+        albedo: false,
+        normal: false,
+        depth: false,
+    };
+    match three(["albedo.R", "albedo.G", "albedo.B"])? {
+        Some(v) => {
+            film.albedo = v;
+            aovs.albedo = true;
+        }
+        None => film.albedo.clear(),
+    }
+    match three(["normal.X", "normal.Y", "normal.Z"])? {
+        Some(v) => {
+            film.normal = v;
+            aovs.normal = true;
+        }
+        None => film.normal.clear(),
+    }
+    match chan("depth.Z")? {
+        Some(v) => {
+            film.depth = v;
+            aovs.depth = true;
+        }
+        None => film.depth.clear(),
+    }
+    Ok((film, aovs))
+}
