@@ -176,6 +176,11 @@ pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
         )));
     }
     let max_depth = o.max_depth.unwrap_or(o.integrator.default_max_depth());
+    if max_depth == 0 && o.integrator == IntegratorKind::Path {
+        return Err(Error::Usage(
+            "--max-depth 0: the path tracer needs at least 1 (1 = only directly visible emitters)".into(),
+        ));
+    }
     if max_depth > 1024 {
         return Err(Error::Usage(format!(
             "--max-depth {max_depth}: at most 1024"

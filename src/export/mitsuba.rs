@@ -1,1 +1,741 @@
-//! TODO
+//! `snell export-mitsuba`: a [`Setup`] as a Mitsuba 3 scene (`scene.xml` + binary PLY meshes).
+//!
+//! The export describes exactly what snell renders, so that Mitsuba's image is a reference
+//! for snell's: the same camera, film (box filter, float32), materials, lights and integrator.
+//! Coordinates are written as they are in the [`crate::scene::Scene`], i.e. relative to its
+//! `world_offset`: both renderers then work with the same (re-centred) numbers.
+//!
+//! Mapping of snell's model onto Mitsuba plugins:
+//! - Diffuse → `diffuse`; Mirror → `conductor` with `material="none"`; both wrapped in
+//!   `twosided` when the material is double-sided (Mitsuba's BSDFs are black from the back,
+//!   as snell's one-sided materials are). Dielectric → `dielectric` (two-sided by nature).
+//! - Emission → an `area` emitter on the shape. Both renderers emit from the front side only.
+//! - Point / spot / directional lights → `point` / `spot` / `directional` in W/sr and W/m²;
+//!   Mitsuba's spot falls off linearly in angle between `beam_width` and `cutoff_angle`, which is
+//!   snell's model. A non-black background → `constant` emitter.
+//! - `path` → Mitsuba's `path` with the same `max_depth` (path segments from the camera:
+//!   1 = emitters seen directly, 2 = direct light) and `rr_depth` 5. Whitted → the
+//!   `snell_whitted` integrator that `scripts/mitsuba_render.py` registers.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use glam::{Vec2, Vec3};
+
+use crate::output::atomic_write;
+use crate::render::{IntegratorKind, Setup};
+use crate::scene::{Bsdf, Light, Material, Mesh};
+use crate::{Error, Result};
+
+/// Russian roulette start depth written for `path`, equal to snell's (Mitsuba's default).
+pub const RR_DEPTH: u32 = 5;
+
+/// Writes `dir/scene.xml` and `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`).
+///
+/// Every file is written atomically; `dir` and `dir/meshes` are created when missing.
+pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
+    let xml = export_xml_string(setup)?;
+    let mesh_dir = dir.join("meshes");
+    std::fs::create_dir_all(&mesh_dir).map_err(|e| Error::io(&mesh_dir, e))?;
+    for (i, mesh) in setup.scene.meshes.iter().enumerate() {
+        let bytes = ply_bytes(mesh)?;
+        let path = mesh_dir.join(mesh_file_name(i));
+        atomic_write(&path, |tmp| {
+            std::fs::write(tmp, &bytes).map_err(|e| Error::io(&path, e))
+        })?;
+    }
+    let path = dir.join("scene.xml");
+    atomic_write(&path, |tmp| {
+        std::fs::write(tmp, xml.as_bytes()).map_err(|e| Error::io(&path, e))
+    })
+}
+
+fn mesh_file_name(i: usize) -> String {
+    format!("mesh_{i}.ply")
+}
+
+/// The `scene.xml` text of [`export`]; meshes are referenced as `meshes/mesh_N.ply`.
+pub fn export_xml_string(setup: &Setup) -> Result<String> {
+    let mut x = Xml::default();
+    let scene = &setup.scene;
+    check_finite(setup)?;
+
+    x.line("<?xml version=\"1.0\" encoding=\"utf-8\"?>");
+    x.comment(&format!(
+        "Written by snell export-mitsuba from {}. Coordinates are relative to the world offset \
+         ({}, {}, {}), as in snell.",
+        scene.source, scene.world_offset.x, scene.world_offset.y, scene.world_offset.z
+    ));
+    x.open("<scene version=\"3.0.0\">");
+
+    integrator(&mut x, setup);
+    sensor(&mut x, setup);
+
+    // ---- materials, referenced by id ----
+    for (i, m) in scene.materials.iter().enumerate() {
+        material(&mut x, i, m);
+    }
+
+    // ---- shapes ----
+    for (i, mesh) in scene.meshes.iter().enumerate() {
+        let m = material_of(scene, mesh.material, &format!("mesh {i}"))?;
+        x.comment(&format!("mesh {i}: {}", mesh.name));
+        x.open("<shape type=\"ply\">");
+        x.line(&format!(
+            "<string name=\"filename\" value=\"meshes/{}\"/>",
+            mesh_file_name(i)
+        ));
+        // With vertex normals Mitsuba interpolates them, as snell does; without, both shade
+        // with the triangle's own normal.
+        x.line(&format!(
+            "<boolean name=\"face_normals\" value=\"{}\"/>",
+            mesh.normals.is_empty()
+        ));
+        x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
+        area_emitter(&mut x, m);
+        x.close("</shape>");
+    }
+    for (i, s) in scene.spheres.iter().enumerate() {
+        let m = material_of(scene, s.material, &format!("sphere {i}"))?;
+        x.comment(&format!("sphere {i}: {}", s.name));
+        x.open("<shape type=\"sphere\">");
+        x.line(&format!("<point name=\"center\" {}/>", xyz(s.center)));
+        x.line(&format!("<float name=\"radius\" value=\"{}\"/>", s.radius));
+        x.line(&format!("<ref id=\"mat_{}\"/>", s.material));
+        area_emitter(&mut x, m);
+        x.close("</shape>");
+    }
+
+    // ---- punctual lights and the environment ----
+    for light in &scene.lights {
+        punctual(&mut x, light);
+    }
+    if scene.background.max_element() > 0.0 {
+        x.open("<emitter type=\"constant\">");
+        x.line(&rgb("radiance", scene.background));
+        x.close("</emitter>");
+    }
+
+    x.close("</scene>");
+    Ok(x.out)
+}
+
+fn check_finite(setup: &Setup) -> Result<()> {
+    let scene = &setup.scene;
+    let bad = |what: String| {
+        Err(Error::bad(
+            &scene.source,
+            what,
+            "non-finite value: cannot be exported to Mitsuba",
+        ))
+    };
+    let c = &setup.camera;
+    if !(c.position.is_finite() && c.forward.is_finite() && c.up.is_finite() && c.yfov.is_finite())
+    {
+        return bad(format!("camera '{}'", c.name));
+    }
+    for (i, m) in scene.meshes.iter().enumerate() {
+        let ok = m.positions.iter().all(|p| p.is_finite())
+            && m.normals.iter().all(|n| n.is_finite())
+            && m.uvs.iter().all(|t| t.is_finite());
+        if !ok {
+            return bad(format!("mesh {i} '{}'", m.name));
+        }
+    }
+    for (i, s) in scene.spheres.iter().enumerate() {
+        if !(s.center.is_finite() && s.radius.is_finite()) {
+            return bad(format!("sphere {i} '{}'", s.name));
+        }
+    }
+    Ok(())
+}
+
+fn material_of<'a>(scene: &'a crate::scene::Scene, index: u32, what: &str) -> Result<&'a Material> {
+    scene.materials.get(index as usize).ok_or_else(|| {
+        Error::bad(
+            &scene.source,
+            what.to_string(),
+            format!("material index {index} out of range"),
+        )
+    })
+}
+
+fn integrator(x: &mut Xml, setup: &Setup) {
+    // Mitsuba reads -1 as "unlimited"; snell's depth is a u32.
+    let depth = i32::try_from(setup.max_depth).unwrap_or(-1);
+    match setup.integrator {
+        IntegratorKind::Path => {
+            x.comment(
+                "snell --integrator path: Mitsuba's path tracer with the same depth convention \
+                 (max_depth = path segments from the camera) and Russian roulette rule.",
+            );
+            x.open("<integrator type=\"path\">");
+            x.line(&format!("<integer name=\"max_depth\" value=\"{depth}\"/>"));
+            x.line(&format!(
+                "<integer name=\"rr_depth\" value=\"{RR_DEPTH}\"/>"
+            ));
+            x.close("</integrator>");
+        }
+        IntegratorKind::Whitted => {
+            x.comment(
+                "snell --integrator whitted has no stock Mitsuba equivalent. Render this file with \
+                 `python scripts/mitsuba_render.py scene.xml out.exr`, which registers the Python \
+                 integrator snell_whitted (scripts/snell_whitted.py): emission at every hit, \
+                 direct light from punctual and area emitters at diffuse hits (no indirect light), \
+                 delta BSDFs followed up to max_depth bounces (glass picks reflection or \
+                 refraction with the Fresnel probability, in expectation snell's split).",
+            );
+            x.open("<integrator type=\"snell_whitted\">");
+            x.line(&format!("<integer name=\"max_depth\" value=\"{depth}\"/>"));
+            x.close("</integrator>");
+        }
+    }
+}
+
+fn sensor(x: &mut Xml, setup: &Setup) {
+    let c = &setup.camera;
+    // Clip planes that never cut into the scene: near far below any feature, far beyond it.
+    let (size, reach) = match setup.scene.bounds() {
+        Some((lo, hi)) => {
+            let size = (hi - lo).length();
+            let centre = (lo + hi) * 0.5;
+            (size, (centre - c.position).length() + size)
+        }
+        None => (1.0, 1.0),
+    };
+    let size = if size > 0.0 { size } else { 1.0 };
+    let near = size * 1e-4;
+    let far = (reach * 10.0).max(near * 1e4);
+
+    x.open("<sensor type=\"perspective\">");
+    x.line("<string name=\"fov_axis\" value=\"y\"/>");
+    x.line(&format!(
+        "<float name=\"fov\" value=\"{}\"/>",
+        c.yfov.to_degrees()
+    ));
+    x.line(&format!("<float name=\"near_clip\" value=\"{near}\"/>"));
+    x.line(&format!("<float name=\"far_clip\" value=\"{far}\"/>"));
+    x.open("<transform name=\"to_world\">");
+    x.line(&lookat(c.position, c.position + c.forward, c.up));
+    x.close("</transform>");
+    x.open("<sampler type=\"independent\">");
+    x.line(&format!(
+        "<integer name=\"sample_count\" value=\"{}\"/>",
+        setup.spp
+    ));
+    // Mitsuba's seed is a 32-bit integer; the streams differ from snell's anyway.
+    x.line(&format!(
+        "<integer name=\"seed\" value=\"{}\"/>",
+        setup.seed & 0x7fff_ffff
+    ));
+    x.close("</sampler>");
+    x.open("<film type=\"hdrfilm\">");
+    x.line(&format!(
+        "<integer name=\"width\" value=\"{}\"/>",
+        setup.width
+    ));
+    x.line(&format!(
+        "<integer name=\"height\" value=\"{}\"/>",
+        setup.height
+    ));
+    x.line("<rfilter type=\"box\"/>");
+    x.line("<string name=\"pixel_format\" value=\"rgb\"/>");
+    x.line("<string name=\"component_format\" value=\"float32\"/>");
+    x.close("</film>");
+    x.close("</sensor>");
+}
+
+/// Mitsuba refuses reflectances outside [0, 1]; snell's loaders produce none, but a clamped
+/// value keeps the file loadable and the comment says what changed.
+fn reflectance(x: &mut Xml, name: &str, v: Vec3) {
+    let c = v.clamp(Vec3::ZERO, Vec3::ONE);
+    if c != v {
+        x.comment(&format!(
+            "{name} ({}, {}, {}) clamped to [0, 1]",
+            v.x, v.y, v.z
+        ));
+    }
+    x.line(&rgb(name, c));
+}
+
+fn material(x: &mut Xml, i: usize, m: &Material) {
+    x.comment(&format!("material {i}: {}", m.name));
+    let id = format!("mat_{i}");
+    match m.bsdf {
+        Bsdf::Diffuse { albedo } => {
+            let inner = |x: &mut Xml, id: Option<&str>| {
+                x.open(&open_bsdf("diffuse", id));
+                reflectance(x, "reflectance", albedo);
+                x.close("</bsdf>");
+            };
+            if m.double_sided {
+                x.open(&open_bsdf("twosided", Some(&id)));
+                inner(x, None);
+                x.close("</bsdf>");
+            } else {
+                inner(x, Some(&id));
+            }
+        }
+        Bsdf::Mirror { color } => {
+            let inner = |x: &mut Xml, id: Option<&str>| {
+                x.open(&open_bsdf("conductor", id));
+                x.line("<string name=\"material\" value=\"none\"/>");
+                reflectance(x, "specular_reflectance", color);
+                x.close("</bsdf>");
+            };
+            if m.double_sided {
+                x.open(&open_bsdf("twosided", Some(&id)));
+                inner(x, None);
+                x.close("</bsdf>");
+            } else {
+                inner(x, Some(&id));
+            }
+        }
+        Bsdf::Dielectric { ior, tint } => {
+            // Mitsuba applies specular_transmittance at every refraction (entering and
+            // leaving), and scales transmitted radiance by η² as snell does.
+            x.open(&open_bsdf("dielectric", Some(&id)));
+            x.line(&format!("<float name=\"int_ior\" value=\"{ior}\"/>"));
+            x.line("<float name=\"ext_ior\" value=\"1.0\"/>");
+            reflectance(x, "specular_transmittance", tint);
+            x.close("</bsdf>");
+        }
+    }
+}
+
+fn open_bsdf(kind: &str, id: Option<&str>) -> String {
+    match id {
+        Some(id) => format!("<bsdf type=\"{kind}\" id=\"{id}\">"),
+        None => format!("<bsdf type=\"{kind}\">"),
+    }
+}
+
+fn area_emitter(x: &mut Xml, m: &Material) {
+    if !m.is_emissive() {
+        return;
+    }
+    // Mitsuba's area emitter radiates from the front side (the side the triangle winding or
+    // the sphere's outward normal faces) only; snell's emitters do the same, double-sided or
+    // not, so no back-facing copy is needed.
+    x.open("<emitter type=\"area\">");
+    x.line(&rgb("radiance", m.emission.max(Vec3::ZERO)));
+    x.close("</emitter>");
+}
+
+fn punctual(x: &mut Xml, light: &Light) {
+    match *light {
+        Light::Point {
+            position,
+            intensity,
+        } => {
+            x.open("<emitter type=\"point\">");
+            x.line(&format!("<point name=\"position\" {}/>", xyz(position)));
+            x.line(&rgb("intensity", intensity));
+            x.close("</emitter>");
+        }
+        Light::Spot {
+            position,
+            direction,
+            intensity,
+            inner,
+            outer,
+        } => {
+            let outer_deg = outer.to_degrees();
+            // Mitsuba needs beam_width ≤ cutoff_angle; equal means a hard edge, in both.
+            let inner_deg = inner.to_degrees().min(outer_deg);
+            let up = if direction.y.abs() < 0.9 {
+                Vec3::Y
+            } else {
+                Vec3::X
+            };
+            x.open("<emitter type=\"spot\">");
+            x.open("<transform name=\"to_world\">");
+            x.line(&lookat(position, position + direction, up));
+            x.close("</transform>");
+            x.line(&rgb("intensity", intensity));
+            x.line(&format!(
+                "<float name=\"cutoff_angle\" value=\"{outer_deg}\"/>"
+            ));
+            x.line(&format!(
+                "<float name=\"beam_width\" value=\"{inner_deg}\"/>"
+            ));
+            x.close("</emitter>");
+        }
+        Light::Directional {
+            direction,
+            irradiance,
+        } => {
+            x.open("<emitter type=\"directional\">");
+            x.line(&format!("<vector name=\"direction\" {}/>", xyz(direction)));
+            x.line(&rgb("irradiance", irradiance));
+            x.close("</emitter>");
+        }
+    }
+}
+
+fn xyz(v: Vec3) -> String {
+    format!("x=\"{}\" y=\"{}\" z=\"{}\"", v.x, v.y, v.z)
+}
+
+fn triple(v: Vec3) -> String {
+    format!("{}, {}, {}", v.x, v.y, v.z)
+}
+
+fn rgb(name: &str, v: Vec3) -> String {
+    format!("<rgb name=\"{name}\" value=\"{}\"/>", triple(v))
+}
+
+fn lookat(origin: Vec3, target: Vec3, up: Vec3) -> String {
+    format!(
+        "<lookat origin=\"{}\" target=\"{}\" up=\"{}\"/>",
+        triple(origin),
+        triple(target),
+        triple(up)
+    )
+}
+
+/// An indenting XML text builder.
+#[derive(Default)]
+struct Xml {
+    out: String,
+    indent: usize,
+}
+
+impl Xml {
+    fn line(&mut self, s: &str) {
+        let _ = writeln!(self.out, "{:width$}{s}", "", width = self.indent * 4);
+    }
+    fn open(&mut self, s: &str) {
+        self.line(s);
+        self.indent += 1;
+    }
+    fn close(&mut self, s: &str) {
+        self.indent = self.indent.saturating_sub(1);
+        self.line(s);
+    }
+    /// A comment; `--` may not appear inside one, and names come from user files.
+    fn comment(&mut self, text: &str) {
+        let mut t = text.replace("--", "- -");
+        if t.ends_with('-') {
+            t.push(' ');
+        }
+        self.line(&format!("<!-- {t} -->"));
+    }
+}
+
+/// A mesh as binary little-endian PLY: `x y z [nx ny nz] [u v]` floats per vertex and
+/// `list uchar int vertex_indices` faces, in snell's counter-clockwise winding.
+pub fn ply_bytes(mesh: &Mesh) -> Result<Vec<u8>> {
+    let n = mesh.positions.len();
+    let has_n = !mesh.normals.is_empty();
+    let has_uv = !mesh.uvs.is_empty();
+    if (has_n && mesh.normals.len() != n) || (has_uv && mesh.uvs.len() != n) {
+        return Err(Error::Other(format!(
+            "mesh '{}': {} positions but {} normals and {} uvs",
+            mesh.name,
+            n,
+            mesh.normals.len(),
+            mesh.uvs.len()
+        )));
+    }
+    if i32::try_from(n).is_err() || mesh.indices.iter().flatten().any(|&i| i as usize >= n) {
+        return Err(Error::Other(format!(
+            "mesh '{}': vertex index out of range for PLY",
+            mesh.name
+        )));
+    }
+    let mut header = String::from("ply\nformat binary_little_endian 1.0\n");
+    header.push_str("comment written by snell export-mitsuba\n");
+    let _ = writeln!(header, "element vertex {n}");
+    for p in ["x", "y", "z"] {
+        let _ = writeln!(header, "property float {p}");
+    }
+    if has_n {
+        for p in ["nx", "ny", "nz"] {
+            let _ = writeln!(header, "property float {p}");
+        }
+    }
+    if has_uv {
+        for p in ["u", "v"] {
+            let _ = writeln!(header, "property float {p}");
+        }
+    }
+    let _ = writeln!(header, "element face {}", mesh.indices.len());
+    header.push_str("property list uchar int vertex_indices\nend_header\n");
+
+    let per_vertex = 4 * (3 + if has_n { 3 } else { 0 } + if has_uv { 2 } else { 0 });
+    let mut out = Vec::with_capacity(header.len() + n * per_vertex + mesh.indices.len() * 13);
+    out.extend_from_slice(header.as_bytes());
+    let put3 = |out: &mut Vec<u8>, v: Vec3| {
+        for c in v.to_array() {
+            out.extend_from_slice(&c.to_le_bytes());
+        }
+    };
+    let put2 = |out: &mut Vec<u8>, v: Vec2| {
+        for c in v.to_array() {
+            out.extend_from_slice(&c.to_le_bytes());
+        }
+    };
+    for i in 0..n {
+        put3(&mut out, mesh.positions[i]);
+        if has_n {
+            put3(&mut out, mesh.normals[i]);
+        }
+        if has_uv {
+            put2(&mut out, mesh.uvs[i]);
+        }
+    }
+    for t in &mesh.indices {
+        out.push(3);
+        for &i in t {
+            out.extend_from_slice(&(i as i32).to_le_bytes());
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Camera, Scene, Sphere};
+
+    fn setup(kind: IntegratorKind) -> Setup {
+        let mut scene = Scene {
+            source: "test.gltf".into(),
+            ..Default::default()
+        };
+        scene.materials = vec![
+            Material {
+                name: "white -- wall".into(),
+                bsdf: Bsdf::Diffuse {
+                    albedo: Vec3::new(0.8, 0.7, 0.6),
+                },
+                emission: Vec3::ZERO,
+                double_sided: true,
+                notes: vec![],
+            },
+            Material {
+                name: "mirror".into(),
+                bsdf: Bsdf::Mirror {
+                    color: Vec3::splat(0.9),
+                },
+                emission: Vec3::ZERO,
+                double_sided: false,
+                notes: vec![],
+            },
+            Material {
+                name: "glass".into(),
+                bsdf: Bsdf::Dielectric {
+                    ior: 1.5,
+                    tint: Vec3::ONE,
+                },
+                emission: Vec3::ZERO,
+                double_sided: true,
+                notes: vec![],
+            },
+            Material {
+                name: "lamp".into(),
+                bsdf: Bsdf::Diffuse {
+                    albedo: Vec3::splat(1.5),
+                },
+                emission: Vec3::new(10.0, 9.0, 8.0),
+                double_sided: false,
+                notes: vec![],
+            },
+        ];
+        scene.meshes = vec![
+            Mesh {
+                name: "floor".into(),
+                positions: vec![
+                    Vec3::new(-1.0, 0.0, -1.0),
+                    Vec3::new(-1.0, 0.0, 1.0),
+                    Vec3::new(1.0, 0.0, 1.0),
+                ],
+                normals: vec![Vec3::Y; 3],
+                uvs: vec![Vec2::ZERO, Vec2::X, Vec2::ONE],
+                indices: vec![[0, 1, 2]],
+                material: 0,
+            },
+            Mesh {
+                name: "lamp".into(),
+                positions: vec![
+                    Vec3::new(-0.2, 1.0, -0.2),
+                    Vec3::new(0.2, 1.0, -0.2),
+                    Vec3::new(0.2, 1.0, 0.2),
+                ],
+                indices: vec![[0, 1, 2]],
+                material: 3,
+                ..Default::default()
+            },
+        ];
+        scene.spheres = vec![
+            Sphere {
+                name: "ball".into(),
+                center: Vec3::new(0.3, 0.25, 0.0),
+                radius: 0.25,
+                material: 1,
+            },
+            Sphere {
+                name: "glass".into(),
+                center: Vec3::new(-0.3, 0.25, 0.0),
+                radius: 0.25,
+                material: 2,
+            },
+        ];
+        scene.lights = vec![
+            Light::Point {
+                position: Vec3::new(0.0, 0.9, 0.0),
+                intensity: Vec3::splat(2.0),
+            },
+            Light::Spot {
+                position: Vec3::new(0.0, 0.9, 0.5),
+                direction: Vec3::NEG_Y,
+                intensity: Vec3::ONE,
+                inner: 0.3,
+                outer: 0.5,
+            },
+            Light::Directional {
+                direction: Vec3::new(0.0, -1.0, 0.0),
+                irradiance: Vec3::splat(0.5),
+            },
+        ];
+        scene.background = Vec3::splat(0.1);
+        let camera = Camera::look_at(
+            "cam",
+            Vec3::new(0.0, 0.5, 3.0),
+            Vec3::new(0.0, 0.5, 0.0),
+            Vec3::Y,
+            40f32.to_radians(),
+        )
+        .unwrap();
+        Setup {
+            scene,
+            camera,
+            width: 64,
+            height: 48,
+            spp: 16,
+            integrator: kind,
+            max_depth: 6,
+            seed: 7,
+        }
+    }
+
+    #[test]
+    fn xml_describes_camera_film_and_integrator() {
+        let xml = export_xml_string(&setup(IntegratorKind::Path)).unwrap();
+        assert!(xml.contains("<scene version=\"3.0.0\">"));
+        assert!(xml.trim_end().ends_with("</scene>"));
+        assert!(xml.contains("<integrator type=\"path\">"));
+        assert!(xml.contains("<integer name=\"max_depth\" value=\"6\"/>"));
+        assert!(xml.contains("<integer name=\"rr_depth\" value=\"5\"/>"));
+        assert!(xml.contains("<string name=\"fov_axis\" value=\"y\"/>"));
+        assert!(xml.contains("<float name=\"fov\" value=\"40"));
+        assert!(xml.contains("<lookat origin=\"0, 0.5, 3\" target=\"0, 0.5, 2\" up=\"0, 1, 0\"/>"));
+        assert!(xml.contains("<integer name=\"sample_count\" value=\"16\"/>"));
+        assert!(xml.contains("<integer name=\"seed\" value=\"7\"/>"));
+        assert!(xml.contains("<integer name=\"width\" value=\"64\"/>"));
+        assert!(xml.contains("<integer name=\"height\" value=\"48\"/>"));
+        assert!(xml.contains("<rfilter type=\"box\"/>"));
+        assert!(xml.contains("<string name=\"component_format\" value=\"float32\"/>"));
+        let whitted = export_xml_string(&setup(IntegratorKind::Whitted)).unwrap();
+        assert!(whitted.contains("<integrator type=\"snell_whitted\">"));
+        assert!(whitted.contains("scripts/mitsuba_render.py"));
+    }
+
+    #[test]
+    fn xml_materials_shapes_and_lights() {
+        let xml = export_xml_string(&setup(IntegratorKind::Path)).unwrap();
+        // Double-sided diffuse is wrapped, single-sided mirror is not.
+        assert!(
+            xml.contains("<bsdf type=\"twosided\" id=\"mat_0\">\n        <bsdf type=\"diffuse\">")
+        );
+        assert!(xml.contains("<bsdf type=\"conductor\" id=\"mat_1\">"));
+        assert!(xml.contains("<string name=\"material\" value=\"none\"/>"));
+        assert!(xml.contains("<rgb name=\"specular_reflectance\" value=\"0.9, 0.9, 0.9\"/>"));
+        assert!(xml.contains("<bsdf type=\"dielectric\" id=\"mat_2\">"));
+        assert!(xml.contains("<float name=\"int_ior\" value=\"1.5\"/>"));
+        assert!(xml.contains("<float name=\"ext_ior\" value=\"1.0\"/>"));
+        // Albedo above 1 is clamped (Mitsuba refuses it) and says so.
+        assert!(xml.contains("clamped"));
+        assert!(xml.contains("<bsdf type=\"diffuse\" id=\"mat_3\">"));
+        // Meshes: normals → interpolated, none → face normals; the lamp emits.
+        assert!(xml.contains("meshes/mesh_0.ply"));
+        assert!(xml.contains("<boolean name=\"face_normals\" value=\"false\"/>"));
+        assert!(xml.contains("<boolean name=\"face_normals\" value=\"true\"/>"));
+        assert_eq!(xml.matches("<emitter type=\"area\">").count(), 1);
+        assert!(xml.contains("<rgb name=\"radiance\" value=\"10, 9, 8\"/>"));
+        assert_eq!(xml.matches("<shape type=\"sphere\">").count(), 2);
+        assert!(xml.contains("<float name=\"radius\" value=\"0.25\"/>"));
+        assert!(xml.contains("<point name=\"center\" x=\"0.3\" y=\"0.25\" z=\"0\"/>"));
+        // Lights.
+        assert!(xml.contains("<emitter type=\"point\">"));
+        assert!(xml.contains("<rgb name=\"intensity\" value=\"2, 2, 2\"/>"));
+        assert!(xml.contains("<emitter type=\"spot\">"));
+        assert!(xml.contains("name=\"cutoff_angle\" value=\"28.64"));
+        assert!(xml.contains("name=\"beam_width\" value=\"17.18"));
+        assert!(xml.contains("<emitter type=\"directional\">"));
+        assert!(xml.contains("<vector name=\"direction\" x=\"0\" y=\"-1\" z=\"0\"/>"));
+        assert!(xml.contains("<emitter type=\"constant\">"));
+        // User names cannot break comments.
+        assert!(!xml.contains("white -- wall"));
+        // Balanced elements.
+        for tag in ["shape", "bsdf", "emitter", "sensor", "film", "sampler"] {
+            let opened = xml.matches(&format!("<{tag} ")).count();
+            let closed = xml.matches(&format!("</{tag}>")).count();
+            let empty = xml
+                .lines()
+                .filter(|l| l.trim_start().starts_with(&format!("<{tag} ")) && l.ends_with("/>"))
+                .count();
+            assert_eq!(opened, closed + empty, "{tag}");
+        }
+    }
+
+    #[test]
+    fn ply_layout() {
+        let s = setup(IntegratorKind::Path);
+        let with = ply_bytes(&s.scene.meshes[0]).unwrap();
+        let header_end = with.windows(11).position(|w| w == b"end_header\n").unwrap() + 11;
+        let header = std::str::from_utf8(&with[..header_end]).unwrap();
+        assert!(header.starts_with("ply\nformat binary_little_endian 1.0\n"));
+        assert!(header.contains("element vertex 3\n"));
+        assert!(header.contains("property float nx\n"));
+        assert!(header.contains("property float u\n"));
+        assert!(header.contains("element face 1\nproperty list uchar int vertex_indices\n"));
+        assert_eq!(with.len() - header_end, 3 * 8 * 4 + 1 + 12);
+        // First vertex x, then the face record.
+        let x = f32::from_le_bytes(with[header_end..header_end + 4].try_into().unwrap());
+        assert_eq!(x, -1.0);
+        let face = &with[with.len() - 13..];
+        assert_eq!(face[0], 3);
+        assert_eq!(i32::from_le_bytes(face[9..13].try_into().unwrap()), 2);
+
+        let without = ply_bytes(&s.scene.meshes[1]).unwrap();
+        let text = String::from_utf8_lossy(&without);
+        assert!(!text.contains("property float nx"));
+        assert!(!text.contains("property float u"));
+    }
+
+    #[test]
+    fn export_writes_scene_and_meshes() {
+        let dir = std::env::temp_dir().join(format!("snell-mi-export-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        export(&setup(IntegratorKind::Path), &dir).unwrap();
+        assert!(dir.join("scene.xml").is_file());
+        assert!(dir.join("meshes/mesh_0.ply").is_file());
+        assert!(dir.join("meshes/mesh_1.ply").is_file());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn bad_values_are_errors() {
+        let mut s = setup(IntegratorKind::Path);
+        s.scene.meshes[0].positions[0].x = f32::NAN;
+        assert!(export_xml_string(&s).is_err());
+        let mut s = setup(IntegratorKind::Path);
+        s.scene.meshes[0].indices[0][1] = 99;
+        assert!(ply_bytes(&s.scene.meshes[0]).is_err());
+        let mut s = setup(IntegratorKind::Path);
+        s.scene.spheres[0].material = 42;
+        assert!(export_xml_string(&s).is_err());
+    }
+}

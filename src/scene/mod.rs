@@ -47,7 +47,8 @@ pub struct Mesh {
     pub positions: Vec<Vec3>,
     /// Per-vertex shading normals (unit length), or empty: then the geometric normal shades.
     pub normals: Vec<Vec3>,
-    /// Per-vertex texture coordinates, or empty.
+    /// Per-vertex texture coordinates, or empty; v runs down the image (glTF's convention; the
+    /// OBJ loader flips OBJ's v).
     pub uvs: Vec<Vec2>,
     /// Counter-clockwise triangles (front face by the right-hand rule).
     pub indices: Vec<[u32; 3]>,
@@ -80,8 +81,8 @@ pub enum Bsdf {
 pub struct Material {
     pub name: String,
     pub bsdf: Bsdf,
-    /// Emitted radiance [W/(m²·sr)], black if none. Emits from the front side only,
-    /// unless `double_sided`.
+    /// Emitted radiance [W/(m²·sr)], black if none. Emits from the front side only (the side
+    /// the winding's normal points to), as Mitsuba's `area` emitter.
     pub emission: Vec3,
     /// Whether the back face shades like the front (glTF `doubleSided`; OBJ: always).
     pub double_sided: bool,

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The project's test command (README): `bash scripts/test.sh [extra cargo test arguments]`.
+#
+# Makes sure Mitsuba 3 is available for the agreement tests (tests/mitsuba.rs) in a virtual
+# environment `.venv` at the repository root, then runs the whole test suite. The first run
+# installs the pinned Mitsuba from PyPI; later runs only check the installed version.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+MITSUBA_VERSION=3.9.1
+VENV=.venv
+PY="$VENV/bin/python"
+
+have_mitsuba() {
+    "$PY" - "$MITSUBA_VERSION" <<'PYEOF' 2>/dev/null
+import sys
+import mitsuba, numpy
+sys.exit(0 if mitsuba.__version__ == sys.argv[1] else 1)
+PYEOF
+}
+
+if ! have_mitsuba; then
+    echo "test.sh: installing mitsuba==$MITSUBA_VERSION and numpy into $VENV" >&2
+    if [ ! -x "$PY" ]; then
+        python3 -m venv "$VENV" || {
+            echo "test.sh: 'python3 -m venv' failed (Debian: apt-get install python3-venv)" >&2
+            exit 1
+        }
+    fi
+    "$PY" -m pip install --quiet --disable-pip-version-check "mitsuba==$MITSUBA_VERSION" numpy || {
+        echo "test.sh: pip install failed; if $VENV is stale, remove it and run again" >&2
+        exit 1
+    }
+    have_mitsuba || { echo "test.sh: mitsuba $MITSUBA_VERSION still not importable" >&2; exit 1; }
+fi
+
+# The Mitsuba tests find the interpreter here and fail (never skip) without it.
+SNELL_MITSUBA_PYTHON="$PWD/$PY"
+export SNELL_MITSUBA_PYTHON
+
+# fast-test (Cargo.toml): optimised like release but without fat LTO. The agreement tests render
+# real images with snell and compare them against
+# Mitsuba at a few hundred samples per pixel; an optimised build keeps that to seconds.
+cargo test --profile fast-test "$@"

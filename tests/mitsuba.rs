@@ -1,0 +1,707 @@
+//! Agreement with the real Mitsuba 3, statistically.
+//!
+//! Each test renders a scene with snell and with Mitsuba (through `snell export-mitsuba` and
+//! `scripts/mitsuba_render.py`), each as K independent passes (distinct seeds) of N/K samples
+//! per pixel, and compares the two N-sample means block by block:
+//! - mean brightness within 1 %;
+//! - per 8×8 block (channel-averaged), the difference of the two means in units of its
+//!   standard error, z = (S − M) / √(var S + var M), with each variance estimated from that
+//!   renderer's K passes. Unbiased renderers give z of mean square ≈ 1 (a little above: the
+//!   variances are estimates); a bias anywhere raises the mean of z² or one |z|.
+//!   This is the Z-test of Mitsuba's own render tests, on blocks instead of pixels so that a
+//!   small bias over a region is visible and the variance estimates pool 64 pixels.
+//!
+//! The issue's figures (8×8-block mean relative error, relMSE) are printed for the record.
+//! Mitsuba is required, never skipped: `bash scripts/test.sh` installs it and sets
+//! `SNELL_MITSUBA_PYTHON`. Images, heat maps and the numbers (`summary.txt`) are kept under
+//! `target/tmp/mitsuba/TEST/` (`CARGO_TARGET_TMPDIR`) for inspection.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use glam::{Vec2, Vec3};
+use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
+use snell::render::{IntegratorKind, RenderOptions, Setup};
+use snell::scene::{Bsdf, Camera, Light, Material, Mesh, Scene, Sphere};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const SNELL: &str = env!("CARGO_BIN_EXE_snell");
+
+/// Independent passes per renderer; each pass takes spp / PASSES samples per pixel.
+const PASSES: u32 = 8;
+/// Largest allowed mean of z² over the blocks (≈ 1.2 expected without bias).
+const Z2_MEAN_MAX: f64 = 1.75;
+/// Largest allowed |z| of a single block.
+const Z_MAX: f64 = 6.0;
+/// Largest allowed deviation of the mean brightness ratio from 1.
+const BRIGHTNESS_TOL: f64 = 0.01;
+/// Relative difference of two block means that counts as equal whatever the noise estimate
+/// says (noise-free blocks such as a constant background).
+const BLOCK_REL_FLOOR: f64 = 1e-4;
+
+fn mitsuba_python() -> PathBuf {
+    match std::env::var_os("SNELL_MITSUBA_PYTHON") {
+        Some(p) if !p.is_empty() => PathBuf::from(p),
+        _ => panic!(
+            "SNELL_MITSUBA_PYTHON is not set. These tests compare snell with Mitsuba 3: run \
+             `bash scripts/test.sh`, which installs Mitsuba into .venv and sets it (or point \
+             SNELL_MITSUBA_PYTHON at a Python that can `import mitsuba`)."
+        ),
+    }
+}
+
+fn work_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("mitsuba")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn model(name: &str) -> PathBuf {
+    let p = Path::new(ROOT).join("models").join(name);
+    assert!(p.is_file(), "{} is missing", p.display());
+    p
+}
+
+/// Runs a command to success and returns its stdout; failure shows everything.
+fn run(cmd: &mut Command, what: &str) -> String {
+    let t = Instant::now();
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("{what}: cannot start {:?}: {e}", cmd.get_program()));
+    assert!(
+        out.status.success(),
+        "{what} failed ({}):\n{:?}\nstdout:\n{}\nstderr:\n{}",
+        out.status,
+        cmd,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    eprintln!("  {what}: {:.1} s", t.elapsed().as_secs_f64());
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// A linear RGB image.
+#[derive(Clone)]
+struct Image {
+    w: u32,
+    h: u32,
+    px: Vec<[f32; 3]>,
+}
+
+fn load(path: &Path) -> Image {
+    let (w, h, px) =
+        read_rgb_exr(path).unwrap_or_else(|e| panic!("reading {}: {e}", path.display()));
+    Image { w, h, px }
+}
+
+fn save(img: &Image, path: &Path) {
+    let w = img.w as usize;
+    exr::prelude::write_rgb_file(path, w, img.h as usize, |x, y| {
+        let p = img.px[y * w + x];
+        (p[0], p[1], p[2])
+    })
+    .unwrap();
+}
+
+/// K independent renders of one scene by one renderer.
+struct Passes {
+    images: Vec<Image>,
+}
+
+impl Passes {
+    fn size(&self) -> (u32, u32) {
+        (self.images[0].w, self.images[0].h)
+    }
+
+    fn mean(&self) -> Image {
+        let k = self.images.len() as f64;
+        let first = &self.images[0];
+        let px = (0..first.px.len())
+            .map(|i| {
+                [0, 1, 2].map(|c| {
+                    (self.images.iter().map(|im| im.px[i][c] as f64).sum::<f64>() / k) as f32
+                })
+            })
+            .collect();
+        Image {
+            w: first.w,
+            h: first.h,
+            px,
+        }
+    }
+
+    /// Per 8×8 block (row-major, partial blocks included): the mean over passes of the
+    /// channel-averaged block mean, and the variance of that mean estimated from the passes.
+    fn block_stats(&self) -> Vec<(f64, f64)> {
+        let (w, h) = self.size();
+        let (w, h, b) = (w as usize, h as usize, 8usize);
+        let k = self.images.len() as f64;
+        let mut out = Vec::new();
+        for by in (0..h).step_by(b) {
+            for bx in (0..w).step_by(b) {
+                let per_pass: Vec<f64> = self
+                    .images
+                    .iter()
+                    .map(|im| {
+                        let mut sum = 0.0;
+                        let mut n = 0usize;
+                        for y in by..(by + b).min(h) {
+                            for x in bx..(bx + b).min(w) {
+                                let p = im.px[y * w + x];
+                                sum += (p[0] as f64 + p[1] as f64 + p[2] as f64) / 3.0;
+                                n += 1;
+                            }
+                        }
+                        sum / n as f64
+                    })
+                    .collect();
+                let mean = per_pass.iter().sum::<f64>() / k;
+                let var = per_pass.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (k - 1.0);
+                out.push((mean, var / k));
+            }
+        }
+        out
+    }
+}
+
+/// `flags` without `--spp`: every pass gets `--spp spp/PASSES` and its own seed.
+fn snell_passes(scene: &Path, flags: &[&str], spp: u32, seed0: u64, dir: &Path) -> Passes {
+    let per = (spp / PASSES).max(1).to_string();
+    let images = (0..PASSES as u64)
+        .map(|k| {
+            let seed = seed0 + k;
+            let out = dir.join(format!("snell_{seed}.exr"));
+            run(
+                Command::new(SNELL)
+                    .arg("render")
+                    .arg(scene)
+                    .arg("-o")
+                    .arg(&out)
+                    .args(flags)
+                    .args(["--spp", &per, "--seed", &seed.to_string(), "--quiet"]),
+                &format!("snell render seed {seed}"),
+            );
+            load(&out)
+        })
+        .collect();
+    Passes { images }
+}
+
+fn snell_export(scene: &Path, flags: &[&str], spp: u32, dir: &Path) -> PathBuf {
+    run(
+        Command::new(SNELL)
+            .arg("export-mitsuba")
+            .arg(scene)
+            .arg("-o")
+            .arg(dir)
+            .args(flags)
+            .args(["--spp", &spp.to_string()]),
+        "snell export-mitsuba",
+    );
+    let xml = dir.join("scene.xml");
+    assert!(xml.is_file(), "export wrote no {}", xml.display());
+    xml
+}
+
+/// Mitsuba's PASSES passes of `spp / PASSES` samples in one process (seeds `seed·PASSES + k`).
+fn mitsuba_passes(xml: &Path, spp: u32, seed: u64, defines: &[String], dir: &Path) -> Passes {
+    let pass_dir = dir.join(format!("mitsuba_passes_{seed}"));
+    let mut cmd = Command::new(mitsuba_python());
+    cmd.arg(Path::new(ROOT).join("scripts/mitsuba_render.py"))
+        .arg(xml)
+        .arg(dir.join(format!("mitsuba_{seed}.exr")))
+        .args(["--spp", &spp.to_string()])
+        .args(["--passes", &PASSES.to_string()])
+        .arg("--pass-images")
+        .arg(&pass_dir)
+        .args(["--seed", &seed.to_string()]);
+    for d in defines {
+        cmd.args(["-D", d]);
+    }
+    run(&mut cmd, &format!("mitsuba ({PASSES} passes)"));
+    let images = (0..PASSES)
+        .map(|k| load(&pass_dir.join(format!("pass_{k}.exr"))))
+        .collect();
+    Passes { images }
+}
+
+/// The verdict of one comparison of two renderers' pass sets.
+struct Agreement {
+    /// Metrics of the test mean against the reference mean (the issue's numbers).
+    metrics: Metrics,
+    z2_mean: f64,
+    z_max: f64,
+    /// Pixel position (x, y) of the block with the largest |z|.
+    z_max_at: (u32, u32),
+}
+
+fn agreement(label: &str, dir: &Path, test: &Passes, reference: &Passes) -> Agreement {
+    let (w, h) = test.size();
+    for img in test.images.iter().chain(&reference.images) {
+        assert_eq!((img.w, img.h), (w, h), "{label}: image sizes differ");
+    }
+    let (t, r) = (test.mean(), reference.mean());
+    save(&t, &dir.join("test_mean.exr"));
+    save(&r, &dir.join("reference_mean.exr"));
+    write_heatmap(&t.px, &r.px, w, h, dir.join("heatmap.png")).unwrap();
+    let metrics = compare(&t.px, &r.px, w, h);
+
+    let image_mean =
+        r.px.iter()
+            .map(|p| (p[0] + p[1] + p[2]) as f64 / 3.0)
+            .sum::<f64>()
+            / r.px.len().max(1) as f64;
+    let (st, sr) = (test.block_stats(), reference.block_stats());
+    let blocks_x = w.div_ceil(8);
+    let (mut z2_sum, mut z_max, mut z_max_at) = (0.0f64, 0.0f64, (0, 0));
+    for (i, ((mt, vt), (mr, vr))) in st.iter().zip(&sr).enumerate() {
+        let floor = BLOCK_REL_FLOOR * (mr.abs() + 0.01 * image_mean.abs());
+        let z = (mt - mr) / (vt + vr + floor * floor).sqrt().max(f64::MIN_POSITIVE);
+        z2_sum += z * z;
+        if z.abs() > z_max {
+            z_max = z.abs();
+            z_max_at = ((i as u32 % blocks_x) * 8, (i as u32 / blocks_x) * 8);
+        }
+    }
+    let z2_mean = z2_sum / st.len().max(1) as f64;
+
+    let line = format!(
+        "{label}: {w}×{h}, {PASSES} passes each; brightness {:.4}, block z² mean {z2_mean:.3}, \
+         max |z| {z_max:.2} at ({}, {}); 8×8 block rel. error {:.4}, relMSE {:.5}",
+        metrics.brightness_ratio, z_max_at.0, z_max_at.1, metrics.block_rel_error, metrics.rel_mse
+    );
+    eprintln!("{line}");
+    // Kept beside the images: each test resets its own folder on every run.
+    let _ = std::fs::write(dir.join("summary.txt"), format!("{line}\n"));
+    Agreement {
+        metrics,
+        z2_mean,
+        z_max,
+        z_max_at,
+    }
+}
+
+fn assert_agree(label: &str, a: &Agreement) {
+    let m = &a.metrics;
+    assert_eq!(
+        (m.nonfinite_test, m.nonfinite_ref),
+        (0, 0),
+        "{label}: non-finite pixels"
+    );
+    assert!(
+        (m.brightness_ratio - 1.0).abs() <= BRIGHTNESS_TOL,
+        "{label}: mean brightness ratio {:.4}, off by more than {:.0}%",
+        m.brightness_ratio,
+        BRIGHTNESS_TOL * 100.0
+    );
+    assert!(
+        a.z2_mean <= Z2_MEAN_MAX,
+        "{label}: block z² mean {:.3} > {Z2_MEAN_MAX}: the images differ by more than noise \
+         (see heatmap.png)",
+        a.z2_mean
+    );
+    assert!(
+        a.z_max <= Z_MAX,
+        "{label}: block at pixel {:?} differs by {:.2} standard errors (> {Z_MAX})",
+        a.z_max_at,
+        a.z_max
+    );
+}
+
+/// Renders `scene` with snell and, through `export-mitsuba`, with Mitsuba; asserts agreement.
+fn snell_vs_mitsuba(label: &str, scene: &Path, flags: &[&str], spp: u32) {
+    let _ = mitsuba_python();
+    eprintln!("{label}:");
+    let dir = work_dir(label);
+    let snell = snell_passes(scene, flags, spp, 1, &dir);
+    let xml = snell_export(scene, flags, spp, &dir.join("export"));
+    let mitsuba = mitsuba_passes(&xml, spp, 1, &[], &dir);
+    let a = agreement(label, &dir, &snell, &mitsuba);
+    assert_agree(label, &a);
+}
+
+// Whitted in Mitsuba runs as per-ray Python (scripts/snell_whitted.py, ≈20 k samples/s), so
+// its images stay small; the path tracer runs Mitsuba's native `path`.
+const WHITTED_FLAGS: &[&str] = &[
+    "--width",
+    "64",
+    "--height",
+    "64",
+    "--integrator",
+    "whitted",
+    "--max-depth",
+    "8",
+];
+const WHITTED_SPP: u32 = 64;
+const PATH_FLAGS: &[&str] = &["--width", "128", "--height", "128", "--integrator", "path"];
+const PATH_SPP: u32 = 256;
+
+#[test]
+fn room_point_light_whitted() {
+    snell_vs_mitsuba(
+        "room_whitted",
+        &model("room.gltf"),
+        WHITTED_FLAGS,
+        WHITTED_SPP,
+    );
+}
+
+#[test]
+fn room_point_light_path() {
+    snell_vs_mitsuba("room_path", &model("room.gltf"), PATH_FLAGS, PATH_SPP);
+}
+
+#[test]
+fn room_emissive_path() {
+    // Spheres as smooth meshes (PLY with vertex normals in the export), not analytic.
+    let flags = [PATH_FLAGS, &["--no-auto-spheres"]].concat();
+    snell_vs_mitsuba(
+        "room_emissive_path",
+        &model("room-emissive.gltf"),
+        &flags,
+        PATH_SPP,
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mitsuba's own Cornell box (../shared/scenes/mitsuba-cbox, RGB variant) re-expressed as
+// OBJ + MTL, rendered by snell and compared with Mitsuba rendering the original XML.
+
+fn shared_scenes() -> PathBuf {
+    let dir = std::env::var_os("SNELL_SHARED_SCENES")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(ROOT).join("../shared/scenes"));
+    assert!(
+        dir.join("mitsuba-cbox/cbox-rgb.xml").is_file(),
+        "{} has no mitsuba-cbox/cbox-rgb.xml; set SNELL_SHARED_SCENES to the shared scenes folder",
+        dir.display()
+    );
+    dir
+}
+
+/// The objects of `cbox-rgb.xml`: mesh file, material, and the y offset its `to_world` applies.
+const CBOX_SHAPES: &[(&str, &str, f64)] = &[
+    ("cbox_luminaire", "light", -0.5),
+    ("cbox_floor", "white", 0.0),
+    ("cbox_ceiling", "white", 0.0),
+    ("cbox_back", "white", 0.0),
+    ("cbox_greenwall", "green", 0.0),
+    ("cbox_redwall", "red", 0.0),
+    ("cbox_smallbox", "box", 0.0),
+    ("cbox_largebox", "box", 0.0),
+];
+
+/// The materials of `fragments/bsdfs-rgb.xml` and the area emitter of `cbox-rgb.xml`.
+const CBOX_MTL: &str = "\
+newmtl box\nKd 0.45 0.30 0.90\nillum 1\n\n\
+newmtl white\nKd 0.885809 0.698859 0.666422\nillum 1\n\n\
+newmtl red\nKd 0.570068 0.0430135 0.0443706\nillum 1\n\n\
+newmtl green\nKd 0.105421 0.37798 0.076425\nillum 1\n\n\
+newmtl light\nKd 0.936461 0.740433 0.705267\nKe 18.387 10.9873 2.75357\nillum 1\n";
+
+/// Writes `cbox.obj` + `cbox.mtl` into `dir`: every mesh's vertices and faces, in one file.
+fn write_cbox_obj(shared: &Path, dir: &Path) -> PathBuf {
+    let mut obj =
+        String::from("# Mitsuba's cbox (mitsuba-data scenes/cbox), one OBJ\nmtllib cbox.mtl\n");
+    let mut base = 0usize;
+    for (name, mat, dy) in CBOX_SHAPES {
+        let path = shared.join(format!("mitsuba-cbox/meshes/{name}.obj"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let _ = writeln!(obj, "o {name}\nusemtl {mat}");
+        let mut count = 0usize;
+        for line in text.lines() {
+            let mut it = line.split_whitespace();
+            match it.next() {
+                Some("v") => {
+                    let v: Vec<f64> = it.map(|t| t.parse().unwrap()).collect();
+                    let _ = writeln!(obj, "v {} {} {}", v[0], v[1] + dy, v[2]);
+                    count += 1;
+                }
+                Some("f") => {
+                    // Positions only: the boxes' `vn` equal their face normals.
+                    let idx: Vec<usize> = it
+                        .map(|t| t.split('/').next().unwrap().parse::<usize>().unwrap() + base)
+                        .collect();
+                    let list: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+                    let _ = writeln!(obj, "f {}", list.join(" "));
+                }
+                _ => {}
+            }
+        }
+        base += count;
+    }
+    std::fs::write(dir.join("cbox.mtl"), CBOX_MTL).unwrap();
+    let path = dir.join("cbox.obj");
+    std::fs::write(&path, obj).unwrap();
+    path
+}
+
+#[test]
+fn mitsuba_cbox_as_obj_path() {
+    let _ = mitsuba_python();
+    let label = "cbox_obj_path";
+    eprintln!("{label}:");
+    let shared = shared_scenes();
+    let dir = work_dir(label);
+    let obj = write_cbox_obj(&shared, &dir);
+    let (res, spp, depth) = (128, PATH_SPP, 6);
+    // The camera of fragments/base.xml (square image: its `smaller` fov axis is y).
+    let flags = [
+        "--look-from",
+        "278,273,-800",
+        "--look-at",
+        "278,273,-799",
+        "--fov",
+        "39.3077",
+        "--width",
+        &res.to_string(),
+        "--height",
+        &res.to_string(),
+        "--integrator",
+        "path",
+        "--max-depth",
+        &depth.to_string(),
+    ]
+    .map(String::from);
+    let flags: Vec<&str> = flags.iter().map(|s| s.as_str()).collect();
+
+    let snell = snell_passes(&obj, &flags, spp, 1, &dir);
+    let original = shared.join("mitsuba-cbox/cbox-rgb.xml");
+    let defines = [format!("res={res}"), format!("max_depth={depth}")];
+    let mitsuba = mitsuba_passes(&original, spp, 1, &defines, &dir);
+    let a = agreement(label, &dir, &snell, &mitsuba);
+    assert_agree(label, &a);
+
+    // The export of the re-expressed scene renders in Mitsuba like the original does.
+    let label = "cbox_obj_export";
+    let dir = work_dir(label);
+    let xml = snell_export(&obj, &flags, spp, &dir.join("export"));
+    let exported = mitsuba_passes(&xml, spp, 2, &[], &dir);
+    let a = agreement(label, &dir, &exported, &mitsuba);
+    assert_agree(label, &a);
+}
+
+// ---------------------------------------------------------------------------------------------
+// A scene built in code with every kind of light and material the exporter maps, rendered by
+// the library in-process: spot, directional and point lights, an emissive sphere, a constant
+// background, single- and double-sided diffuse, mirror, tinted glass.
+
+fn quad(name: &str, corner: Vec3, u: Vec3, v: Vec3, material: u32, normals: bool) -> Mesh {
+    let positions = vec![corner, corner + u, corner + u + v, corner + v];
+    let n = u.cross(v).normalize();
+    Mesh {
+        name: name.into(),
+        positions,
+        normals: if normals { vec![n; 4] } else { vec![] },
+        uvs: if normals {
+            vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y]
+        } else {
+            vec![]
+        },
+        indices: vec![[0, 1, 2], [0, 2, 3]],
+        material,
+    }
+}
+
+fn material(name: &str, bsdf: Bsdf, emission: Vec3, double_sided: bool) -> Material {
+    Material {
+        name: name.into(),
+        bsdf,
+        emission,
+        double_sided,
+        notes: vec![],
+    }
+}
+
+fn every_feature_setup(integrator: IntegratorKind, width: u32, height: u32, spp: u32) -> Setup {
+    let diffuse = |r, g, b| Bsdf::Diffuse {
+        albedo: Vec3::new(r, g, b),
+    };
+    let scene = Scene {
+        source: "every-feature (built in tests/mitsuba.rs)".into(),
+        materials: vec![
+            material("floor", diffuse(0.7, 0.7, 0.7), Vec3::ZERO, true),
+            material("one-sided", diffuse(0.2, 0.6, 0.3), Vec3::ZERO, false),
+            material(
+                "mirror",
+                Bsdf::Mirror {
+                    color: Vec3::new(0.9, 0.8, 0.7),
+                },
+                Vec3::ZERO,
+                false,
+            ),
+            material(
+                "glass",
+                Bsdf::Dielectric {
+                    ior: 1.5,
+                    tint: Vec3::new(1.0, 0.9, 0.8),
+                },
+                Vec3::ZERO,
+                true,
+            ),
+            material(
+                "lamp",
+                diffuse(0.5, 0.5, 0.5),
+                Vec3::new(2.0, 1.7, 1.4),
+                false,
+            ),
+        ],
+        meshes: vec![
+            quad(
+                "floor",
+                Vec3::new(-2.0, 0.0, 2.0),
+                Vec3::new(4.0, 0.0, 0.0),
+                Vec3::new(0.0, 0.0, -4.0),
+                0,
+                true,
+            ),
+            // Faces the camera: lit on its front.
+            quad(
+                "back wall",
+                Vec3::new(-2.0, 0.0, -1.5),
+                Vec3::new(4.0, 0.0, 0.0),
+                Vec3::new(0.0, 2.5, 0.0),
+                1,
+                false,
+            ),
+            // Faces away from the camera: its back is black in both renderers.
+            quad(
+                "panel",
+                Vec3::new(0.9, 0.0, 0.2),
+                Vec3::new(0.0, 1.0, 0.0),
+                Vec3::new(0.6, 0.0, -0.6),
+                1,
+                false,
+            ),
+        ],
+        spheres: vec![
+            Sphere {
+                name: "mirror ball".into(),
+                center: Vec3::new(-0.7, 0.45, -0.3),
+                radius: 0.45,
+                material: 2,
+            },
+            Sphere {
+                name: "glass ball".into(),
+                center: Vec3::new(0.2, 0.4, 0.4),
+                radius: 0.4,
+                material: 3,
+            },
+            Sphere {
+                name: "lamp".into(),
+                center: Vec3::new(-1.2, 1.8, 0.2),
+                radius: 0.3,
+                material: 4,
+            },
+        ],
+        lights: vec![
+            Light::Point {
+                position: Vec3::new(0.5, 2.0, 1.0),
+                intensity: Vec3::new(1.5, 1.5, 1.2),
+            },
+            Light::Spot {
+                position: Vec3::new(0.3, 2.2, -0.6),
+                direction: Vec3::new(0.0, -1.0, 0.2).normalize(),
+                intensity: Vec3::new(4.0, 3.0, 2.0),
+                inner: 0.25,
+                outer: 0.45,
+            },
+            Light::Directional {
+                direction: Vec3::new(0.4, -1.0, -0.3).normalize(),
+                irradiance: Vec3::new(0.3, 0.35, 0.4),
+            },
+        ],
+        background: Vec3::new(0.05, 0.06, 0.08),
+        ..Default::default()
+    };
+    let camera = Camera::look_at(
+        "cam",
+        Vec3::new(0.3, 1.2, 4.0),
+        Vec3::new(0.0, 0.6, 0.0),
+        Vec3::Y,
+        45f32.to_radians(),
+    )
+    .unwrap();
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator,
+        max_depth: integrator.default_max_depth(),
+        seed: 0,
+    }
+}
+
+/// Renders with the library, PASSES times with seeds `seed0 + k` at spp / PASSES each.
+fn snell_passes_in_process(setup: &Setup, seed0: u64, dir: &Path) -> Passes {
+    let images = (0..PASSES as u64)
+        .map(|k| {
+            let mut s = setup.clone();
+            s.seed = seed0 + k;
+            s.spp = (setup.spp / PASSES).max(1);
+            let (film, _) = snell::render::render(&s, &RenderOptions::default()).unwrap();
+            let img = Image {
+                w: film.width(),
+                h: film.height(),
+                px: film.beauty.iter().map(|p| [p[0], p[1], p[2]]).collect(),
+            };
+            save(&img, &dir.join(format!("snell_{}.exr", s.seed)));
+            img
+        })
+        .collect();
+    Passes { images }
+}
+
+fn every_feature(label: &str, setup: Setup) {
+    let _ = mitsuba_python();
+    eprintln!("{label}:");
+    let dir = work_dir(label);
+    let snell = snell_passes_in_process(&setup, 1, &dir);
+    let export = dir.join("export");
+    snell::export::mitsuba::export(&setup, &export).unwrap();
+    let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+    let a = agreement(label, &dir, &snell, &mitsuba);
+    assert_agree(label, &a);
+}
+
+#[test]
+fn every_feature_whitted() {
+    every_feature(
+        "every_feature_whitted",
+        every_feature_setup(IntegratorKind::Whitted, 64, 48, WHITTED_SPP),
+    );
+}
+
+#[test]
+fn every_feature_path() {
+    every_feature(
+        "every_feature_path",
+        every_feature_setup(IntegratorKind::Path, 128, 96, PATH_SPP),
+    );
+}
+
+/// Not a check: the block statistics of snell against itself (pure noise), to calibrate
+/// Z2_MEAN_MAX and Z_MAX. `cargo test --release --test mitsuba calibrate -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn calibrate_noise_only() {
+    for (kind, w, h, spp) in [
+        (IntegratorKind::Whitted, 64, 48, WHITTED_SPP),
+        (IntegratorKind::Path, 128, 96, PATH_SPP),
+    ] {
+        let setup = every_feature_setup(kind, w, h, spp);
+        let dir = work_dir(&format!("calibrate_{kind:?}"));
+        for trial in 0..6u64 {
+            let a = snell_passes_in_process(&setup, 1000 * trial + 1, &dir);
+            let b = snell_passes_in_process(&setup, 1000 * trial + 501, &dir);
+            agreement(&format!("calibrate {kind:?} {trial}"), &dir, &a, &b);
+        }
+    }
+}
