@@ -14,12 +14,8 @@ pub enum Error {
         message: String,
     },
     /// A file could not be read or written.
-    #[error("{}: {source}", file.display())]
-    Io {
-        file: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    #[error("{}: {err}", file.display())]
+    Io { file: PathBuf, err: std::io::Error },
     /// A command-line value or combination that cannot be honoured.
     #[error("{0}")]
     Usage(String),
@@ -46,13 +42,18 @@ impl Error {
     pub fn io(file: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {
             file: file.into(),
-            source,
+            err: source,
         }
     }
 
     /// Whether this error is the user's input (exit code 2) rather than an environment failure (1).
+    /// A file that does not exist counts as input: the user named it.
     pub fn is_bad_input(&self) -> bool {
-        matches!(self, Error::BadInput { .. } | Error::Usage(_))
+        match self {
+            Error::BadInput { .. } | Error::Usage(_) => true,
+            Error::Io { err, .. } => err.kind() == std::io::ErrorKind::NotFound,
+            Error::Other(_) => false,
+        }
     }
 }
 
