@@ -240,7 +240,11 @@ fn parse_aovs(s: &str) -> Result<Aovs, String> {
             "normal" => a.normal = true,
             "depth" => a.depth = true,
             "none" => {}
-            _ => return Err(format!("unknown layer '{t}' (expected albedo, normal, depth or none)")),
+            _ => {
+                return Err(format!(
+                    "unknown layer '{t}' (expected albedo, normal, depth or none)"
+                ))
+            }
         }
     }
     Ok(a)
@@ -250,12 +254,16 @@ fn parse_crop(s: &str) -> Result<[u32; 4], String> {
     let v: Result<Vec<u32>, _> = s.split(',').map(|t| t.trim().parse::<u32>()).collect();
     match v.as_deref() {
         Ok([x0, y0, x1, y1]) if x0 < x1 && y0 < y1 => Ok([*x0, *y0, *x1, *y1]),
-        _ => Err(format!("'{s}': expected X0,Y0,X1,Y1 with X0 < X1 and Y0 < Y1")),
+        _ => Err(format!(
+            "'{s}': expected X0,Y0,X1,Y1 with X0 < X1 and Y0 < Y1"
+        )),
     }
 }
 
 fn parse_tile(s: &str) -> Result<(u32, u32), String> {
-    let (i, n) = s.split_once('/').ok_or_else(|| format!("'{s}': expected I/N"))?;
+    let (i, n) = s
+        .split_once('/')
+        .ok_or_else(|| format!("'{s}': expected I/N"))?;
     match (i.trim().parse::<u32>(), n.trim().parse::<u32>()) {
         (Ok(i), Ok(n)) if n > 0 && i < n => Ok((i, n)),
         _ => Err(format!("'{s}': expected I/N with 0 <= I < N")),
@@ -263,7 +271,9 @@ fn parse_tile(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn parse_range(s: &str) -> Result<(u32, u32), String> {
-    let (a, b) = s.split_once("..").ok_or_else(|| format!("'{s}': expected A..B"))?;
+    let (a, b) = s
+        .split_once("..")
+        .ok_or_else(|| format!("'{s}': expected A..B"))?;
     match (a.trim().parse::<u32>(), b.trim().parse::<u32>()) {
         (Ok(a), Ok(b)) if a < b => Ok((a, b)),
         _ => Err(format!("'{s}': expected A..B with A < B")),

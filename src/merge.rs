@@ -24,7 +24,11 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
     let (fw, fh) = (first.full_width, first.full_height);
     for (p, (f, a)) in &films {
         if (f.full_width, f.full_height) != (fw, fh) {
-            return Err(mismatch(p, first_path, format!("image size {}×{} vs {fw}×{fh}", f.full_width, f.full_height)));
+            return Err(mismatch(
+                p,
+                first_path,
+                format!("image size {}×{} vs {fw}×{fh}", f.full_width, f.full_height),
+            ));
         }
         if a != aovs {
             return Err(mismatch(p, first_path, "different layers".into()));
@@ -71,7 +75,10 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
     let y0 = windows.iter().map(|(w, _)| w[1]).min().unwrap_or(0);
     let x1 = windows.iter().map(|(w, _)| w[2]).max().unwrap_or(0);
     let y1 = windows.iter().map(|(w, _)| w[3]).max().unwrap_or(0);
-    let area: u64 = windows.iter().map(|(w, _)| (w[2] - w[0]) as u64 * (w[3] - w[1]) as u64).sum();
+    let area: u64 = windows
+        .iter()
+        .map(|(w, _)| (w[2] - w[0]) as u64 * (w[3] - w[1]) as u64)
+        .sum();
     if area != (x1 - x0) as u64 * (y1 - y0) as u64 {
         return Err(Error::Usage(format!(
             "the parts' windows overlap or leave holes in {x0},{y0},{x1},{y1}"
@@ -103,7 +110,11 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
                     continue;
                 }
                 let avg = |get: &dyn Fn(&Film) -> f32| -> f32 {
-                    (batch.iter().map(|f| get(f) as f64 * f.spp as f64).sum::<f64>() / n) as f32
+                    (batch
+                        .iter()
+                        .map(|f| get(f) as f64 * f.spp as f64)
+                        .sum::<f64>()
+                        / n) as f32
                 };
                 for c in 0..4 {
                     out.beauty[dst][c] = avg(&|f| f.beauty[src][c]);
@@ -119,15 +130,23 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
                         *vc = avg(&|f| f.normal[src][c]);
                     }
                     let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-                    out.normal[dst] = if len > 0.0 { v.map(|c| c / len) } else { [0.0; 3] };
+                    out.normal[dst] = if len > 0.0 {
+                        v.map(|c| c / len)
+                    } else {
+                        [0.0; 3]
+                    };
                 }
                 if aovs.depth {
-                    let hit: Vec<&&Film> = batch.iter().filter(|f| f.depth[src].is_finite()).collect();
+                    let hit: Vec<&&Film> =
+                        batch.iter().filter(|f| f.depth[src].is_finite()).collect();
                     let nh: f64 = hit.iter().map(|f| f.spp as f64).sum();
                     out.depth[dst] = if hit.is_empty() {
                         f32::INFINITY
                     } else {
-                        (hit.iter().map(|f| f.depth[src] as f64 * f.spp as f64).sum::<f64>() / nh) as f32
+                        (hit.iter()
+                            .map(|f| f.depth[src] as f64 * f.spp as f64)
+                            .sum::<f64>()
+                            / nh) as f32
                     };
                 }
             }
@@ -137,5 +156,9 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
 }
 
 fn mismatch(p: &Path, first: &Path, what: String) -> Error {
-    Error::Usage(format!("{} does not fit {}: {what}", p.display(), first.display()))
+    Error::Usage(format!(
+        "{} does not fit {}: {what}",
+        p.display(),
+        first.display()
+    ))
 }

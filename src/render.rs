@@ -178,7 +178,8 @@ pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
     let max_depth = o.max_depth.unwrap_or(o.integrator.default_max_depth());
     if max_depth == 0 && o.integrator == IntegratorKind::Path {
         return Err(Error::Usage(
-            "--max-depth 0: the path tracer needs at least 1 (1 = only directly visible emitters)".into(),
+            "--max-depth 0: the path tracer needs at least 1 (1 = only directly visible emitters)"
+                .into(),
         ));
     }
     if max_depth > 1024 {
@@ -362,7 +363,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut dropped_samples = 0;
     let mut interrupted = false;
     while done < s1 {
-        if done > s0 && opts.interrupt.as_ref().is_some_and(|f| f.load(Ordering::Relaxed)) {
+        if done > s0
+            && opts
+                .interrupt
+                .as_ref()
+                .is_some_and(|f| f.load(Ordering::Relaxed))
+        {
             interrupted = true;
             break;
         }
@@ -443,7 +449,16 @@ struct Accum {
 /// non-finite.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-fn accumulate(setup: &Setup, ctx: &Context, raygen: &RayGen, x: u32, y: u32, a: u32, b: u32, acc: &mut Accum) -> u64 {
+fn accumulate(
+    setup: &Setup,
+    ctx: &Context,
+    raygen: &RayGen,
+    x: u32,
+    y: u32,
+    a: u32,
+    b: u32,
+    acc: &mut Accum,
+) -> u64 {
     let pixel = y as u64 * setup.width as u64 + x as u64;
     let mut dropped = 0;
     for s in a..b {
@@ -469,4 +484,3 @@ fn accumulate(setup: &Setup, ctx: &Context, raygen: &RayGen, x: u32, y: u32, a: 
     }
     dropped
 }
-

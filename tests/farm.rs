@@ -5,8 +5,15 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn snell(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_snell")).args(args).output().expect("run snell");
-    assert!(out.status.success(), "snell {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_snell"))
+        .args(args)
+        .output()
+        .expect("run snell");
+    assert!(
+        out.status.success(),
+        "snell {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 fn dir(name: &str) -> PathBuf {
@@ -59,7 +66,20 @@ fn four_tiles_by_two_sample_batches_merge_to_the_single_render() {
         for r in ["0..4", "4..8"] {
             let p = d.join(format!("tile{i}-{}.exr", r.replace("..", "_")));
             let tile = format!("{i}/4");
-            snell(&[&base[..], &["--tile", &tile, "--sample-range", r, "-o", p.to_str().unwrap()]].concat());
+            snell(
+                &[
+                    &base[..],
+                    &[
+                        "--tile",
+                        &tile,
+                        "--sample-range",
+                        r,
+                        "-o",
+                        p.to_str().unwrap(),
+                    ],
+                ]
+                .concat(),
+            );
             args.push(p.to_str().unwrap().into());
         }
     }
@@ -80,10 +100,40 @@ fn mismatched_parts_are_refused() {
     let d = dir("mismatch");
     let a = d.join("a.exr");
     let b = d.join("b.exr");
-    snell(&["render", SCENE, "--width", "32", "--spp", "2", "--tile", "0/2", "--quiet", "-o", a.to_str().unwrap()]);
-    snell(&["render", SCENE, "--width", "40", "--spp", "2", "--tile", "1/2", "--quiet", "-o", b.to_str().unwrap()]);
+    snell(&[
+        "render",
+        SCENE,
+        "--width",
+        "32",
+        "--spp",
+        "2",
+        "--tile",
+        "0/2",
+        "--quiet",
+        "-o",
+        a.to_str().unwrap(),
+    ]);
+    snell(&[
+        "render",
+        SCENE,
+        "--width",
+        "40",
+        "--spp",
+        "2",
+        "--tile",
+        "1/2",
+        "--quiet",
+        "-o",
+        b.to_str().unwrap(),
+    ]);
     let out = Command::new(env!("CARGO_BIN_EXE_snell"))
-        .args(["merge", a.to_str().unwrap(), b.to_str().unwrap(), "-o", d.join("m.exr").to_str().unwrap()])
+        .args([
+            "merge",
+            a.to_str().unwrap(),
+            b.to_str().unwrap(),
+            "-o",
+            d.join("m.exr").to_str().unwrap(),
+        ])
         .output()
         .unwrap();
     assert!(!out.status.success());

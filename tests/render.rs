@@ -32,10 +32,23 @@ fn quad(c: Vec3, u: Vec3, v: Vec3, material: u32) -> Arc<LocalMesh> {
 
 /// A closed axis-aligned box with outward faces.
 fn cuboid(lo: Vec3, hi: Vec3, material: u32) -> Arc<LocalMesh> {
-    let p = |i: u32| Vec3::new(if i & 1 == 0 { lo.x } else { hi.x }, if i & 2 == 0 { lo.y } else { hi.y }, if i & 4 == 0 { lo.z } else { hi.z });
+    let p = |i: u32| {
+        Vec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        )
+    };
     let positions = (0..8).map(p).collect();
     // Faces as quads (CCW seen from outside).
-    let faces = [[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1], [4, 5, 7, 6]];
+    let faces = [
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+    ];
     let mut indices = vec![];
     for f in faces {
         indices.push([f[0], f[1], f[2]]);
@@ -80,12 +93,41 @@ fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
     let intensity = 10.0;
     let h = 2.0;
     let mut b = SceneBuilder::new("test", &LoadOptions::default());
-    let m = b.add_material(mat("white", Bsdf::Diffuse { albedo: Vec3::splat(rho) }, Vec3::ZERO));
-    b.add_mesh(quad(Vec3::new(-5.0, 0.0, 5.0), Vec3::new(10.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -10.0), m), DMat4::IDENTITY, "floor", SphereHint::Detect);
-    b.add_light(Light::Point { position: Vec3::new(0.0, h, 0.0), intensity: Vec3::splat(intensity) }, DMat4::IDENTITY);
+    let m = b.add_material(mat(
+        "white",
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(rho),
+        },
+        Vec3::ZERO,
+    ));
+    b.add_mesh(
+        quad(
+            Vec3::new(-5.0, 0.0, 5.0),
+            Vec3::new(10.0, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -10.0),
+            m,
+        ),
+        DMat4::IDENTITY,
+        "floor",
+        SphereHint::Detect,
+    );
+    b.add_light(
+        Light::Point {
+            position: Vec3::new(0.0, h, 0.0),
+            intensity: Vec3::splat(intensity),
+        },
+        DMat4::IDENTITY,
+    );
     let scene = b.finish().unwrap();
     let off = scene.world_offset.as_vec3();
-    let cam = Camera::look_at("top", Vec3::new(0.0, 6.0, 0.0) - off, Vec3::ZERO - off, Vec3::Z, 30f32.to_radians()).unwrap();
+    let cam = Camera::look_at(
+        "top",
+        Vec3::new(0.0, 6.0, 0.0) - off,
+        Vec3::ZERO - off,
+        Vec3::Z,
+        30f32.to_radians(),
+    )
+    .unwrap();
     for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
         let mut s = setup(scene.clone(), cam.clone(), 33, 16, kind);
         s.max_depth = 2; // path: direct light only, as the analytic answer
@@ -93,7 +135,8 @@ fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
         assert_eq!(film.nonfinite_count(), 0);
         for (x, y) in [(16u32, 16u32), (4, 16), (16, 28), (30, 3)] {
             // Hit point of the pixel centre ray on the plane.
-            let ray = render::camera_ray(&s.camera, 33, 33, Vec2::new(x as f32 + 0.5, y as f32 + 0.5));
+            let ray =
+                render::camera_ray(&s.camera, 33, 33, Vec2::new(x as f32 + 0.5, y as f32 + 0.5));
             let t = -(ray.o.y + off.y) / ray.d.y;
             let p = ray.o + ray.d * t + off;
             let to_light = Vec3::new(0.0, h, 0.0) - p;
@@ -102,7 +145,10 @@ fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
             let expect = rho / std::f32::consts::PI * intensity * cos / d2;
             let got = pixel(&film, x, y);
             // The pixel integrates a smooth function over its footprint: agree to 1 %.
-            assert!((got.x - expect).abs() < 0.01 * expect, "{kind:?} pixel {x},{y}: {got} vs {expect}");
+            assert!(
+                (got.x - expect).abs() < 0.01 * expect,
+                "{kind:?} pixel {x},{y}: {got} vs {expect}"
+            );
             assert_eq!(got.x, got.y);
         }
     }
@@ -113,17 +159,51 @@ fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
 fn mirror_shows_the_reflected_colour() {
     let le = Vec3::new(1.0, 0.5, 0.25);
     let mut b = SceneBuilder::new("test", &LoadOptions::default());
-    let mirror = b.add_material(mat("mirror", Bsdf::Mirror { color: Vec3::splat(0.8) }, Vec3::ZERO));
+    let mirror = b.add_material(mat(
+        "mirror",
+        Bsdf::Mirror {
+            color: Vec3::splat(0.8),
+        },
+        Vec3::ZERO,
+    ));
     let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, le));
     // Mirror through (0,0,-2), normal (1,0,1)/√2: the camera's −Z rays go to −X.
     let s2 = std::f32::consts::FRAC_1_SQRT_2;
-    b.add_mesh(quad(Vec3::new(-s2, -1.0, -2.0 - s2), Vec3::new(2.0 * s2, 0.0, 2.0 * s2), Vec3::new(0.0, 2.0, 0.0), mirror), DMat4::IDENTITY, "mirror", SphereHint::Detect);
+    b.add_mesh(
+        quad(
+            Vec3::new(-s2, -1.0, -2.0 - s2),
+            Vec3::new(2.0 * s2, 0.0, 2.0 * s2),
+            Vec3::new(0.0, 2.0, 0.0),
+            mirror,
+        ),
+        DMat4::IDENTITY,
+        "mirror",
+        SphereHint::Detect,
+    );
     // Emitter at x = −3 facing +X.
-    b.add_mesh(quad(Vec3::new(-3.0, -5.0, 3.0), Vec3::new(0.0, 0.0, -10.0), Vec3::new(0.0, 10.0, 0.0), light), DMat4::IDENTITY, "light", SphereHint::Detect);
+    b.add_mesh(
+        quad(
+            Vec3::new(-3.0, -5.0, 3.0),
+            Vec3::new(0.0, 0.0, -10.0),
+            Vec3::new(0.0, 10.0, 0.0),
+            light,
+        ),
+        DMat4::IDENTITY,
+        "light",
+        SphereHint::Detect,
+    );
     let scene = b.finish().unwrap();
     let off = scene.world_offset.as_vec3();
-    let cam = Camera::look_at("c", -off, Vec3::new(0.0, 0.0, -1.0) - off, Vec3::Y, 10f32.to_radians()).unwrap();
-    let (film, _) = render::render(&setup(scene, cam, 9, 4, IntegratorKind::Whitted), &quiet()).unwrap();
+    let cam = Camera::look_at(
+        "c",
+        -off,
+        Vec3::new(0.0, 0.0, -1.0) - off,
+        Vec3::Y,
+        10f32.to_radians(),
+    )
+    .unwrap();
+    let (film, _) =
+        render::render(&setup(scene, cam, 9, 4, IntegratorKind::Whitted), &quiet()).unwrap();
     let got = pixel(&film, 4, 4);
     assert!((got - le * 0.8).abs().max_element() < 1e-5, "{got}");
 }
@@ -136,21 +216,58 @@ fn glass_slab_and_sphere_transmit_the_fresnel_fraction() {
     let expect = le * ((1.0 - f) / (1.0 + f));
     for shape in ["slab", "sphere"] {
         let mut b = SceneBuilder::new("test", &LoadOptions::default());
-        let glass = b.add_material(mat("glass", Bsdf::Dielectric { ior: 1.5, tint: Vec3::ONE }, Vec3::ZERO));
+        let glass = b.add_material(mat(
+            "glass",
+            Bsdf::Dielectric {
+                ior: 1.5,
+                tint: Vec3::ONE,
+            },
+            Vec3::ZERO,
+        ));
         let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, le));
         if shape == "slab" {
-            b.add_mesh(cuboid(Vec3::new(-2.0, -2.0, -3.0), Vec3::new(2.0, 2.0, -2.0), glass), DMat4::IDENTITY, "slab", SphereHint::Detect);
+            b.add_mesh(
+                cuboid(
+                    Vec3::new(-2.0, -2.0, -3.0),
+                    Vec3::new(2.0, 2.0, -2.0),
+                    glass,
+                ),
+                DMat4::IDENTITY,
+                "slab",
+                SphereHint::Detect,
+            );
         } else {
             b.add_sphere("ball", DVec3::new(0.0, 0.0, -4.0), 1.0, glass);
         }
         // Emitter plane at z = −10 facing +Z.
-        b.add_mesh(quad(Vec3::new(-50.0, -50.0, -10.0), Vec3::new(100.0, 0.0, 0.0), Vec3::new(0.0, 100.0, 0.0), light), DMat4::IDENTITY, "light", SphereHint::Detect);
+        b.add_mesh(
+            quad(
+                Vec3::new(-50.0, -50.0, -10.0),
+                Vec3::new(100.0, 0.0, 0.0),
+                Vec3::new(0.0, 100.0, 0.0),
+                light,
+            ),
+            DMat4::IDENTITY,
+            "light",
+            SphereHint::Detect,
+        );
         let scene = b.finish().unwrap();
         let off = scene.world_offset.as_vec3();
-        let cam = Camera::look_at("c", -off, Vec3::new(0.0, 0.0, -1.0) - off, Vec3::Y, 0.5f32.to_radians()).unwrap();
-        let (film, _) = render::render(&setup(scene, cam, 5, 4, IntegratorKind::Whitted), &quiet()).unwrap();
+        let cam = Camera::look_at(
+            "c",
+            -off,
+            Vec3::new(0.0, 0.0, -1.0) - off,
+            Vec3::Y,
+            0.5f32.to_radians(),
+        )
+        .unwrap();
+        let (film, _) =
+            render::render(&setup(scene, cam, 5, 4, IntegratorKind::Whitted), &quiet()).unwrap();
         let got = pixel(&film, 2, 2);
-        assert!((got - expect).abs().max_element() < 2e-3 * le.max_element(), "{shape}: {got} vs {expect}");
+        assert!(
+            (got - expect).abs().max_element() < 2e-3 * le.max_element(),
+            "{shape}: {got} vs {expect}"
+        );
     }
 }
 
@@ -158,25 +275,82 @@ fn glass_slab_and_sphere_transmit_the_fresnel_fraction() {
 #[test]
 fn renders_are_bit_identical_for_any_thread_count() {
     let mut b = SceneBuilder::new("test", &LoadOptions::default());
-    let white = b.add_material(mat("white", Bsdf::Diffuse { albedo: Vec3::splat(0.7) }, Vec3::ZERO));
-    let glass = b.add_material(mat("glass", Bsdf::Dielectric { ior: 1.5, tint: Vec3::ONE }, Vec3::ZERO));
-    let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, Vec3::splat(5.0)));
-    b.add_mesh(cuboid(Vec3::new(-2.0, -1.0, -2.0), Vec3::new(2.0, 3.0, 2.0), white), DMat4::IDENTITY, "room", SphereHint::Detect);
-    b.add_mesh(quad(Vec3::new(-0.5, 2.99, 0.5), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.0), light), DMat4::IDENTITY, "lamp", SphereHint::Detect);
+    let white = b.add_material(mat(
+        "white",
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.7),
+        },
+        Vec3::ZERO,
+    ));
+    let glass = b.add_material(mat(
+        "glass",
+        Bsdf::Dielectric {
+            ior: 1.5,
+            tint: Vec3::ONE,
+        },
+        Vec3::ZERO,
+    ));
+    let light = b.add_material(mat(
+        "light",
+        Bsdf::Diffuse { albedo: Vec3::ZERO },
+        Vec3::splat(5.0),
+    ));
+    b.add_mesh(
+        cuboid(Vec3::new(-2.0, -1.0, -2.0), Vec3::new(2.0, 3.0, 2.0), white),
+        DMat4::IDENTITY,
+        "room",
+        SphereHint::Detect,
+    );
+    b.add_mesh(
+        quad(
+            Vec3::new(-0.5, 2.99, 0.5),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -1.0),
+            light,
+        ),
+        DMat4::IDENTITY,
+        "lamp",
+        SphereHint::Detect,
+    );
     b.add_sphere("ball", DVec3::new(0.0, 0.0, 0.0), 0.6, glass);
-    b.add_light(Light::Point { position: Vec3::new(1.0, 2.0, 1.0), intensity: Vec3::splat(1.0) }, DMat4::IDENTITY);
+    b.add_light(
+        Light::Point {
+            position: Vec3::new(1.0, 2.0, 1.0),
+            intensity: Vec3::splat(1.0),
+        },
+        DMat4::IDENTITY,
+    );
     let scene = b.finish().unwrap();
     let off = scene.world_offset.as_vec3();
-    let cam = Camera::look_at("c", Vec3::new(0.0, 1.0, 1.9) - off, Vec3::new(0.0, 0.0, 0.0) - off, Vec3::Y, 70f32.to_radians()).unwrap();
+    let cam = Camera::look_at(
+        "c",
+        Vec3::new(0.0, 1.0, 1.9) - off,
+        Vec3::new(0.0, 0.0, 0.0) - off,
+        Vec3::Y,
+        70f32.to_radians(),
+    )
+    .unwrap();
     for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
         let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
-        let one = RenderOptions { threads: Some(1), ..Default::default() };
-        let two = RenderOptions { threads: Some(2), ..Default::default() };
+        let one = RenderOptions {
+            threads: Some(1),
+            ..Default::default()
+        };
+        let two = RenderOptions {
+            threads: Some(2),
+            ..Default::default()
+        };
         let (a, _) = render::render(&s, &one).unwrap();
         let (b, _) = render::render(&s, &two).unwrap();
         assert_eq!(a.nonfinite_count(), 0);
         assert!(a.mean_rgb()[0] > 0.0);
-        let bits = |f: &snell::film::Film| f.beauty.iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>();
+        let bits = |f: &snell::film::Film| {
+            f.beauty
+                .iter()
+                .flatten()
+                .map(|v| v.to_bits())
+                .collect::<Vec<_>>()
+        };
         assert_eq!(bits(&a), bits(&b), "{kind:?}");
     }
 }

@@ -67,7 +67,13 @@ pub struct TriHit {
 /// Watertight intersection of the ray (`o`, shear of its direction) with triangle `v` in
 /// the open interval (`tmin`, `tmax`).
 #[inline]
-pub fn intersect_watertight(o: Vec3, sh: &RayShear, v: &[Vec3; 3], tmin: f32, tmax: f32) -> Option<TriHit> {
+pub fn intersect_watertight(
+    o: Vec3,
+    sh: &RayShear,
+    v: &[Vec3; 3],
+    tmin: f32,
+    tmax: f32,
+) -> Option<TriHit> {
     let o = Vec3A::from(o);
     let (ax, ay, az) = sh.apply(Vec3A::from(v[0]) - o);
     let (bx, by, bz) = sh.apply(Vec3A::from(v[1]) - o);

@@ -114,17 +114,35 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
     let chan = |name: &str| -> Result<Option<Vec<f32>>> {
         match layer.channel_data.list.iter().find(|c| c.name.eq(name)) {
             None => Ok(None),
-            Some(c) if c.sample_data.len() == n => Ok(Some(c.sample_data.values_as_f32().collect())),
-            Some(_) => Err(Error::bad(path, format!("channel {name}"), "subsampled channel")),
+            Some(c) if c.sample_data.len() == n => {
+                Ok(Some(c.sample_data.values_as_f32().collect()))
+            }
+            Some(_) => Err(Error::bad(
+                path,
+                format!("channel {name}"),
+                "subsampled channel",
+            )),
         }
     };
     let need = |name: &str| -> Result<Vec<f32>> {
-        chan(name)?.ok_or_else(|| Error::bad(path, format!("channel {name}"), "missing (not a snell render?)"))
+        chan(name)?.ok_or_else(|| {
+            Error::bad(
+                path,
+                format!("channel {name}"),
+                "missing (not a snell render?)",
+            )
+        })
     };
     let attr = |name: &str| layer.attributes.other.get(&Text::from(name));
     let spp = match attr(ATTR_SPP) {
         Some(AttributeValue::I32(v)) if *v > 0 => *v as u32,
-        _ => return Err(Error::bad(path, ATTR_SPP, "missing or invalid sample count attribute (not a snell render?)")),
+        _ => {
+            return Err(Error::bad(
+                path,
+                ATTR_SPP,
+                "missing or invalid sample count attribute (not a snell render?)",
+            ))
+        }
     };
     let first_sample = match attr(ATTR_FIRST_SAMPLE) {
         Some(AttributeValue::I32(v)) if *v >= 0 => *v as u32,
@@ -134,12 +152,28 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
         Some(AttributeValue::Text(t)) => t.to_string(),
         _ => format!("{w} {h} 0 0 {w} {h}"),
     };
-    let nums: Vec<u32> = window_text.split_whitespace().filter_map(|t| t.parse().ok()).collect();
+    let nums: Vec<u32> = window_text
+        .split_whitespace()
+        .filter_map(|t| t.parse().ok())
+        .collect();
     let [fw, fh, x0, y0, x1, y1] = nums[..] else {
-        return Err(Error::bad(path, ATTR_WINDOW, format!("cannot read '{window_text}'")));
+        return Err(Error::bad(
+            path,
+            ATTR_WINDOW,
+            format!("cannot read '{window_text}'"),
+        ));
     };
-    if x1 <= x0 || y1 <= y0 || x1 > fw || y1 > fh || ((x1 - x0) as usize, (y1 - y0) as usize) != (w, h) {
-        return Err(Error::bad(path, ATTR_WINDOW, format!("window '{window_text}' does not match the {w}×{h} pixels")));
+    if x1 <= x0
+        || y1 <= y0
+        || x1 > fw
+        || y1 > fh
+        || ((x1 - x0) as usize, (y1 - y0) as usize) != (w, h)
+    {
+        return Err(Error::bad(
+            path,
+            ATTR_WINDOW,
+            format!("window '{window_text}' does not match the {w}×{h} pixels"),
+        ));
     }
     let (r, g, b, a) = (need("R")?, need("G")?, need("B")?, need("A")?);
     let mut film = Film::new(fw, fh, [x0, y0, x1, y1]);
@@ -152,7 +186,11 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
         match (chan(names[0])?, chan(names[1])?, chan(names[2])?) {
             (Some(x), Some(y), Some(z)) => Ok(Some((0..n).map(|i| [x[i], y[i], z[i]]).collect())),
             (None, None, None) => Ok(None),
-            _ => Err(Error::bad(path, format!("layer {}", names[0]), "incomplete layer")),
+            _ => Err(Error::bad(
+                path,
+                format!("layer {}", names[0]),
+                "incomplete layer",
+            )),
         }
     };
     let mut aovs = Aovs {

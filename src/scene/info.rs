@@ -44,13 +44,22 @@ pub fn describe(s: &Scene) -> String {
             c.forward.y,
             c.forward.z,
             c.yfov.to_degrees(),
-            c.aspect.map(|a| format!(", aspect {a:.4}")).unwrap_or_default()
+            c.aspect
+                .map(|a| format!(", aspect {a:.4}"))
+                .unwrap_or_default()
         );
     }
     let _ = writeln!(o, "lights: {}", s.lights.len());
     for (i, l) in s.lights.iter().enumerate() {
         let line = match *l {
-            Light::Point { position, intensity } => format!("point at {} intensity {:?} W/sr", w(position), intensity.to_array()),
+            Light::Point {
+                position,
+                intensity,
+            } => format!(
+                "point at {} intensity {:?} W/sr",
+                w(position),
+                intensity.to_array()
+            ),
             Light::Spot {
                 position,
                 direction,
@@ -67,7 +76,10 @@ pub fn describe(s: &Scene) -> String {
                 inner.to_degrees(),
                 outer.to_degrees()
             ),
-            Light::Directional { direction, irradiance } => format!(
+            Light::Directional {
+                direction,
+                irradiance,
+            } => format!(
                 "directional towards ({:.3}, {:.3}, {:.3}) irradiance {:?} W/m²",
                 direction.x,
                 direction.y,
@@ -85,14 +97,20 @@ pub fn describe(s: &Scene) -> String {
         let kind = match m.bsdf {
             Bsdf::Diffuse { albedo } => format!("diffuse albedo {:?}", albedo.to_array()),
             Bsdf::Mirror { color } => format!("mirror colour {:?}", color.to_array()),
-            Bsdf::Dielectric { ior, tint } => format!("dielectric ior {ior} tint {:?}", tint.to_array()),
+            Bsdf::Dielectric { ior, tint } => {
+                format!("dielectric ior {ior} tint {:?}", tint.to_array())
+            }
         };
         let emit = if m.is_emissive() {
             format!(", emits {:?} W/(m²·sr)", m.emission.to_array())
         } else {
             String::new()
         };
-        let sides = if m.double_sided { "two-sided" } else { "one-sided" };
+        let sides = if m.double_sided {
+            "two-sided"
+        } else {
+            "one-sided"
+        };
         let _ = writeln!(o, "  [{i}] '{}': {kind}{emit}, {sides}", m.name);
         for n in &m.notes {
             let _ = writeln!(o, "       note: {n}");
@@ -112,7 +130,13 @@ pub fn describe(s: &Scene) -> String {
         }
     }
     for m in &s.meshes {
-        let _ = writeln!(o, "mesh '{}': {} triangles, material {}", m.name, m.indices.len(), m.material);
+        let _ = writeln!(
+            o,
+            "mesh '{}': {} triangles, material {}",
+            m.name,
+            m.indices.len(),
+            m.material
+        );
     }
     if !s.warnings.is_empty() {
         let _ = writeln!(o, "warnings:");
