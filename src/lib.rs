@@ -3,6 +3,9 @@
 //! Data flows one way: [`scene`] loaders → the plain-data scene IR → [`accel`] (one obvhs BVH
 //! over triangles and spheres) → [`integrator`] (Whitted, path) → [`film`] → [`output`].
 
+// `!(x > 0.0)` is deliberate throughout: it is also true for NaN, which must be rejected too.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod accel;
 pub mod compare;
 pub mod error;

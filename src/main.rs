@@ -1,5 +1,8 @@
 //! The `snell` command line: render, info, export-mitsuba, compare.
 
+// `!(x > 0.0)` is deliberate throughout: it is also true for NaN, which must be rejected too.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};

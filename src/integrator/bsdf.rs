@@ -50,11 +50,16 @@ pub fn keep_side(w: Vec3, ng: Vec3, above: bool) -> Vec3 {
     }
 }
 
+/// A reflected branch: direction and Fresnel weight.
+pub type Branch = (Vec3, f32);
+/// A transmitted branch: direction, 1 − F, and the radiance scale (n₁/n₂)².
+pub type Transmission = (Vec3, f32, f32);
+
 /// The two delta branches of a smooth dielectric: (reflected dir, F) and
 /// (transmitted dir, 1 − F, radiance scale) — `None` for transmission under total internal
 /// reflection. `ior` is the material's index; the ray is inside when `!front`.
 #[inline]
-pub fn dielectric_branches(f: &Frame, ior: f32) -> ((Vec3, f32), Option<(Vec3, f32, f32)>) {
+pub fn dielectric_branches(f: &Frame, ior: f32) -> (Branch, Option<Transmission>) {
     // When inside, the normal is already flipped towards the ray (Frame) and the indices swap.
     let (n1, n2) = if f.front { (1.0, ior) } else { (ior, 1.0) };
     let eta = n1 / n2;
