@@ -32,6 +32,30 @@ fn count_ray() {
     RAYS.with(|c| c.set(c.get() + 1));
 }
 
+/// The obvhs ray for `ray`, with the exact reciprocal direction. obvhs's own constructor
+/// clamps components below f32::EPSILON to ±1/EPSILON, which gives rays with tiny direction
+/// components (e.g. aimed at a vertex at cos(π/2) ≈ 6e-17) wrong slab distances, so they
+/// miss the boxes of the triangles they hit (measured: 271 escapes in 63 k rays from inside a
+/// closed 48×24 UV sphere). Zero components get ±f32::MAX, which keeps 0·inv finite.
+#[inline]
+fn bvh_ray(ray: &Ray) -> obvhs::ray::Ray {
+    let inv = |d: f32| {
+        let i = 1.0 / d;
+        if i.is_finite() {
+            i
+        } else {
+            f32::MAX.copysign(d)
+        }
+    };
+    obvhs::ray::Ray {
+        origin: ray.o.into(),
+        direction: ray.d.into(),
+        inv_direction: Vec3A::new(inv(ray.d.x), inv(ray.d.y), inv(ray.d.z)),
+        tmin: 0.0,
+        tmax: ray.tmax,
+    }
+}
+
 /// A ray with unit direction `d`, valid for t in (0, `tmax`).
 #[derive(Clone, Copy, Debug)]
 pub struct Ray {
@@ -138,14 +162,17 @@ impl<'s> Accel<'s> {
             .iter()
             .zip(&prims)
             .map(|(d, p)| {
-                if p.mesh == PrimRef::SPHERE {
-                    let r = Vec3A::splat(d[1].x);
-                    Aabb::new(Vec3A::from(d[0]) - r, Vec3A::from(d[0]) + r)
+                let (lo, hi) = if p.mesh == PrimRef::SPHERE {
+                    let r = Vec3::splat(d[1].x);
+                    (d[0] - r, d[0] + r)
                 } else {
-                    let lo = d[0].min(d[1]).min(d[2]);
-                    let hi = d[0].max(d[1]).max(d[2]);
-                    Aabb::new(lo.into(), hi.into())
-                }
+                    (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
+                };
+                // The slab test rounds too: a ray through a vertex or edge can graze the box
+                // of the triangle it hits and miss it. Pad each box by a few ulps of its
+                // coordinates (as Ize 2013 pads the slab distances).
+                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON);
+                Aabb::new((lo - pad).into(), (hi + pad).into())
             })
             .collect();
         let mut core = Duration::default();
@@ -206,7 +233,7 @@ impl<'s> Accel<'s> {
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        let r = bvh_ray(ray);
         let mut rh = RayHit::none();
         if !self.bvh.ray_traverse(r, &mut rh, |r, slot| {
             self.test_slot(slot, ray.o, ray.d, &sh, r.tmax)
@@ -220,7 +247,7 @@ impl<'s> Accel<'s> {
     pub fn occluded(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        let r = bvh_ray(ray);
         !self
             .bvh
             .ray_traverse_miss(r, |r, slot| self.test_slot(slot, ray.o, ray.d, &sh, r.tmax))
