@@ -45,6 +45,8 @@ enum Cmd {
     Compare(CompareArgs),
     /// Assemble tiles and sample batches rendered separately into one EXR.
     Merge(MergeArgs),
+    /// Measure speed against accuracy (snell and Mitsuba 3), traversal, BVH build, memory.
+    Bench(BenchArgs),
 }
 
 #[derive(Copy, Clone, ValueEnum, PartialEq, Eq)]
@@ -168,6 +170,37 @@ struct ExportArgs {
     /// Output directory (scene.xml + meshes/).
     #[arg(short, long)]
     output: PathBuf,
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// Small images and fewer rungs: a few minutes.
+    #[arg(long)]
+    quick: bool,
+    /// Output directory (CSV, charts, summary, cached references).
+    #[arg(long, default_value = "bench-out")]
+    out: PathBuf,
+    /// Python with mitsuba + numpy (default: $SNELL_MITSUBA_PYTHON, .venv/bin/python, python3).
+    #[arg(long)]
+    mitsuba_python: Option<PathBuf>,
+    /// Chart snell alone.
+    #[arg(long)]
+    no_mitsuba: bool,
+    /// Re-render the cached high-spp references.
+    #[arg(long)]
+    regen: bool,
+    /// Repetitions of every timing (the median is reported).
+    #[arg(long)]
+    runs: Option<u32>,
+    /// Worker threads for snell.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Only these sections: render, traversal, scaling (comma-separated).
+    #[arg(long)]
+    only: Option<String>,
+    /// Another snell build (e.g. target-cpu=native) whose speed to compare.
+    #[arg(long)]
+    native_exe: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -533,6 +566,21 @@ fn main() -> ExitCode {
         Some(Cmd::ExportMitsuba(a)) => cmd_export(a).map(|_| ExitCode::SUCCESS),
         Some(Cmd::Compare(a)) => cmd_compare(a),
         Some(Cmd::Merge(a)) => cmd_merge(a).map(|_| ExitCode::SUCCESS),
+        Some(Cmd::Bench(a)) => {
+            let opts = snell::bench::BenchOptions {
+                quick: a.quick,
+                out: a.out.clone(),
+                mitsuba_python: a.mitsuba_python.clone(),
+                no_mitsuba: a.no_mitsuba,
+                regen: a.regen,
+                runs: a.runs,
+                threads: a.threads,
+                only: a.only.clone(),
+                native_exe: a.native_exe.clone(),
+                ..Default::default()
+            };
+            snell::bench::run(&opts).map(|_| ExitCode::SUCCESS).map_err(Into::into)
+        }
     };
     match result {
         Ok(code) => code,

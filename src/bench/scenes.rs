@@ -1,0 +1,191 @@
+//! The benchmark scenes, made in code: the two built-in rooms (embedded, so the bench needs no
+//! files) and a displaced sphere of any triangle count for the heavy-mesh and scaling runs.
+
+use std::sync::Arc;
+
+use glam::{DMat4, DVec3, Vec3};
+
+use crate::scene::builder::{LocalMesh, SphereHint};
+use crate::scene::{self, Bsdf, Light, LoadOptions, Material, Scene, SceneBuilder};
+use crate::Result;
+
+const ROOM_GLTF: &[u8] = include_bytes!("../../models/room.gltf");
+const ROOM_BIN: &[u8] = include_bytes!("../../models/room.bin");
+const EMISSIVE_GLTF: &[u8] = include_bytes!("../../models/room-emissive.gltf");
+const EMISSIVE_BIN: &[u8] = include_bytes!("../../models/room-emissive.bin");
+
+/// The default room (models/room.gltf): point light, mirror and glass spheres.
+pub fn room() -> Result<Scene> {
+    scene::gltf::load_from_memory(
+        "built-in room.gltf",
+        ROOM_GLTF,
+        &|uri| (uri == "room.bin").then(|| ROOM_BIN.to_vec()),
+        &LoadOptions::default(),
+    )
+}
+
+/// The room lit only by an emissive ceiling quad (models/room-emissive.gltf).
+pub fn room_emissive() -> Result<Scene> {
+    scene::gltf::load_from_memory(
+        "built-in room-emissive.gltf",
+        EMISSIVE_GLTF,
+        &|uri| (uri == "room-emissive.bin").then(|| EMISSIVE_BIN.to_vec()),
+        &LoadOptions::default(),
+    )
+}
+
+/// Rings of the UV sphere whose triangle count is closest to `n` (segments = 2·rings,
+/// triangles = 4·rings·(rings − 1)).
+pub fn rings_for(n: usize) -> u32 {
+    let r = (1.0 + (1.0 + n as f64).sqrt()) / 2.0;
+    (r.round() as u32).max(3)
+}
+
+/// Radial displacement of the unit direction `n`: a few octaves of smooth waves, independent
+/// of the tessellation so every size of the scaling series shows the same surface.
+fn displacement(n: DVec3) -> f64 {
+    let w =
+        |f: f64, p: DVec3| (f * n.x + p.x).sin() * (f * n.y + p.y).sin() * (f * n.z + p.z).sin();
+    0.10 * w(5.0, DVec3::new(0.3, 1.1, 2.0))
+        + 0.04 * w(13.0, DVec3::new(1.7, 0.2, 0.9))
+        + 0.015 * w(37.0, DVec3::new(0.5, 2.3, 1.3))
+        + 0.006 * w(97.0, DVec3::new(2.9, 0.7, 0.1))
+}
+
+/// A displaced UV sphere of about `n` triangles (radius ≈ 1 at the origin) with smooth
+/// area-weighted vertex normals.
+pub fn displaced_sphere(n: usize) -> LocalMesh {
+    let rings = rings_for(n);
+    let (pos, dirs, idx) = scene::spheres::uv_sphere(DVec3::ZERO, 1.0, rings * 2, rings);
+    let positions: Vec<Vec3> = pos
+        .iter()
+        .zip(&dirs)
+        .map(|(_, d)| (*d * (1.0 + displacement(*d))).as_vec3())
+        .collect();
+    let mut acc = vec![Vec3::ZERO; positions.len()];
+    for t in &idx {
+        let [a, b, c] = t.map(|i| positions[i as usize]);
+        let fn_ = (b - a).cross(c - a);
+        for &i in t {
+            acc[i as usize] += fn_;
+        }
+    }
+    // Seam vertices (first and last column of a ring) share a position: share their normals.
+    let row = (rings * 2 + 1) as usize;
+    for j in 0..=rings as usize {
+        let (a, b) = (j * row, j * row + row - 1);
+        let s = acc[a] + acc[b];
+        acc[a] = s;
+        acc[b] = s;
+    }
+    // Pole rows: every vertex of the first and last ring is the pole.
+    for j in [0usize, rings as usize] {
+        let s: Vec3 = acc[j * row..(j + 1) * row].iter().copied().sum();
+        for v in &mut acc[j * row..(j + 1) * row] {
+            *v = s;
+        }
+    }
+    let normals = acc
+        .iter()
+        .zip(&dirs)
+        .map(|(a, d)| a.try_normalize().unwrap_or(d.as_vec3()))
+        .collect();
+    LocalMesh {
+        name: format!("displaced_sphere_{}", idx.len()),
+        positions,
+        normals,
+        uvs: Vec::new(),
+        indices: idx,
+        material: 0,
+    }
+}
+
+/// The heavy-mesh scene: a displaced sphere of about `n` triangles (diffuse), a floor quad,
+/// one point light and a camera that frames the sphere. Kept as a mesh (no sphere detection).
+pub fn mesh_scene(n: usize) -> Result<Scene> {
+    let opts = LoadOptions {
+        auto_spheres: false,
+        ..Default::default()
+    };
+    let mut b = SceneBuilder::new(format!("bench displaced sphere ({n} triangles)"), &opts);
+    let clay = b.add_material(Material {
+        name: "clay".into(),
+        bsdf: Bsdf::Diffuse {
+            albedo: Vec3::new(0.7, 0.55, 0.45),
+        },
+        emission: Vec3::ZERO,
+        double_sided: true,
+        notes: Vec::new(),
+    });
+    let floor = b.add_material(Material {
+        name: "floor".into(),
+        bsdf: Bsdf::Diffuse {
+            albedo: Vec3::splat(0.6),
+        },
+        emission: Vec3::ZERO,
+        double_sided: true,
+        notes: Vec::new(),
+    });
+    let mut m = displaced_sphere(n);
+    m.material = clay;
+    b.add_mesh(Arc::new(m), DMat4::IDENTITY, "sphere", SphereHint::Detect);
+    let y = -1.2f32;
+    let s = 4.0f32;
+    let quad = LocalMesh {
+        name: "floor".into(),
+        positions: vec![
+            Vec3::new(-s, y, -s),
+            Vec3::new(-s, y, s),
+            Vec3::new(s, y, s),
+            Vec3::new(s, y, -s),
+        ],
+        normals: Vec::new(),
+        uvs: Vec::new(),
+        indices: vec![[0, 1, 2], [0, 2, 3]],
+        material: floor,
+    };
+    b.add_mesh(Arc::new(quad), DMat4::IDENTITY, "floor", SphereHint::Detect);
+    b.add_light(
+        Light::Point {
+            position: Vec3::new(2.0, 3.0, 3.0),
+            intensity: Vec3::splat(25.0),
+        },
+        DMat4::IDENTITY,
+    );
+    let eye = DVec3::new(0.0, 0.4, 3.6);
+    // Camera → world: looks down its local −Z with local +Y up.
+    let fwd = (DVec3::new(0.0, -0.1, 0.0) - eye).normalize();
+    let right = fwd.cross(DVec3::Y).normalize();
+    let up = right.cross(fwd);
+    let xf = DMat4::from_cols(
+        right.extend(0.0),
+        up.extend(0.0),
+        (-fwd).extend(0.0),
+        eye.extend(1.0),
+    );
+    b.add_camera("bench", xf, 40f32.to_radians(), Some(1.0));
+    b.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_displaced_sphere_has_the_asked_size_and_unit_normals() {
+        for n in [1_000usize, 10_000, 100_000] {
+            let m = displaced_sphere(n);
+            let got = m.indices.len() as f64;
+            assert!((got / n as f64 - 1.0).abs() < 0.1, "{n}: {got}");
+            assert!(m.normals.iter().all(|v| (v.length() - 1.0).abs() < 1e-3));
+        }
+    }
+
+    #[test]
+    fn the_mesh_scene_stays_a_mesh_and_has_a_camera() {
+        let s = mesh_scene(2_000).unwrap();
+        assert!(s.spheres.is_empty());
+        assert!(s.triangle_count() > 1_800);
+        assert_eq!(s.cameras.len(), 1);
+    }
+}
