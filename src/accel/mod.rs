@@ -5,6 +5,10 @@
 //! material index; the integrator decides what it means. Primitive data is stored in BVH leaf
 //! order, so the callback reads slot `i` directly instead of going through
 //! `primitive_indices` (obvhs passes slots, not original ids).
+//!
+//! CWBVH rather than BVH2: on the emissive room (64², 16 spp, path, depth 8) the whole render
+//! took 831 M instructions with CWBVH and 1151 M with BVH2 (callgrind, same image), and
+//! obvhs's BVH2 nodes cost more memory per triangle.
 
 pub mod sphere;
 pub mod triangle;
