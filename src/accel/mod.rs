@@ -41,10 +41,15 @@ fn count_ray() {
 /// components (e.g. aimed at a vertex at cos(π/2) ≈ 6e-17) wrong slab distances, so they
 /// miss the boxes of the triangles they hit (measured: 271 escapes in 63 k rays from inside a
 /// closed 48×24 UV sphere). Zero components get ±f32::MAX, which keeps 0·inv finite.
+///
+/// The direction is also divided by `t_scale`, so that obvhs distances are world distances
+/// times `t_scale`: obvhs's CWBVH node test clamps the entry distance to an absolute 1e-4,
+/// which would cull every box closer than 1e-4 world units and break scenes a few millimetres
+/// across (measured: the room at scale 1e-4 rendered 63 % off).
 #[inline]
-fn bvh_ray(ray: &Ray) -> obvhs::ray::Ray {
+fn bvh_ray(ray: &Ray, t_scale: f32) -> obvhs::ray::Ray {
     let inv = |d: f32| {
-        let i = 1.0 / d;
+        let i = t_scale / d;
         if i.is_finite() {
             i
         } else {
@@ -53,10 +58,10 @@ fn bvh_ray(ray: &Ray) -> obvhs::ray::Ray {
     };
     obvhs::ray::Ray {
         origin: ray.o.into(),
-        direction: ray.d.into(),
+        direction: (ray.d / t_scale).into(),
         inv_direction: Vec3A::new(inv(ray.d.x), inv(ray.d.y), inv(ray.d.z)),
         tmin: 0.0,
-        tmax: ray.tmax,
+        tmax: ray.tmax * t_scale,
     }
 }
 
@@ -131,6 +136,8 @@ pub struct Accel<'s> {
     prims: Vec<PrimRef>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
+    /// obvhs distance per world distance (a power of two; see `bvh_ray`).
+    t_scale: f32,
     /// Time spent building.
     pub build_time: Duration,
 }
@@ -192,12 +199,16 @@ impl<'s> Accel<'s> {
             .iter()
             .map(|&i| prims[i as usize])
             .collect();
+        // Map the scene's diagonal to about 2^20 obvhs units.
+        let diag = scene.bounds().map_or(1.0, |(lo, hi)| (hi - lo).length()).max(f32::MIN_POSITIVE);
+        let t_scale = 2f32.powi(((1u32 << 20) as f32 / diag).log2().round().clamp(-100.0, 100.0) as i32);
         Accel {
             scene,
             bvh,
             data,
             prims,
             triangle_test: TriangleTest::Watertight,
+            t_scale,
             build_time: start.elapsed(),
         }
     }
@@ -237,24 +248,27 @@ impl<'s> Accel<'s> {
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = bvh_ray(ray);
+        let k = self.t_scale;
+        let r = bvh_ray(ray, k);
         let mut rh = RayHit::none();
+        // Powers of two: the conversions between world and obvhs distances are exact.
         if !self.bvh.ray_traverse(r, &mut rh, |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax)
+            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
         }) {
             return None;
         }
-        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t))
+        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t / k))
     }
 
     /// Whether anything blocks `ray` before its `tmax`.
     pub fn occluded(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = bvh_ray(ray);
-        !self
-            .bvh
-            .ray_traverse_miss(r, |r, slot| self.test_slot(slot, ray.o, ray.d, &sh, r.tmax))
+        let k = self.t_scale;
+        let r = bvh_ray(ray, k);
+        !self.bvh.ray_traverse_miss(r, |r, slot| {
+            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
+        })
     }
 
     /// Reconstructs the full hit record of the closest hit (done once per ray, not per test).
