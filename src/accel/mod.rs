@@ -5,10 +5,6 @@
 //! material index; the integrator decides what it means. Primitive data is stored in BVH leaf
 //! order, so the callback reads slot `i` directly instead of going through
 //! `primitive_indices` (obvhs passes slots, not original ids).
-//!
-//! CWBVH rather than BVH2: on the emissive room (64², 16 spp, path, depth 8) the whole render
-//! took 831 M instructions with CWBVH and 1151 M with BVH2 (callgrind, same image), and
-//! obvhs's BVH2 nodes cost more memory per triangle.
 
 pub mod sphere;
 pub mod triangle;
@@ -34,35 +30,6 @@ pub fn take_ray_count() -> u64 {
 #[inline]
 fn count_ray() {
     RAYS.with(|c| c.set(c.get() + 1));
-}
-
-/// The obvhs ray for `ray`, with the exact reciprocal direction. obvhs's own constructor
-/// clamps components below f32::EPSILON to ±1/EPSILON, which gives rays with tiny direction
-/// components (e.g. aimed at a vertex at cos(π/2) ≈ 6e-17) wrong slab distances, so they
-/// miss the boxes of the triangles they hit (measured: 271 escapes in 63 k rays from inside a
-/// closed 48×24 UV sphere). Zero components get ±f32::MAX, which keeps 0·inv finite.
-///
-/// The direction is also divided by `t_scale`, so that obvhs distances are world distances
-/// times `t_scale`: obvhs's CWBVH node test clamps the entry distance to an absolute 1e-4,
-/// which would cull every box closer than 1e-4 world units and break scenes a few millimetres
-/// across (measured: the room at scale 1e-4 rendered 63 % off).
-#[inline]
-fn bvh_ray(ray: &Ray, t_scale: f32) -> obvhs::ray::Ray {
-    let inv = |d: f32| {
-        let i = t_scale / d;
-        if i.is_finite() {
-            i
-        } else {
-            f32::MAX.copysign(d)
-        }
-    };
-    obvhs::ray::Ray {
-        origin: ray.o.into(),
-        direction: (ray.d / t_scale).into(),
-        inv_direction: Vec3A::new(inv(ray.d.x), inv(ray.d.y), inv(ray.d.z)),
-        tmin: 0.0,
-        tmax: ray.tmax * t_scale,
-    }
 }
 
 /// A ray with unit direction `d`, valid for t in (0, `tmax`).
@@ -136,8 +103,6 @@ pub struct Accel<'s> {
     prims: Vec<PrimRef>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
-    /// obvhs distance per world distance (a power of two; see `bvh_ray`).
-    t_scale: f32,
     /// Time spent building.
     pub build_time: Duration,
 }
@@ -173,17 +138,14 @@ impl<'s> Accel<'s> {
             .iter()
             .zip(&prims)
             .map(|(d, p)| {
-                let (lo, hi) = if p.mesh == PrimRef::SPHERE {
-                    let r = Vec3::splat(d[1].x);
-                    (d[0] - r, d[0] + r)
+                if p.mesh == PrimRef::SPHERE {
+                    let r = Vec3A::splat(d[1].x);
+                    Aabb::new(Vec3A::from(d[0]) - r, Vec3A::from(d[0]) + r)
                 } else {
-                    (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
-                };
-                // The slab test rounds too: a ray through a vertex or edge can graze the box
-                // of the triangle it hits and miss it. Pad each box by a few ulps of its
-                // coordinates (as Ize 2013 pads the slab distances).
-                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON);
-                Aabb::new((lo - pad).into(), (hi + pad).into())
+                    let lo = d[0].min(d[1]).min(d[2]);
+                    let hi = d[0].max(d[1]).max(d[2]);
+                    Aabb::new(lo.into(), hi.into())
+                }
             })
             .collect();
         let mut core = Duration::default();
@@ -199,16 +161,12 @@ impl<'s> Accel<'s> {
             .iter()
             .map(|&i| prims[i as usize])
             .collect();
-        // Map the scene's diagonal to about 2^20 obvhs units.
-        let diag = scene.bounds().map_or(1.0, |(lo, hi)| (hi - lo).length()).max(f32::MIN_POSITIVE);
-        let t_scale = 2f32.powi(((1u32 << 20) as f32 / diag).log2().round().clamp(-100.0, 100.0) as i32);
         Accel {
             scene,
             bvh,
             data,
             prims,
             triangle_test: TriangleTest::Watertight,
-            t_scale,
             build_time: start.elapsed(),
         }
     }
@@ -248,27 +206,24 @@ impl<'s> Accel<'s> {
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let k = self.t_scale;
-        let r = bvh_ray(ray, k);
+        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
         let mut rh = RayHit::none();
-        // Powers of two: the conversions between world and obvhs distances are exact.
         if !self.bvh.ray_traverse(r, &mut rh, |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
+            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax)
         }) {
             return None;
         }
-        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t / k))
+        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t))
     }
 
     /// Whether anything blocks `ray` before its `tmax`.
     pub fn occluded(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let k = self.t_scale;
-        let r = bvh_ray(ray, k);
-        !self.bvh.ray_traverse_miss(r, |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
-        })
+        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        !self
+            .bvh
+            .ray_traverse_miss(r, |r, slot| self.test_slot(slot, ray.o, ray.d, &sh, r.tmax))
     }
 
     /// Reconstructs the full hit record of the closest hit (done once per ray, not per test).
@@ -396,11 +351,7 @@ impl Hit {
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
         let w = target - self.p;
         // From the front, towards the outside, start on the smooth surface (see `p_shading`).
-        let base = if self.front && w.dot(self.ng) > 0.0 {
-            self.p_shading
-        } else {
-            self.p
-        };
+        let base = if self.front && w.dot(self.ng) > 0.0 { self.p_shading } else { self.p };
         let err = self.p_err + (base - self.p).abs() * triangle::gamma(3);
         let o = offset_origin(base, err, self.ng, w, mode);
         let v = target - o;
