@@ -418,11 +418,18 @@ fn malformed_mtl_names_its_file_and_line() {
 }
 
 #[test]
-fn unreadable_file_is_an_io_error() {
+fn missing_and_unreadable_files_name_their_path() {
+    // A missing input is the user's mistake (bad input, exit 2); a path that exists but cannot be
+    // read as a file (here a directory) is an I/O failure (exit 1). Both name the path.
     let dir = temp_dir("missing");
     let e = obj::load(&dir.join("absent.obj"), &LoadOptions::default()).unwrap_err();
-    assert!(!e.is_bad_input());
-    assert!(e.to_string().contains("absent.obj"));
+    assert!(e.is_bad_input(), "{e}");
+    assert!(e.to_string().contains("absent.obj"), "{e}");
+    let not_a_file = dir.join("folder.obj");
+    std::fs::create_dir_all(&not_a_file).unwrap();
+    let e = obj::load(&not_a_file, &LoadOptions::default()).unwrap_err();
+    assert!(!e.is_bad_input(), "{e}");
+    assert!(e.to_string().contains("folder.obj"), "{e}");
 }
 
 #[test]
