@@ -5,6 +5,15 @@
 //! material index; the integrator decides what it means. Primitive data is stored in BVH leaf
 //! order, so the callback reads slot `i` directly instead of going through
 //! `primitive_indices` (obvhs passes slots, not original ids).
+//!
+//! CWBVH rather than BVH2: on the emissive room (64², 16 spp, path, depth 8) the whole render
+//! took 831 M instructions with CWBVH and 1151 M with BVH2 (callgrind, same image), and
+//! obvhs's BVH2 nodes cost more memory per triangle.
+//!
+//! obvhs's traversal is not conservative as it comes, and three things are done about it here
+//! (each found by `tests/stability.rs`): the ray's reciprocal direction is exact and has no −0
+//! component (`bvh_ray`), distances are scaled so that obvhs's absolute node epsilon is
+//! harmless (`t_scale`), and primitive boxes are padded against the rounding of the slab test.
 
 pub mod sphere;
 pub mod triangle;
@@ -30,6 +39,40 @@ pub fn take_ray_count() -> u64 {
 #[inline]
 fn count_ray() {
     RAYS.with(|c| c.set(c.get() + 1));
+}
+
+/// The obvhs ray for `ray`, in obvhs distance units (world distance × `t_scale`).
+///
+/// - The reciprocal direction is exact: obvhs's own constructor clamps components below
+///   f32::EPSILON to ±1/EPSILON, which gives rays with tiny direction components (aimed at a
+///   vertex at cos(π/2) ≈ 6e-17) wrong slab distances, so they missed the boxes of the
+///   triangles they hit. A zero component gets f32::MAX: its products overflow to ±inf where
+///   they should, and where one meets 0·inf (NaN), SSE max/min drop the NaN operand, so the slab
+///   test only gets more permissive.
+/// - −0 components become +0: obvhs picks the ray octant by `d < 0` (false for −0) but the
+///   slab distances by the sign of 1/d (negative for −0), so a ray with a −0 component (the
+///   shadow ray of a sun straight overhead, `-Vec3::Y`) missed every box it started in.
+/// - Only the signs of `direction` are read by the CWBVH traversal, so it stays unscaled;
+///   `inv_direction` carries the scale: t_obvhs = (p − o)·t_scale/d = t·t_scale.
+#[inline]
+fn bvh_ray(ray: &Ray, t_scale: f32) -> obvhs::ray::Ray {
+    // x + 0.0 turns −0 into +0 and leaves every other value unchanged.
+    let d = ray.d + Vec3::ZERO;
+    let inv = |d: f32| {
+        let i = t_scale / d;
+        if i.is_finite() {
+            i
+        } else {
+            f32::MAX.copysign(d)
+        }
+    };
+    obvhs::ray::Ray {
+        origin: ray.o.into(),
+        direction: d.into(),
+        inv_direction: Vec3A::new(inv(d.x), inv(d.y), inv(d.z)),
+        tmin: 0.0,
+        tmax: ray.tmax * t_scale,
+    }
 }
 
 /// A ray with unit direction `d`, valid for t in (0, `tmax`).
@@ -103,6 +146,14 @@ pub struct Accel<'s> {
     prims: Vec<PrimRef>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
+    /// obvhs distance per world distance, a power of two so that conversions are exact.
+    /// obvhs's CWBVH node test clamps the entry distance to an absolute 1e-4
+    /// (`cwbvh::node::EPSILON`), which culled every box ending closer than 1e-4 world units to
+    /// the ray origin and broke scenes a few millimetres across (measured: the room at scale
+    /// 1e-4 rendered 63 % off). Mapping the scene diagonal to 2^40 units makes that epsilon
+    /// 1e-16 of the scene at any scale, and still leaves f32 room for distances 1e26 times the
+    /// scene (larger ones overflow to inf, which the slab test orders correctly).
+    t_scale: f32,
     /// Time spent building.
     pub build_time: Duration,
 }
@@ -134,18 +185,35 @@ impl<'s> Accel<'s> {
             });
             data.push([s.center, Vec3::new(s.radius, 0.0, 0.0), Vec3::ZERO]);
         }
-        let aabbs: Vec<Aabb> = data
+        // The slab test rounds: a ray through a vertex or an edge can graze the box of the
+        // triangle it hits and miss it (measured: 1 escape in 146 k rays from inside an
+        // icosphere), and a flat triangle's box has no thickness at all. Pad each box by ulps of
+        // its own coordinates and of the scene's largest coordinate, which bounds the origin of
+        // every secondary ray (the slab test rounds p − o at the larger of the two).
+        let scene_max = data
             .iter()
             .zip(&prims)
             .map(|(d, p)| {
                 if p.mesh == PrimRef::SPHERE {
-                    let r = Vec3A::splat(d[1].x);
-                    Aabb::new(Vec3A::from(d[0]) - r, Vec3A::from(d[0]) + r)
+                    d[0].abs().max_element() + d[1].x
                 } else {
-                    let lo = d[0].min(d[1]).min(d[2]);
-                    let hi = d[0].max(d[1]).max(d[2]);
-                    Aabb::new(lo.into(), hi.into())
+                    d[0].abs().max(d[1].abs()).max(d[2].abs()).max_element()
                 }
+            })
+            .fold(0.0f32, f32::max);
+        let scene_pad = Vec3::splat(scene_max * (8.0 * f32::EPSILON));
+        let aabbs: Vec<Aabb> = data
+            .iter()
+            .zip(&prims)
+            .map(|(d, p)| {
+                let (lo, hi) = if p.mesh == PrimRef::SPHERE {
+                    let r = Vec3::splat(d[1].x);
+                    (d[0] - r, d[0] + r)
+                } else {
+                    (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
+                };
+                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON) + scene_pad;
+                Aabb::new((lo - pad).into(), (hi + pad).into())
             })
             .collect();
         let mut core = Duration::default();
@@ -161,12 +229,18 @@ impl<'s> Accel<'s> {
             .iter()
             .map(|&i| prims[i as usize])
             .collect();
+        let diag = scene
+            .bounds()
+            .map_or(1.0, |(lo, hi)| (hi - lo).length())
+            .max(f32::MIN_POSITIVE);
+        let t_scale = 2f32.powi((2f32.powi(40) / diag).log2().round().clamp(-100.0, 100.0) as i32);
         Accel {
             scene,
             bvh,
             data,
             prims,
             triangle_test: TriangleTest::Watertight,
+            t_scale,
             build_time: start.elapsed(),
         }
     }
@@ -206,24 +280,25 @@ impl<'s> Accel<'s> {
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        let k = self.t_scale;
         let mut rh = RayHit::none();
-        if !self.bvh.ray_traverse(r, &mut rh, |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax)
+        // k is a power of two: the conversions between world and obvhs distances are exact.
+        if !self.bvh.ray_traverse(bvh_ray(ray, k), &mut rh, |r, slot| {
+            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
         }) {
             return None;
         }
-        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t))
+        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t / k))
     }
 
     /// Whether anything blocks `ray` before its `tmax`.
     pub fn occluded(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
-        !self
-            .bvh
-            .ray_traverse_miss(r, |r, slot| self.test_slot(slot, ray.o, ray.d, &sh, r.tmax))
+        let k = self.t_scale;
+        !self.bvh.ray_traverse_miss(bvh_ray(ray, k), |r, slot| {
+            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
+        })
     }
 
     /// Reconstructs the full hit record of the closest hit (done once per ray, not per test).
