@@ -64,9 +64,15 @@ pub fn dielectric_branches(f: &Frame, ior: f32) -> (Branch, Option<Transmission>
     let (n1, n2) = if f.front { (1.0, ior) } else { (ior, 1.0) };
     let eta = n1 / n2;
     let i = -f.wo;
+    let r = keep_side(reflect(i, f.ns), f.ng, true);
+    if eta == 1.0 {
+        // No interface: straight through, nothing reflected. Taken at face value, a smooth
+        // mesh's shading normal facing away from the ray gives cos_i = 0 and so total
+        // reflection (measured: pixels 0.45 off behind a 16×8 index-1 sphere).
+        return ((r, 0.0), Some((i, 1.0, 1.0)));
+    }
     let cos_i = f.wo.dot(f.ns).max(0.0);
     let fr = fresnel_dielectric(cos_i, eta);
-    let r = keep_side(reflect(i, f.ns), f.ng, true);
     let t = if fr < 1.0 {
         refract(i, f.ns, eta).map(|t| {
             let t = keep_side(t, f.ng, false);
