@@ -14,6 +14,7 @@
 //! (each found by `tests/stability.rs`): the ray's reciprocal direction is exact and has no −0
 //! component (`bvh_ray`), distances are scaled so that obvhs's absolute node epsilon is
 //! harmless (`t_scale`), and primitive boxes are padded against the rounding of the slab test.
+//! Rays spawned at a triangle skip it (`Ray::skip`), which that epsilon used to do by accident.
 
 pub mod sphere;
 pub mod triangle;
@@ -81,15 +82,30 @@ pub struct Ray {
     pub o: Vec3,
     pub d: Vec3,
     pub tmax: f32,
+    /// The BVH slot of a triangle this ray leaves and so never hits ([`Ray::NO_SKIP`]: none).
+    /// Set by [`Hit::spawn`]: a ray leaving a plane cannot hit it again, but near the plane
+    /// the computed t can round to a few 1e-7 even from an origin offset beyond the hit
+    /// point's error bound (a floor in y = 0 has error bound 0 in y, so the offset is one
+    /// ulp of 0). obvhs's absolute node epsilon used to hide this by culling the flat box of
+    /// the triangle left (see `Accel::t_scale`); without it the every-feature Mitsuba
+    /// agreement failed (Whitted block z² 270). pbrt-v4 rejects t below a bound δt of its
+    /// rounding instead, but δt grows with the triangle's extent along the ray and rejected
+    /// true hits: TIR rays in the corner of a 0.2 × 6 glass rod escaped through the adjacent
+    /// face (pixels at 0.73 instead of 1).
+    pub skip: u32,
 }
 
 impl Ray {
+    /// No primitive is skipped.
+    pub const NO_SKIP: u32 = u32::MAX;
+
     /// An unbounded ray.
     pub fn new(o: Vec3, d: Vec3) -> Self {
         Ray {
             o,
             d,
             tmax: f32::INFINITY,
+            skip: Self::NO_SKIP,
         }
     }
 }
@@ -123,6 +139,8 @@ pub struct Hit {
     pub front: bool,
     /// What was hit.
     pub prim: PrimRef,
+    /// The BVH slot of what was hit, for [`Ray::skip`] (only for triangles).
+    slot: u32,
 }
 
 /// A primitive of the scene: triangle `index` of mesh `mesh`, or sphere `index` when
@@ -259,7 +277,11 @@ impl<'s> Accel<'s> {
     }
 
     #[inline]
-    fn test_slot(&self, slot: usize, o: Vec3, d: Vec3, sh: &RayShear, tmax: f32) -> f32 {
+    fn test_slot(&self, slot: usize, ray: &Ray, sh: &RayShear, tmax: f32) -> f32 {
+        if slot as u32 == ray.skip {
+            return f32::INFINITY;
+        }
+        let (o, d) = (ray.o, ray.d);
         let v = &self.data[slot];
         let hit = if self.prims[slot].mesh == PrimRef::SPHERE {
             sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax)
@@ -284,7 +306,7 @@ impl<'s> Accel<'s> {
         let mut rh = RayHit::none();
         // k is a power of two: the conversions between world and obvhs distances are exact.
         if !self.bvh.ray_traverse(bvh_ray(ray, k), &mut rh, |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
+            self.test_slot(slot, ray, &sh, r.tmax / k) * k
         }) {
             return None;
         }
@@ -297,7 +319,7 @@ impl<'s> Accel<'s> {
         let sh = RayShear::new(ray.d);
         let k = self.t_scale;
         !self.bvh.ray_traverse_miss(bvh_ray(ray, k), |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax / k) * k
+            self.test_slot(slot, ray, &sh, r.tmax / k) * k
         })
     }
 
@@ -320,6 +342,8 @@ impl<'s> Accel<'s> {
                 material: s.material,
                 front: ray.d.dot(n) < 0.0,
                 prim: pr,
+                // A ray leaving a sphere may hit it again (refraction into it).
+                slot: Ray::NO_SKIP,
             };
         }
         let mesh = &self.scene.meshes[pr.mesh as usize];
@@ -373,6 +397,7 @@ impl<'s> Accel<'s> {
             material: mesh.material,
             front: ray.d.dot(ng) < 0.0,
             prim: pr,
+            slot: slot as u32,
         }
     }
 }
@@ -417,7 +442,20 @@ impl Hit {
     /// A ray leaving this hit in unit direction `w`.
     #[inline]
     pub fn spawn(&self, w: Vec3, mode: RayOffset) -> Ray {
-        Ray::new(offset_origin(self.p, self.p_err, self.ng, w, mode), w)
+        Ray {
+            skip: self.skip(mode),
+            ..Ray::new(offset_origin(self.p, self.p_err, self.ng, w, mode), w)
+        }
+    }
+
+    /// The slot a ray spawned here skips: the triangle it leaves, except for the textbook
+    /// fixed offset (kept pure for the stability charts).
+    #[inline]
+    fn skip(&self, mode: RayOffset) -> u32 {
+        match mode {
+            RayOffset::ErrorBounds => self.slot,
+            RayOffset::Fixed(_) => Ray::NO_SKIP,
+        }
     }
 
     /// A shadow ray from this hit towards point `target`, stopping short of it by the relative
@@ -440,6 +478,9 @@ impl Hit {
                 o,
                 d,
                 tmax: dist * (1.0 - 1e-4),
+                // The origin is on the side of w (lifted on the front for p_shading), so
+                // this ray cannot cross the plane of the triangle it leaves either.
+                skip: self.skip(mode),
             },
             dist,
         ))

@@ -102,24 +102,6 @@ pub fn intersect_watertight(
     if !(t > tmin && t < tmax) {
         return None;
     }
-    // Only a t conservatively above 0 counts (pbrt-v4's δt bound on the rounding of t): a ray
-    // leaving this triangle from an origin offset by the hit point's error bound is on the far
-    // side of the true plane, but near the plane the computed t can still round to a few 1e-7
-    // (measured: pixels of a TIR light guide at 0.73 instead of 1). obvhs's absolute node
-    // epsilon used to hide that for flat triangles (see `Accel::t_scale`).
-    let max_x = ax.abs().max(bx.abs()).max(cx.abs());
-    let max_y = ay.abs().max(by.abs()).max(cy.abs());
-    let max_z = az.abs().max(bz.abs()).max(cz.abs());
-    let delta_x = gamma(5) * (max_x + max_z);
-    let delta_y = gamma(5) * (max_y + max_z);
-    let delta_z = gamma(3) * max_z;
-    let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
-    let max_e = u.abs().max(vv.abs()).max(w.abs());
-    let delta_t =
-        3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) * inv.abs();
-    if t <= delta_t {
-        return None;
-    }
     Some(TriHit {
         t,
         b: [u * inv, vv * inv, w * inv],
