@@ -205,21 +205,14 @@ impl<'s> Accel<'s> {
         }
         // The slab test rounds: a ray through a vertex or an edge can graze the box of the
         // triangle it hits and miss it (measured: 1 escape in 146 k rays from inside an
-        // icosphere), and a flat triangle's box has no thickness at all. Pad each box by ulps of
-        // its own coordinates and of the scene's largest coordinate, which bounds the origin of
-        // every secondary ray (the slab test rounds p − o at the larger of the two).
-        let scene_max = data
-            .iter()
-            .zip(&prims)
-            .map(|(d, p)| {
-                if p.mesh == PrimRef::SPHERE {
-                    d[0].abs().max_element() + d[1].x
-                } else {
-                    d[0].abs().max(d[1].abs()).max(d[2].abs()).max_element()
-                }
-            })
-            .fold(0.0f32, f32::max);
-        let scene_pad = Vec3::splat(scene_max * (8.0 * f32::EPSILON));
+        // icosphere), and a flat triangle's box has no thickness at all. Pad each box by ulps
+        // of its coordinates (obvhs quantizes child boxes in world coordinates: without this
+        // term 414 of 146 k rays escaped a unit icosphere 1e5 from the origin in raw f32) and
+        // of the scene diagonal, which bounds |p − o| for every ray starting in the scene
+        // (obvhs evaluates (q·extent + p − o)/d with p the node's grid origin).
+        let diag = scene
+            .bounds()
+            .map_or(0.0, |(lo, hi)| (hi - lo).length());
         let aabbs: Vec<Aabb> = data
             .iter()
             .zip(&prims)
@@ -230,7 +223,8 @@ impl<'s> Accel<'s> {
                 } else {
                     (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
                 };
-                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON) + scene_pad;
+                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON)
+                    + Vec3::splat(diag * (8.0 * f32::EPSILON));
                 Aabb::new((lo - pad).into(), (hi + pad).into())
             })
             .collect();
@@ -247,11 +241,12 @@ impl<'s> Accel<'s> {
             .iter()
             .map(|&i| prims[i as usize])
             .collect();
-        let diag = scene
-            .bounds()
-            .map_or(1.0, |(lo, hi)| (hi - lo).length())
-            .max(f32::MIN_POSITIVE);
-        let t_scale = 2f32.powi((2f32.powi(40) / diag).log2().round().clamp(-100.0, 100.0) as i32);
+        let t_scale = 2f32.powi(
+            (2f32.powi(40) / diag.max(f32::MIN_POSITIVE))
+                .log2()
+                .round()
+                .clamp(-100.0, 100.0) as i32,
+        );
         Accel {
             scene,
             bvh,
