@@ -210,9 +210,7 @@ impl<'s> Accel<'s> {
         // term 414 of 146 k rays escaped a unit icosphere 1e5 from the origin in raw f32) and
         // of the scene diagonal, which bounds |p − o| for every ray starting in the scene
         // (obvhs evaluates (q·extent + p − o)/d with p the node's grid origin).
-        let diag = scene
-            .bounds()
-            .map_or(0.0, |(lo, hi)| (hi - lo).length());
+        let diag = scene.bounds().map_or(0.0, |(lo, hi)| (hi - lo).length());
         let aabbs: Vec<Aabb> = data
             .iter()
             .zip(&prims)
@@ -459,7 +457,11 @@ impl Hit {
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
         let w = target - self.p;
         // From the front, towards the outside, start on the smooth surface (see `p_shading`).
-        let base = if self.front && w.dot(self.ng) > 0.0 { self.p_shading } else { self.p };
+        let base = if self.front && w.dot(self.ng) > 0.0 {
+            self.p_shading
+        } else {
+            self.p
+        };
         let err = self.p_err + (base - self.p).abs() * triangle::gamma(3);
         let o = offset_origin(base, err, self.ng, w, mode);
         let v = target - o;
