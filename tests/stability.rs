@@ -17,8 +17,9 @@
 //! 6. degenerate and extreme input renders without NaN, panic or hang;
 //! 7. tessellated spheres converge to the analytic one, which is exact and smaller.
 //!
-//! Images are small (at most 96²) so the whole file runs in well under a minute per case in the
-//! test profile; every test prints its measurements (`cargo test --test stability -- --nocapture`).
+//! Images are small (at most 96²) so that the whole file runs in about 15 s on 2 cores in the
+//! fast-test profile; every test prints its measurements
+//! (`cargo test --profile fast-test --test stability -- --nocapture`).
 
 use std::collections::HashMap;
 use std::path::Path;
