@@ -7,17 +7,20 @@
 //! of neighbouring triangles are evaluated on identical inputs, and falls back to f64 when an
 //! edge function rounds to exactly zero.
 
-use glam::{DVec3, Vec3, Vec3A};
+use glam::{DVec3, Vec3};
 
-/// Per-ray constants of the watertight test: the shear that maps the ray to the +z axis,
-/// written as three row vectors so that every vertex is transformed with dot products instead
-/// of data-dependent component lookups (the zero entries are exact, so the rounding is the
-/// same as Woop's component form, and consistent for every triangle sharing an edge).
+/// Per-ray constants of the watertight test (Woop et al.): the axis permutation that makes
+/// the direction's largest component z (with x, y swapped when it is negative, preserving the
+/// winding), and the shear that maps the ray onto the +z axis.
+///
+/// The shear is applied per vertex as `a[kx] − sx·a[kz]` with scalar arithmetic on the
+/// permuted components. This is the same rounding as three dot products with the row vectors
+/// `e_kx − sx·e_kz` (the zero terms are exact), but 41 instead of 66 instructions per
+/// triangle here: SSE2 has no horizontal dot product.
 #[derive(Clone, Copy, Debug)]
 pub struct RayShear {
-    rx: Vec3A,
-    ry: Vec3A,
-    rz: Vec3A,
+    k: [usize; 3],
+    s: [f32; 3],
 }
 
 impl RayShear {
@@ -38,22 +41,27 @@ impl RayShear {
         };
         let mut kx = (kz + 1) % 3;
         let mut ky = (kx + 1) % 3;
+        let d = d.to_array();
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let (sx, sy, sz) = (d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]);
-        let unit = |k: usize| Vec3A::from(Vec3::AXES[k]);
         RayShear {
-            rx: unit(kx) - unit(kz) * sx,
-            ry: unit(ky) - unit(kz) * sy,
-            rz: unit(kz) * sz,
+            k: [kx, ky, kz],
+            s: [d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]],
         }
     }
 
-    /// Ray-space (sheared, origin-relative) coordinates of `p - o`.
+    /// Ray-space (sheared, origin-relative) coordinates of `p - o`, from the permuted
+    /// components `p[k] - o[k]`.
     #[inline(always)]
-    fn apply(&self, a: Vec3A) -> (f32, f32, f32) {
-        (self.rx.dot(a), self.ry.dot(a), self.rz.dot(a))
+    fn apply(&self, p: &[f32; 3], o: &[f32; 3]) -> (f32, f32, f32) {
+        let [kx, ky, kz] = self.k;
+        let z = p[kz] - o[kz];
+        (
+            (p[kx] - o[kx]) - self.s[0] * z,
+            (p[ky] - o[ky]) - self.s[1] * z,
+            self.s[2] * z,
+        )
     }
 }
 
@@ -66,7 +74,10 @@ pub struct TriHit {
 
 /// Watertight intersection of the ray (`o`, shear of its direction) with triangle `v` in
 /// the open interval (`tmin`, `tmax`).
-#[inline]
+///
+/// Always inlined: it runs once per candidate primitive, and the out-of-line call with its
+/// `Option<TriHit>` returned through memory cost a fifth of the test.
+#[inline(always)]
 pub fn intersect_watertight(
     o: Vec3,
     sh: &RayShear,
@@ -74,10 +85,10 @@ pub fn intersect_watertight(
     tmin: f32,
     tmax: f32,
 ) -> Option<TriHit> {
-    let o = Vec3A::from(o);
-    let (ax, ay, az) = sh.apply(Vec3A::from(v[0]) - o);
-    let (bx, by, bz) = sh.apply(Vec3A::from(v[1]) - o);
-    let (cx, cy, cz) = sh.apply(Vec3A::from(v[2]) - o);
+    let o = o.as_ref();
+    let (ax, ay, az) = sh.apply(v[0].as_ref(), o);
+    let (bx, by, bz) = sh.apply(v[1].as_ref(), o);
+    let (cx, cy, cz) = sh.apply(v[2].as_ref(), o);
     let mut u = cx * by - cy * bx;
     let mut vv = ax * cy - ay * cx;
     let mut w = bx * ay - by * ax;

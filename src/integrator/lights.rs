@@ -12,10 +12,26 @@ use crate::scene::{Light, Scene};
 pub enum Emitter {
     /// Index into `scene.lights`.
     Punctual(u32),
-    /// An emissive triangle.
-    Triangle { mesh: u32, tri: u32, area: f32 },
+    /// An emissive triangle, with what sampling it needs copied out of the scene (measured:
+    /// the chain of lookups through mesh, index and position arrays cost more than the
+    /// sampling itself).
+    Triangle(EmissiveTriangle),
     /// An emissive sphere (index into `scene.spheres`).
     Sphere(u32),
+}
+
+/// The geometry and radiance of one emissive triangle.
+#[derive(Clone, Copy, Debug)]
+pub struct EmissiveTriangle {
+    /// First vertex and the two edges from it.
+    pub a: Vec3,
+    pub e1: Vec3,
+    pub e2: Vec3,
+    /// Unit normal by winding (the emitting side).
+    pub n: Vec3,
+    pub area: f32,
+    /// Emitted radiance.
+    pub le: Vec3,
 }
 
 /// A light sample seen from a shading point.
@@ -88,14 +104,18 @@ impl LightSet {
             }
             mesh_first[mi] = Some(emitters.len() as u32);
             let le = luminance(mat.emission);
-            for (ti, t) in m.indices.iter().enumerate() {
+            for t in &m.indices {
                 let [a, b, c] = t.map(|i| m.positions[i as usize]);
-                let area = 0.5 * (b - a).cross(c - a).length();
-                emitters.push(Emitter::Triangle {
-                    mesh: mi as u32,
-                    tri: ti as u32,
+                let (e1, e2) = (b - a, c - a);
+                let area = 0.5 * e1.cross(e2).length();
+                emitters.push(Emitter::Triangle(EmissiveTriangle {
+                    a,
+                    e1,
+                    e2,
+                    n: e1.cross(e2).normalize_or_zero(),
                     area,
-                });
+                    le: mat.emission,
+                }));
                 power.push(std::f32::consts::PI * area * le);
             }
         }
@@ -172,7 +192,9 @@ impl LightSet {
             return sel * sphere_pdf(from, s.center, s.radius, hit.p, hit.ng);
         }
         let idx = self.mesh_first[hit.prim.mesh as usize].map(|f| f + hit.prim.index);
-        let Some(Emitter::Triangle { area, .. }) = idx.map(|i| self.emitters[i as usize]) else {
+        let Some(Emitter::Triangle(EmissiveTriangle { area, .. })) =
+            idx.map(|i| self.emitters[i as usize])
+        else {
             return 0.0;
         };
         let d = hit.p - from;
@@ -214,30 +236,25 @@ impl LightSet {
                     ..s
                 })
             }
-            Emitter::Triangle { mesh, tri, area } => {
-                let m = &scene.meshes[mesh as usize];
-                let idx = m.indices[tri as usize];
-                let [a, b, c] = idx.map(|k| m.positions[k as usize]);
+            Emitter::Triangle(ref t) => {
                 let (b1, b2) = uniform_triangle(u);
-                let q = a * (1.0 - b1 - b2) + b * b1 + c * b2;
-                let n = (b - a).cross(c - a).normalize_or_zero();
+                let q = t.a + t.e1 * b1 + t.e2 * b2;
                 let d = q - p;
                 let dist2 = d.length_squared();
-                if dist2 <= 0.0 || area <= 0.0 {
+                if dist2 <= 0.0 || t.area <= 0.0 {
                     return None;
                 }
                 let wi = d / dist2.sqrt();
                 // Front side only, as Mitsuba's area emitter.
-                let cos_l = -wi.dot(n);
+                let cos_l = -wi.dot(t.n);
                 if cos_l <= 0.0 {
                     return None;
                 }
-                let pdf = sel * dist2 / (cos_l * area);
-                let le = scene.materials[m.material as usize].emission;
+                let pdf = sel * dist2 / (cos_l * t.area);
                 Some(LightSample {
                     wi,
                     target: Some(q),
-                    weight: le / pdf,
+                    weight: t.le / pdf,
                     pdf,
                 })
             }
