@@ -109,7 +109,10 @@ pub fn eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
 
 /// Samples a direction. `u1` picks between reflection and refraction for dielectrics, `u2`
 /// is the 2D sample for diffuse.
-#[inline]
+///
+/// Always inlined into the integrators (one call site each): out of line, the `Option` of a
+/// 40-byte sample went through memory on every bounce.
+#[inline(always)]
 pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2) -> Option<BsdfSample> {
     match bsdf {
         Bsdf::Diffuse { albedo } => {

@@ -220,6 +220,7 @@ impl LightSet {
     }
 
     /// Samples emitter `i` (chosen with probability `sel`) from the point `p`.
+    #[inline(always)]
     pub fn sample_one(
         &self,
         scene: &Scene,
@@ -286,6 +287,7 @@ impl LightSet {
     }
 
     /// Samples one emitter chosen by power.
+    #[inline]
     pub fn sample(&self, scene: &Scene, p: Vec3, u_pick: f32, u: Vec2) -> Option<LightSample> {
         let (i, sel) = self.pick(u_pick)?;
         self.sample_one(scene, i, sel, p, u)
