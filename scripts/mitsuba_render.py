@@ -93,6 +93,9 @@ def main(argv=None):
     width, height = (int(v) for v in sensor.film().size())
 
     t1 = time.perf_counter()
+    # CPU time of the whole process (every render thread): on a shared machine it measures the
+    # work done, where the wall clock also measures the other users.
+    c1 = time.process_time()
     var_of_mean = None
     if args.passes > 1:
         passes = args.passes
@@ -112,6 +115,7 @@ def main(argv=None):
         mean = images[0]
         spp_done = spp
     t_render = time.perf_counter() - t1
+    c_render = time.process_time() - c1
 
     if args.pass_images:
         os.makedirs(args.pass_images, exist_ok=True)
@@ -132,6 +136,7 @@ def main(argv=None):
                 "spp": spp_done,
                 "load_seconds": round(t_load, 4),
                 "render_seconds": round(t_render, 4),
+                "render_cpu_seconds": round(c_render, 4),
                 "samples_per_second": samples / t_render if t_render > 0 else None,
             }
         )

@@ -201,6 +201,15 @@ struct BenchArgs {
     /// Another snell build (e.g. target-cpu=native) whose speed to compare.
     #[arg(long)]
     native_exe: Option<PathBuf>,
+    /// Only these render scenes: room-whitted, room-path, room-emissive, mesh-1m (comma-separated).
+    #[arg(long)]
+    scenes: Option<String>,
+    /// Replace every scene's spp ladder, e.g. 4,16,64.
+    #[arg(long, value_delimiter = ',')]
+    ladder: Option<Vec<u32>>,
+    /// Replace every scene's reference spp.
+    #[arg(long)]
+    ref_spp: Option<u32>,
 }
 
 #[derive(Args)]
@@ -577,6 +586,9 @@ fn main() -> ExitCode {
                 threads: a.threads,
                 only: a.only.clone(),
                 native_exe: a.native_exe.clone(),
+                scenes: a.scenes.clone(),
+                ladder: a.ladder.clone(),
+                ref_spp: a.ref_spp,
                 ..Default::default()
             };
             snell::bench::run(&opts).map(|_| ExitCode::SUCCESS).map_err(Into::into)

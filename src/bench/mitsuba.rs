@@ -39,6 +39,8 @@ pub struct Mitsuba {
 pub struct MiRun {
     pub load_seconds: f64,
     pub render_seconds: f64,
+    /// CPU seconds of the render, all threads (`time.process_time()`).
+    pub render_cpu_seconds: f64,
     /// Whole subprocess (Python start, imports, load, render, write).
     pub wall_seconds: f64,
 }
@@ -175,6 +177,7 @@ impl Mitsuba {
         Ok(MiRun {
             load_seconds: num("load_seconds"),
             render_seconds: num("render_seconds"),
+            render_cpu_seconds: num("render_cpu_seconds"),
             wall_seconds,
         })
     }

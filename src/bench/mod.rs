@@ -61,6 +61,13 @@ pub struct BenchOptions {
     /// Another build of snell (e.g. `-C target-cpu=native`) to compare speed with: the bench
     /// runs the same speed probe in this executable and in that one and reports the ratio.
     pub native_exe: Option<PathBuf>,
+    /// Only these render-ladder scenes (comma-separated: `room-whitted`, `room-path`,
+    /// `room-emissive`, `mesh-1m`); default all. For a subset that fits a time budget.
+    pub scenes: Option<String>,
+    /// Replaces every scene's spp ladder (e.g. `[4, 16, 64]`).
+    pub ladder: Option<Vec<u32>>,
+    /// Replaces every scene's reference spp (the cache file names carry it).
+    pub ref_spp: Option<u32>,
 }
 
 impl Default for BenchOptions {
@@ -76,6 +83,9 @@ impl Default for BenchOptions {
             only: None,
             probe_args: None,
             native_exe: None,
+            scenes: None,
+            ladder: None,
+            ref_spp: None,
         }
     }
 }
@@ -172,11 +182,32 @@ pub struct Row {
     pub seconds_max: f64,
     pub runs: u32,
     pub samples_per_second: f64,
+    /// CPU seconds of the render, all threads (median): what the work costs, whatever else
+    /// runs on the machine.
+    pub cpu_seconds: f64,
     pub rays_per_second: Option<f64>,
     pub rel_mse: f64,
     pub block_error: f64,
     pub brightness: f64,
     pub load_seconds: f64,
+}
+
+/// CPU seconds (user + system) this process has used so far, all threads
+/// (`/proc/self/stat`, clock ticks of 10 ms); NaN where unavailable.
+pub fn process_cpu_seconds() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
+        return f64::NAN;
+    };
+    // Fields after the parenthesised command name: state is field 3, utime 14, stime 15.
+    let Some(rest) = stat.rfind(')').map(|i| &stat[i + 2..]) else {
+        return f64::NAN;
+    };
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let tick = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok());
+    match (tick(11), tick(12)) {
+        (Some(u), Some(s)) => (u + s) / 100.0,
+        _ => f64::NAN,
+    }
 }
 
 fn median(v: &[f64]) -> f64 {
@@ -409,6 +440,38 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
             // Quick: Mitsuba would spend most of its time loading the 1 M triangle PLY.
             mitsuba: !opts.quick,
         });
+        if let Some(names) = &opts.scenes {
+            let want: Vec<&str> = names.split(',').map(str::trim).collect();
+            for w in &want {
+                if !list.iter().any(|bs| bs.name == *w) {
+                    return Err(Error::Usage(format!(
+                        "--scenes {w}: scenes are room-whitted, room-path, room-emissive, mesh-1m"
+                    )));
+                }
+            }
+            list.retain(|bs| want.contains(&bs.name));
+        }
+        for bs in &mut list {
+            if let Some(l) = &opts.ladder {
+                bs.ladder = l.clone();
+            }
+            if let Some(r) = opts.ref_spp {
+                bs.ref_spp = r;
+            }
+        }
+        if opts.scenes.is_some() || opts.ladder.is_some() || opts.ref_spp.is_some() {
+            res.notes.push(format!(
+                "Subset: scenes {}, spp ladder {}, reference spp {}.",
+                opts.scenes.as_deref().unwrap_or("all"),
+                opts.ladder
+                    .as_ref()
+                    .map(|l| l.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(", "))
+                    .unwrap_or_else(|| "default".into()),
+                opts.ref_spp
+                    .map(|v| v.to_string())
+                    .unwrap_or_else(|| "default".into())
+            ));
+        }
         for bs in &list {
             let t = Instant::now();
             let rows = bench_scene(bs, &cfg, opts, mi.as_ref(), &out)?;
@@ -644,15 +707,20 @@ fn bench_scene(
     for &spp in &bs.ladder {
         let setup = setup_for(bs, spp, 0)?;
         let mut snell_t = Vec::new();
+        let mut snell_cpu = Vec::new();
         let mut snell_build = Vec::new();
         let mut snell_rays = Vec::new();
         let mut snell_metrics: Option<Metrics> = None;
         let mut mi_t: Vec<Vec<f64>> = vec![Vec::new(); variants.len()];
+        let mut mi_cpu: Vec<Vec<f64>> = vec![Vec::new(); variants.len()];
         let mut mi_load: Vec<Vec<f64>> = vec![Vec::new(); variants.len()];
         let mut mi_metrics: Vec<Option<Metrics>> = vec![None; variants.len()];
         for run in 0..cfg.runs {
             // Interleaved: load drift on the shared machine hits every renderer alike.
+            let c0 = process_cpu_seconds();
             let (film, stats) = render::render(&setup, &render_opts)?;
+            // Includes the BVH build, a few milliseconds for these scenes.
+            snell_cpu.push(process_cpu_seconds() - c0);
             snell_t.push(stats.render_seconds);
             snell_build.push(stats.build_seconds);
             snell_rays.push(stats.rays as f64 / stats.render_seconds.max(1e-12));
@@ -675,6 +743,7 @@ fn bench_scene(
                     let img_path = mi_dir.join(format!("{v}-{spp}spp.exr"));
                     let r = m.render(v, &mi_dir.join("scene.xml"), &img_path, spp)?;
                     mi_t[k].push(r.render_seconds);
+                    mi_cpu[k].push(r.render_cpu_seconds);
                     mi_load[k].push(r.load_seconds);
                     if run == 0 {
                         let (w, h, img) = read_rgb_exr(&img_path)?;
@@ -704,6 +773,7 @@ fn bench_scene(
             seconds_max: hi,
             runs: cfg.runs,
             samples_per_second: samples / t,
+            cpu_seconds: median(&snell_cpu),
             rays_per_second: Some(median(&snell_rays)),
             rel_mse: sm.rel_mse,
             block_error: sm.block_rel_error,
@@ -734,6 +804,7 @@ fn bench_scene(
                 seconds_max: hi,
                 runs: cfg.runs,
                 samples_per_second: samples / t,
+                cpu_seconds: median(&mi_cpu[k]),
                 rays_per_second: None,
                 rel_mse: mm.rel_mse,
                 block_error: mm.block_rel_error,
@@ -1016,12 +1087,12 @@ fn csv_f(v: f64) -> String {
 fn write_bench_csv(path: &Path, rows: &[Row]) -> Result<()> {
     let mut s = String::from(
         "scene,renderer,spp,seconds,samples_per_s,rays_per_s,rel_mse,block_error,load_seconds,\
-         width,height,runs,seconds_min,seconds_max,brightness_ratio\n",
+         width,height,runs,seconds_min,seconds_max,brightness_ratio,cpu_seconds,samples_per_cpu_s\n",
     );
     for r in rows {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.renderer,
             r.spp,
@@ -1037,6 +1108,8 @@ fn write_bench_csv(path: &Path, rows: &[Row]) -> Result<()> {
             csv_f(r.seconds_min),
             csv_f(r.seconds_max),
             csv_f(r.brightness),
+            csv_f(r.cpu_seconds),
+            csv_f(r.spp as f64 * r.width as f64 * r.height as f64 / r.cpu_seconds),
         );
     }
     write_text(path, &s)
@@ -1136,20 +1209,21 @@ fn write_outputs(
         );
         let _ = writeln!(
             md,
-            "| scene | renderer | spp | size | seconds | M samples/s | M rays/s | relMSE | block error | brightness | load s |"
+            "| scene | renderer | spp | size | seconds | CPU s | M samples/s | M rays/s | relMSE | block error | brightness | load s |"
         );
-        let _ = writeln!(md, "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+        let _ = writeln!(md, "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|");
         for r in &res.rows {
             let _ =
                 writeln!(
                 md,
-                "| {} | {} | {} | {}×{} | {:.3} | {:.3} | {} | {:.3e} | {:.4} | {:.4} | {:.3} |",
+                "| {} | {} | {} | {}×{} | {:.3} | {:.3} | {:.3} | {} | {:.3e} | {:.4} | {:.4} | {:.3} |",
                 r.scene,
                 r.renderer,
                 r.spp,
                 r.width,
                 r.height,
                 r.seconds,
+                r.cpu_seconds,
                 r.samples_per_second / 1e6,
                 r.rays_per_second.map(|v| format!("{:.2}", v / 1e6)).unwrap_or_else(|| "–".into()),
                 r.rel_mse,
@@ -1210,9 +1284,9 @@ fn write_outputs(
         let _ = writeln!(md, "## Ratios (same run)\n");
         let _ = writeln!(
             md,
-            "| scene | spp | snell M samples/s | Mitsuba variant | Mitsuba M samples/s | snell / Mitsuba |"
+            "| scene | spp | snell M samples/s | Mitsuba variant | Mitsuba M samples/s | snell / Mitsuba | same, per CPU-second |"
         );
-        let _ = writeln!(md, "|---|---:|---:|---|---:|---:|");
+        let _ = writeln!(md, "|---|---:|---:|---|---:|---:|---:|");
         for r in res
             .rows
             .iter()
@@ -1227,13 +1301,14 @@ fn write_outputs(
             };
             let _ = writeln!(
                 md,
-                "| {} | {} | {:.3} | {} | {:.3} | {:.2}× |",
+                "| {} | {} | {:.3} | {} | {:.3} | {:.2}× | {:.2}× |",
                 r.scene,
                 r.spp,
                 sn.samples_per_second / 1e6,
                 r.renderer.trim_start_matches("mitsuba "),
                 r.samples_per_second / 1e6,
-                sn.samples_per_second / r.samples_per_second
+                sn.samples_per_second / r.samples_per_second,
+                r.cpu_seconds / sn.cpu_seconds
             );
         }
         md.push('\n');
@@ -1264,10 +1339,11 @@ fn write_outputs(
                         name,
                         pass: Some(ratio >= factor),
                         detail: format!(
-                            "{ratio:.2}× at {} spp ({:.2} vs {:.2} M samples/s){}",
+                            "{ratio:.2}× at {} spp ({:.2} vs {:.2} M samples/s; per CPU-second {:.2}×){}",
                             m.spp,
                             s.samples_per_second / 1e6,
                             m.samples_per_second / 1e6,
+                            m.cpu_seconds / s.cpu_seconds,
                             if ratio >= factor {
                                 String::new()
                             } else {
