@@ -591,7 +591,9 @@ fn main() -> ExitCode {
                 ref_spp: a.ref_spp,
                 ..Default::default()
             };
-            snell::bench::run(&opts).map(|_| ExitCode::SUCCESS).map_err(Into::into)
+            snell::bench::run(&opts)
+                .map(|_| ExitCode::SUCCESS)
+                .map_err(Into::into)
         }
     };
     match result {

@@ -240,7 +240,7 @@ mod tests {
         let o = Vec3::new(-5.0, 0.0, 0.0);
         let d = Vec3::new(1.0, 0.0, 0.0);
         let h = intersect_watertight(o, &RayShear::new(d), &TRI, 0.0, f32::INFINITY);
-        assert!(h.map_or(true, |h| h.t.is_finite()));
+        assert!(h.is_none_or(|h| h.t.is_finite()));
     }
 
     #[test]

@@ -465,7 +465,11 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
                 opts.scenes.as_deref().unwrap_or("all"),
                 opts.ladder
                     .as_ref()
-                    .map(|l| l.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(", "))
+                    .map(|l| l
+                        .iter()
+                        .map(|v| v.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", "))
                     .unwrap_or_else(|| "default".into()),
                 opts.ref_spp
                     .map(|v| v.to_string())
@@ -1211,7 +1215,10 @@ fn write_outputs(
             md,
             "| scene | renderer | spp | size | seconds | CPU s | M samples/s | M rays/s | relMSE | block error | brightness | load s |"
         );
-        let _ = writeln!(md, "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+        let _ = writeln!(
+            md,
+            "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+        );
         for r in &res.rows {
             let _ =
                 writeln!(
