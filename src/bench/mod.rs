@@ -1362,7 +1362,9 @@ fn write_outputs(
                 _ => targets.push(Target {
                     name,
                     pass: None,
-                    detail: format!("not measured (Mitsuba {variant} unavailable)"),
+                    detail: format!(
+                        "not measured (room-emissive not rendered in this run, or Mitsuba {variant} unavailable)"
+                    ),
                 }),
             }
         }
