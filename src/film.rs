@@ -1,4 +1,131 @@
-//! The film: per-pixel averages of the camera samples, beauty plus the compositing layers.
+//! The film: per-pixel averages of the camera samples, beauty plus the compositing layers, and
+//! the exact per-pixel sums they are divided from.
+//!
+//! Samples are summed in fixed point (integers), not in floating point: integer addition is
+//! associative, so a pixel's sum does not depend on how its sample stream was split — into
+//! the render's sample passes, or into farm batches (`--sample-range`) summed by `snell merge`.
+//! That is what makes a merged farm render bit-identical to the single-process one.
+
+/// Fractional bits of the wide sums (beauty RGB, depth). An f32 of magnitude ≥ 2^-36 converts
+/// exactly; smaller ones are truncated (below 1.5e-11 of absolute radiance).
+const WIDE_FRAC: i32 = 60;
+/// Largest binary exponent of a wide sample: magnitudes are capped below 2^42 (4.4e12) so that
+/// 2^24 samples (the `--spp` limit) cannot overflow an i128, and a merge checks the rest.
+const WIDE_MAX_EXP: i32 = 42;
+/// Fractional bits of the narrow sums (alpha, albedo, normal: values of order 1).
+const NARROW_FRAC: i32 = 32;
+/// Narrow samples are capped below 2^6 (albedo above 1 is legal in an MTL): 2^24 samples of
+/// 2^38 stay below 2^63.
+const NARROW_MAX_EXP: i32 = 6;
+
+/// `v` × 2^`frac`, truncated toward zero, magnitude capped below 2^`max_exp` × 2^`frac`.
+/// Non-finite values give 0 (callers drop them first). Integer shifts of the f32's mantissa
+/// instead of a float→int conversion: cheaper, and the same on every platform.
+#[inline]
+fn to_fixed(v: f32, frac: i32, max_exp: i32) -> i128 {
+    let bits = v.to_bits();
+    let exp = ((bits >> 23) & 0xff) as i32;
+    if exp == 0xff {
+        return 0;
+    }
+    let mant = (bits & 0x7f_ffff) | if exp != 0 { 0x80_0000 } else { 0 };
+    // |v| = mant × 2^(max(exp, 1) − 150)
+    let shift = exp.max(1) - 150 + frac;
+    let mag = if shift >= 0 {
+        // mant < 2^24, so mant << shift < 2^(max_exp + frac) while shift <= max_exp + frac - 24.
+        if shift > max_exp + frac - 24 {
+            (0xff_ffffi128) << (max_exp + frac - 24)
+        } else {
+            (mant as i128) << shift
+        }
+    } else if shift > -32 {
+        (mant >> -shift) as i128
+    } else {
+        0
+    };
+    if bits >> 31 != 0 {
+        -mag
+    } else {
+        mag
+    }
+}
+
+#[inline]
+fn wide(v: f32) -> i128 {
+    to_fixed(v, WIDE_FRAC, WIDE_MAX_EXP)
+}
+
+#[inline]
+fn narrow(v: f32) -> i64 {
+    to_fixed(v, NARROW_FRAC, NARROW_MAX_EXP) as i64
+}
+
+fn wide_f64(s: i128) -> f64 {
+    s as f64 * (-WIDE_FRAC as f64).exp2()
+}
+
+fn narrow_f64(s: i64) -> f64 {
+    s as f64 * (-NARROW_FRAC as f64).exp2()
+}
+
+/// Exact running sums of one pixel's samples, in fixed point.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PixelSums {
+    /// Radiance of the samples whose radiance was finite.
+    pub rgb: [i128; 3],
+    /// Camera distance of the samples that hit.
+    pub depth: i128,
+    /// Coverage of all samples.
+    pub alpha: i64,
+    /// Albedo and world-space shading normal of the samples that hit.
+    pub albedo: [i64; 3],
+    pub normal: [i64; 3],
+    /// Samples that hit a surface.
+    pub hits: u32,
+}
+
+impl PixelSums {
+    /// Adds a sample's (finite) radiance.
+    #[inline]
+    pub fn add_radiance(&mut self, rgb: [f32; 3]) {
+        for (s, v) in self.rgb.iter_mut().zip(rgb) {
+            *s += wide(v);
+        }
+    }
+
+    /// Adds a sample's coverage.
+    #[inline]
+    pub fn add_alpha(&mut self, alpha: f32) {
+        self.alpha += narrow(alpha);
+    }
+
+    /// Adds the first hit of a sample that hit something.
+    #[inline]
+    pub fn add_hit(&mut self, albedo: [f32; 3], normal: [f32; 3], depth: f32) {
+        self.hits += 1;
+        for c in 0..3 {
+            self.albedo[c] += narrow(albedo[c]);
+            self.normal[c] += narrow(normal[c]);
+        }
+        self.depth += wide(depth);
+    }
+
+    /// The sums of both, or `None` if a sum overflows (only a merge of absurdly many samples).
+    pub fn checked_add(&self, o: &PixelSums) -> Option<PixelSums> {
+        let mut r = PixelSums {
+            hits: self.hits.checked_add(o.hits)?,
+            depth: self.depth.checked_add(o.depth)?,
+            alpha: self.alpha.checked_add(o.alpha)?,
+            ..Default::default()
+        };
+        for c in 0..3 {
+            r.rgb[c] = self.rgb[c].checked_add(o.rgb[c])?;
+            r.albedo[c] = self.albedo[c].checked_add(o.albedo[c])?;
+            r.normal[c] = self.normal[c].checked_add(o.normal[c])?;
+        }
+        Some(r)
+    }
+}
 
 /// A rendered image region with its layers, row-major, top row first.
 #[derive(Clone, Debug)]
@@ -19,6 +146,9 @@ pub struct Film {
     pub normal: Vec<[f32; 3]>,
     /// Camera distance of the first hit (average over samples that hit), ∞ where none hit.
     pub depth: Vec<f32>,
+    /// The exact sums the pixels were divided from, when kept (sample batches for a merge);
+    /// empty otherwise.
+    pub sums: Vec<PixelSums>,
 }
 
 impl Film {
@@ -35,7 +165,30 @@ impl Film {
             albedo: vec![[0.0; 3]; n],
             normal: vec![[0.0; 3]; n],
             depth: vec![f32::INFINITY; n],
+            sums: Vec::new(),
         }
+    }
+
+    /// Sets pixel `idx` (window-relative, row-major) to the averages of `s` over `spp`
+    /// samples. The one place sums become pixels, for the render and the merge alike.
+    pub fn resolve_pixel(&mut self, idx: usize, s: &PixelSums, spp: u32) {
+        let n = spp as f64;
+        let mut beauty = [0.0f32; 4];
+        for c in 0..3 {
+            beauty[c] = (wide_f64(s.rgb[c]) / n) as f32;
+        }
+        beauty[3] = (narrow_f64(s.alpha) / n) as f32;
+        self.beauty[idx] = beauty;
+        self.albedo[idx] = s.albedo.map(|v| (narrow_f64(v) / n) as f32);
+        self.normal[idx] = glam::DVec3::from_array(s.normal.map(narrow_f64))
+            .normalize_or_zero()
+            .as_vec3()
+            .to_array();
+        self.depth[idx] = if s.hits > 0 {
+            (wide_f64(s.depth) / s.hits as f64) as f32
+        } else {
+            f32::INFINITY
+        };
     }
 
     /// Width of the window.
@@ -67,5 +220,44 @@ impl Film {
         }
         let n = self.beauty.len().max(1) as f64;
         m.map(|v| v / n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixed_point_is_exact_for_ordinary_values() {
+        for v in [1.0f32, 0.1, 3.75e-5, 1234.567, -0.5, 1e-10, 65504.0] {
+            assert_eq!(wide_f64(wide(v)), v as f64, "{v}");
+        }
+        for v in [1.0f32, 0.1, -0.7071068, 0.001] {
+            assert_eq!(narrow_f64(narrow(v)), v as f64, "{v}");
+        }
+        assert_eq!(wide(f32::NAN), 0);
+        assert_eq!(wide(f32::MIN_POSITIVE), 0);
+        // Capped, not wrapped.
+        assert!(wide(f32::MAX) > 0 && wide(-f32::MAX) < 0);
+        assert!(narrow(1e30) > 0);
+    }
+
+    #[test]
+    fn split_sums_are_identical() {
+        let vals: Vec<f32> = (0..1000)
+            .map(|i| ((i * 7919) % 1013) as f32 * 0.37e-3 + 1e-7 * i as f32)
+            .collect();
+        let mut one = PixelSums::default();
+        for v in &vals {
+            one.add_radiance([*v; 3]);
+        }
+        let (mut a, mut b) = (PixelSums::default(), PixelSums::default());
+        for v in &vals[..333] {
+            a.add_radiance([*v; 3]);
+        }
+        for v in &vals[333..] {
+            b.add_radiance([*v; 3]);
+        }
+        assert_eq!(a.checked_add(&b), Some(one));
     }
 }

@@ -147,7 +147,8 @@ struct RenderArgs {
     /// Render tile I of N (horizontal bands, I from 0), for render farms.
     #[arg(long, value_parser = parse_tile)]
     tile: Option<(u32, u32)>,
-    /// Render only samples A..B of each pixel's sample stream (for splitting samples across machines).
+    /// Render only samples A..B of each pixel's sample stream (for splitting samples across
+    /// machines). The EXR then also holds the exact sample sums, which `snell merge` adds.
     #[arg(long, value_parser = parse_range)]
     sample_range: Option<(u32, u32)>,
     /// No progress bar and no summary line.
@@ -214,6 +215,10 @@ struct MergeArgs {
     /// Write float16 channels instead of float32.
     #[arg(long)]
     half: bool,
+    /// Keep the exact sample sums in the output (when every part has them), so that it can be
+    /// merged again with further sample batches.
+    #[arg(long)]
+    keep_sums: bool,
 }
 
 #[derive(Args)]
@@ -390,7 +395,11 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
     };
     if let Some((_, b)) = a.sample_range {
         if b > setup.spp {
-            anyhow::bail!("--sample-range ends at {b}, beyond --spp {}", setup.spp);
+            return Err(snell::Error::Usage(format!(
+                "--sample-range ends at {b}, beyond --spp {}",
+                setup.spp
+            ))
+            .into());
         }
     }
     let opts = RenderOptions {
@@ -398,6 +407,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         progress: !a.quiet,
         window,
         sample_range: a.sample_range,
+        keep_sums: a.sample_range.is_some(),
         interrupt: Some(interrupt_flag()),
         ..Default::default()
     };
@@ -457,7 +467,17 @@ fn interrupt_flag() -> Arc<AtomicBool> {
 }
 
 fn cmd_merge(a: &MergeArgs) -> anyhow::Result<()> {
-    let (film, aovs) = snell::merge::merge(&a.parts)?;
+    let snell::merge::Merged {
+        mut film,
+        aovs,
+        warnings,
+    } = snell::merge::merge(&a.parts)?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    if !a.keep_sums {
+        film.sums.clear();
+    }
     snell::output::exr::write_exr(&a.output, &film, aovs, a.half)?;
     eprintln!(
         "merged {} parts: {}×{} window of {}×{}, {} spp → {}",
@@ -524,7 +544,26 @@ fn exit_code(e: &anyhow::Error) -> ExitCode {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => match e.kind() {
+            clap::error::ErrorKind::DisplayHelp
+            | clap::error::ErrorKind::DisplayVersion
+            | clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => e.exit(),
+            // A bad command line is bad input too: one line (without clap's usage block), exit 2.
+            _ => {
+                let text = e.render().to_string();
+                let lines: Vec<&str> = text
+                    .lines()
+                    .map(str::trim)
+                    .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more"))
+                    .filter(|l| !l.is_empty())
+                    .collect();
+                eprintln!("{}", lines.join(" "));
+                return ExitCode::from(2);
+            }
+        },
+    };
     let result = match &cli.cmd {
         None => {
             let args = RenderArgs {
@@ -579,7 +618,9 @@ fn main() -> ExitCode {
                 native_exe: a.native_exe.clone(),
                 ..Default::default()
             };
-            snell::bench::run(&opts).map(|_| ExitCode::SUCCESS).map_err(Into::into)
+            snell::bench::run(&opts)
+                .map(|_| ExitCode::SUCCESS)
+                .map_err(Into::into)
         }
     };
     match result {

@@ -2,8 +2,11 @@
 //! (`--crop`/`--tile`) and sample batches (`--sample-range`) — into one image.
 //!
 //! Tiles are copied, so a tiled render merges to the single-machine image bit for bit.
-//! Sample batches of the same window are averaged weighted by their sample counts (read from
-//! the `snell.spp` header attribute) in f64.
+//! Sample batches of the same window carry their exact fixed-point sums (`render
+//! --sample-range` writes them): the merge adds those and divides once, exactly as the
+//! single-process render does, so batches merge bit for bit too. Batches without sums (a plain
+//! `--spp N` render used as samples 0..N) are averaged weighted by their sample counts (the
+//! `snell.spp` header attribute) in f64 instead, which agrees to about 1e-7, with a warning.
 
 use std::path::{Path, PathBuf};
 
@@ -11,8 +14,19 @@ use crate::film::Film;
 use crate::output::exr::{read_film, Aovs};
 use crate::{Error, Result};
 
+/// A merged frame.
+#[derive(Clone, Debug)]
+pub struct Merged {
+    /// The frame; its `sums` are filled when every part had them.
+    pub film: Film,
+    /// The layers every part has.
+    pub aovs: Aovs,
+    /// Recoverable oddities (batches merged inexactly).
+    pub warnings: Vec<String>,
+}
+
 /// Merges the part files into one film, or says which part does not fit.
-pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
+pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
     if parts.is_empty() {
         return Err(Error::Usage("merge needs at least one part".into()));
     }
@@ -20,6 +34,8 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
     for p in parts {
         films.push((p.clone(), read_film(p)?));
     }
+    let mut warnings = Vec::new();
+    let all_sums = films.iter().all(|(_, (f, _))| !f.sums.is_empty());
     let (first_path, (first, aovs)) = &films[0];
     let (fw, fh) = (first.full_width, first.full_height);
     for (p, (f, a)) in &films {
@@ -37,10 +53,21 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
 
     // ---- group sample batches by window; check that their sample ranges tile 0..n ----
     let mut windows: Vec<([u32; 4], Vec<&Film>)> = Vec::new();
-    for (_, (f, _)) in &films {
-        match windows.iter_mut().find(|(w, _)| *w == f.window) {
-            Some((_, v)) => v.push(f),
-            None => windows.push((f.window, vec![f])),
+    let mut names: Vec<([u32; 4], Vec<&Path>)> = Vec::new();
+    for (p, (f, _)) in &films {
+        match windows
+            .iter_mut()
+            .zip(&mut names)
+            .find(|((w, _), _)| *w == f.window)
+        {
+            Some(((_, v), (_, n))) => {
+                v.push(f);
+                n.push(p);
+            }
+            None => {
+                windows.push((f.window, vec![f]));
+                names.push((f.window, vec![p]));
+            }
         }
     }
     let mut spp_total = None;
@@ -87,14 +114,49 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
     let mut out = Film::new(fw, fh, [x0, y0, x1, y1]);
     out.spp = s1 - s0;
     out.first_sample = s0;
+    if all_sums {
+        out.sums = vec![Default::default(); out.beauty.len()];
+    }
     let ow = out.width();
-    for (w, batch) in &windows {
+    for ((w, batch), (_, paths)) in windows.iter().zip(&names) {
         let n: f64 = batch.iter().map(|f| f.spp as f64).sum();
         let bw = w[2] - w[0];
+        let exact = batch.iter().all(|f| !f.sums.is_empty());
+        if batch.len() > 1 && !exact {
+            let without: Vec<String> = batch
+                .iter()
+                .zip(paths)
+                .filter(|(f, _)| f.sums.is_empty())
+                .map(|(_, p)| p.display().to_string())
+                .collect();
+            warnings.push(format!(
+                "window {w:?}: {} carry no exact sums (not rendered with --sample-range): \
+                 their batches are averaged in floating point, close to but not bit-identical \
+                 with a single render",
+                without.join(", ")
+            ));
+        }
         for y in w[1]..w[3] {
             for x in w[0]..w[2] {
                 let src = ((y - w[1]) * bw + (x - w[0])) as usize;
                 let dst = ((y - y0) * ow + (x - x0)) as usize;
+                if exact {
+                    let mut sum = batch[0].sums[src];
+                    for f in &batch[1..] {
+                        sum = sum.checked_add(&f.sums[src]).ok_or_else(|| {
+                            Error::Usage(format!(
+                                "window {w:?}: the sample sums overflow (too many samples)"
+                            ))
+                        })?;
+                    }
+                    if all_sums {
+                        out.sums[dst] = sum;
+                    }
+                    if batch.len() > 1 {
+                        out.resolve_pixel(dst, &sum, out.spp);
+                        continue;
+                    }
+                }
                 if batch.len() == 1 {
                     let f = batch[0];
                     out.beauty[dst] = f.beauty[src];
@@ -152,7 +214,11 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Film, Aovs)> {
             }
         }
     }
-    Ok((out, *aovs))
+    Ok(Merged {
+        film: out,
+        aovs: *aovs,
+        warnings,
+    })
 }
 
 fn mismatch(p: &Path, first: &Path, what: String) -> Error {

@@ -1,8 +1,9 @@
 //! What to render (resolved camera, size, sampling) and the parallel pixel loop that renders it.
 //!
 //! Tiles are rendered in parallel, but every pixel's samples are drawn from streams keyed by
-//! (pixel, sample index, seed) and summed in sample order, so the image does not depend on the
-//! thread count, the tile order, the window or how the sample range is split.
+//! (pixel, sample index, seed) and summed exactly in fixed point ([`PixelSums`]), so the image
+//! does not depend on the thread count, the tile order, the window or how the sample range is
+//! split.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -12,7 +13,7 @@ use glam::{DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
-use crate::film::Film;
+use crate::film::{Film, PixelSums};
 use crate::integrator::Context;
 use crate::sampling::Sampler;
 use crate::scene::{Camera, Light, Scene};
@@ -78,8 +79,10 @@ pub struct SetupOptions {
 pub const DEFAULT_SPP: u32 = 64;
 /// Default image width when neither width nor height is given.
 pub const DEFAULT_WIDTH: u32 = 512;
-/// Bytes the film holds per pixel (beauty, albedo, normal, depth) plus the output copies.
-const BYTES_PER_PIXEL: u64 = 4 * 4 + 3 * 4 + 3 * 4 + 4 + 48;
+/// Bytes per pixel: the film (beauty, albedo, normal, depth), the fixed-point sums it is
+/// resolved from, and the output copies.
+const BYTES_PER_PIXEL: u64 =
+    4 * 4 + 3 * 4 + 3 * 4 + 4 + std::mem::size_of::<PixelSums>() as u64 + 48;
 /// Largest film snell agrees to allocate.
 const MAX_FILM_BYTES: u64 = 8 << 30;
 
@@ -244,6 +247,9 @@ pub struct RenderOptions {
     pub sample_range: Option<(u32, u32)>,
     /// When set (e.g. by Ctrl-C), the render stops after the current sample pass.
     pub interrupt: Option<Arc<AtomicBool>>,
+    /// Keep the exact per-pixel sums in [`Film::sums`] (sample batches, so that `snell merge`
+    /// adds them exactly).
+    pub keep_sums: bool,
 }
 
 /// What a render measured.
@@ -352,12 +358,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     };
 
     // ---- sample passes over the whole window: an interrupt stops between passes ----
-    // Each pixel's samples are still summed in sample order, so the pass size changes nothing.
+    // Fixed-point sums are associative, so the pass size changes nothing.
     let pass = ((s1 - s0).div_ceil(16)).max(1);
     let t_render = Instant::now();
-    let mut acc: Vec<Vec<Accum>> = tiles
+    let mut acc: Vec<Vec<PixelSums>> = tiles
         .iter()
-        .map(|t| vec![Accum::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize])
+        .map(|t| vec![PixelSums::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize])
         .collect();
     let mut done = s0;
     let mut dropped_samples = 0;
@@ -403,22 +409,19 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut film = Film::new(setup.width, setup.height, window);
     film.spp = done - s0;
     film.first_sample = s0;
-    let n = (done - s0) as f64;
+    if opts.keep_sums {
+        film.sums = vec![PixelSums::default(); film.beauty.len()];
+    }
     let fw = film.width();
     for (t, acc) in tiles.iter().zip(&acc) {
         let mut k = 0;
         for y in t[1]..t[3] {
             for x in t[0]..t[2] {
                 let idx = ((y - y0) * fw + (x - x0)) as usize;
-                let p = &acc[k];
-                film.beauty[idx] = p.sum.map(|v| (v / n) as f32);
-                film.albedo[idx] = p.alb.map(|v| (v / n) as f32);
-                film.normal[idx] = p.nrm.normalize_or_zero().as_vec3().to_array();
-                film.depth[idx] = if p.hits > 0 {
-                    (p.depth / p.hits as f64) as f32
-                } else {
-                    f32::INFINITY
-                };
+                film.resolve_pixel(idx, &acc[k], film.spp);
+                if opts.keep_sums {
+                    film.sums[idx] = acc[k];
+                }
                 k += 1;
             }
         }
@@ -435,16 +438,6 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     ))
 }
 
-/// Running per-pixel sums over the samples taken so far.
-#[derive(Clone, Debug, Default)]
-struct Accum {
-    sum: [f64; 4],
-    alb: [f64; 3],
-    nrm: glam::DVec3,
-    depth: f64,
-    hits: u32,
-}
-
 /// Adds samples `a..b` of pixel (`x`, `y`) to `acc`; returns how many were dropped as
 /// non-finite.
 #[allow(clippy::too_many_arguments)]
@@ -457,7 +450,7 @@ fn accumulate(
     y: u32,
     a: u32,
     b: u32,
-    acc: &mut Accum,
+    acc: &mut PixelSums,
 ) -> u64 {
     let pixel = y as u64 * setup.width as u64 + x as u64;
     let mut dropped = 0;
@@ -466,20 +459,13 @@ fn accumulate(
         let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
         let r = ctx.sample(raygen.ray(pos), &mut sampler);
         if r.radiance.is_finite() {
-            for c in 0..3 {
-                acc.sum[c] += r.radiance[c] as f64;
-            }
+            acc.add_radiance(r.radiance.to_array());
         } else {
             dropped += 1;
         }
-        acc.sum[3] += r.alpha as f64;
+        acc.add_alpha(r.alpha);
         if r.alpha > 0.0 {
-            acc.hits += 1;
-            for c in 0..3 {
-                acc.alb[c] += r.albedo[c] as f64;
-            }
-            acc.nrm += r.normal.as_dvec3();
-            acc.depth += r.depth as f64;
+            acc.add_hit(r.albedo.to_array(), r.normal.to_array(), r.depth);
         }
     }
     dropped

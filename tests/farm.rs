@@ -87,10 +87,71 @@ fn four_tiles_by_two_sample_batches_merge_to_the_single_render() {
     args.extend(["-o".into(), merged.to_str().unwrap().into()]);
     snell(&args.iter().map(String::as_str).collect::<Vec<_>>());
     let (a, _) = snell::output::exr::read_film(&merged).unwrap();
-    let (b, _) = snell::output::exr::read_film(&full).unwrap();
     assert_eq!(a.spp, 8);
-    // Averaging two f32 means differs from the single sum only by rounding.
-    for (x, y) in a.beauty.iter().flatten().zip(b.beauty.iter().flatten()) {
+    assert!(
+        a.sums.is_empty(),
+        "the final merge carries no sums without --keep-sums"
+    );
+    // Exact fixed-point sums: every layer of every pixel, bit for bit.
+    assert_eq!(bits(&merged), bits(&full));
+}
+
+#[test]
+fn sample_batches_merge_hierarchically_with_keep_sums() {
+    let d = dir("hier");
+    let full = d.join("full.exr");
+    let base = ["render", SCENE, "--width", "24", "--spp", "6", "--quiet"];
+    snell(&[&base[..], &["-o", full.to_str().unwrap()]].concat());
+    let part = |r: &str| {
+        let p = d.join(format!("s{}.exr", r.replace("..", "_")));
+        snell(&[&base[..], &["--sample-range", r, "-o", p.to_str().unwrap()]].concat());
+        p.to_str().unwrap().to_string()
+    };
+    let (p0, p1, p2) = (part("0..1"), part("1..4"), part("4..6"));
+    let m01 = d.join("m01.exr");
+    let m01s = m01.to_str().unwrap();
+    snell(&["merge", &p0, &p1, "--keep-sums", "-o", m01s]);
+    let merged = d.join("merged.exr");
+    snell(&["merge", m01s, &p2, "-o", merged.to_str().unwrap()]);
+    assert_eq!(bits(&merged), bits(&full));
+}
+
+#[test]
+fn batches_without_sums_merge_close_with_a_warning() {
+    let d = dir("nosums");
+    let full = d.join("full.exr");
+    let base = ["render", SCENE, "--width", "24", "--quiet"];
+    snell(&[&base[..], &["--spp", "4", "-o", full.to_str().unwrap()]].concat());
+    let a = d.join("a.exr");
+    let b = d.join("b.exr");
+    // samples 0..2 as a plain render: no sums
+    snell(&[&base[..], &["--spp", "2", "-o", a.to_str().unwrap()]].concat());
+    snell(
+        &[
+            &base[..],
+            &[
+                "--spp",
+                "4",
+                "--sample-range",
+                "2..4",
+                "-o",
+                b.to_str().unwrap(),
+            ],
+        ]
+        .concat(),
+    );
+    let merged = d.join("m.exr");
+    let out = Command::new(env!("CARGO_BIN_EXE_snell"))
+        .args(["merge", a.to_str().unwrap(), b.to_str().unwrap(), "-o"])
+        .arg(&merged)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("warning:") && err.contains("a.exr"), "{err}");
+    let (m, _) = snell::output::exr::read_film(&merged).unwrap();
+    let (f, _) = snell::output::exr::read_film(&full).unwrap();
+    for (x, y) in m.beauty.iter().flatten().zip(f.beauty.iter().flatten()) {
         assert!((x - y).abs() <= 2e-6 * y.abs().max(1e-3), "{x} vs {y}");
     }
 }
@@ -139,4 +200,49 @@ fn mismatched_parts_are_refused() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not fit"));
     assert!(!d.join("m.exr").exists());
+}
+
+/// The documented local recipe (docs/farm.md): GNU parallel runs 3 tiles × 2 batches, then the
+/// script merges. Fails, rather than skips, without GNU parallel (scripts/test.sh installs it).
+#[test]
+fn gnu_parallel_recipe_merges_to_the_single_render() {
+    let version = Command::new("parallel").arg("--version").output();
+    assert!(
+        version.is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains("GNU parallel")),
+        "GNU parallel is required (Debian: apt-get install parallel; scripts/test.sh installs it)"
+    );
+    let d = dir("parallel");
+    let full = d.join("full.exr");
+    snell(&[
+        "render",
+        SCENE,
+        "--width",
+        "40",
+        "--spp",
+        "6",
+        "--quiet",
+        "-o",
+        full.to_str().unwrap(),
+    ]);
+    let farm = d.join("farm.exr");
+    let parts = d.join("parts");
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/farm-parallel.sh");
+    let out = Command::new("bash")
+        .arg(script)
+        .args(["-n", "3", "-m", "2", "-s", "6", "-j", "2", "-b"])
+        .arg(env!("CARGO_BIN_EXE_snell"))
+        .arg("-w")
+        .arg(&parts)
+        .arg(SCENE)
+        .arg(&farm)
+        .args(["--", "--width", "40"])
+        .output()
+        .expect("run bash");
+    assert!(
+        out.status.success(),
+        "farm-parallel.sh: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(std::fs::read_dir(&parts).unwrap().count(), 6);
+    assert_eq!(bits(&farm), bits(&full));
 }

@@ -1,12 +1,16 @@
 //! The EXR: beauty `R,G,B,A` at the top level plus `albedo.{R,G,B}`, `normal.{X,Y,Z}`,
 //! `depth.Z` layers in one part (the layout Blender's compositor and Nuke read as layers),
 //! with the sample count and window in the header for merging farm parts.
+//!
+//! Sample batches (`render --sample-range`, `merge --keep-sums`) also carry the exact
+//! fixed-point pixel sums ([`PixelSums`]) as 32-bit unsigned channels `snell.sum.*`, so that
+//! `snell merge` adds them exactly instead of averaging rounded means.
 
 use std::path::Path;
 
 use exr::prelude::*;
 
-use crate::film::Film;
+use crate::film::{Film, PixelSums};
 use crate::{Error, Result};
 
 /// Which compositing layers to write besides the beauty.
@@ -34,7 +38,49 @@ pub const ATTR_FIRST_SAMPLE: &str = "snell.firstSample";
 /// Header attribute holding the full image size and the window: `W H X0 Y0 X1 Y1`.
 pub const ATTR_WINDOW: &str = "snell.window";
 
-/// Writes `film` to `path` (atomically), float32 or float16 channels.
+/// Prefix of the channels holding the exact sums.
+const SUM_PREFIX: &str = "snell.sum.";
+
+/// The sum channels: name and width in 32-bit words (little end first: `R.0` is the low word).
+fn sum_fields() -> Vec<(String, usize)> {
+    let mut v = Vec::new();
+    for c in ["R", "G", "B"] {
+        v.push((c.to_string(), 4));
+    }
+    v.push(("depth".into(), 4));
+    v.push(("A".into(), 2));
+    for c in ["R", "G", "B"] {
+        v.push((format!("albedo{c}"), 2));
+    }
+    for c in ["X", "Y", "Z"] {
+        v.push((format!("normal{c}"), 2));
+    }
+    v.push(("hits".into(), 1));
+    v
+}
+
+/// The fields of `s` in [`sum_fields`] order, as two's-complement 128-bit words.
+fn sum_values(s: &PixelSums) -> [u128; 12] {
+    let w = |v: i128| v as u128;
+    let n = |v: i64| v as i128 as u128;
+    [
+        w(s.rgb[0]),
+        w(s.rgb[1]),
+        w(s.rgb[2]),
+        w(s.depth),
+        n(s.alpha),
+        n(s.albedo[0]),
+        n(s.albedo[1]),
+        n(s.albedo[2]),
+        n(s.normal[0]),
+        n(s.normal[1]),
+        n(s.normal[2]),
+        s.hits as u128,
+    ]
+}
+
+/// Writes `film` to `path` (atomically), float32 or float16 channels; with its exact sums as
+/// well when the film holds them.
 pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()> {
     let size = (film.width() as usize, film.height() as usize);
     let chan = |name: &str, v: Vec<f32>| {
@@ -61,6 +107,18 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
     }
     if aovs.depth {
         channels.push(chan("depth.Z", film.depth.clone()));
+    }
+    if !film.sums.is_empty() {
+        let values: Vec<[u128; 12]> = film.sums.iter().map(sum_values).collect();
+        for (f, (name, words)) in sum_fields().into_iter().enumerate() {
+            for k in 0..words {
+                let data = values.iter().map(|v| (v[f] >> (32 * k)) as u32).collect();
+                channels.push(AnyChannel::new(
+                    format!("{SUM_PREFIX}{name}.{k}").as_str(),
+                    FlatSamples::U32(data),
+                ));
+            }
+        }
     }
     let mut attrs = LayerAttributes::default();
     attrs
@@ -219,5 +277,57 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
         }
         None => film.depth.clear(),
     }
+    film.sums = read_sums(path, &layer.channel_data.list, n)?;
     Ok((film, aovs))
+}
+
+/// The exact sums from the `snell.sum.*` channels; empty when the file has none.
+fn read_sums(path: &Path, list: &[AnyChannel<FlatSamples>], n: usize) -> Result<Vec<PixelSums>> {
+    let has = list
+        .iter()
+        .any(|c| c.name.to_string().starts_with(SUM_PREFIX));
+    if !has {
+        return Ok(Vec::new());
+    }
+    let mut fields: Vec<Vec<u128>> = Vec::new();
+    for (name, words) in sum_fields() {
+        let mut v = vec![0u128; n];
+        for k in 0..words {
+            let cname = format!("{SUM_PREFIX}{name}.{k}");
+            let data = match list.iter().find(|c| c.name.eq(cname.as_str())) {
+                Some(AnyChannel {
+                    sample_data: FlatSamples::U32(d),
+                    ..
+                }) if d.len() == n => d,
+                _ => return Err(Error::bad(
+                    path,
+                    format!("channel {cname}"),
+                    "missing or not a full-resolution 32-bit unsigned channel (incomplete sums)",
+                )),
+            };
+            for (x, w) in v.iter_mut().zip(data) {
+                *x |= (*w as u128) << (32 * k);
+            }
+        }
+        // Sign-extend the narrow fields from their word count.
+        if words < 4 {
+            let bits = 32 * words as u32;
+            for x in &mut v {
+                *x = (((*x << (128 - bits)) as i128) >> (128 - bits)) as u128;
+            }
+        }
+        fields.push(v);
+    }
+    let wide = |f: usize, i: usize| fields[f][i] as i128;
+    let narrow = |f: usize, i: usize| fields[f][i] as i128 as i64;
+    Ok((0..n)
+        .map(|i| PixelSums {
+            rgb: [wide(0, i), wide(1, i), wide(2, i)],
+            depth: wide(3, i),
+            alpha: narrow(4, i),
+            albedo: [narrow(5, i), narrow(6, i), narrow(7, i)],
+            normal: [narrow(8, i), narrow(9, i), narrow(10, i)],
+            hits: fields[11][i] as u32,
+        })
+        .collect())
 }
