@@ -34,6 +34,19 @@ if ! have_mitsuba; then
     have_mitsuba || { echo "test.sh: mitsuba $MITSUBA_VERSION still not importable" >&2; exit 1; }
 fi
 
+# GNU parallel runs the farm recipe (scripts/farm-parallel.sh) in tests/farm.rs, which fails
+# without it. Installed from the Debian archive when missing and we may (root or sudo).
+if ! parallel --version 2>/dev/null | grep -q "GNU parallel"; then
+    echo "test.sh: installing GNU parallel (apt-get install parallel)" >&2
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo -n"
+    { $SUDO apt-get install -y -q parallel >/dev/null 2>&1 ||
+        { $SUDO apt-get update -q >/dev/null 2>&1 && $SUDO apt-get install -y -q parallel >/dev/null 2>&1; }; } || {
+        echo "test.sh: cannot install GNU parallel; install it (Debian: apt-get install parallel) and run again" >&2
+        exit 1
+    }
+fi
+
 # The Mitsuba tests find the interpreter here and fail (never skip) without it.
 SNELL_MITSUBA_PYTHON="$PWD/$PY"
 export SNELL_MITSUBA_PYTHON
