@@ -628,7 +628,10 @@ fn main() -> ExitCode {
         Err(e) => {
             // One line: the chain of causes joined.
             let msg: Vec<String> = e.chain().map(|c| c.to_string()).collect();
-            eprintln!("error: {}", msg.join(": "));
+            // Some library messages (image decoders) carry newlines: keep the promise of one line.
+            let msg = msg.join(": ");
+            let line: Vec<&str> = msg.split_whitespace().collect();
+            eprintln!("error: {}", line.join(" "));
             exit_code(&e)
         }
     }

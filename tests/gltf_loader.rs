@@ -211,6 +211,10 @@ fn no_resources(_: &str) -> Option<Vec<u8>> {
     None
 }
 
+/// A 1×1 RGB PNG, base64-encoded.
+const ONE_PIXEL_PNG: &str =
+    "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAIAAACQd1PeAAAADElEQVR4nGP438AAAAQBAYDFKhhdAAAAAElFTkSuQmCC";
+
 fn base64(bytes: &[u8]) -> String {
     const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut s = String::new();
@@ -676,7 +680,8 @@ fn material_mapping() {
         "KHR_materials_specular",
         "KHR_materials_volume"
     ]);
-    a.root["images"] = json!([{"uri": "tex.png"}]);
+    // A real 1×1 PNG: images are decoded at load time even though textures are not rendered yet.
+    a.root["images"] = json!([{"uri": format!("data:image/png;base64,{ONE_PIXEL_PNG}")}]);
     a.root["textures"] = json!([{"source": 0}]);
     let mats = [
         (
@@ -1463,4 +1468,37 @@ fn every_shared_gltf_sample_loads() {
             "{rel}"
         );
     }
+}
+
+#[test]
+fn missing_corrupt_and_unsupported_images() {
+    let with_image = |uri: &str, res: Option<Vec<u8>>| {
+        let mut a = simple_asset();
+        a.root["images"] = json!([{ "uri": uri }]);
+        a.root["textures"] = json!([{ "source": 0 }]);
+        let uri = uri.to_string();
+        let bin = a.bin.clone();
+        let resources = move |u: &str| {
+            if u == uri {
+                res.clone()
+            } else {
+                (u == "test.bin").then(|| bin.clone())
+            }
+        };
+        load_from_memory("img.gltf", &a.gltf(), &resources, &LoadOptions::default())
+    };
+    let e = err_text(with_image("gone.png", None));
+    assert!(
+        e.contains("img.gltf: images[0]") && e.contains("gone.png"),
+        "{e}"
+    );
+    let e = err_text(with_image(
+        "bad.png",
+        Some(b"\x89PNG\r\n\x1a\n\0\0".to_vec()),
+    ));
+    assert!(e.contains("images[0]") && e.contains("unreadable"), "{e}");
+    let e = err_text(with_image("text.jpg", Some(b"hello".to_vec())));
+    assert!(e.contains("images[0]"), "{e}");
+    let s = with_image("old.tga", Some(vec![0u8; 64])).expect("an unsupported format is a warning");
+    assert!(has_warning(&s, "images[0]"), "{:?}", s.warnings);
 }

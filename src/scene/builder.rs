@@ -361,3 +361,45 @@ impl SceneBuilder {
         Ok(scene)
     }
 }
+
+/// What [`check_image`] found in a texture file the loaders cannot use yet.
+#[derive(Debug, PartialEq, Eq)]
+pub enum ImageCheck {
+    /// Decodes (PNG, JPEG).
+    Readable,
+    /// A format snell does not read (TGA, BMP, KTX2…): a warning, the texture is ignored.
+    Unsupported(String),
+}
+
+/// Decodes a texture image (`name` is its file name or URI, `mime` the glTF `mimeType`), so that
+/// a missing, truncated or corrupt image is reported when the scene loads, not mid-render. The
+/// format comes from the bytes, else from the MIME type, else from the file extension. `Err` is
+/// the human-readable reason the image is unreadable.
+pub fn check_image(
+    name: &str,
+    mime: Option<&str>,
+    bytes: &[u8],
+) -> std::result::Result<ImageCheck, String> {
+    use image::ImageFormat;
+    if bytes.is_empty() {
+        return Err("empty file".into());
+    }
+    let format = image::guess_format(bytes)
+        .ok()
+        .or_else(|| mime.and_then(ImageFormat::from_mime_type))
+        .or_else(|| ImageFormat::from_path(name).ok());
+    let Some(format) = format else {
+        return Err("not an image in any known format".into());
+    };
+    if !format.reading_enabled() {
+        return Ok(ImageCheck::Unsupported(format!("{format:?}")));
+    }
+    // The image crate's default limits (512 MiB per allocation) bound a forged header.
+    image::load_from_memory_with_format(bytes, format)
+        .map(|_| ImageCheck::Readable)
+        .map_err(|e| {
+            // Decoder messages may span lines; errors are one line.
+            let e: Vec<String> = e.to_string().split_whitespace().map(String::from).collect();
+            format!("unreadable {format:?} image: {}", e.join(" "))
+        })
+}

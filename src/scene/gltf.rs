@@ -21,7 +21,7 @@ use gltf::json;
 use gltf::json::validation::{Checked, Validate};
 use gltf::mesh::{Mode, Semantic};
 
-use super::builder::{LocalMesh, SphereHint};
+use super::builder::{check_image, ImageCheck, LocalMesh, SphereHint};
 use super::{Bsdf, Light, LightUnits, LoadOptions, Material, Scene, SceneBuilder};
 use crate::{Error, Result};
 
@@ -81,6 +81,7 @@ fn load_bytes(name: &str, bytes: &[u8], read: &UriReader, opts: &LoadOptions) ->
     validate(name, &root, &mut builder)?;
     let doc = gltf::Document::from_json_without_validation(root);
     let buffers = load_buffers(name, &doc, bin, read)?;
+    check_images(name, &doc, &buffers, read, &mut builder)?;
     let ctx = Ctx {
         name,
         doc: &doc,
@@ -446,6 +447,69 @@ fn load_buffers<'b>(
         out.push(data);
     }
     Ok(out)
+}
+
+/// Reads and decodes every image, so that a missing or corrupt texture file is an error naming
+/// it now (textures are not rendered yet; formats snell cannot read are a warning).
+fn check_images(
+    name: &str,
+    doc: &gltf::Document,
+    buffers: &[Cow<'_, [u8]>],
+    read: &UriReader,
+    builder: &mut SceneBuilder,
+) -> Result<()> {
+    // From the JSON, not `gltf::Image::source`, which panics on a bufferView without mimeType.
+    for (i, img) in doc.as_json().images.iter().enumerate() {
+        let element = format!("images[{i}]");
+        let mime = img.mime_type.as_ref().map(|m| m.0.as_str());
+        let (bytes, label, file): (Cow<'_, [u8]>, String, &str) = match (&img.uri, img.buffer_view)
+        {
+            (Some(uri), None) => {
+                let label = if uri.starts_with("data:") {
+                    "data URI".to_owned()
+                } else {
+                    format!("'{uri}'")
+                };
+                let data = read_uri(name, &element, uri, read)?;
+                (Cow::Owned(data), label, uri.as_str())
+            }
+            (None, Some(v)) => {
+                let data = doc
+                    .views()
+                    .nth(v.value())
+                    .and_then(|view| {
+                        let b = buffers.get(view.buffer().index())?;
+                        b.get(view.offset()..view.offset().checked_add(view.length())?)
+                    })
+                    .ok_or_else(|| {
+                        Error::bad(
+                            name,
+                            &element,
+                            format!(
+                                "bufferView {} is missing or lies outside its buffer",
+                                v.value()
+                            ),
+                        )
+                    })?;
+                (Cow::Borrowed(data), format!("bufferView {}", v.value()), "")
+            }
+            _ => {
+                return Err(Error::bad(
+                    name,
+                    element,
+                    "an image needs exactly one of uri and bufferView",
+                ))
+            }
+        };
+        match check_image(file, mime, &bytes) {
+            Ok(ImageCheck::Readable) => {}
+            Ok(ImageCheck::Unsupported(f)) => builder.warn(format!(
+                "{element} ({label}): {f} images are not supported: ignored"
+            )),
+            Err(e) => return Err(Error::bad(name, element, format!("{label}: {e}"))),
+        }
+    }
+    Ok(())
 }
 
 fn read_uri(name: &str, element: &str, uri: &str, read: &UriReader) -> Result<Vec<u8>> {

@@ -16,7 +16,7 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Vec2, Vec3};
 
-use super::builder::{LocalMesh, SceneBuilder, SphereHint};
+use super::builder::{check_image, ImageCheck, LocalMesh, SceneBuilder, SphereHint};
 use super::{Bsdf, LoadOptions, Material, Scene};
 use crate::{Error, Result};
 
@@ -26,7 +26,29 @@ use crate::{Error, Result};
 /// sphere detection. A missing `.mtl`, an unknown `usemtl` name and faces without a material
 /// give a grey diffuse default and a warning.
 pub fn load(path: &Path, opts: &LoadOptions) -> Result<Scene> {
-    let text = read_text(path)?;
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    load_with(path, bytes, &|p: &Path| std::fs::read(p), opts)
+}
+
+/// Loads OBJ text held in memory, as [`load`] would load it from `path` (which names it in
+/// messages and locates relative `.mtl` files). `read` returns the bytes of a material
+/// library path, or an I/O error (`NotFound` for a missing one, which is a warning).
+pub fn load_from_memory(
+    path: &Path,
+    bytes: &[u8],
+    read: &dyn Fn(&Path) -> std::io::Result<Vec<u8>>,
+    opts: &LoadOptions,
+) -> Result<Scene> {
+    load_with(path, bytes.to_vec(), read, opts)
+}
+
+fn load_with(
+    path: &Path,
+    bytes: Vec<u8>,
+    read: &dyn Fn(&Path) -> std::io::Result<Vec<u8>>,
+    opts: &LoadOptions,
+) -> Result<Scene> {
+    let text = lossy_text(bytes);
     let scan = scan_obj(path, &text)?;
     drop(text);
 
@@ -36,7 +58,11 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<Scene> {
     }
 
     let dir = path.parent().unwrap_or(Path::new(""));
-    let libs = RefCell::new(MtlLibs::default());
+    let libs = RefCell::new(MtlLibs {
+        read,
+        warnings: Vec::new(),
+        error: None,
+    });
     let mut reader = scan.text.as_bytes();
     let loaded = tobj::load_obj_buf(&mut reader, &tobj::GPU_LOAD_OPTIONS, |name| {
         libs.borrow_mut().load(dir, name, &scan.mtllibs)
@@ -116,14 +142,13 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<Scene> {
     builder.finish()
 }
 
-/// Reads a text file; bytes that are not UTF-8 (Latin-1 comments are common) are replaced
-/// rather than rejected.
-fn read_text(path: &Path) -> Result<String> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    Ok(match String::from_utf8(bytes) {
+/// A text file's contents; bytes that are not UTF-8 (Latin-1 comments are common) are
+/// replaced rather than rejected.
+fn lossy_text(bytes: Vec<u8>) -> String {
+    match String::from_utf8(bytes) {
         Ok(s) => s,
         Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
-    })
+    }
 }
 
 /// Up to five items of a list, then a count of the rest.
@@ -413,14 +438,15 @@ fn check_face_vertex(file: &Path, line: usize, tok: &str, counts: [usize; 3]) ->
 // ---------------------------------------------------------------------------------------------
 
 /// State of the `mtllib` loads tobj asks for while it parses.
-#[derive(Default)]
-struct MtlLibs {
+struct MtlLibs<'r> {
+    /// Reads a library file (the file system, or memory for the fuzzer).
+    read: &'r dyn Fn(&Path) -> std::io::Result<Vec<u8>>,
     warnings: Vec<String>,
     /// The first fatal problem; tobj is told the load failed and the error is returned after.
     error: Option<Error>,
 }
 
-impl MtlLibs {
+impl MtlLibs<'_> {
     fn load(&mut self, dir: &Path, name: &Path, lines: &[(String, usize)]) -> tobj::MTLLoadResult {
         let fail = Err(tobj::LoadError::OpenFileFailed);
         if self.error.is_some() {
@@ -432,14 +458,21 @@ impl MtlLibs {
             .map(|(_, l)| *l)
             .unwrap_or(0);
         let mut path: PathBuf = dir.join(name);
+        let mut read = (self.read)(&path);
         // Files written on Windows may separate directories with backslashes.
-        if !path.exists() {
+        if read
+            .as_ref()
+            .is_err_and(|e| e.kind() == std::io::ErrorKind::NotFound)
+        {
             let alt = dir.join(name.to_string_lossy().replace('\\', "/"));
-            if alt.exists() {
-                path = alt;
+            if alt != path {
+                if let Ok(b) = (self.read)(&alt) {
+                    path = alt;
+                    read = Ok(b);
+                }
             }
         }
-        let bytes = match std::fs::read(&path) {
+        let bytes = match read {
             Ok(b) => b,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 self.warnings.push(format!(
@@ -454,10 +487,7 @@ impl MtlLibs {
                 return fail;
             }
         };
-        let text = match String::from_utf8(bytes) {
-            Ok(s) => s,
-            Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
-        };
+        let text = lossy_text(bytes);
         let scan = match scan_mtl(&path, &text) {
             Ok(s) => s,
             Err(e) => {
@@ -466,6 +496,10 @@ impl MtlLibs {
             }
         };
         self.warnings.extend(scan.warnings);
+        if let Err(e) = self.check_textures(&path, &scan.textures) {
+            self.error = Some(e);
+            return fail;
+        }
         let mut reader = scan.text.as_bytes();
         let result = tobj::load_mtl_buf(&mut reader);
         if let Err(e) = &result {
@@ -475,15 +509,72 @@ impl MtlLibs {
     }
 }
 
+impl MtlLibs<'_> {
+    /// Reads and decodes each texture a library names (once per file), so that a missing or
+    /// corrupt one is reported with its line now; textures are not rendered yet.
+    fn check_textures(&mut self, mtl: &Path, textures: &[(String, usize)]) -> Result<()> {
+        let dir = mtl.parent().unwrap_or(Path::new(""));
+        let mut seen = HashSet::new();
+        for (name, line) in textures {
+            if !seen.insert(name.as_str()) {
+                continue;
+            }
+            let at = format!("line {line}");
+            let path = dir.join(name.replace('\\', "/"));
+            let bytes = match (self.read)(&path) {
+                Ok(b) => b,
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                    return Err(Error::bad(
+                        mtl,
+                        at,
+                        format!("texture file '{}' not found", path.display()),
+                    ))
+                }
+                Err(e) => {
+                    return Err(Error::bad(
+                        mtl,
+                        at,
+                        format!("texture file '{}': {e}", path.display()),
+                    ))
+                }
+            };
+            match check_image(name, None, &bytes) {
+                Ok(ImageCheck::Readable) => {}
+                Ok(ImageCheck::Unsupported(f)) => self.warnings.push(format!(
+                    "{}: line {line}: texture '{name}': {f} images are not supported: ignored",
+                    mtl.display()
+                )),
+                Err(e) => {
+                    return Err(Error::bad(
+                        mtl,
+                        at,
+                        format!("texture file '{}': {e}", path.display()),
+                    ))
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 /// An MTL file after the checking pass.
 struct MtlScan {
     text: String,
     warnings: Vec<String>,
+    /// Texture files the materials name (`map_Kd` …), with their line.
+    textures: Vec<(String, usize)>,
+}
+
+/// Statements that name a texture file (its name is the last token, after any options).
+fn is_texture_statement(key: &str) -> bool {
+    let k = key.to_ascii_lowercase();
+    k.starts_with("map_") || matches!(k.as_str(), "bump" | "disp" | "decal" | "refl" | "norm")
 }
 
 fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
     let mut out = String::with_capacity(text.len() + 64);
     let mut warnings = Vec::new();
+    let mut textures = Vec::new();
     let mut before_newmtl = Skipped::default();
     let mut in_material = false;
     for (i, raw) in text.lines().enumerate() {
@@ -563,6 +654,12 @@ fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
             "" => {}
             k if k.starts_with('#') => {}
             k if !in_material => before_newmtl.add(k, n),
+            k if is_texture_statement(k) => match t.last() {
+                Some(f) => textures.push((f.to_string(), n)),
+                None => {
+                    return Err(Error::bad(file, at(), format!("'{k}' without a file name")));
+                }
+            },
             _ => {}
         }
         out.push_str(raw);
@@ -577,6 +674,7 @@ fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
     Ok(MtlScan {
         text: out,
         warnings,
+        textures,
     })
 }
 
