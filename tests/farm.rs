@@ -246,3 +246,54 @@ fn gnu_parallel_recipe_merges_to_the_single_render() {
     assert_eq!(std::fs::read_dir(&parts).unwrap().count(), 6);
     assert_eq!(bits(&farm), bits(&full));
 }
+
+fn sigint(child: &std::process::Child) {
+    let st = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(st.success());
+}
+
+/// Ctrl-C stops at the next sample pass and writes a valid EXR of what was rendered (with the
+/// samples taken in the header); a second Ctrl-C exits at once and writes nothing.
+#[test]
+fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
+    use std::time::{Duration, Instant};
+    let d = dir("sigint");
+    let out = d.join("int.exr");
+    let spawn = |out: &std::path::Path| {
+        Command::new(env!("CARGO_BIN_EXE_snell"))
+            .args([
+                "render", SCENE, "--width", "160", "--spp", "1600", "--quiet", "-o",
+            ])
+            .arg(out)
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let child = spawn(&out);
+    std::thread::sleep(Duration::from_millis(1500));
+    sigint(&child);
+    let t = Instant::now();
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(t.elapsed() < Duration::from_secs(60));
+    let (film, _) = snell::output::exr::read_film(&out).unwrap();
+    assert!(film.spp > 0 && film.spp < 1600, "spp {}", film.spp);
+    assert!(err.contains(&format!("{} of 1600", film.spp)), "{err}");
+    assert_eq!(film.nonfinite_count(), 0);
+
+    // Twice: exit 130 at once, the earlier file untouched, no temporary left.
+    let before = std::fs::read(&out).unwrap();
+    let child = spawn(&out);
+    std::thread::sleep(Duration::from_millis(1500));
+    sigint(&child);
+    std::thread::sleep(Duration::from_millis(50));
+    sigint(&child);
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130));
+    assert_eq!(std::fs::read(&out).unwrap(), before);
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
+}
