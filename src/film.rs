@@ -173,12 +173,8 @@ impl Film {
     /// samples. The one place sums become pixels, for the render and the merge alike.
     pub fn resolve_pixel(&mut self, idx: usize, s: &PixelSums, spp: u32) {
         let n = spp as f64;
-        let mut beauty = [0.0f32; 4];
-        for c in 0..3 {
-            beauty[c] = (wide_f64(s.rgb[c]) / n) as f32;
-        }
-        beauty[3] = (narrow_f64(s.alpha) / n) as f32;
-        self.beauty[idx] = beauty;
+        let [r, g, b] = s.rgb.map(|v| (wide_f64(v) / n) as f32);
+        self.beauty[idx] = [r, g, b, (narrow_f64(s.alpha) / n) as f32];
         self.albedo[idx] = s.albedo.map(|v| (narrow_f64(v) / n) as f32);
         self.normal[idx] = glam::DVec3::from_array(s.normal.map(narrow_f64))
             .normalize_or_zero()
@@ -232,9 +228,11 @@ mod tests {
         for v in [1.0f32, 0.1, 3.75e-5, 1234.567, -0.5, 1e-10, 65504.0] {
             assert_eq!(wide_f64(wide(v)), v as f64, "{v}");
         }
-        for v in [1.0f32, 0.1, -0.7071068, 0.001] {
+        for v in [1.0f32, 0.1, -0.3141593, 0.01] {
             assert_eq!(narrow_f64(narrow(v)), v as f64, "{v}");
         }
+        // Below 2^-9 the narrow sums keep 2^-32 absolute precision, not every mantissa bit.
+        assert!((narrow_f64(narrow(0.001)) - 0.001f32 as f64).abs() < 2f64.powi(-32));
         assert_eq!(wide(f32::NAN), 0);
         assert_eq!(wide(f32::MIN_POSITIVE), 0);
         // Capped, not wrapped.

@@ -283,11 +283,11 @@ fn room_glb() -> Vec<u8> {
     let bin = room_bin();
     j["buffers"] = serde_json::json!([{ "byteLength": bin.len() }]);
     let mut text = serde_json::to_vec(&j).unwrap();
-    while text.len() % 4 != 0 {
+    while !text.len().is_multiple_of(4) {
         text.push(b' ');
     }
     let mut bin_chunk = bin;
-    while bin_chunk.len() % 4 != 0 {
+    while !bin_chunk.len().is_multiple_of(4) {
         bin_chunk.push(0);
     }
     let total = 12 + 8 + text.len() + 8 + bin_chunk.len();
