@@ -482,6 +482,9 @@ fn cmd_export(a: &ExportArgs) -> anyhow::Result<()> {
     let scene = load_scene(&a.scene)?;
     print_warnings(&scene);
     let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
+    for w in snell::export::mitsuba::export_limits(&setup) {
+        eprintln!("warning: {w}");
+    }
     snell::export::mitsuba::export(&setup, &a.output)?;
     eprintln!("wrote {}", a.output.join("scene.xml").display());
     Ok(())
@@ -579,7 +582,9 @@ fn main() -> ExitCode {
                 native_exe: a.native_exe.clone(),
                 ..Default::default()
             };
-            snell::bench::run(&opts).map(|_| ExitCode::SUCCESS).map_err(Into::into)
+            snell::bench::run(&opts)
+                .map(|_| ExitCode::SUCCESS)
+                .map_err(Into::into)
         }
     };
     match result {

@@ -515,6 +515,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3, double_sided: bool) -> Mater
         emission,
         double_sided,
         notes: vec![],
+        textures: Default::default(),
     }
 }
 

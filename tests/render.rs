@@ -15,6 +15,7 @@ fn mat(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         emission,
         double_sided: true,
         notes: vec![],
+        textures: Default::default(),
     }
 }
 

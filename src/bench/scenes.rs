@@ -116,6 +116,7 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         emission: Vec3::ZERO,
         double_sided: true,
         notes: Vec::new(),
+        textures: Default::default(),
     });
     let floor = b.add_material(Material {
         name: "floor".into(),
@@ -125,6 +126,7 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         emission: Vec3::ZERO,
         double_sided: true,
         notes: Vec::new(),
+        textures: Default::default(),
     });
     let mut m = displaced_sphere(n);
     m.material = clay;

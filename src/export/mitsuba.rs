@@ -9,7 +9,9 @@
 //! - Diffuse → `diffuse`; Mirror → `conductor` with `material="none"`; both wrapped in
 //!   `twosided` when the material is double-sided (Mitsuba's BSDFs are black from the back,
 //!   as snell's one-sided materials are). Dielectric → `dielectric` (two-sided by nature).
-//! - Emission → an `area` emitter on the shape. Both renderers emit from the front side only.
+//! - Emission → an `area` emitter on the shape, which emits from its front side only. A
+//!   double-sided emitting mesh (snell emits from both sides) gets a reversed copy just behind
+//!   it with its own emitter.
 //! - Point / spot / directional lights → `point` / `spot` / `directional` in W/sr and W/m²;
 //!   Mitsuba's spot falls off linearly in angle between `beam_width` and `cutoff_angle`, which is
 //!   snell's model. A non-black background → `constant` emitter.
@@ -30,6 +32,22 @@ use crate::{Error, Result};
 /// Russian roulette start depth written for `path`, equal to snell's (Mitsuba's default).
 pub const RR_DEPTH: u32 = 5;
 
+/// What the export cannot carry over exactly, one line each (the CLI prints them).
+pub fn export_limits(setup: &Setup) -> Vec<String> {
+    let mut out = Vec::new();
+    let scene = &setup.scene;
+    for m in &scene.materials {
+        if !m.textures.is_empty() {
+            out.push(format!(
+                "material '{}' is textured; textures are not exported: Mitsuba renders the \
+                 material's constant factors",
+                m.name
+            ));
+        }
+    }
+    out
+}
+
 /// Writes `dir/scene.xml` and `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`).
 ///
 /// Every file is written atomically; `dir` and `dir/meshes` are created when missing.
@@ -38,11 +56,19 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
     let mesh_dir = dir.join("meshes");
     std::fs::create_dir_all(&mesh_dir).map_err(|e| Error::io(&mesh_dir, e))?;
     for (i, mesh) in setup.scene.meshes.iter().enumerate() {
-        let bytes = ply_bytes(mesh)?;
-        let path = mesh_dir.join(mesh_file_name(i));
-        atomic_write(&path, |tmp| {
-            std::fs::write(tmp, &bytes).map_err(|e| Error::io(&path, e))
-        })?;
+        let mut files = vec![(mesh_file_name(i), ply_bytes(mesh)?)];
+        if emits_both_sides(&setup.scene, mesh) {
+            files.push((
+                back_file_name(i),
+                ply_bytes(&back_copy(&setup.scene, mesh))?,
+            ));
+        }
+        for (name, bytes) in files {
+            let path = mesh_dir.join(name);
+            atomic_write(&path, |tmp| {
+                std::fs::write(tmp, &bytes).map_err(|e| Error::io(&path, e))
+            })?;
+        }
     }
     let path = dir.join("scene.xml");
     atomic_write(&path, |tmp| {
@@ -52,6 +78,51 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
 
 fn mesh_file_name(i: usize) -> String {
     format!("mesh_{i}.ply")
+}
+
+fn back_file_name(i: usize) -> String {
+    format!("mesh_{i}_back.ply")
+}
+
+/// Whether a mesh is a double-sided emitter, which Mitsuba's one-sided `area` emitter cannot
+/// express on one shape.
+fn emits_both_sides(scene: &crate::scene::Scene, mesh: &Mesh) -> bool {
+    scene
+        .materials
+        .get(mesh.material as usize)
+        .is_some_and(|m| m.is_emissive() && m.double_sided)
+}
+
+/// The back side of a double-sided emitter as its own shape: the same triangles with the
+/// winding (and normals) reversed, moved behind the surface by a distance far below any
+/// feature of the scene (1e-6 of its size), so that rays from the front meet the original
+/// first and rays from the back meet this copy first.
+fn back_copy(scene: &crate::scene::Scene, mesh: &Mesh) -> Mesh {
+    let size = scene.bounds().map_or(1.0, |(lo, hi)| {
+        (hi - lo).max_element().max(f32::MIN_POSITIVE)
+    });
+    let eps = 1e-6 * size;
+    let mut push = vec![Vec3::ZERO; mesh.positions.len()];
+    for t in &mesh.indices {
+        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+        let n = (b - a).cross(c - a).normalize_or_zero();
+        for &i in t {
+            push[i as usize] += n;
+        }
+    }
+    Mesh {
+        name: format!("{} (back side)", mesh.name),
+        positions: mesh
+            .positions
+            .iter()
+            .zip(&push)
+            .map(|(p, n)| *p - n.normalize_or_zero() * eps)
+            .collect(),
+        normals: mesh.normals.iter().map(|n| -*n).collect(),
+        uvs: mesh.uvs.clone(),
+        indices: mesh.indices.iter().map(|t| [t[0], t[2], t[1]]).collect(),
+        material: mesh.material,
+    }
 }
 
 /// The `scene.xml` text of [`export`]; meshes are referenced as `meshes/mesh_N.ply`.
@@ -94,6 +165,23 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
         x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
         area_emitter(&mut x, m);
         x.close("</shape>");
+        if emits_both_sides(scene, mesh) {
+            x.comment(&format!(
+                "mesh {i}, back side: snell's double-sided emitter also emits backwards"
+            ));
+            x.open("<shape type=\"ply\">");
+            x.line(&format!(
+                "<string name=\"filename\" value=\"meshes/{}\"/>",
+                back_file_name(i)
+            ));
+            x.line(&format!(
+                "<boolean name=\"face_normals\" value=\"{}\"/>",
+                mesh.normals.is_empty()
+            ));
+            x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
+            area_emitter(&mut x, m);
+            x.close("</shape>");
+        }
     }
     for (i, s) in scene.spheres.iter().enumerate() {
         let m = material_of(scene, s.material, &format!("sphere {i}"))?;
@@ -315,8 +403,8 @@ fn area_emitter(x: &mut Xml, m: &Material) {
         return;
     }
     // Mitsuba's area emitter radiates from the front side (the side the triangle winding or
-    // the sphere's outward normal faces) only; snell's emitters do the same, double-sided or
-    // not, so no back-facing copy is needed.
+    // the sphere's outward normal faces) only, as snell's one-sided emitters; a double-sided
+    // mesh gets a second, reversed shape just behind it (`back_copy`).
     x.open("<emitter type=\"area\">");
     x.line(&rgb("radiance", m.emission.max(Vec3::ZERO)));
     x.close("</emitter>");
@@ -513,6 +601,7 @@ mod tests {
                 emission: Vec3::ZERO,
                 double_sided: true,
                 notes: vec![],
+                textures: Default::default(),
             },
             Material {
                 name: "mirror".into(),
@@ -522,6 +611,7 @@ mod tests {
                 emission: Vec3::ZERO,
                 double_sided: false,
                 notes: vec![],
+                textures: Default::default(),
             },
             Material {
                 name: "glass".into(),
@@ -532,6 +622,7 @@ mod tests {
                 emission: Vec3::ZERO,
                 double_sided: true,
                 notes: vec![],
+                textures: Default::default(),
             },
             Material {
                 name: "lamp".into(),
@@ -541,6 +632,7 @@ mod tests {
                 emission: Vec3::new(10.0, 9.0, 8.0),
                 double_sided: false,
                 notes: vec![],
+                textures: Default::default(),
             },
         ];
         scene.meshes = vec![

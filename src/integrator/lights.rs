@@ -87,7 +87,8 @@ impl LightSet {
                 continue;
             }
             mesh_first[mi] = Some(emitters.len() as u32);
-            let le = luminance(mat.emission);
+            let sides = if mat.double_sided { 2.0 } else { 1.0 };
+            let le = sides * luminance(scene.mean_emission(mat));
             for (ti, t) in m.indices.iter().enumerate() {
                 let [a, b, c] = t.map(|i| m.positions[i as usize]);
                 let area = 0.5 * (b - a).cross(c - a).length();
@@ -113,7 +114,7 @@ impl LightSet {
                     * std::f32::consts::PI
                     * s.radius
                     * s.radius
-                    * luminance(mat.emission),
+                    * luminance(scene.mean_emission(mat)),
             );
         }
         let total: f32 = power.iter().sum();
@@ -227,13 +228,18 @@ impl LightSet {
                     return None;
                 }
                 let wi = d / dist2.sqrt();
-                // Front side only, as Mitsuba's area emitter.
-                let cos_l = -wi.dot(n);
+                // The front side only (Mitsuba's area emitter), both for double-sided materials.
+                let mat = &scene.materials[m.material as usize];
+                let cos_l = if mat.double_sided {
+                    wi.dot(n).abs()
+                } else {
+                    -wi.dot(n)
+                };
                 if cos_l <= 0.0 {
                     return None;
                 }
                 let pdf = sel * dist2 / (cos_l * area);
-                let le = scene.materials[m.material as usize].emission;
+                let le = scene.emission_at(mat, scene.mesh_uv(mesh, tri, b1, b2));
                 Some(LightSample {
                     wi,
                     target: Some(q),
@@ -243,7 +249,8 @@ impl LightSet {
             }
             Emitter::Sphere(si) => {
                 let s = &scene.spheres[si as usize];
-                let le = scene.materials[s.material as usize].emission;
+                // Spheres have no texture coordinates: their hits report uv = 0 too.
+                let le = scene.emission_at(&scene.materials[s.material as usize], Vec2::ZERO);
                 let (q, n) = sample_sphere(p, s.center, s.radius, u);
                 let d = q - p;
                 let dist2 = d.length_squared();

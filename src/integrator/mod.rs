@@ -120,9 +120,9 @@ pub(crate) fn albedo_of(b: &Bsdf) -> Vec3 {
 
 /// Fills the first-hit fields of a sample.
 #[inline]
-pub(crate) fn first_hit(res: &mut SampleResult, hit: &Hit, m: &Material) {
+pub(crate) fn first_hit(res: &mut SampleResult, hit: &Hit, b: &Bsdf) {
     res.alpha = 1.0;
-    res.albedo = albedo_of(&m.bsdf);
+    res.albedo = albedo_of(b);
     res.normal = hit.ns;
     res.depth = hit.t;
 }

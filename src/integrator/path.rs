@@ -30,31 +30,32 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
             break;
         };
         let m = ctx.material(&hit);
+        let b = ctx.scene.bsdf_at(m, hit.uv);
         if depth == 0 {
-            first_hit(&mut res, &hit, m);
+            first_hit(&mut res, &hit, &b);
         }
 
         // ---- emission found by BSDF sampling, MIS-weighted against light sampling ----
-        if hit.front && m.is_emissive() {
+        if (hit.front || m.double_sided) && m.is_emissive() {
             let w = if depth == 0 || prev_delta {
                 1.0
             } else {
                 mis(prev_pdf, ctx.lights.pdf_hit(ctx.scene, prev_p, &hit))
             };
-            l += throughput * m.emission * w;
+            l += throughput * ctx.scene.emission_at(m, hit.uv) * w;
         }
         if depth + 1 >= ctx.max_depth || !scatters_from(m, hit.front) {
             break;
         }
         let f = frame(&hit, ray.d);
-        let is_delta = !matches!(m.bsdf, crate::scene::Bsdf::Diffuse { .. });
+        let is_delta = !matches!(b, crate::scene::Bsdf::Diffuse { .. });
 
         // ---- next-event estimation ----
         if !is_delta && !ctx.lights.is_empty() {
             let u = sampler.next_f32();
             let u2 = sampler.next_2d();
             if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u, u2) {
-                let (fc, pdf_b) = bsdf::eval(&m.bsdf, &f, ls.wi);
+                let (fc, pdf_b) = bsdf::eval(&b, &f, ls.wi);
                 if fc.max_element() > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
                     let w = if ls.pdf == 0.0 {
                         1.0
@@ -74,7 +75,7 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
         // ---- BSDF sampling ----
         let u1 = sampler.next_f32();
         let u2 = sampler.next_2d();
-        let Some(bs) = bsdf::sample(&m.bsdf, &f, u1, u2) else {
+        let Some(bs) = bsdf::sample(&b, &f, u1, u2) else {
             break;
         };
         throughput *= bs.weight;

@@ -38,16 +38,22 @@ fn trace(
         return ctx.scene.background;
     };
     let m = ctx.material(&hit);
+    let b = ctx.scene.bsdf_at(m, hit.uv);
     if let Some(res) = first {
-        first_hit(res, &hit, m);
+        first_hit(res, &hit, &b);
     }
-    // Area emitters emit from their front side only (as Mitsuba's `area`).
-    let mut l = if hit.front { m.emission } else { Vec3::ZERO };
+    // Area emitters emit from their front side, double-sided ones from both (glTF's
+    // `doubleSided` lights the back face too; Cycles emits from both sides).
+    let mut l = if hit.front || m.double_sided {
+        ctx.scene.emission_at(m, hit.uv)
+    } else {
+        Vec3::ZERO
+    };
     if !scatters_from(m, hit.front) {
         return l;
     }
     let f = frame(&hit, ray.d);
-    match m.bsdf {
+    match b {
         Bsdf::Diffuse { albedo } => {
             // ---- direct light: every punctual light exactly, one sample of the area lights ----
             for light in &ctx.scene.lights {
@@ -74,7 +80,7 @@ fn trace(
         }
         Bsdf::Mirror { color } => {
             if depth < ctx.max_depth && weight * color.max_element() > MIN_BRANCH_WEIGHT {
-                if let Some(s) = bsdf::sample(&m.bsdf, &f, 0.0, glam::Vec2::ZERO) {
+                if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec2::ZERO) {
                     let w = weight * color.max_element();
                     l += color
                         * trace(

@@ -4,7 +4,7 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Vec2, Vec3};
 
-use super::{spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere};
+use super::{spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere, Texture};
 use crate::{Error, Result};
 
 /// A mesh in its own (object) space, shared by every node that instances it.
@@ -47,6 +47,7 @@ pub struct SceneBuilder {
     source: String,
     opts: LoadOptions,
     materials: Vec<Material>,
+    textures: Vec<Texture>,
     instances: Vec<Instance>,
     spheres: Vec<(String, DVec3, f64, u32)>,
     lights: Vec<(Light, DMat4)>,
@@ -62,6 +63,7 @@ impl SceneBuilder {
             source: source.into(),
             opts: opts.clone(),
             materials: Vec::new(),
+            textures: Vec::new(),
             instances: Vec::new(),
             spheres: Vec::new(),
             lights: Vec::new(),
@@ -80,6 +82,12 @@ impl SceneBuilder {
     pub fn add_material(&mut self, m: Material) -> u32 {
         self.materials.push(m);
         (self.materials.len() - 1) as u32
+    }
+
+    /// Adds a decoded image and returns its index for [`crate::scene::TextureRef`].
+    pub fn add_texture(&mut self, t: Texture) -> u32 {
+        self.textures.push(t);
+        (self.textures.len() - 1) as u32
     }
 
     /// Number of materials so far.
@@ -153,6 +161,7 @@ impl SceneBuilder {
             source,
             opts,
             mut materials,
+            textures,
             instances,
             spheres: direct_spheres,
             lights,
@@ -192,6 +201,7 @@ impl SceneBuilder {
             source: source.clone(),
             world_offset: offset,
             background,
+            textures,
             ..Default::default()
         };
 
@@ -216,9 +226,14 @@ impl SceneBuilder {
                 })
                 .collect();
 
+            // An analytic sphere has no texture coordinates: a textured mesh stays a mesh
+            // unless the file asks for a sphere.
+            let textured = materials
+                .get(inst.mesh.material as usize)
+                .is_some_and(|m| !m.textures.is_empty());
             let want_sphere = match inst.hint {
                 SphereHint::Tagged => true,
-                SphereHint::Detect => opts.auto_spheres,
+                SphereHint::Detect => opts.auto_spheres && !textured,
             };
             if want_sphere {
                 let fit = match inst.hint {
@@ -227,6 +242,13 @@ impl SceneBuilder {
                 };
                 match fit {
                     Ok((c, r)) => {
+                        if textured {
+                            warnings.push(format!(
+                                "node '{}' is tagged as a sphere: its texture is not mapped onto \
+                                 the analytic sphere (the texture's mean colour is not used either)",
+                                inst.name
+                            ));
+                        }
                         scene.spheres.push(Sphere {
                             name: inst.name.clone(),
                             center: to_local(c),

@@ -22,7 +22,10 @@ use gltf::json::validation::{Checked, Validate};
 use gltf::mesh::{Mode, Semantic};
 
 use super::builder::{LocalMesh, SphereHint};
-use super::{Bsdf, Light, LightUnits, LoadOptions, Material, Scene, SceneBuilder};
+use super::texture::{Filter, Wrap};
+use super::{
+    Bsdf, Light, LightUnits, LoadOptions, Material, Scene, SceneBuilder, Texture, TextureRef,
+};
 use crate::{Error, Result};
 
 /// Extensions snell can honour when a file lists them in `extensionsRequired`.
@@ -85,12 +88,14 @@ fn load_bytes(name: &str, bytes: &[u8], read: &UriReader, opts: &LoadOptions) ->
         name,
         doc: &doc,
         buffers: &buffers,
+        read,
         precise: &precise,
     };
     let mut st = State {
         builder,
         meshes: HashMap::new(),
         materials: HashMap::new(),
+        images: HashMap::new(),
         camera_names: HashSet::new(),
         counts: Counts::default(),
     };
@@ -551,6 +556,8 @@ struct Ctx<'a> {
     name: &'a str,
     doc: &'a gltf::Document,
     buffers: &'a [Cow<'a, [u8]>],
+    /// Reads external URIs (images; buffers are loaded up front).
+    read: &'a UriReader<'a>,
     /// f64 node transforms where they matter (empty otherwise), indexed like `nodes`.
     precise: &'a [PreciseTrs],
 }
@@ -794,6 +801,7 @@ struct Counts {
     no_normals: usize,
     bad_normals: usize,
     bad_uvs: usize,
+    missing_uv_sets: usize,
     non_triangles: usize,
     leftover_indices: usize,
     skinned: usize,
@@ -808,6 +816,8 @@ struct State {
     meshes: HashMap<usize, Vec<Arc<LocalMesh>>>,
     /// glTF material index (`None`: the default) → builder material index.
     materials: HashMap<Option<usize>, u32>,
+    /// glTF image index → builder texture index (each image decoded once).
+    images: HashMap<usize, u32>,
     camera_names: HashSet<String>,
     counts: Counts,
 }
@@ -830,8 +840,15 @@ impl State {
         }
         if c.bad_uvs > 0 {
             w.push(format!(
-                "{} primitive(s) with non-finite TEXCOORD_0: texture coordinates dropped",
+                "{} primitive(s) with non-finite texture coordinates: dropped",
                 c.bad_uvs
+            ));
+        }
+        if c.missing_uv_sets > 0 {
+            w.push(format!(
+                "{} primitive(s) lack the TEXCOORD set their material's texture uses: \
+                 textured with the colour at uv (0, 0)",
+                c.missing_uv_sets
             ));
         }
         if c.non_triangles > 0 {
@@ -1328,8 +1345,16 @@ fn build_mesh(ctx: &Ctx, st: &mut State, mesh: &gltf::Mesh) -> Result<Vec<Arc<Lo
         }
 
         let mut uvs: Vec<Vec2> = Vec::new();
-        if let Some(acc) = prim.get(&Semantic::TexCoords(0)) {
-            let el = format!("{at}.attributes[\"TEXCOORD_0\"] (accessor {})", acc.index());
+        let set = uv_set(&prim.material());
+        let uv_acc = prim.get(&Semantic::TexCoords(set));
+        if uv_acc.is_none() && set > 0 {
+            st.counts.missing_uv_sets += 1;
+        }
+        if let Some(acc) = uv_acc {
+            let el = format!(
+                "{at}.attributes[\"TEXCOORD_{set}\"] (accessor {})",
+                acc.index()
+            );
             uvs = ctx
                 .read_vecs::<2>(&acc, &el)?
                 .into_iter()
@@ -1435,10 +1460,11 @@ fn material_index(ctx: &Ctx, st: &mut State, index: Option<usize>) -> Result<u32
                 .materials()
                 .nth(i)
                 .ok_or_else(|| ctx.bad(format!("materials[{i}]"), "material does not exist"))?;
-            let (mat, warnings) = convert_material(ctx, &gm)?;
+            let (mut mat, warnings) = convert_material(ctx, &gm)?;
             for w in warnings {
                 st.builder.warn(w);
             }
+            bind_textures(ctx, st, &gm, &mut mat)?;
             mat
         }
     };
@@ -1591,14 +1617,8 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         notes.push(note);
     }
     let mut textures = Vec::new();
-    if pbr.base_color_texture().is_some() {
-        textures.push("baseColorTexture not supported yet: using baseColorFactor");
-    }
     if pbr.metallic_roughness_texture().is_some() {
         textures.push("metallicRoughnessTexture not supported: using the factors");
-    }
-    if gm.emissive_texture().is_some() {
-        textures.push("emissiveTexture not supported yet: using emissiveFactor");
     }
     if gm.normal_texture().is_some() {
         textures.push("normalTexture not supported: ignored");
@@ -1633,6 +1653,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             emission: Vec3::from(emissive) * strength,
             double_sided: gm.double_sided(),
             notes,
+            textures: Default::default(),
         },
         warnings,
     ))
@@ -1688,4 +1709,133 @@ mod tests {
         let e = split_glb("x.glb", &glb).unwrap_err().to_string();
         assert!(e.contains("GLB chunk 0"), "{e}");
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Textures
+// ---------------------------------------------------------------------------------------------
+
+/// The texture-coordinate set a material's textures read (`KHR_texture_transform` may override
+/// `texCoord`). A mesh carries one set, so the base-colour texture's wins; the emissive
+/// texture's is used when there is no base-colour texture.
+fn uv_set(m: &gltf::Material) -> u32 {
+    let set = |info: &gltf::texture::Info| {
+        info.texture_transform()
+            .and_then(|t| t.tex_coord())
+            .unwrap_or_else(|| info.tex_coord())
+    };
+    m.pbr_metallic_roughness()
+        .base_color_texture()
+        .map(|i| set(&i))
+        .or_else(|| m.emissive_texture().map(|i| set(&i)))
+        .unwrap_or(0)
+}
+
+/// Decodes and binds the base-colour and emissive textures of `gm` onto `mat`.
+fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Material) -> Result<()> {
+    let i = gm.index().unwrap_or(0);
+    let base_set = uv_set(gm);
+    let slots = [
+        (
+            gm.pbr_metallic_roughness().base_color_texture(),
+            format!("materials[{i}].pbrMetallicRoughness.baseColorTexture"),
+        ),
+        (
+            gm.emissive_texture(),
+            format!("materials[{i}].emissiveTexture"),
+        ),
+    ];
+    for (k, (info, at)) in slots.into_iter().enumerate() {
+        let Some(info) = info else { continue };
+        let r = texture_ref(ctx, st, &info, &at)?;
+        let set = info
+            .texture_transform()
+            .and_then(|t| t.tex_coord())
+            .unwrap_or_else(|| info.tex_coord());
+        if set != base_set {
+            st.builder.warn(format!(
+                "material '{}': {at} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
+                 (the base colour's): sampled with TEXCOORD_{base_set}",
+                mat.name
+            ));
+        }
+        if k == 0 {
+            mat.textures.base_color = Some(r);
+        } else {
+            mat.textures.emission = Some(r);
+        }
+    }
+    Ok(())
+}
+
+/// A texture reference: the decoded image (cached per glTF image), the sampler's wrap modes and
+/// filter, and the texture transform.
+fn texture_ref(
+    ctx: &Ctx,
+    st: &mut State,
+    info: &gltf::texture::Info,
+    at: &str,
+) -> Result<TextureRef> {
+    let tex = info.texture();
+    let t = tex.index();
+    let img = tex.source();
+    let texture = match st.images.get(&img.index()) {
+        Some(&k) => k,
+        None => {
+            let decoded = decode_image(ctx, &img, &format!("{at} (textures[{t}])"))?;
+            let k = st.builder.add_texture(decoded);
+            st.images.insert(img.index(), k);
+            k
+        }
+    };
+    let sampler = tex.sampler();
+    let wrap = |m: gltf::texture::WrappingMode| match m {
+        gltf::texture::WrappingMode::ClampToEdge => Wrap::ClampToEdge,
+        gltf::texture::WrappingMode::MirroredRepeat => Wrap::MirroredRepeat,
+        gltf::texture::WrappingMode::Repeat => Wrap::Repeat,
+    };
+    let filter = match sampler.mag_filter() {
+        Some(gltf::texture::MagFilter::Nearest) => Filter::Nearest,
+        _ => Filter::Bilinear,
+    };
+    let mut r = TextureRef {
+        wrap: [wrap(sampler.wrap_s()), wrap(sampler.wrap_t())],
+        filter,
+        ..TextureRef::new(texture)
+    };
+    if let Some(tt) = info.texture_transform() {
+        let (o, rot, sc) = (tt.offset(), tt.rotation(), tt.scale());
+        if !(o.iter().chain(&sc).all(|x| x.is_finite()) && rot.is_finite()) {
+            return Err(ctx.bad(
+                format!("{at}.extensions.KHR_texture_transform"),
+                "offset, rotation and scale must be finite",
+            ));
+        }
+        r = r.with_transform(Vec2::from(o), rot, Vec2::from(sc));
+    }
+    Ok(r)
+}
+
+/// Decodes a glTF image from its buffer view, data URI or external file.
+fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Texture> {
+    let el = format!("{at} → images[{}]", img.index());
+    let (bytes, what): (Cow<[u8]>, String) = match img.source() {
+        gltf::image::Source::View { view, .. } => (
+            Cow::Borrowed(ctx.view_bytes(&view)?),
+            format!("bufferViews[{}]", view.index()),
+        ),
+        gltf::image::Source::Uri { uri, .. } => {
+            let what = if uri.starts_with("data:") {
+                "the data URI".to_owned()
+            } else {
+                format!("'{uri}'")
+            };
+            (Cow::Owned(read_uri(ctx.name, &el, uri, ctx.read)?), what)
+        }
+    };
+    let name = img
+        .name()
+        .map(str::to_owned)
+        .unwrap_or_else(|| format!("images[{}]", img.index()));
+    Texture::decode(&name, &bytes).map_err(|e| ctx.bad(el, format!("{what}: {e}")))
 }

@@ -112,6 +112,26 @@ pub fn describe(s: &Scene) -> String {
             "one-sided"
         };
         let _ = writeln!(o, "  [{i}] '{}': {kind}{emit}, {sides}", m.name);
+        let slots = [
+            ("colour", m.textures.base_color),
+            ("emission", m.textures.emission),
+        ];
+        for (slot, r) in slots {
+            let Some(r) = r else { continue };
+            let Some(t) = s.textures.get(r.texture as usize) else {
+                continue;
+            };
+            let transform = if r.transform == crate::scene::TextureRef::IDENTITY {
+                String::new()
+            } else {
+                format!(", uv transform {:?}", r.transform.map(|v| v.to_array()))
+            };
+            let _ = writeln!(
+                o,
+                "       {slot} × texture '{}' ({}×{}, wrap {:?}/{:?}, {:?}{transform})",
+                t.name, t.width, t.height, r.wrap[0], r.wrap[1], r.filter
+            );
+        }
         for n in &m.notes {
             let _ = writeln!(o, "       note: {n}");
         }

@@ -11,8 +11,10 @@ pub mod gltf;
 pub mod info;
 pub mod obj;
 pub mod spheres;
+pub mod texture;
 
 pub use builder::SceneBuilder;
+pub use texture::{MaterialTextures, Texture, TextureRef};
 
 use glam::{DVec3, Vec2, Vec3};
 
@@ -25,6 +27,8 @@ pub struct Scene {
     pub spheres: Vec<Sphere>,
     /// Materials referenced by index from meshes and spheres.
     pub materials: Vec<Material>,
+    /// Decoded images referenced by [`MaterialTextures`].
+    pub textures: Vec<Texture>,
     /// Punctual lights (area lights are emissive materials on shapes).
     pub lights: Vec<Light>,
     /// Cameras found in the file, in file order.
@@ -81,14 +85,18 @@ pub enum Bsdf {
 pub struct Material {
     pub name: String,
     pub bsdf: Bsdf,
-    /// Emitted radiance [W/(m²·sr)], black if none. Emits from the front side only (the side
-    /// the winding's normal points to), as Mitsuba's `area` emitter.
+    /// Emitted radiance [W/(m²·sr)], black if none. Emits from the front side (the side the
+    /// winding's normal points to), as Mitsuba's `area` emitter, and from the back too when
+    /// `double_sided` (glTF lights a double-sided back face; Cycles emits from both sides).
+    /// Spheres emit outwards only.
     pub emission: Vec3,
     /// Whether the back face shades like the front (glTF `doubleSided`; OBJ: always).
     pub double_sided: bool,
     /// How the source material was mapped onto [`Bsdf`], when the mapping lost something
     /// (e.g. "roughness 0.4 rendered as smooth"). Shown by `snell info`.
     pub notes: Vec<String>,
+    /// Textures multiplying the BSDF colour and the emission.
+    pub textures: MaterialTextures,
 }
 
 impl Material {
@@ -102,6 +110,7 @@ impl Material {
             emission: Vec3::ZERO,
             double_sided: true,
             notes: Vec::new(),
+            textures: MaterialTextures::default(),
         }
     }
 
@@ -168,6 +177,52 @@ impl Camera {
 }
 
 impl Scene {
+    /// The BSDF of `m` at texture coordinates `uv`: the base-colour texture multiplies the
+    /// colour of whichever model the material maps to.
+    #[inline]
+    pub fn bsdf_at(&self, m: &Material, uv: Vec2) -> Bsdf {
+        let Some(r) = &m.textures.base_color else {
+            return m.bsdf;
+        };
+        let t = self.textures[r.texture as usize].sample(r, uv);
+        match m.bsdf {
+            Bsdf::Diffuse { albedo } => Bsdf::Diffuse { albedo: albedo * t },
+            Bsdf::Mirror { color } => Bsdf::Mirror { color: color * t },
+            Bsdf::Dielectric { ior, tint } => Bsdf::Dielectric {
+                ior,
+                tint: tint * t,
+            },
+        }
+    }
+
+    /// The radiance `m` emits at texture coordinates `uv`.
+    #[inline]
+    pub fn emission_at(&self, m: &Material, uv: Vec2) -> Vec3 {
+        match &m.textures.emission {
+            Some(r) => m.emission * self.textures[r.texture as usize].sample(r, uv),
+            None => m.emission,
+        }
+    }
+
+    /// The mean emitted radiance of `m` over its texture (light selection weighs by it).
+    pub fn mean_emission(&self, m: &Material) -> Vec3 {
+        match &m.textures.emission {
+            Some(r) => m.emission * self.textures[r.texture as usize].average,
+            None => m.emission,
+        }
+    }
+
+    /// Texture coordinates of mesh `mesh`'s triangle `tri` at barycentrics (b1, b2) of its
+    /// second and third vertex; zero without UVs.
+    pub fn mesh_uv(&self, mesh: u32, tri: u32, b1: f32, b2: f32) -> Vec2 {
+        let m = &self.meshes[mesh as usize];
+        if m.uvs.is_empty() {
+            return Vec2::ZERO;
+        }
+        let [a, b, c] = m.indices[tri as usize].map(|i| m.uvs[i as usize]);
+        a * (1.0 - b1 - b2) + b * b1 + c * b2
+    }
+
     /// World-space bounds of all geometry `(min, max)`; `None` for an empty scene.
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
         let mut lo = Vec3::splat(f32::INFINITY);

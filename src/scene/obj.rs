@@ -17,7 +17,8 @@ use std::sync::Arc;
 use glam::{DMat4, DVec3, Vec2, Vec3};
 
 use super::builder::{LocalMesh, SceneBuilder, SphereHint};
-use super::{Bsdf, LoadOptions, Material, Scene};
+use super::texture::Wrap;
+use super::{Bsdf, LoadOptions, Material, Scene, Texture, TextureRef};
 use crate::{Error, Result};
 
 /// Loads an `.obj` file with the `.mtl` libraries it names.
@@ -71,8 +72,13 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<Scene> {
     }
 
     let mut warnings = Vec::new();
+    let mut images: HashMap<PathBuf, u32> = HashMap::new();
     for m in &materials {
-        let mapped = map_material(m, &mut warnings);
+        let mut mapped = map_material(m, &mut warnings);
+        if let Some(spec) = &m.diffuse_texture {
+            let r = diffuse_texture(path, dir, &m.name, spec, &mut images, &mut builder)?;
+            mapped.textures.base_color = Some(r);
+        }
         builder.add_material(mapped);
     }
     for w in warnings.drain(..) {
@@ -647,6 +653,8 @@ fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Material {
     let ks = ks_raw.unwrap_or(Vec3::ZERO);
     let kd = match m.diffuse.map(v3) {
         Some(c) => unit_colour(c, "Kd", &mut notes),
+        // Blender writes map_Kd without Kd when a texture alone gives the colour.
+        None if m.diffuse_texture.is_some() => Vec3::ONE,
         None => {
             notes.push("no Kd: albedo 0.8".into());
             Vec3::splat(0.8)
@@ -799,7 +807,6 @@ fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Material {
 
     let mut textures: Vec<String> = [
         ("map_Ka", &m.ambient_texture),
-        ("map_Kd", &m.diffuse_texture),
         ("map_Ks", &m.specular_texture),
         ("bump", &m.normal_texture),
         ("map_Ns", &m.shininess_texture),
@@ -839,6 +846,7 @@ fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Material {
         emission,
         double_sided: true,
         notes,
+        textures: Default::default(),
     }
 }
 
@@ -922,4 +930,108 @@ fn convert_mesh(
         },
         centre,
     ))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Textures
+// ---------------------------------------------------------------------------------------------
+
+/// Binds a `map_Kd` statement: options `-o` (offset) and `-s` (scale) become the texture
+/// transform, `-clamp on` clamps; other options are skipped with a warning. The file is read
+/// relative to the OBJ's folder (where Blender writes it) and decoded once per path.
+fn diffuse_texture(
+    obj: &Path,
+    dir: &Path,
+    material: &str,
+    spec: &str,
+    images: &mut HashMap<PathBuf, u32>,
+    builder: &mut SceneBuilder,
+) -> Result<TextureRef> {
+    let element = format!("material '{material}' map_Kd");
+    let bad = |msg: String| Error::bad(obj, &element, msg);
+    let words: Vec<&str> = spec.split_whitespace().collect();
+    let (mut offset, mut scale, mut clamp) = (Vec2::ZERO, Vec2::ONE, false);
+    let mut i = 0;
+    let number = |w: Option<&&str>, opt: &str| -> Result<f32> {
+        w.and_then(|w| w.parse::<f32>().ok())
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| bad(format!("option {opt} needs finite numbers")))
+    };
+    while i < words.len() && words[i].starts_with('-') && words.len() - i > 1 {
+        let opt = words[i];
+        // How many numbers follow each option (at most; -o/-s take 1 to 3).
+        let takes = |k: usize| -> usize {
+            words[i + 1..]
+                .iter()
+                .take(k)
+                .take_while(|w| w.parse::<f32>().is_ok())
+                .count()
+        };
+        match opt {
+            "-o" | "-s" => {
+                let n = takes(3).max(1);
+                let u = number(words.get(i + 1), opt)?;
+                let v = if n >= 2 {
+                    number(words.get(i + 2), opt)?
+                } else {
+                    u
+                };
+                if opt == "-o" {
+                    offset = Vec2::new(u, v);
+                } else {
+                    scale = Vec2::new(u, v);
+                }
+                i += 1 + n;
+            }
+            "-clamp" => {
+                clamp = words
+                    .get(i + 1)
+                    .is_some_and(|w| w.eq_ignore_ascii_case("on"));
+                i += 2;
+            }
+            "-blendu" | "-blendv" | "-cc" | "-imfchan" | "-type" | "-texres" => {
+                builder.warn(format!(
+                    "{}: {element}: option {opt} ignored",
+                    obj.display()
+                ));
+                i += 2;
+            }
+            "-mm" => {
+                builder.warn(format!("{}: {element}: option -mm ignored", obj.display()));
+                i += 3;
+            }
+            "-bm" | "-t" => {
+                builder.warn(format!(
+                    "{}: {element}: option {opt} ignored",
+                    obj.display()
+                ));
+                i += 1 + takes(3).max(1);
+            }
+            _ => break,
+        }
+    }
+    let file = words.get(i..).map(|w| w.join(" ")).unwrap_or_default();
+    if file.is_empty() {
+        return Err(bad(format!("'{spec}' names no image file")));
+    }
+    let full = dir.join(file.replace('\\', "/"));
+    let texture = match images.get(&full) {
+        Some(&k) => k,
+        None => {
+            let bytes = std::fs::read(&full)
+                .map_err(|e| bad(format!("cannot read '{}': {e}", full.display())))?;
+            let t = Texture::decode(&file, &bytes)
+                .map_err(|e| bad(format!("'{}': {e}", full.display())))?;
+            let k = builder.add_texture(t);
+            images.insert(full, k);
+            k
+        }
+    };
+    // -o and -s act on OBJ's coordinates, whose v runs up; the scene's runs down (v ↦ 1 − v).
+    let offset = Vec2::new(offset.x, 1.0 - scale.y - offset.y);
+    let mut r = TextureRef::new(texture).with_transform(offset, 0.0, scale);
+    if clamp {
+        r.wrap = [Wrap::ClampToEdge; 2];
+    }
+    Ok(r)
 }

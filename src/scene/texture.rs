@@ -1,0 +1,308 @@
+//! Image textures: decoded once at load time into linear RGB texels and sampled with the
+//! sampler's wrap modes, bilinearly unless the file asks for nearest texels.
+//!
+//! Only colour textures are read (base colour, emission, MTL `map_Kd`); glTF and MTL store
+//! them sRGB-encoded, so decoding applies the sRGB transfer function once, here, and the
+//! renderer only ever sees linear values.
+
+use glam::{Vec2, Vec3};
+
+/// Largest image snell decodes (either side, in texels): larger files are refused before their
+/// pixels are allocated.
+pub const MAX_SIDE: u32 = 16_384;
+
+/// Bytes the decoder may allocate for one image.
+const MAX_ALLOC: u64 = 1 << 30;
+
+/// How texture coordinates outside [0, 1] map back into the image (glTF sampler wrap modes).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Wrap {
+    #[default]
+    Repeat,
+    ClampToEdge,
+    MirroredRepeat,
+}
+
+/// Reconstruction filter between texels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Filter {
+    #[default]
+    Bilinear,
+    Nearest,
+}
+
+/// A decoded image: linear RGB, rows from the top of the image down (v = 0 is the top row,
+/// glTF's convention).
+#[derive(Clone, Debug)]
+pub struct Texture {
+    /// Where the image came from (file name, or the glTF element), for `snell info`.
+    pub name: String,
+    pub width: u32,
+    pub height: u32,
+    pub texels: Vec<Vec3>,
+    /// Mean texel value: light selection weighs textured emitters by it.
+    pub average: Vec3,
+}
+
+/// A material's use of a texture: which image, how it is wrapped and filtered, and the affine
+/// map of texture coordinates (`KHR_texture_transform`) applied before the lookup.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextureRef {
+    /// Index into [`crate::scene::Scene::textures`].
+    pub texture: u32,
+    pub wrap: [Wrap; 2],
+    pub filter: Filter,
+    /// Rows of the 2×3 matrix `[u', v'] = M · [u, v, 1]`; the identity when absent.
+    pub transform: [Vec3; 2],
+}
+
+impl TextureRef {
+    /// The identity texture-coordinate transform.
+    pub const IDENTITY: [Vec3; 2] = [Vec3::X, Vec3::Y];
+
+    /// A reference to `texture` with repeat wrapping, bilinear filtering and no transform.
+    pub fn new(texture: u32) -> Self {
+        TextureRef {
+            texture,
+            wrap: [Wrap::Repeat; 2],
+            filter: Filter::Bilinear,
+            transform: Self::IDENTITY,
+        }
+    }
+
+    /// `KHR_texture_transform`: `translation · rotation · scale`, rotation counter-clockwise
+    /// in the image as the extension defines it.
+    pub fn with_transform(mut self, offset: Vec2, rotation: f32, scale: Vec2) -> Self {
+        let (s, c) = rotation.sin_cos();
+        self.transform = [
+            Vec3::new(c * scale.x, s * scale.y, offset.x),
+            Vec3::new(-s * scale.x, c * scale.y, offset.y),
+        ];
+        self
+    }
+
+    /// Texture coordinates after the transform.
+    #[inline]
+    pub fn map(&self, uv: Vec2) -> Vec2 {
+        let p = uv.extend(1.0);
+        Vec2::new(self.transform[0].dot(p), self.transform[1].dot(p))
+    }
+}
+
+/// Texture slots of a material; each multiplies the corresponding factor.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MaterialTextures {
+    /// Multiplies the BSDF colour (diffuse albedo, mirror colour, glass tint).
+    pub base_color: Option<TextureRef>,
+    /// Multiplies the emitted radiance.
+    pub emission: Option<TextureRef>,
+}
+
+impl MaterialTextures {
+    /// Whether no slot is bound.
+    pub fn is_empty(&self) -> bool {
+        self.base_color.is_none() && self.emission.is_none()
+    }
+}
+
+impl Texture {
+    /// Decodes a PNG or JPEG held in memory. The error is a reason for a message that the
+    /// caller locates (file, glTF element).
+    pub fn decode(name: &str, bytes: &[u8]) -> Result<Texture, String> {
+        let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(|e| format!("cannot read the image: {e}"))?;
+        if reader.format().is_none() {
+            return Err("not a PNG or JPEG image (snell reads those two)".into());
+        }
+        let mut limits = image::Limits::default();
+        limits.max_image_width = Some(MAX_SIDE);
+        limits.max_image_height = Some(MAX_SIDE);
+        limits.max_alloc = Some(MAX_ALLOC);
+        reader.limits(limits);
+        let img = reader
+            .decode()
+            .map_err(|e| format!("cannot decode the image: {e}"))?;
+        let (width, height) = (img.width(), img.height());
+        if width == 0 || height == 0 {
+            return Err("the image is empty".into());
+        }
+        let texels: Vec<Vec3> = match img {
+            image::DynamicImage::ImageLuma8(_)
+            | image::DynamicImage::ImageLumaA8(_)
+            | image::DynamicImage::ImageRgb8(_)
+            | image::DynamicImage::ImageRgba8(_) => {
+                let lut: Vec<f32> = (0..=255u8)
+                    .map(|b| srgb_to_linear(b as f32 / 255.0))
+                    .collect();
+                img.to_rgb8()
+                    .pixels()
+                    .map(|p| Vec3::new(lut[p[0] as usize], lut[p[1] as usize], lut[p[2] as usize]))
+                    .collect()
+            }
+            _ => img
+                .to_rgb32f()
+                .pixels()
+                .map(|p| Vec3::new(p[0], p[1], p[2]).map(srgb_to_linear))
+                .collect(),
+        };
+        let sum: glam::DVec3 = texels.iter().map(|t| t.as_dvec3()).sum();
+        let average = (sum / texels.len() as f64).as_vec3();
+        Ok(Texture {
+            name: name.to_owned(),
+            width,
+            height,
+            texels,
+            average,
+        })
+    }
+
+    /// The texture's value at `uv` (v down the image), wrapped and filtered as `r` says.
+    #[inline]
+    pub fn sample(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
+        let uv = r.map(uv);
+        if !uv.is_finite() {
+            return self.average;
+        }
+        let (w, h) = (self.width as i64, self.height as i64);
+        // Texel centres sit at (i + ½)/w, as in glTF viewers and Cycles.
+        let x = uv.x as f64 * w as f64 - 0.5;
+        let y = uv.y as f64 * h as f64 - 0.5;
+        let at = |i: i64, j: i64| -> Vec3 {
+            let i = wrap(i, w, r.wrap[0]);
+            let j = wrap(j, h, r.wrap[1]);
+            self.texels[(j * w + i) as usize]
+        };
+        match r.filter {
+            Filter::Nearest => at((x + 0.5).floor() as i64, (y + 0.5).floor() as i64),
+            Filter::Bilinear => {
+                let (x0, y0) = (x.floor(), y.floor());
+                let (fx, fy) = ((x - x0) as f32, (y - y0) as f32);
+                let (i, j) = (x0 as i64, y0 as i64);
+                let top = at(i, j).lerp(at(i + 1, j), fx);
+                let bottom = at(i, j + 1).lerp(at(i + 1, j + 1), fx);
+                top.lerp(bottom, fy)
+            }
+        }
+    }
+}
+
+/// A texel index wrapped into `0..n`. Coordinates far outside the image (|uv| ≫ 1) saturate in
+/// the f64 → i64 cast, which every mode still maps into range.
+#[inline]
+fn wrap(i: i64, n: i64, mode: Wrap) -> i64 {
+    match mode {
+        Wrap::Repeat => i.rem_euclid(n),
+        Wrap::ClampToEdge => i.clamp(0, n - 1),
+        Wrap::MirroredRepeat => {
+            let m = i.rem_euclid(2 * n);
+            if m < n {
+                m
+            } else {
+                2 * n - 1 - m
+            }
+        }
+    }
+}
+
+/// The sRGB electro-optical transfer function (IEC 61966-2-1).
+pub fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tex(w: u32, h: u32, f: impl Fn(u32, u32) -> f32) -> Texture {
+        let texels = (0..h)
+            .flat_map(|j| (0..w).map(move |i| (i, j)))
+            .map(|(i, j)| Vec3::splat(f(i, j)))
+            .collect();
+        Texture {
+            name: "t".into(),
+            width: w,
+            height: h,
+            texels,
+            average: Vec3::ZERO,
+        }
+    }
+
+    #[test]
+    fn srgb_decoding_matches_the_standard() {
+        assert_eq!(srgb_to_linear(0.0), 0.0);
+        assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
+        assert!((srgb_to_linear(0.5) - 0.214_041).abs() < 1e-5);
+        assert!((srgb_to_linear(0.04) - 0.04 / 12.92).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bilinear_hits_texel_centres_and_interpolates_between() {
+        let t = tex(2, 1, |i, _| i as f32);
+        let r = TextureRef::new(0);
+        assert_eq!(t.sample(&r, Vec2::new(0.25, 0.5)).x, 0.0);
+        assert_eq!(t.sample(&r, Vec2::new(0.75, 0.5)).x, 1.0);
+        assert!((t.sample(&r, Vec2::new(0.5, 0.5)).x - 0.5).abs() < 1e-6);
+        // Repeat: the left edge blends the last texel with the first.
+        assert!((t.sample(&r, Vec2::new(0.0, 0.5)).x - 0.5).abs() < 1e-6);
+        let clamp = TextureRef {
+            wrap: [Wrap::ClampToEdge; 2],
+            ..r
+        };
+        assert_eq!(t.sample(&clamp, Vec2::new(0.0, 0.5)).x, 0.0);
+        assert_eq!(t.sample(&clamp, Vec2::new(7.0, 0.5)).x, 1.0);
+    }
+
+    #[test]
+    fn wrap_modes() {
+        assert_eq!(wrap(-1, 4, Wrap::Repeat), 3);
+        assert_eq!(wrap(5, 4, Wrap::Repeat), 1);
+        assert_eq!(wrap(-1, 4, Wrap::ClampToEdge), 0);
+        assert_eq!(wrap(4, 4, Wrap::MirroredRepeat), 3);
+        assert_eq!(wrap(-1, 4, Wrap::MirroredRepeat), 0);
+        assert_eq!(wrap(i64::MAX, 4, Wrap::MirroredRepeat), 0);
+        assert!((0..4).contains(&wrap(i64::MIN, 4, Wrap::Repeat)));
+    }
+
+    #[test]
+    fn v_runs_down_the_image_and_nearest_picks_texels() {
+        let t = tex(1, 2, |_, j| j as f32);
+        let r = TextureRef {
+            filter: Filter::Nearest,
+            ..TextureRef::new(0)
+        };
+        assert_eq!(t.sample(&r, Vec2::new(0.5, 0.1)).x, 0.0);
+        assert_eq!(t.sample(&r, Vec2::new(0.5, 0.9)).x, 1.0);
+    }
+
+    #[test]
+    fn transform_follows_khr_texture_transform() {
+        // The extension's example: rotation by π/2 maps u = 1 to v = −1.
+        let r = TextureRef::new(0).with_transform(
+            Vec2::new(0.5, 0.0),
+            std::f32::consts::FRAC_PI_2,
+            Vec2::new(2.0, 1.0),
+        );
+        let p = r.map(Vec2::new(1.0, 0.0));
+        assert!((p - Vec2::new(0.5, -2.0)).length() < 1e-6, "{p}");
+        let q = r.map(Vec2::new(0.0, 1.0));
+        assert!((q - Vec2::new(1.5, 0.0)).length() < 1e-6, "{q}");
+    }
+
+    #[test]
+    fn garbage_is_refused_with_a_reason() {
+        assert!(Texture::decode("x", b"not an image").is_err());
+        let mut png = Vec::new();
+        image::RgbImage::from_pixel(2, 2, image::Rgb([255, 128, 0]))
+            .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+            .unwrap();
+        let t = Texture::decode("x", &png).unwrap();
+        assert_eq!((t.width, t.height), (2, 2));
+        assert!((t.texels[0].y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
+        assert!(Texture::decode("x", &png[..png.len() / 2]).is_err());
+    }
+}

@@ -1,0 +1,87 @@
+//! Blender round trip: the scene of `models/blender/` (made by `make_scene.py` with Blender 5
+//! and exported with its stock exporters) rendered by snell with no flags beyond the output
+//! path, size (320 × 240) and sample count, against the Cycles reference rendered from the same `.blend`.
+//!
+//! The thresholds are the issue's: mean brightness within 2 % and mean 8×8-block relative error
+//! below 2 % at 256 spp, for the glTF, the GLB and the OBJ+MTL export.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use snell::compare::{compare_files, Metrics};
+
+fn models() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("models/blender")
+}
+
+fn out_dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("snell-blender-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Renders `file` as a Blender user would and compares it with Cycles.
+fn against_cycles(file: &str, reference: &str, spp: u32) -> Metrics {
+    let out = out_dir().join(format!("{file}.exr"));
+    let o = Command::new(env!("CARGO_BIN_EXE_snell"))
+        .args(["render"])
+        .arg(models().join(file))
+        .args(["-o"])
+        .arg(&out)
+        .args([
+            "--width",
+            "320",
+            "--height",
+            "240",
+            "--spp",
+            &spp.to_string(),
+            "--quiet",
+        ])
+        .output()
+        .expect("run snell");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "snell render {file}: {stderr}");
+    let m = compare_files(&out, models().join(reference)).unwrap();
+    eprintln!(
+        "{file} at {spp} spp vs Cycles: brightness ratio {:.4}, block error {:.4}, relMSE {:.3e}\n{stderr}",
+        m.brightness_ratio, m.block_rel_error, m.rel_mse
+    );
+    assert_eq!(
+        (m.width, m.height),
+        (320, 240),
+        "{file}: output size follows the camera"
+    );
+    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0));
+    m
+}
+
+fn assert_matches_cycles(file: &str, reference: &str) {
+    let m = against_cycles(file, reference, 256);
+    assert!(
+        (m.brightness_ratio - 1.0).abs() < 0.02,
+        "{file}: mean brightness {:.4} of Cycles'",
+        m.brightness_ratio
+    );
+    assert!(
+        m.block_rel_error < 0.02,
+        "{file}: 8×8-block relative error {:.4} against Cycles",
+        m.block_rel_error
+    );
+}
+
+#[test]
+fn gltf_export_matches_cycles() {
+    assert_matches_cycles("scene.gltf", "cycles.exr");
+}
+
+#[test]
+fn glb_export_matches_cycles() {
+    assert_matches_cycles("scene.glb", "cycles.exr");
+}
+
+/// OBJ carries neither camera nor lights: snell renders the emissive quad alone through its
+/// automatic camera, and so does the reference `cycles-obj.exr` (see `make_scene.py`).
+#[test]
+fn obj_export_matches_cycles() {
+    assert_matches_cycles("scene.obj", "cycles-obj.exr");
+}

@@ -1,0 +1,374 @@
+//! Textures end to end: glTF `baseColorTexture` / `emissiveTexture` from data URIs, external
+//! files and GLB buffer views, samplers, `texCoord` sets, `KHR_texture_transform`; MTL
+//! `map_Kd`; and the errors for missing or broken images.
+
+use std::path::PathBuf;
+
+use glam::{Vec2, Vec3};
+use serde_json::json;
+use snell::scene::texture::srgb_to_linear;
+use snell::scene::{gltf, obj, LoadOptions, Scene};
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("snell-textures-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A PNG of `w`×`h` sRGB texels given by `f(x, y)`.
+fn png(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 3]) -> Vec<u8> {
+    let img = image::RgbImage::from_fn(w, h, |x, y| image::Rgb(f(x, y)));
+    let mut out = Vec::new();
+    img.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)
+        .unwrap();
+    out
+}
+
+fn base64(bytes: &[u8]) -> String {
+    const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut s = String::new();
+    for c in bytes.chunks(3) {
+        let n = (c[0] as u32) << 16
+            | (*c.get(1).unwrap_or(&0) as u32) << 8
+            | *c.get(2).unwrap_or(&0) as u32;
+        for k in 0..4 {
+            if k <= c.len() {
+                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                s.push('=');
+            }
+        }
+    }
+    s
+}
+
+/// A unit quad in the z = 0 plane facing +z, with two UV sets (set 1 = set 0 mirrored in u),
+/// as one buffer: positions, normals, uv0, uv1, u16 indices.
+fn quad_buffer() -> Vec<u8> {
+    let mut b = Vec::new();
+    let pos = [
+        [-0.5f32, -0.5, 0.0],
+        [0.5, -0.5, 0.0],
+        [0.5, 0.5, 0.0],
+        [-0.5, 0.5, 0.0],
+    ];
+    let uv0 = [[0.0f32, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
+    for p in pos {
+        p.iter().for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+    }
+    for _ in 0..4 {
+        [0.0f32, 0.0, 1.0]
+            .iter()
+            .for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+    }
+    for t in uv0 {
+        t.iter().for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+    }
+    for t in uv0 {
+        [1.0 - t[0], t[1]]
+            .iter()
+            .for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+    }
+    for i in [0u16, 1, 2, 0, 2, 3] {
+        b.extend_from_slice(&i.to_le_bytes());
+    }
+    b
+}
+
+/// A glTF document: the quad with `material`, `images`/`textures`/`samplers` as given, the
+/// buffer as a data URI.
+fn quad_gltf(
+    material: serde_json::Value,
+    images: serde_json::Value,
+    samplers: serde_json::Value,
+) -> String {
+    let buf = quad_buffer();
+    let n = buf.len();
+    json!({
+        "asset": { "version": "2.0" },
+        "extensionsUsed": ["KHR_texture_transform"],
+        "scene": 0,
+        "scenes": [{ "nodes": [0] }],
+        "nodes": [{ "mesh": 0 }],
+        "meshes": [{ "primitives": [{
+            "attributes": { "POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "TEXCOORD_1": 3 },
+            "indices": 4, "material": 0
+        }]}],
+        "materials": [material],
+        "textures": [{ "source": 0, "sampler": 0 }],
+        "images": images,
+        "samplers": samplers,
+        "buffers": [{ "byteLength": n, "uri": format!("data:application/octet-stream;base64,{}", base64(&buf)) }],
+        "bufferViews": [
+            { "buffer": 0, "byteOffset": 0, "byteLength": 48 },
+            { "buffer": 0, "byteOffset": 48, "byteLength": 48 },
+            { "buffer": 0, "byteOffset": 96, "byteLength": 32 },
+            { "buffer": 0, "byteOffset": 128, "byteLength": 32 },
+            { "buffer": 0, "byteOffset": 160, "byteLength": 12 }
+        ],
+        "accessors": [
+            { "bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+              "min": [-0.5, -0.5, 0.0], "max": [0.5, 0.5, 0.0] },
+            { "bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3" },
+            { "bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2" },
+            { "bufferView": 3, "componentType": 5126, "count": 4, "type": "VEC2" },
+            { "bufferView": 4, "componentType": 5123, "count": 6, "type": "SCALAR" }
+        ]
+    })
+    .to_string()
+}
+
+fn load_text(text: &str) -> snell::Result<Scene> {
+    gltf::load_from_memory(
+        "quad.gltf",
+        text.as_bytes(),
+        &|_| None,
+        &LoadOptions::default(),
+    )
+}
+
+/// 2×2 texture: red, green / blue, white (sRGB 255 and 0), as a data URI.
+fn rgbw_uri() -> String {
+    let p = png(2, 2, |x, y| match (x, y) {
+        (0, 0) => [255, 0, 0],
+        (1, 0) => [0, 255, 0],
+        (0, 1) => [0, 0, 255],
+        _ => [255, 255, 255],
+    });
+    format!("data:image/png;base64,{}", base64(&p))
+}
+
+fn albedo_at(s: &Scene, uv: Vec2) -> Vec3 {
+    match s.bsdf_at(&s.materials[0], uv) {
+        snell::scene::Bsdf::Diffuse { albedo } => albedo,
+        b => panic!("not diffuse: {b:?}"),
+    }
+}
+
+#[test]
+fn base_colour_texture_multiplies_the_factor_with_nearest_and_clamp() {
+    let text = quad_gltf(
+        json!({ "pbrMetallicRoughness": {
+            "baseColorFactor": [0.5, 1.0, 1.0, 1.0], "metallicFactor": 0.0,
+            "baseColorTexture": { "index": 0 } } }),
+        json!([{ "uri": rgbw_uri() }]),
+        json!([{ "magFilter": 9728, "wrapS": 33071, "wrapT": 33071 }]),
+    );
+    let s = load_text(&text).unwrap();
+    assert_eq!(s.textures.len(), 1);
+    let m = &s.materials[0];
+    assert!(m.textures.base_color.is_some() && m.textures.emission.is_none());
+    assert!(s.spheres.is_empty(), "a textured quad stays a mesh");
+    // v runs down the image: (0.25, 0.25) is the top-left texel.
+    assert_eq!(
+        albedo_at(&s, Vec2::new(0.25, 0.25)),
+        Vec3::new(0.5, 0.0, 0.0)
+    );
+    assert_eq!(
+        albedo_at(&s, Vec2::new(0.75, 0.25)),
+        Vec3::new(0.0, 1.0, 0.0)
+    );
+    assert_eq!(
+        albedo_at(&s, Vec2::new(0.25, 0.75)),
+        Vec3::new(0.0, 0.0, 1.0)
+    );
+    // Clamp to edge: far outside is the nearest edge texel.
+    assert_eq!(albedo_at(&s, Vec2::new(9.0, 9.0)), Vec3::new(0.5, 1.0, 1.0));
+}
+
+#[test]
+fn texture_transform_and_second_uv_set() {
+    // The transform's offset of half the image moves the lookup one texel column on:
+    // u = 0.75 + 0.5 = 1.25 repeats to 0.25, the top-left (red) texel.
+    let text = quad_gltf(
+        json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0,
+            "baseColorTexture": { "index": 0, "texCoord": 1,
+                "extensions": { "KHR_texture_transform": { "offset": [0.5, 0.0] } } } } }),
+        json!([{ "uri": rgbw_uri() }]),
+        json!([{ "magFilter": 9728 }]),
+    );
+    let s = load_text(&text).unwrap();
+    // The mesh carries TEXCOORD_1 (the set the texture reads).
+    assert_eq!(
+        s.meshes[0].uvs[0],
+        Vec2::new(1.0, 1.0),
+        "vertex 0 of TEXCOORD_1"
+    );
+    assert_eq!(
+        albedo_at(&s, Vec2::new(0.75, 0.25)),
+        Vec3::new(1.0, 0.0, 0.0)
+    );
+}
+
+#[test]
+fn srgb_texels_are_decoded_and_bilinear_is_the_default() {
+    let p = png(
+        2,
+        1,
+        |x, _| if x == 0 { [0, 0, 0] } else { [128, 128, 128] },
+    );
+    let text = quad_gltf(
+        json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0,
+            "baseColorTexture": { "index": 0 } } }),
+        json!([{ "uri": format!("data:image/png;base64,{}", base64(&p)) }]),
+        json!([{}]),
+    );
+    let s = load_text(&text).unwrap();
+    let lin = srgb_to_linear(128.0 / 255.0);
+    assert!((albedo_at(&s, Vec2::new(0.75, 0.5)).x - lin).abs() < 1e-6);
+    // Halfway between the texel centres: the mean of the linear values.
+    assert!((albedo_at(&s, Vec2::new(0.5, 0.5)).x - lin / 2.0).abs() < 1e-6);
+}
+
+#[test]
+fn emissive_texture_renders_exactly_where_the_camera_looks() {
+    // An emissive quad filling the view, texture a constant sRGB 128: every pixel is
+    // emissiveFactor × strength × linear(128/255).
+    let p = png(1, 1, |_, _| [128, 128, 128]);
+    let text = quad_gltf(
+        json!({ "emissiveFactor": [1.0, 0.5, 0.25],
+            "emissiveTexture": { "index": 0 },
+            "pbrMetallicRoughness": { "baseColorFactor": [0.0, 0.0, 0.0, 1.0] } }),
+        json!([{ "uri": format!("data:image/png;base64,{}", base64(&p)) }]),
+        json!([{}]),
+    );
+    let d = dir("emissive");
+    let scene = d.join("quad.gltf");
+    std::fs::write(&scene, text).unwrap();
+    let out = d.join("out.exr");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_snell"))
+        .arg("render")
+        .arg(&scene)
+        .arg("-o")
+        .arg(&out)
+        .args([
+            "--width",
+            "8",
+            "--height",
+            "8",
+            "--spp",
+            "4",
+            "--integrator",
+            "whitted",
+            "--quiet",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (w, h, px) = snell::compare::read_rgb_exr(&out).unwrap();
+    let lin = srgb_to_linear(128.0 / 255.0);
+    // The automatic camera frames the quad's bounding sphere: the centre pixels see the quad.
+    let c = px[(h / 2 * w + w / 2) as usize];
+    for (got, want) in c.iter().zip([lin, 0.5 * lin, 0.25 * lin]) {
+        assert!((got - want).abs() < 1e-5, "centre pixel {c:?}, want {want}");
+    }
+}
+
+#[test]
+fn external_image_and_errors_name_the_element() {
+    let d = dir("external");
+    std::fs::write(d.join("tex.png"), png(1, 1, |_, _| [255, 255, 255])).unwrap();
+    std::fs::write(d.join("broken.png"), b"\x89PNG\r\n\x1a\nnot really").unwrap();
+    let mat = json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0,
+        "baseColorTexture": { "index": 0 } } });
+    for (uri, ok) in [
+        ("tex.png", true),
+        ("absent.png", false),
+        ("broken.png", false),
+    ] {
+        let path = d.join(format!("{uri}.gltf"));
+        std::fs::write(
+            &path,
+            quad_gltf(mat.clone(), json!([{ "uri": uri }]), json!([{}])),
+        )
+        .unwrap();
+        let r = gltf::load(&path, &LoadOptions::default());
+        if ok {
+            let s = r.unwrap();
+            assert_eq!(s.textures[0].width, 1);
+        } else {
+            let e = r.unwrap_err();
+            let msg = e.to_string();
+            assert!(e.is_bad_input(), "{msg}");
+            assert!(
+                msg.contains("baseColorTexture") && msg.contains("images[0]") && msg.contains(uri),
+                "{msg}"
+            );
+            assert_eq!(msg.lines().count(), 1, "{msg}");
+        }
+    }
+}
+
+#[test]
+fn glb_embedded_image_from_a_buffer_view() {
+    // Rebuild the document as GLB with the image appended to the binary chunk.
+    let img = png(1, 1, |_, _| [0, 255, 0]);
+    let mut bin = quad_buffer();
+    let img_offset = bin.len();
+    bin.extend_from_slice(&img);
+    while bin.len() % 4 != 0 {
+        bin.push(0);
+    }
+    let mut doc: serde_json::Value = serde_json::from_str(&quad_gltf(
+        json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0,
+            "baseColorTexture": { "index": 0 } } }),
+        json!([{ "bufferView": 5, "mimeType": "image/png" }]),
+        json!([{}]),
+    ))
+    .unwrap();
+    doc["buffers"] = json!([{ "byteLength": bin.len() }]);
+    doc["bufferViews"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({ "buffer": 0, "byteOffset": img_offset, "byteLength": img.len() }));
+    let mut text = doc.to_string().into_bytes();
+    while text.len() % 4 != 0 {
+        text.push(b' ');
+    }
+    let mut glb = Vec::new();
+    let total = 12 + 8 + text.len() + 8 + bin.len();
+    glb.extend_from_slice(b"glTF");
+    glb.extend_from_slice(&2u32.to_le_bytes());
+    glb.extend_from_slice(&(total as u32).to_le_bytes());
+    glb.extend_from_slice(&(text.len() as u32).to_le_bytes());
+    glb.extend_from_slice(b"JSON");
+    glb.extend_from_slice(&text);
+    glb.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+    glb.extend_from_slice(b"BIN\0");
+    glb.extend_from_slice(&bin);
+    let s = gltf::load_from_memory("quad.glb", &glb, &|_| None, &LoadOptions::default()).unwrap();
+    assert_eq!(albedo_at(&s, Vec2::new(0.5, 0.5)), Vec3::new(0.0, 1.0, 0.0));
+}
+
+#[test]
+fn mtl_map_kd_with_options_and_missing_files() {
+    let d = dir("mtl");
+    // 1×2 image: top row red, bottom row blue.
+    std::fs::write(
+        d.join("t.png"),
+        png(1, 2, |_, y| if y == 0 { [255, 0, 0] } else { [0, 0, 255] }),
+    )
+    .unwrap();
+    let obj = "mtllib s.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl a\nf 1/1 2/2 3/3\n";
+    std::fs::write(d.join("s.obj"), obj).unwrap();
+    // Blender writes map_Kd without Kd: the texture alone gives the colour.
+    std::fs::write(d.join("s.mtl"), "newmtl a\nmap_Kd -clamp on t.png\n").unwrap();
+    let s = obj::load(&d.join("s.obj"), &LoadOptions::default()).unwrap();
+    let m = &s.materials[0];
+    assert!(m.textures.base_color.is_some());
+    // OBJ's v runs up: vt v = 1 is the top of the image (red), v = 0 the bottom (blue).
+    let mesh = &s.meshes[0];
+    let top = mesh.uvs.iter().find(|uv| uv.y < 0.5).copied().unwrap();
+    let bottom = mesh.uvs.iter().find(|uv| uv.y > 0.5).copied().unwrap();
+    assert_eq!(albedo_at(&s, top), Vec3::new(1.0, 0.0, 0.0));
+    assert_eq!(albedo_at(&s, bottom), Vec3::new(0.0, 0.0, 1.0));
+
+    std::fs::write(d.join("s.mtl"), "newmtl a\nKd 1 1 1\nmap_Kd gone.png\n").unwrap();
+    let e = obj::load(&d.join("s.obj"), &LoadOptions::default()).unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        e.is_bad_input() && msg.contains("map_Kd") && msg.contains("gone.png"),
+        "{msg}"
+    );
+}
