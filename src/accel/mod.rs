@@ -351,11 +351,7 @@ impl Hit {
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
         let w = target - self.p;
         // From the front, towards the outside, start on the smooth surface (see `p_shading`).
-        let base = if self.front && w.dot(self.ng) > 0.0 {
-            self.p_shading
-        } else {
-            self.p
-        };
+        let base = if self.front && w.dot(self.ng) > 0.0 { self.p_shading } else { self.p };
         let err = self.p_err + (base - self.p).abs() * triangle::gamma(3);
         let o = offset_origin(base, err, self.ng, w, mode);
         let v = target - o;
