@@ -254,6 +254,9 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
     if emissive {
         let mut light = material("light", [0.0; 3], 0.0, 1.0);
         light["emissiveFactor"] = json!([1.0, 1.0, 1.0]);
+        // One-sided: the quad lights the room below it, not the ceiling just above it (a
+        // double-sided emitter would emit from its back too).
+        light["doubleSided"] = json!(false);
         light["extensions"] = json!({
             "KHR_materials_emissive_strength": { "emissiveStrength": EMITTER_STRENGTH },
         });

@@ -85,7 +85,7 @@ struct ViewArgs {
     /// Image height.
     #[arg(long)]
     height: Option<u32>,
-    /// Samples per pixel.
+    /// Samples per pixel [default: 256].
     #[arg(long)]
     spp: Option<u32>,
     /// Light transport algorithm.

@@ -74,8 +74,10 @@ pub struct SetupOptions {
     pub background: Option<Vec3>,
 }
 
-/// Default samples per pixel.
-pub const DEFAULT_SPP: u32 = 64;
+/// Default samples per pixel: enough for a path-traced room with glass to come out clean
+/// (about 1 % block error against a converged render), so that a plain `snell render` of a
+/// Blender export is comparable with Cycles without flags.
+pub const DEFAULT_SPP: u32 = 256;
 /// Default image width when neither width nor height is given.
 pub const DEFAULT_WIDTH: u32 = 512;
 /// Bytes the film holds per pixel (beauty, albedo, normal, depth) plus the output copies.

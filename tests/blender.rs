@@ -3,7 +3,8 @@
 //! path, size (320 × 240) and sample count, against the Cycles reference rendered from the same `.blend`.
 //!
 //! The thresholds are the issue's: mean brightness within 2 % and mean 8×8-block relative error
-//! below 2 % at 256 spp, for the glTF, the GLB and the OBJ+MTL export.
+//! below 2 % at 256 spp, for the glTF and the OBJ+MTL export; the GLB must render exactly as
+//! the glTF.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -74,9 +75,30 @@ fn gltf_export_matches_cycles() {
     assert_matches_cycles("scene.gltf", "cycles.exr");
 }
 
+/// The GLB holds the same scene as the glTF (texture embedded instead of beside it): the
+/// renders must be bit-identical, so the glTF's agreement with Cycles carries over.
 #[test]
-fn glb_export_matches_cycles() {
-    assert_matches_cycles("scene.glb", "cycles.exr");
+fn glb_export_renders_exactly_as_the_gltf() {
+    let render = |file: &str| {
+        let out = out_dir().join(format!("{file}-16.exr"));
+        let o = Command::new(env!("CARGO_BIN_EXE_snell"))
+            .arg("render")
+            .arg(models().join(file))
+            .arg("-o")
+            .arg(&out)
+            .args(["--width", "320", "--spp", "16", "--quiet"])
+            .output()
+            .expect("run snell");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        snell::compare::read_rgb_exr(&out).unwrap()
+    };
+    let (a, b) = (render("scene.gltf"), render("scene.glb"));
+    assert_eq!(
+        (a.0, a.1),
+        (320, 240),
+        "the size follows the camera's aspect ratio"
+    );
+    assert!(a == b, "scene.glb renders differently from scene.gltf");
 }
 
 /// OBJ carries neither camera nor lights: snell renders the emissive quad alone through its

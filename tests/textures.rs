@@ -202,7 +202,7 @@ fn texture_transform_and_second_uv_set() {
 }
 
 #[test]
-fn srgb_texels_are_decoded_and_bilinear_is_the_default() {
+fn srgb_texels_are_decoded_after_bilinear_filtering() {
     let p = png(
         2,
         1,
@@ -217,8 +217,11 @@ fn srgb_texels_are_decoded_and_bilinear_is_the_default() {
     let s = load_text(&text).unwrap();
     let lin = srgb_to_linear(128.0 / 255.0);
     assert!((albedo_at(&s, Vec2::new(0.75, 0.5)).x - lin).abs() < 1e-6);
-    // Halfway between the texel centres: the mean of the linear values.
-    assert!((albedo_at(&s, Vec2::new(0.5, 0.5)).x - lin / 2.0).abs() < 1e-6);
+    // Halfway between the texel centres: 8-bit texels blend encoded and decode after, as
+    // Cycles does (darker than the mean of the linear values).
+    let mid = srgb_to_linear(0.5 * 128.0 / 255.0);
+    assert!((albedo_at(&s, Vec2::new(0.5, 0.5)).x - mid).abs() < 1e-6);
+    assert!(mid < lin / 2.0);
 }
 
 #[test]

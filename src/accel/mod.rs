@@ -5,6 +5,16 @@
 //! material index; the integrator decides what it means. Primitive data is stored in BVH leaf
 //! order, so the callback reads slot `i` directly instead of going through
 //! `primitive_indices` (obvhs passes slots, not original ids).
+//!
+//! CWBVH rather than BVH2: on the emissive room (64², 16 spp, path, depth 8) the whole render
+//! took 831 M instructions with CWBVH and 1151 M with BVH2 (callgrind, same image), and
+//! obvhs's BVH2 nodes cost more memory per triangle.
+//!
+//! obvhs's traversal is not conservative as it comes, and three things are done about it here
+//! (each found by `tests/stability.rs`): the ray's reciprocal direction is exact and has no −0
+//! component (`bvh_ray`), distances are scaled so that obvhs's absolute node epsilon is
+//! harmless (`t_scale`), and primitive boxes are padded against the rounding of the slab test.
+//! Rays spawned at a triangle skip it (`Ray::skip`), which that epsilon used to do by accident.
 
 pub mod sphere;
 pub mod triangle;
@@ -32,21 +42,70 @@ fn count_ray() {
     RAYS.with(|c| c.set(c.get() + 1));
 }
 
+/// The obvhs ray for `ray`, in obvhs distance units (world distance × `t_scale`).
+///
+/// - The reciprocal direction is exact: obvhs's own constructor clamps components below
+///   f32::EPSILON to ±1/EPSILON, which gives rays with tiny direction components (aimed at a
+///   vertex at cos(π/2) ≈ 6e-17) wrong slab distances, so they missed the boxes of the
+///   triangles they hit. A zero component gets f32::MAX: its products overflow to ±inf where
+///   they should, and where one meets 0·inf (NaN), SSE max/min drop the NaN operand, so the slab
+///   test only gets more permissive.
+/// - −0 components become +0: obvhs picks the ray octant by `d < 0` (false for −0) but the
+///   slab distances by the sign of 1/d (negative for −0), so a ray with a −0 component (the
+///   shadow ray of a sun straight overhead, `-Vec3::Y`) missed every box it started in.
+/// - Only the signs of `direction` are read by the CWBVH traversal, so it stays unscaled;
+///   `inv_direction` carries the scale: t_obvhs = (p − o)·t_scale/d = t·t_scale.
+#[inline]
+fn bvh_ray(ray: &Ray, t_scale: f32) -> obvhs::ray::Ray {
+    // x + 0.0 turns −0 into +0 and leaves every other value unchanged.
+    let d = ray.d + Vec3::ZERO;
+    let inv = |d: f32| {
+        let i = t_scale / d;
+        if i.is_finite() {
+            i
+        } else {
+            f32::MAX.copysign(d)
+        }
+    };
+    obvhs::ray::Ray {
+        origin: ray.o.into(),
+        direction: d.into(),
+        inv_direction: Vec3A::new(inv(d.x), inv(d.y), inv(d.z)),
+        tmin: 0.0,
+        tmax: ray.tmax * t_scale,
+    }
+}
+
 /// A ray with unit direction `d`, valid for t in (0, `tmax`).
 #[derive(Clone, Copy, Debug)]
 pub struct Ray {
     pub o: Vec3,
     pub d: Vec3,
     pub tmax: f32,
+    /// The BVH slot of a triangle this ray leaves and so never hits ([`Ray::NO_SKIP`]: none).
+    /// Set by [`Hit::spawn`]: a ray leaving a plane cannot hit it again, but near the plane
+    /// the computed t can round to a few 1e-7 even from an origin offset beyond the hit
+    /// point's error bound (a floor in y = 0 has error bound 0 in y, so the offset is one
+    /// ulp of 0). obvhs's absolute node epsilon used to hide this by culling the flat box of
+    /// the triangle left (see `Accel::t_scale`); without it the every-feature Mitsuba
+    /// agreement failed (Whitted block z² 270). pbrt-v4 rejects t below a bound δt of its
+    /// rounding instead, but δt grows with the triangle's extent along the ray and rejected
+    /// true hits: TIR rays in the corner of a 0.2 × 6 glass rod escaped through the adjacent
+    /// face (pixels at 0.73 instead of 1).
+    pub skip: u32,
 }
 
 impl Ray {
+    /// No primitive is skipped.
+    pub const NO_SKIP: u32 = u32::MAX;
+
     /// An unbounded ray.
     pub fn new(o: Vec3, d: Vec3) -> Self {
         Ray {
             o,
             d,
             tmax: f32::INFINITY,
+            skip: Self::NO_SKIP,
         }
     }
 }
@@ -80,6 +139,8 @@ pub struct Hit {
     pub front: bool,
     /// What was hit.
     pub prim: PrimRef,
+    /// The BVH slot of what was hit, for [`Ray::skip`] (only for triangles).
+    slot: u32,
 }
 
 /// A primitive of the scene: triangle `index` of mesh `mesh`, or sphere `index` when
@@ -103,6 +164,14 @@ pub struct Accel<'s> {
     prims: Vec<PrimRef>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
+    /// obvhs distance per world distance, a power of two so that conversions are exact.
+    /// obvhs's CWBVH node test clamps the entry distance to an absolute 1e-4
+    /// (`cwbvh::node::EPSILON`), which culled every box ending closer than 1e-4 world units to
+    /// the ray origin and broke scenes a few millimetres across (measured: the room at scale
+    /// 1e-4 rendered 63 % off). Mapping the scene diagonal to 2^40 units makes that epsilon
+    /// 1e-16 of the scene at any scale, and still leaves f32 room for distances 1e26 times the
+    /// scene (larger ones overflow to inf, which the slab test orders correctly).
+    t_scale: f32,
     /// Time spent building.
     pub build_time: Duration,
 }
@@ -134,18 +203,27 @@ impl<'s> Accel<'s> {
             });
             data.push([s.center, Vec3::new(s.radius, 0.0, 0.0), Vec3::ZERO]);
         }
+        // The slab test rounds: a ray through a vertex or an edge can graze the box of the
+        // triangle it hits and miss it (measured: 1 escape in 146 k rays from inside an
+        // icosphere), and a flat triangle's box has no thickness at all. Pad each box by ulps
+        // of its coordinates (obvhs quantizes child boxes in world coordinates: without this
+        // term 414 of 146 k rays escaped a unit icosphere 1e5 from the origin in raw f32) and
+        // of the scene diagonal, which bounds |p − o| for every ray starting in the scene
+        // (obvhs evaluates (q·extent + p − o)/d with p the node's grid origin).
+        let diag = scene.bounds().map_or(0.0, |(lo, hi)| (hi - lo).length());
         let aabbs: Vec<Aabb> = data
             .iter()
             .zip(&prims)
             .map(|(d, p)| {
-                if p.mesh == PrimRef::SPHERE {
-                    let r = Vec3A::splat(d[1].x);
-                    Aabb::new(Vec3A::from(d[0]) - r, Vec3A::from(d[0]) + r)
+                let (lo, hi) = if p.mesh == PrimRef::SPHERE {
+                    let r = Vec3::splat(d[1].x);
+                    (d[0] - r, d[0] + r)
                 } else {
-                    let lo = d[0].min(d[1]).min(d[2]);
-                    let hi = d[0].max(d[1]).max(d[2]);
-                    Aabb::new(lo.into(), hi.into())
-                }
+                    (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
+                };
+                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON)
+                    + Vec3::splat(diag * (8.0 * f32::EPSILON));
+                Aabb::new((lo - pad).into(), (hi + pad).into())
             })
             .collect();
         let mut core = Duration::default();
@@ -161,12 +239,19 @@ impl<'s> Accel<'s> {
             .iter()
             .map(|&i| prims[i as usize])
             .collect();
+        let t_scale = 2f32.powi(
+            (2f32.powi(40) / diag.max(f32::MIN_POSITIVE))
+                .log2()
+                .round()
+                .clamp(-100.0, 100.0) as i32,
+        );
         Accel {
             scene,
             bvh,
             data,
             prims,
             triangle_test: TriangleTest::Watertight,
+            t_scale,
             build_time: start.elapsed(),
         }
     }
@@ -185,7 +270,11 @@ impl<'s> Accel<'s> {
     }
 
     #[inline]
-    fn test_slot(&self, slot: usize, o: Vec3, d: Vec3, sh: &RayShear, tmax: f32) -> f32 {
+    fn test_slot(&self, slot: usize, ray: &Ray, sh: &RayShear, tmax: f32) -> f32 {
+        if slot as u32 == ray.skip {
+            return f32::INFINITY;
+        }
+        let (o, d) = (ray.o, ray.d);
         let v = &self.data[slot];
         let hit = if self.prims[slot].mesh == PrimRef::SPHERE {
             sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax)
@@ -206,24 +295,25 @@ impl<'s> Accel<'s> {
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
+        let k = self.t_scale;
         let mut rh = RayHit::none();
-        if !self.bvh.ray_traverse(r, &mut rh, |r, slot| {
-            self.test_slot(slot, ray.o, ray.d, &sh, r.tmax)
+        // k is a power of two: the conversions between world and obvhs distances are exact.
+        if !self.bvh.ray_traverse(bvh_ray(ray, k), &mut rh, |r, slot| {
+            self.test_slot(slot, ray, &sh, r.tmax / k) * k
         }) {
             return None;
         }
-        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t))
+        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t / k))
     }
 
     /// Whether anything blocks `ray` before its `tmax`.
     pub fn occluded(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
-        let r = obvhs::ray::Ray::new(ray.o.into(), ray.d.into(), 0.0, ray.tmax);
-        !self
-            .bvh
-            .ray_traverse_miss(r, |r, slot| self.test_slot(slot, ray.o, ray.d, &sh, r.tmax))
+        let k = self.t_scale;
+        !self.bvh.ray_traverse_miss(bvh_ray(ray, k), |r, slot| {
+            self.test_slot(slot, ray, &sh, r.tmax / k) * k
+        })
     }
 
     /// Reconstructs the full hit record of the closest hit (done once per ray, not per test).
@@ -245,6 +335,8 @@ impl<'s> Accel<'s> {
                 material: s.material,
                 front: ray.d.dot(n) < 0.0,
                 prim: pr,
+                // A ray leaving a sphere may hit it again (refraction into it).
+                slot: Ray::NO_SKIP,
             };
         }
         let mesh = &self.scene.meshes[pr.mesh as usize];
@@ -298,6 +390,7 @@ impl<'s> Accel<'s> {
             material: mesh.material,
             front: ray.d.dot(ng) < 0.0,
             prim: pr,
+            slot: slot as u32,
         }
     }
 }
@@ -342,7 +435,20 @@ impl Hit {
     /// A ray leaving this hit in unit direction `w`.
     #[inline]
     pub fn spawn(&self, w: Vec3, mode: RayOffset) -> Ray {
-        Ray::new(offset_origin(self.p, self.p_err, self.ng, w, mode), w)
+        Ray {
+            skip: self.skip(mode),
+            ..Ray::new(offset_origin(self.p, self.p_err, self.ng, w, mode), w)
+        }
+    }
+
+    /// The slot a ray spawned here skips: the triangle it leaves, except for the textbook
+    /// fixed offset (kept pure for the stability charts).
+    #[inline]
+    fn skip(&self, mode: RayOffset) -> u32 {
+        match mode {
+            RayOffset::ErrorBounds => self.slot,
+            RayOffset::Fixed(_) => Ray::NO_SKIP,
+        }
     }
 
     /// A shadow ray from this hit towards point `target`, stopping short of it by the relative
@@ -351,7 +457,11 @@ impl Hit {
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
         let w = target - self.p;
         // From the front, towards the outside, start on the smooth surface (see `p_shading`).
-        let base = if self.front && w.dot(self.ng) > 0.0 { self.p_shading } else { self.p };
+        let base = if self.front && w.dot(self.ng) > 0.0 {
+            self.p_shading
+        } else {
+            self.p
+        };
         let err = self.p_err + (base - self.p).abs() * triangle::gamma(3);
         let o = offset_origin(base, err, self.ng, w, mode);
         let v = target - o;
@@ -365,6 +475,9 @@ impl Hit {
                 o,
                 d,
                 tmax: dist * (1.0 - 1e-4),
+                // The origin is on the side of w (lifted on the front for p_shading), so
+                // this ray cannot cross the plane of the triangle it leaves either.
+                skip: self.skip(mode),
             },
             dist,
         ))

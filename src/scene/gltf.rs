@@ -24,7 +24,8 @@ use gltf::mesh::{Mode, Semantic};
 use super::builder::{LocalMesh, SphereHint};
 use super::texture::{Filter, Wrap};
 use super::{
-    Bsdf, Light, LightUnits, LoadOptions, Material, Scene, SceneBuilder, Texture, TextureRef,
+    Bsdf, Light, LightUnits, LoadOptions, Material, MaterialTextures, Scene, SceneBuilder, Texture,
+    TextureRef,
 };
 use crate::{Error, Result};
 
@@ -1526,6 +1527,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         ));
     }
     let specular = gm.specular();
+    let mut coat = 0.0;
     let bsdf = if transmission >= 0.5 {
         if transmission < 1.0 {
             notes.push(format!(
@@ -1590,16 +1592,26 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 "transmission {transmission:.2} below 0.5: rendered opaque"
             ));
         }
-        match &specular {
-            Some(s) if s.specular_factor() == 0.0 => {
-                notes.push("specularFactor 0: pure diffuse, as rendered".to_owned())
+        let factor = specular.as_ref().map_or(1.0, |s| s.specular_factor());
+        // With a base colour texture the layer's reflectance is added after it multiplies.
+        let albedo = if factor <= 0.0 {
+            notes.push("specularFactor 0: pure diffuse, as rendered".to_owned());
+            color
+        } else {
+            let f0 = (((ior - 1.0) / (ior + 1.0)).powi(2) * factor).clamp(0.0, 1.0);
+            let e = super::coat_albedo(f0, roughness);
+            notes.push(format!(
+                "dielectric specular layer (F0 {f0:.3}, roughness {roughness:.2}) folded into \
+                 the albedo as its mean reflectance {e:.3}: albedo E + (1 − E)·base"
+            ));
+            if pbr.base_color_texture().is_some() {
+                coat = e;
+                (1.0 - e) * color
+            } else {
+                Vec3::splat(e) + (1.0 - e) * color
             }
-            _ => notes.push(
-                "the dielectric specular layer (F0 ≈ 0.04) is not rendered: Lambertian only"
-                    .to_owned(),
-            ),
-        }
-        Bsdf::Diffuse { albedo: color }
+        };
+        Bsdf::Diffuse { albedo }
     };
 
     let mut warnings = Vec::new();
@@ -1653,7 +1665,10 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             emission: Vec3::from(emissive) * strength,
             double_sided: gm.double_sided(),
             notes,
-            textures: Default::default(),
+            textures: MaterialTextures {
+                coat,
+                ..Default::default()
+            },
         },
         warnings,
     ))

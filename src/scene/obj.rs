@@ -18,7 +18,7 @@ use glam::{DMat4, DVec3, Vec2, Vec3};
 
 use super::builder::{LocalMesh, SceneBuilder, SphereHint};
 use super::texture::Wrap;
-use super::{Bsdf, LoadOptions, Material, Scene, Texture, TextureRef};
+use super::{Bsdf, LoadOptions, Material, MaterialTextures, Scene, Texture, TextureRef};
 use crate::{Error, Result};
 
 /// Loads an `.obj` file with the `.mtl` libraries it names.
@@ -678,6 +678,7 @@ fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Material {
         }
     };
 
+    let mut coat = 0.0;
     let bsdf = if pbr {
         let pm = pm.unwrap_or(0.0);
         let pr = pr.unwrap_or(0.0);
@@ -713,13 +714,29 @@ fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Material {
             if pm > 0.0 {
                 notes.push(format!("Pm {pm} below 0.5 rendered as non-metal"));
             }
-            if ks.max_element() > 0.0 {
+            // Blender writes Principled's Specular IOR Level as Ks (0.5: F0 from Ni unchanged,
+            // 0: none); its dielectric layer is folded into the albedo as for glTF.
+            let level = ks.max_element().clamp(0.0, 1.0);
+            if level > 0.0 {
+                let n = m.optical_density.filter(|n| *n > 0.0).unwrap_or(1.5);
+                let f0 = (((n - 1.0) / (n + 1.0)).powi(2) * 2.0 * level).clamp(0.0, 1.0);
+                let e = super::coat_albedo(f0, pr);
                 notes.push(format!(
-                    "specular layer (Ks {}, Pr {pr}) not modelled: diffuse",
+                    "specular layer (Ks {}, Pr {pr}) folded into the albedo as its mean \
+                     reflectance {e:.3}: albedo E + (1 − E)·Kd",
                     fmt3(ks)
                 ));
+                // With map_Kd the layer's reflectance is added after the texture multiplies.
+                let albedo = if m.diffuse_texture.is_some() {
+                    coat = e;
+                    (1.0 - e) * kd
+                } else {
+                    Vec3::splat(e) + (1.0 - e) * kd
+                };
+                Bsdf::Diffuse { albedo }
+            } else {
+                Bsdf::Diffuse { albedo: kd }
             }
-            Bsdf::Diffuse { albedo: kd }
         }
     } else {
         let illum = m.illumination_model.unwrap_or(2);
@@ -846,7 +863,10 @@ fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Material {
         emission,
         double_sided: true,
         notes,
-        textures: Default::default(),
+        textures: MaterialTextures {
+            coat,
+            ..Default::default()
+        },
     }
 }
 

@@ -2,8 +2,10 @@
 //! sampler's wrap modes, bilinearly unless the file asks for nearest texels.
 //!
 //! Only colour textures are read (base colour, emission, MTL `map_Kd`); glTF and MTL store
-//! them sRGB-encoded, so decoding applies the sRGB transfer function once, here, and the
-//! renderer only ever sees linear values.
+//! them sRGB-encoded. 8-bit images keep their encoded values and are decoded after filtering,
+//! as Cycles does with byte textures: a magnified texture then blends its texels the way
+//! Blender shows them (filtering linear values instead makes a dark/bright edge measurably
+//! brighter: +4 % over a magnified checker floor). Deeper images are decoded to linear once.
 
 use glam::{Vec2, Vec3};
 
@@ -31,8 +33,18 @@ pub enum Filter {
     Nearest,
 }
 
-/// A decoded image: linear RGB, rows from the top of the image down (v = 0 is the top row,
-/// glTF's convention).
+/// How texel values are stored.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Encoding {
+    /// Linear values.
+    #[default]
+    Linear,
+    /// sRGB-encoded values, decoded after filtering.
+    Srgb,
+}
+
+/// A decoded image, rows from the top of the image down (v = 0 is the top row, glTF's
+/// convention).
 #[derive(Clone, Debug)]
 pub struct Texture {
     /// Where the image came from (file name, or the glTF element), for `snell info`.
@@ -40,6 +52,8 @@ pub struct Texture {
     pub width: u32,
     pub height: u32,
     pub texels: Vec<Vec3>,
+    /// What `texels` hold; [`Texture::sample`] always returns linear values.
+    pub encoding: Encoding,
     /// Mean texel value: light selection weighs textured emitters by it.
     pub average: Vec3,
 }
@@ -96,10 +110,14 @@ pub struct MaterialTextures {
     pub base_color: Option<TextureRef>,
     /// Multiplies the emitted radiance.
     pub emission: Option<TextureRef>,
+    /// Reflectance of a dielectric specular layer folded into a diffuse albedo
+    /// ([`crate::scene::coat_albedo`]): added to the BSDF colour after the texture multiplies
+    /// the rest (`E + (1 − E)·base·texture`; the albedo holds `(1 − E)·base`).
+    pub coat: f32,
 }
 
 impl MaterialTextures {
-    /// Whether no slot is bound.
+    /// Whether no texture slot is bound.
     pub fn is_empty(&self) -> bool {
         self.base_color.is_none() && self.emission.is_none()
     }
@@ -127,39 +145,54 @@ impl Texture {
         if width == 0 || height == 0 {
             return Err("the image is empty".into());
         }
-        let texels: Vec<Vec3> = match img {
+        let (texels, encoding): (Vec<Vec3>, _) = match img {
             image::DynamicImage::ImageLuma8(_)
             | image::DynamicImage::ImageLumaA8(_)
             | image::DynamicImage::ImageRgb8(_)
-            | image::DynamicImage::ImageRgba8(_) => {
-                let lut: Vec<f32> = (0..=255u8)
-                    .map(|b| srgb_to_linear(b as f32 / 255.0))
-                    .collect();
+            | image::DynamicImage::ImageRgba8(_) => (
                 img.to_rgb8()
                     .pixels()
-                    .map(|p| Vec3::new(lut[p[0] as usize], lut[p[1] as usize], lut[p[2] as usize]))
-                    .collect()
-            }
-            _ => img
-                .to_rgb32f()
-                .pixels()
-                .map(|p| Vec3::new(p[0], p[1], p[2]).map(srgb_to_linear))
-                .collect(),
+                    .map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0)
+                    .collect(),
+                Encoding::Srgb,
+            ),
+            _ => (
+                img.to_rgb32f()
+                    .pixels()
+                    .map(|p| Vec3::new(p[0], p[1], p[2]).map(srgb_to_linear))
+                    .collect(),
+                Encoding::Linear,
+            ),
         };
-        let sum: glam::DVec3 = texels.iter().map(|t| t.as_dvec3()).sum();
+        let linear = |t: &Vec3| match encoding {
+            Encoding::Srgb => t.map(srgb_to_linear),
+            Encoding::Linear => *t,
+        };
+        let sum: glam::DVec3 = texels.iter().map(|t| linear(t).as_dvec3()).sum();
         let average = (sum / texels.len() as f64).as_vec3();
         Ok(Texture {
             name: name.to_owned(),
             width,
             height,
             texels,
+            encoding,
             average,
         })
     }
 
-    /// The texture's value at `uv` (v down the image), wrapped and filtered as `r` says.
+    /// The texture's linear value at `uv` (v down the image), wrapped and filtered as `r` says.
     #[inline]
     pub fn sample(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
+        let v = self.filtered(r, uv);
+        match self.encoding {
+            Encoding::Linear => v,
+            Encoding::Srgb => v.map(srgb_to_linear),
+        }
+    }
+
+    /// The stored (possibly encoded) value at `uv`, filtered.
+    #[inline]
+    fn filtered(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
         let uv = r.map(uv);
         if !uv.is_finite() {
             return self.average;
@@ -228,6 +261,7 @@ mod tests {
             width: w,
             height: h,
             texels,
+            encoding: Encoding::Linear,
             average: Vec3::ZERO,
         }
     }
@@ -302,7 +336,10 @@ mod tests {
             .unwrap();
         let t = Texture::decode("x", &png).unwrap();
         assert_eq!((t.width, t.height), (2, 2));
-        assert!((t.texels[0].y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
+        assert_eq!(t.encoding, Encoding::Srgb);
+        let got = t.sample(&TextureRef::new(0), Vec2::splat(0.5));
+        assert!((got.y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
+        assert!((t.average.y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
         assert!(Texture::decode("x", &png[..png.len() / 2]).is_err());
     }
 }
