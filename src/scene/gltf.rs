@@ -1833,13 +1833,12 @@ fn texture_ref(
 
 /// Decodes a glTF image from its buffer view, data URI or external file.
 fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Texture> {
-    let el = format!("{at} → images[{}]", img.index());
-    let (bytes, what): (Cow<[u8]>, String) = match img.source() {
-        gltf::image::Source::View { view, .. } => (
-            Cow::Borrowed(ctx.view_bytes(&view)?),
-            format!("bufferViews[{}]", view.index()),
-        ),
-        gltf::image::Source::Uri { uri, .. } => {
+    let i = img.index();
+    let el = format!("{at} → images[{i}]");
+    // From the JSON: `gltf::Image::source` panics on a bufferView without mimeType.
+    let json = &ctx.doc.as_json().images[i];
+    let (bytes, what): (Cow<[u8]>, String) = match (&json.uri, json.buffer_view) {
+        (Some(uri), None) => {
             let what = if uri.starts_with("data:") {
                 "the data URI".to_owned()
             } else {
@@ -1847,10 +1846,22 @@ fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Texture> {
             };
             (Cow::Owned(read_uri(ctx.name, &el, uri, ctx.read)?), what)
         }
+        (None, Some(v)) => {
+            let view = ctx
+                .doc
+                .views()
+                .nth(v.value())
+                .ok_or_else(|| ctx.bad(&el, format!("bufferView {} does not exist", v.value())))?;
+            (
+                Cow::Borrowed(ctx.view_bytes(&view)?),
+                format!("bufferViews[{}]", v.value()),
+            )
+        }
+        _ => return Err(ctx.bad(el, "an image needs exactly one of uri and bufferView")),
     };
     let name = img
         .name()
         .map(str::to_owned)
-        .unwrap_or_else(|| format!("images[{}]", img.index()));
+        .unwrap_or_else(|| format!("images[{i}]"));
     Texture::decode(&name, &bytes).map_err(|e| ctx.bad(el, format!("{what}: {e}")))
 }
