@@ -215,6 +215,11 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
         "KHR_materials_transmission": { "transmissionFactor": 1.0 },
         "KHR_materials_ior": { "ior": 1.5 },
     });
+    // Pure Lambertian walls: without specularFactor 0 glTF puts a dielectric layer on them
+    // (which snell folds into the albedo), and the OBJ room's Kd would no longer match.
+    for m in &mut materials[..3] {
+        m["extensions"] = json!({ "KHR_materials_specular": { "specularFactor": 0.0 } });
+    }
     let material_index = |name: &str, mats: &[Value]| {
         mats.iter()
             .position(|m| m["name"] == name)
@@ -249,7 +254,11 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
         }));
     }
 
-    let mut extensions_used = vec!["KHR_materials_ior", "KHR_materials_transmission"];
+    let mut extensions_used = vec![
+        "KHR_materials_ior",
+        "KHR_materials_specular",
+        "KHR_materials_transmission",
+    ];
     let mut root = json!({});
     if emissive {
         let mut light = material("light", [0.0; 3], 0.0, 1.0);
@@ -259,6 +268,7 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
         light["doubleSided"] = json!(false);
         light["extensions"] = json!({
             "KHR_materials_emissive_strength": { "emissiveStrength": EMITTER_STRENGTH },
+            "KHR_materials_specular": { "specularFactor": 0.0 },
         });
         materials.push(light);
         let prim = buffers.primitive(&emitter(), materials.len() - 1);

@@ -99,6 +99,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         emission,
         double_sided: true,
         notes: vec![],
+        textures: Default::default(),
     }
 }
 

@@ -48,6 +48,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         emission,
         double_sided: true,
         notes: vec![],
+        textures: Default::default(),
     }
 }
 
@@ -76,8 +77,12 @@ fn glass(ior: f32) -> Material {
     )
 }
 
+/// A black emitter lighting from its front side only (double-sided ones emit from both).
 fn emitter(radiance: Vec3) -> Material {
-    material("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, radiance)
+    Material {
+        double_sided: false,
+        ..material("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, radiance)
+    }
 }
 
 /// The quad `c`, `c+u`, `c+u+v`, `c+v`, front face along u×v, flat-shaded.

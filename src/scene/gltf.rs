@@ -1847,11 +1847,10 @@ fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Texture> {
             (Cow::Owned(read_uri(ctx.name, &el, uri, ctx.read)?), what)
         }
         (None, Some(v)) => {
-            let view = ctx
-                .doc
-                .views()
-                .nth(v.value())
-                .ok_or_else(|| ctx.bad(&el, format!("bufferView {} does not exist", v.value())))?;
+            let view =
+                ctx.doc.views().nth(v.value()).ok_or_else(|| {
+                    ctx.bad(&el, format!("bufferView {} does not exist", v.value()))
+                })?;
             (
                 Cow::Borrowed(ctx.view_bytes(&view)?),
                 format!("bufferViews[{}]", v.value()),
