@@ -85,7 +85,7 @@ struct ViewArgs {
     /// Image height.
     #[arg(long)]
     height: Option<u32>,
-    /// Samples per pixel.
+    /// Samples per pixel [default: 256].
     #[arg(long)]
     spp: Option<u32>,
     /// Light transport algorithm.
@@ -511,6 +511,9 @@ fn cmd_export(a: &ExportArgs) -> anyhow::Result<()> {
     let scene = load_scene(&a.scene)?;
     print_warnings(&scene);
     let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
+    for w in snell::export::mitsuba::export_limits(&setup) {
+        eprintln!("warning: {w}");
+    }
     snell::export::mitsuba::export(&setup, &a.output)?;
     eprintln!("wrote {}", a.output.join("scene.xml").display());
     Ok(())

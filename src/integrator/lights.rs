@@ -30,8 +30,12 @@ pub struct EmissiveTriangle {
     /// Unit normal by winding (the emitting side).
     pub n: Vec3,
     pub area: f32,
-    /// Emitted radiance.
+    /// Emitted radiance (without the texture, if any).
     pub le: Vec3,
+    /// Whether the back side emits too (a double-sided material).
+    pub two_sided: bool,
+    /// Mesh and triangle index, for the emission texture's lookup; `None` when untextured.
+    pub textured: Option<(u32, u32)>,
 }
 
 /// A light sample seen from a shading point.
@@ -103,8 +107,10 @@ impl LightSet {
                 continue;
             }
             mesh_first[mi] = Some(emitters.len() as u32);
-            let le = luminance(mat.emission);
-            for t in &m.indices {
+            let sides = if mat.double_sided { 2.0 } else { 1.0 };
+            let le = sides * luminance(scene.mean_emission(mat));
+            let textured = mat.textures.emission.is_some();
+            for (ti, t) in m.indices.iter().enumerate() {
                 let [a, b, c] = t.map(|i| m.positions[i as usize]);
                 let (e1, e2) = (b - a, c - a);
                 let area = 0.5 * e1.cross(e2).length();
@@ -115,6 +121,8 @@ impl LightSet {
                     n: e1.cross(e2).normalize_or_zero(),
                     area,
                     le: mat.emission,
+                    two_sided: mat.double_sided,
+                    textured: textured.then_some((mi as u32, ti as u32)),
                 }));
                 power.push(std::f32::consts::PI * area * le);
             }
@@ -133,7 +141,7 @@ impl LightSet {
                     * std::f32::consts::PI
                     * s.radius
                     * s.radius
-                    * luminance(mat.emission),
+                    * luminance(scene.mean_emission(mat)),
             );
         }
         let total: f32 = power.iter().sum();
@@ -246,22 +254,34 @@ impl LightSet {
                     return None;
                 }
                 let wi = d / dist2.sqrt();
-                // Front side only, as Mitsuba's area emitter.
-                let cos_l = -wi.dot(t.n);
+                // The front side only (Mitsuba's area emitter), both for double-sided materials.
+                let cos_l = if t.two_sided {
+                    wi.dot(t.n).abs()
+                } else {
+                    -wi.dot(t.n)
+                };
                 if cos_l <= 0.0 {
                     return None;
                 }
                 let pdf = sel * dist2 / (cos_l * t.area);
+                let le = match t.textured {
+                    Some((mesh, tri)) => {
+                        let m = &scene.materials[scene.meshes[mesh as usize].material as usize];
+                        scene.emission_at(m, scene.mesh_uv(mesh, tri, b1, b2))
+                    }
+                    None => t.le,
+                };
                 Some(LightSample {
                     wi,
                     target: Some(q),
-                    weight: t.le / pdf,
+                    weight: le / pdf,
                     pdf,
                 })
             }
             Emitter::Sphere(si) => {
                 let s = &scene.spheres[si as usize];
-                let le = scene.materials[s.material as usize].emission;
+                // Spheres have no texture coordinates: their hits report uv = 0 too.
+                let le = scene.emission_at(&scene.materials[s.material as usize], Vec2::ZERO);
                 let (q, n) = sample_sphere(p, s.center, s.radius, u);
                 let d = q - p;
                 let dist2 = d.length_squared();

@@ -22,7 +22,11 @@ use gltf::json::validation::{Checked, Validate};
 use gltf::mesh::{Mode, Semantic};
 
 use super::builder::{check_image, ImageCheck, LocalMesh, SphereHint};
-use super::{Bsdf, Light, LightUnits, LoadOptions, Material, Scene, SceneBuilder};
+use super::texture::{Filter, Wrap};
+use super::{
+    Bsdf, Light, LightUnits, LoadOptions, Material, MaterialTextures, Scene, SceneBuilder, Texture,
+    TextureRef,
+};
 use crate::{Error, Result};
 
 /// Extensions snell can honour when a file lists them in `extensionsRequired`.
@@ -86,12 +90,14 @@ fn load_bytes(name: &str, bytes: &[u8], read: &UriReader, opts: &LoadOptions) ->
         name,
         doc: &doc,
         buffers: &buffers,
+        read,
         precise: &precise,
     };
     let mut st = State {
         builder,
         meshes: HashMap::new(),
         materials: HashMap::new(),
+        images: HashMap::new(),
         camera_names: HashSet::new(),
         counts: Counts::default(),
     };
@@ -615,6 +621,8 @@ struct Ctx<'a> {
     name: &'a str,
     doc: &'a gltf::Document,
     buffers: &'a [Cow<'a, [u8]>],
+    /// Reads external URIs (images; buffers are loaded up front).
+    read: &'a UriReader<'a>,
     /// f64 node transforms where they matter (empty otherwise), indexed like `nodes`.
     precise: &'a [PreciseTrs],
 }
@@ -858,6 +866,7 @@ struct Counts {
     no_normals: usize,
     bad_normals: usize,
     bad_uvs: usize,
+    missing_uv_sets: usize,
     non_triangles: usize,
     leftover_indices: usize,
     skinned: usize,
@@ -872,6 +881,8 @@ struct State {
     meshes: HashMap<usize, Vec<Arc<LocalMesh>>>,
     /// glTF material index (`None`: the default) → builder material index.
     materials: HashMap<Option<usize>, u32>,
+    /// glTF image index → builder texture index (each image decoded once).
+    images: HashMap<usize, u32>,
     camera_names: HashSet<String>,
     counts: Counts,
 }
@@ -894,8 +905,15 @@ impl State {
         }
         if c.bad_uvs > 0 {
             w.push(format!(
-                "{} primitive(s) with non-finite TEXCOORD_0: texture coordinates dropped",
+                "{} primitive(s) with non-finite texture coordinates: dropped",
                 c.bad_uvs
+            ));
+        }
+        if c.missing_uv_sets > 0 {
+            w.push(format!(
+                "{} primitive(s) lack the TEXCOORD set their material's texture uses: \
+                 textured with the colour at uv (0, 0)",
+                c.missing_uv_sets
             ));
         }
         if c.non_triangles > 0 {
@@ -1392,8 +1410,16 @@ fn build_mesh(ctx: &Ctx, st: &mut State, mesh: &gltf::Mesh) -> Result<Vec<Arc<Lo
         }
 
         let mut uvs: Vec<Vec2> = Vec::new();
-        if let Some(acc) = prim.get(&Semantic::TexCoords(0)) {
-            let el = format!("{at}.attributes[\"TEXCOORD_0\"] (accessor {})", acc.index());
+        let set = uv_set(&prim.material());
+        let uv_acc = prim.get(&Semantic::TexCoords(set));
+        if uv_acc.is_none() && set > 0 {
+            st.counts.missing_uv_sets += 1;
+        }
+        if let Some(acc) = uv_acc {
+            let el = format!(
+                "{at}.attributes[\"TEXCOORD_{set}\"] (accessor {})",
+                acc.index()
+            );
             uvs = ctx
                 .read_vecs::<2>(&acc, &el)?
                 .into_iter()
@@ -1499,10 +1525,11 @@ fn material_index(ctx: &Ctx, st: &mut State, index: Option<usize>) -> Result<u32
                 .materials()
                 .nth(i)
                 .ok_or_else(|| ctx.bad(format!("materials[{i}]"), "material does not exist"))?;
-            let (mat, warnings) = convert_material(ctx, &gm)?;
+            let (mut mat, warnings) = convert_material(ctx, &gm)?;
             for w in warnings {
                 st.builder.warn(w);
             }
+            bind_textures(ctx, st, &gm, &mut mat)?;
             mat
         }
     };
@@ -1564,6 +1591,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         ));
     }
     let specular = gm.specular();
+    let mut coat = 0.0;
     let bsdf = if transmission >= 0.5 {
         if transmission < 1.0 {
             notes.push(format!(
@@ -1628,16 +1656,26 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 "transmission {transmission:.2} below 0.5: rendered opaque"
             ));
         }
-        match &specular {
-            Some(s) if s.specular_factor() == 0.0 => {
-                notes.push("specularFactor 0: pure diffuse, as rendered".to_owned())
+        let factor = specular.as_ref().map_or(1.0, |s| s.specular_factor());
+        // With a base colour texture the layer's reflectance is added after it multiplies.
+        let albedo = if factor <= 0.0 {
+            notes.push("specularFactor 0: pure diffuse, as rendered".to_owned());
+            color
+        } else {
+            let f0 = (((ior - 1.0) / (ior + 1.0)).powi(2) * factor).clamp(0.0, 1.0);
+            let e = super::coat_albedo(f0, roughness);
+            notes.push(format!(
+                "dielectric specular layer (F0 {f0:.3}, roughness {roughness:.2}) folded into \
+                 the albedo as its mean reflectance {e:.3}: albedo E + (1 − E)·base"
+            ));
+            if pbr.base_color_texture().is_some() {
+                coat = e;
+                (1.0 - e) * color
+            } else {
+                Vec3::splat(e) + (1.0 - e) * color
             }
-            _ => notes.push(
-                "the dielectric specular layer (F0 ≈ 0.04) is not rendered: Lambertian only"
-                    .to_owned(),
-            ),
-        }
-        Bsdf::Diffuse { albedo: color }
+        };
+        Bsdf::Diffuse { albedo }
     };
 
     let mut warnings = Vec::new();
@@ -1655,14 +1693,8 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         notes.push(note);
     }
     let mut textures = Vec::new();
-    if pbr.base_color_texture().is_some() {
-        textures.push("baseColorTexture not supported yet: using baseColorFactor");
-    }
     if pbr.metallic_roughness_texture().is_some() {
         textures.push("metallicRoughnessTexture not supported: using the factors");
-    }
-    if gm.emissive_texture().is_some() {
-        textures.push("emissiveTexture not supported yet: using emissiveFactor");
     }
     if gm.normal_texture().is_some() {
         textures.push("normalTexture not supported: ignored");
@@ -1697,6 +1729,10 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             emission: Vec3::from(emissive) * strength,
             double_sided: gm.double_sided(),
             notes,
+            textures: MaterialTextures {
+                coat,
+                ..Default::default()
+            },
         },
         warnings,
     ))
@@ -1752,4 +1788,155 @@ mod tests {
         let e = split_glb("x.glb", &glb).unwrap_err().to_string();
         assert!(e.contains("GLB chunk 0"), "{e}");
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Textures
+// ---------------------------------------------------------------------------------------------
+
+/// The texture-coordinate set a material's textures read (`KHR_texture_transform` may override
+/// `texCoord`). A mesh carries one set, so the base-colour texture's wins; the emissive
+/// texture's is used when there is no base-colour texture.
+fn uv_set(m: &gltf::Material) -> u32 {
+    let set = |info: &gltf::texture::Info| {
+        info.texture_transform()
+            .and_then(|t| t.tex_coord())
+            .unwrap_or_else(|| info.tex_coord())
+    };
+    m.pbr_metallic_roughness()
+        .base_color_texture()
+        .map(|i| set(&i))
+        .or_else(|| m.emissive_texture().map(|i| set(&i)))
+        .unwrap_or(0)
+}
+
+/// Decodes and binds the base-colour and emissive textures of `gm` onto `mat`.
+fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Material) -> Result<()> {
+    let i = gm.index().unwrap_or(0);
+    let base_set = uv_set(gm);
+    let slots = [
+        (
+            gm.pbr_metallic_roughness().base_color_texture(),
+            format!("materials[{i}].pbrMetallicRoughness.baseColorTexture"),
+        ),
+        (
+            gm.emissive_texture(),
+            format!("materials[{i}].emissiveTexture"),
+        ),
+    ];
+    for (k, (info, at)) in slots.into_iter().enumerate() {
+        let Some(info) = info else { continue };
+        let Some(r) = texture_ref(ctx, st, &info, &at)? else {
+            continue;
+        };
+        let set = info
+            .texture_transform()
+            .and_then(|t| t.tex_coord())
+            .unwrap_or_else(|| info.tex_coord());
+        if set != base_set {
+            st.builder.warn(format!(
+                "material '{}': {at} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
+                 (the base colour's): sampled with TEXCOORD_{base_set}",
+                mat.name
+            ));
+        }
+        if k == 0 {
+            mat.textures.base_color = Some(r);
+        } else {
+            mat.textures.emission = Some(r);
+        }
+    }
+    Ok(())
+}
+
+/// A texture reference: the decoded image (cached per glTF image), the sampler's wrap modes and
+/// filter, and the texture transform.
+fn texture_ref(
+    ctx: &Ctx,
+    st: &mut State,
+    info: &gltf::texture::Info,
+    at: &str,
+) -> Result<Option<TextureRef>> {
+    let tex = info.texture();
+    let t = tex.index();
+    let img = tex.source();
+    let texture = match st.images.get(&img.index()) {
+        Some(&k) => k,
+        None => {
+            let Some(decoded) = decode_image(ctx, &img, &format!("{at} (textures[{t}])"))? else {
+                return Ok(None);
+            };
+            let k = st.builder.add_texture(decoded);
+            st.images.insert(img.index(), k);
+            k
+        }
+    };
+    let sampler = tex.sampler();
+    let wrap = |m: gltf::texture::WrappingMode| match m {
+        gltf::texture::WrappingMode::ClampToEdge => Wrap::ClampToEdge,
+        gltf::texture::WrappingMode::MirroredRepeat => Wrap::MirroredRepeat,
+        gltf::texture::WrappingMode::Repeat => Wrap::Repeat,
+    };
+    let filter = match sampler.mag_filter() {
+        Some(gltf::texture::MagFilter::Nearest) => Filter::Nearest,
+        _ => Filter::Bilinear,
+    };
+    let mut r = TextureRef {
+        wrap: [wrap(sampler.wrap_s()), wrap(sampler.wrap_t())],
+        filter,
+        ..TextureRef::new(texture)
+    };
+    if let Some(tt) = info.texture_transform() {
+        let (o, rot, sc) = (tt.offset(), tt.rotation(), tt.scale());
+        if !(o.iter().chain(&sc).all(|x| x.is_finite()) && rot.is_finite()) {
+            return Err(ctx.bad(
+                format!("{at}.extensions.KHR_texture_transform"),
+                "offset, rotation and scale must be finite",
+            ));
+        }
+        r = r.with_transform(Vec2::from(o), rot, Vec2::from(sc));
+    }
+    Ok(Some(r))
+}
+
+/// Decodes a glTF image from its buffer view, data URI or external file.
+fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Option<Texture>> {
+    let i = img.index();
+    let el = format!("{at} → images[{i}]");
+    // From the JSON: `gltf::Image::source` panics on a bufferView without mimeType.
+    let json = &ctx.doc.as_json().images[i];
+    let (bytes, what): (Cow<[u8]>, String) = match (&json.uri, json.buffer_view) {
+        (Some(uri), None) => {
+            let what = if uri.starts_with("data:") {
+                "the data URI".to_owned()
+            } else {
+                format!("'{uri}'")
+            };
+            (Cow::Owned(read_uri(ctx.name, &el, uri, ctx.read)?), what)
+        }
+        (None, Some(v)) => {
+            let view =
+                ctx.doc.views().nth(v.value()).ok_or_else(|| {
+                    ctx.bad(&el, format!("bufferView {} does not exist", v.value()))
+                })?;
+            (
+                Cow::Borrowed(ctx.view_bytes(&view)?),
+                format!("bufferViews[{}]", v.value()),
+            )
+        }
+        _ => return Err(ctx.bad(el, "an image needs exactly one of uri and bufferView")),
+    };
+    let name = img
+        .name()
+        .map(str::to_owned)
+        .unwrap_or_else(|| format!("images[{i}]"));
+    // A format snell does not decode was reported by `check_images`: the factor alone.
+    let mime = json.mime_type.as_ref().map(|m| m.0.as_str());
+    let file = json.uri.as_deref().unwrap_or("");
+    if super::texture::format_supported(file, mime, &bytes) == Some(false) {
+        return Ok(None);
+    }
+    Texture::decode(&name, &bytes)
+        .map(Some)
+        .map_err(|e| ctx.bad(el, format!("{what}: {e}")))
 }
