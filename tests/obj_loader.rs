@@ -239,12 +239,19 @@ d 1.0
             tint: Vec3::new(0.8, 0.9, 1.0)
         }
     );
+    // Blender's Ks 0.5 is Principled's default Specular IOR Level: its dielectric layer
+    // (F0 0.04 for Ni 1.5, roughness Pr) is folded into the albedo.
     let paint = material(&s, "paint");
-    assert_eq!(
-        paint.bsdf,
-        Bsdf::Diffuse {
-            albedo: Vec3::new(0.2, 0.3, 0.4)
-        }
+    let e = snell::scene::coat_albedo(0.04, 0.3);
+    let Bsdf::Diffuse { albedo } = paint.bsdf else {
+        panic!("{:?}", paint.bsdf)
+    };
+    assert!(
+        close(
+            albedo,
+            Vec3::splat(e) + (1.0 - e) * Vec3::new(0.2, 0.3, 0.4)
+        ),
+        "{albedo}"
     );
     assert!(paint.notes.iter().any(|n| n.contains("specular layer")));
     // The glass warning is for classic materials only: PBR says what it is.
@@ -308,10 +315,13 @@ f 5 6 7 8 9
     let s = load(&write("ngons", obj, None));
     assert_eq!(s.triangle_count(), 2 + 3);
     assert_eq!(s.meshes.len(), 2);
-    // No mtllib: the default material, and nothing to warn about.
+    // No mtllib: the default material; no vn: flat normals, said once with the count.
     assert_eq!(s.materials.len(), 1);
     assert_eq!(s.materials[0].name, "default");
-    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    assert_eq!(
+        s.warnings,
+        ["2 object(s) without vn normals: shaded with flat geometric normals"]
+    );
 }
 
 #[test]
@@ -499,7 +509,12 @@ f 3 2 1
         "{:?}",
         s.warnings
     );
-    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
+    assert!(
+        has_warning(&s, "1 object(s) without vn normals"),
+        "{:?}",
+        s.warnings
+    );
+    assert_eq!(s.warnings.len(), 2, "{:?}", s.warnings);
 }
 
 /// Writes a smooth UV sphere as OBJ text (positions, radial normals, 1-based faces).
@@ -568,7 +583,10 @@ fn mcguire_cornell_box_original() {
     assert_eq!(s.meshes.len(), 8, "{:?}", s.warnings);
     assert!(s.triangle_count() >= 30);
     assert!(s.meshes.iter().all(|m| m.normals.is_empty()));
-    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    assert_eq!(
+        s.warnings,
+        ["8 object(s) without vn normals: shaded with flat geometric normals"]
+    );
 }
 
 #[test]

@@ -117,6 +117,7 @@ fn load_with(
     }
     let mut default_material = None;
     let mut name_seen: HashMap<&str, usize> = HashMap::new();
+    let mut no_normals = 0usize;
     for model in &models {
         let k = name_seen.entry(model.name.as_str()).or_insert(0);
         *k += 1;
@@ -131,6 +132,9 @@ fn load_with(
                 .get_or_insert_with(|| builder.add_material(Material::default_grey())),
         };
         if let Some(mesh) = convert_mesh(&model.mesh, &name, material, &mut warnings) {
+            if model.mesh.normals.is_empty() {
+                no_normals += 1;
+            }
             // Positions are stored relative to the mesh centre and placed by a translation, so
             // coordinates far from the origin keep what precision the parser gave them.
             let centre = mesh.1;
@@ -141,6 +145,11 @@ fn load_with(
                 SphereHint::Detect,
             );
         }
+    }
+    if no_normals > 0 {
+        warnings.push(format!(
+            "{no_normals} object(s) without vn normals: shaded with flat geometric normals"
+        ));
     }
     for w in warnings {
         builder.warn(w);
