@@ -310,7 +310,7 @@ fn glb_embedded_image_from_a_buffer_view() {
     let mut bin = quad_buffer();
     let img_offset = bin.len();
     bin.extend_from_slice(&img);
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let mut doc: serde_json::Value = serde_json::from_str(&quad_gltf(
@@ -326,7 +326,7 @@ fn glb_embedded_image_from_a_buffer_view() {
         .unwrap()
         .push(json!({ "buffer": 0, "byteOffset": img_offset, "byteLength": img.len() }));
     let mut text = doc.to_string().into_bytes();
-    while text.len() % 4 != 0 {
+    while !text.len().is_multiple_of(4) {
         text.push(b' ');
     }
     let mut glb = Vec::new();

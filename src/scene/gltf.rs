@@ -1738,58 +1738,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     ))
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn base64_round_trips_known_vectors() {
-        assert_eq!(base64_decode("").unwrap(), b"");
-        assert_eq!(base64_decode("Zg==").unwrap(), b"f");
-        assert_eq!(base64_decode("Zm8=").unwrap(), b"fo");
-        assert_eq!(base64_decode("Zm9v").unwrap(), b"foo");
-        assert_eq!(base64_decode("Zm9vYmFy").unwrap(), b"foobar");
-        assert_eq!(base64_decode("Zm9vYg").unwrap(), b"foob");
-        assert!(base64_decode("Zm9vY").is_err());
-        assert!(base64_decode("Zm*v").is_err());
-        assert!(base64_decode("Zg==Zg").is_err());
-    }
-
-    #[test]
-    fn percent_decoding_and_schemes() {
-        assert_eq!(percent_decode("a%20b.bin"), b"a b.bin");
-        assert_eq!(percent_decode("100%"), b"100%");
-        assert_eq!(percent_decode("%zz"), b"%zz");
-        assert_eq!(uri_scheme("http://x/y.bin"), Some("http"));
-        assert_eq!(uri_scheme("C:\\x.bin"), None);
-        assert_eq!(uri_scheme("dir/x.bin"), None);
-    }
-
-    #[test]
-    fn strips_and_fans_keep_winding() {
-        let (t, _) = assemble(Mode::TriangleStrip, &[0, 1, 2, 3]);
-        assert_eq!(t, vec![[0, 1, 2], [1, 3, 2]]);
-        let (t, _) = assemble(Mode::TriangleFan, &[0, 1, 2, 3]);
-        assert_eq!(t, vec![[1, 2, 0], [2, 3, 0]]);
-        let (t, left) = assemble(Mode::Triangles, &[0, 1, 2, 3]);
-        assert_eq!(t, vec![[0, 1, 2]]);
-        assert!(left);
-    }
-
-    #[test]
-    fn glb_with_short_header_or_bad_chunk_is_an_error() {
-        assert!(split_glb("x.glb", b"glTF\x02\0\0\0").is_err());
-        let mut glb = b"glTF".to_vec();
-        glb.extend(2u32.to_le_bytes());
-        glb.extend(40u32.to_le_bytes());
-        glb.extend(100u32.to_le_bytes()); // JSON chunk claims 100 bytes
-        glb.extend(GLB_JSON.to_le_bytes());
-        glb.extend([b' '; 20]);
-        let e = split_glb("x.glb", &glb).unwrap_err().to_string();
-        assert!(e.contains("GLB chunk 0"), "{e}");
-    }
-}
-
 // ---------------------------------------------------------------------------------------------
 // Textures
 // ---------------------------------------------------------------------------------------------
@@ -1939,4 +1887,56 @@ fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Option<Texture
     Texture::decode(&name, &bytes)
         .map(Some)
         .map_err(|e| ctx.bad(el, format!("{what}: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_round_trips_known_vectors() {
+        assert_eq!(base64_decode("").unwrap(), b"");
+        assert_eq!(base64_decode("Zg==").unwrap(), b"f");
+        assert_eq!(base64_decode("Zm8=").unwrap(), b"fo");
+        assert_eq!(base64_decode("Zm9v").unwrap(), b"foo");
+        assert_eq!(base64_decode("Zm9vYmFy").unwrap(), b"foobar");
+        assert_eq!(base64_decode("Zm9vYg").unwrap(), b"foob");
+        assert!(base64_decode("Zm9vY").is_err());
+        assert!(base64_decode("Zm*v").is_err());
+        assert!(base64_decode("Zg==Zg").is_err());
+    }
+
+    #[test]
+    fn percent_decoding_and_schemes() {
+        assert_eq!(percent_decode("a%20b.bin"), b"a b.bin");
+        assert_eq!(percent_decode("100%"), b"100%");
+        assert_eq!(percent_decode("%zz"), b"%zz");
+        assert_eq!(uri_scheme("http://x/y.bin"), Some("http"));
+        assert_eq!(uri_scheme("C:\\x.bin"), None);
+        assert_eq!(uri_scheme("dir/x.bin"), None);
+    }
+
+    #[test]
+    fn strips_and_fans_keep_winding() {
+        let (t, _) = assemble(Mode::TriangleStrip, &[0, 1, 2, 3]);
+        assert_eq!(t, vec![[0, 1, 2], [1, 3, 2]]);
+        let (t, _) = assemble(Mode::TriangleFan, &[0, 1, 2, 3]);
+        assert_eq!(t, vec![[1, 2, 0], [2, 3, 0]]);
+        let (t, left) = assemble(Mode::Triangles, &[0, 1, 2, 3]);
+        assert_eq!(t, vec![[0, 1, 2]]);
+        assert!(left);
+    }
+
+    #[test]
+    fn glb_with_short_header_or_bad_chunk_is_an_error() {
+        assert!(split_glb("x.glb", b"glTF\x02\0\0\0").is_err());
+        let mut glb = b"glTF".to_vec();
+        glb.extend(2u32.to_le_bytes());
+        glb.extend(40u32.to_le_bytes());
+        glb.extend(100u32.to_le_bytes()); // JSON chunk claims 100 bytes
+        glb.extend(GLB_JSON.to_le_bytes());
+        glb.extend([b' '; 20]);
+        let e = split_glb("x.glb", &glb).unwrap_err().to_string();
+        assert!(e.contains("GLB chunk 0"), "{e}");
+    }
 }
