@@ -811,14 +811,26 @@ fn material_mapping() {
     );
     assert!(lamp.double_sided);
 
+    // Textured: the texture multiplies (1 − E)·factor and the folded layer E is added after
+    // (the default specular layer, roughness 1: E = coat_albedo(0.04, 1)).
+    let textured = material_of(&scene, "textured");
+    let e = snell::scene::coat_albedo(0.04, 1.0);
+    assert!(textured.textures.base_color.is_some());
+    assert!((textured.textures.coat - e).abs() < 1e-6);
+    assert_eq!(
+        textured.bsdf,
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.5 * (1.0 - e))
+        }
+    );
     assert!(
-        notes("textured").contains("baseColorTexture"),
+        notes("textured").contains("folded into the albedo"),
         "{}",
         notes("textured")
     );
     assert!(
-        has_warning(&scene, "baseColorTexture"),
-        "{:?}",
+        !has_warning(&scene, "baseColorTexture"),
+        "textures are supported: {:?}",
         scene.warnings
     );
 
