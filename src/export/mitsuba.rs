@@ -151,36 +151,12 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
     for (i, mesh) in scene.meshes.iter().enumerate() {
         let m = material_of(scene, mesh.material, &format!("mesh {i}"))?;
         x.comment(&format!("mesh {i}: {}", mesh.name));
-        x.open("<shape type=\"ply\">");
-        x.line(&format!(
-            "<string name=\"filename\" value=\"meshes/{}\"/>",
-            mesh_file_name(i)
-        ));
-        // With vertex normals Mitsuba interpolates them, as snell does; without, both shade
-        // with the triangle's own normal.
-        x.line(&format!(
-            "<boolean name=\"face_normals\" value=\"{}\"/>",
-            mesh.normals.is_empty()
-        ));
-        x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
-        area_emitter(&mut x, m);
-        x.close("</shape>");
+        ply_shape(&mut x, &mesh_file_name(i), mesh, m);
         if emits_both_sides(scene, mesh) {
             x.comment(&format!(
                 "mesh {i}, back side: snell's double-sided emitter also emits backwards"
             ));
-            x.open("<shape type=\"ply\">");
-            x.line(&format!(
-                "<string name=\"filename\" value=\"meshes/{}\"/>",
-                back_file_name(i)
-            ));
-            x.line(&format!(
-                "<boolean name=\"face_normals\" value=\"{}\"/>",
-                mesh.normals.is_empty()
-            ));
-            x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
-            area_emitter(&mut x, m);
-            x.close("</shape>");
+            ply_shape(&mut x, &back_file_name(i), mesh, m);
         }
     }
     for (i, s) in scene.spheres.iter().enumerate() {
@@ -389,6 +365,23 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             x.close("</bsdf>");
         }
     }
+}
+
+/// A `ply` shape reading `meshes/FILE` with `mesh`'s material and, if it emits, its emitter.
+fn ply_shape(x: &mut Xml, file: &str, mesh: &Mesh, m: &Material) {
+    x.open("<shape type=\"ply\">");
+    x.line(&format!(
+        "<string name=\"filename\" value=\"meshes/{file}\"/>"
+    ));
+    // With vertex normals Mitsuba interpolates them, as snell does; without, both shade
+    // with the triangle's own normal.
+    x.line(&format!(
+        "<boolean name=\"face_normals\" value=\"{}\"/>",
+        mesh.normals.is_empty()
+    ));
+    x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
+    area_emitter(x, m);
+    x.close("</shape>");
 }
 
 fn open_bsdf(kind: &str, id: Option<&str>) -> String {
@@ -732,6 +725,34 @@ mod tests {
         let whitted = export_xml_string(&setup(IntegratorKind::Whitted)).unwrap();
         assert!(whitted.contains("<integrator type=\"snell_whitted\">"));
         assert!(whitted.contains("scripts/mitsuba_render.py"));
+    }
+
+    #[test]
+    fn a_double_sided_emitter_gets_a_reversed_copy_just_behind_it() {
+        let mut s = setup(IntegratorKind::Path);
+        let lamp = s.scene.meshes.iter().position(|m| m.material == 3).unwrap();
+        let one_sided = export_xml_string(&s).unwrap();
+        assert!(!one_sided.contains("_back.ply"));
+        s.scene.materials[3].double_sided = true;
+        let xml = export_xml_string(&s).unwrap();
+        assert!(xml.contains(&format!("meshes/mesh_{lamp}_back.ply")));
+        assert_eq!(xml.matches("<emitter type=\"area\">").count(), 2);
+        let mesh = &s.scene.meshes[lamp];
+        let back = back_copy(&s.scene, mesh);
+        assert_eq!(
+            back.indices[0],
+            [mesh.indices[0][0], mesh.indices[0][2], mesh.indices[0][1]]
+        );
+        let n = |m: &Mesh| {
+            let [a, b, c] = m.indices[0].map(|i| m.positions[i as usize]);
+            (b - a).cross(c - a).normalize()
+        };
+        assert!(
+            n(&back).dot(n(mesh)) < -0.999,
+            "the copy faces the other way"
+        );
+        let gap = (back.positions[0] - mesh.positions[0]).dot(n(mesh));
+        assert!(gap < 0.0 && gap > -1e-4, "just behind: {gap}");
     }
 
     #[test]
