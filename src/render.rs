@@ -390,7 +390,8 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                     let mut k = 0;
                     for y in t[1]..t[3] {
                         for x in t[0]..t[2] {
-                            dropped += accumulate(setup, &ctx, &raygen, x, y, a, b, &mut acc[k]);
+                            dropped +=
+                                accumulate_dispatch(setup, &ctx, &raygen, x, y, a, b, &mut acc[k]);
                             k += 1;
                         }
                     }
@@ -440,10 +441,103 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     ))
 }
 
-/// Adds samples `a..b` of pixel (`x`, `y`) to `acc`; returns how many were dropped as
-/// non-finite.
+/// [`accumulate`] compiled for x86-64-v3 (AVX2, BMI, FMA) when the CPU has it, else for the
+/// portable baseline: the binary runs on any x86-64 and still gets most of what
+/// `target-cpu=native` measured (`docs/performance.md`).
+///
+/// The image does not depend on the choice: Rust never contracts `a * b + c` into a fused
+/// multiply-add, and the wider instructions compute the same IEEE operations, so both copies
+/// round identically (checked by `tests/render.rs`, which renders with both).
 #[allow(clippy::too_many_arguments)]
 #[inline]
+fn accumulate_dispatch(
+    setup: &Setup,
+    ctx: &Context,
+    raygen: &RayGen,
+    x: u32,
+    y: u32,
+    a: u32,
+    b: u32,
+    acc: &mut PixelSums,
+) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    if simd_level() == SimdLevel::V3 {
+        // SAFETY: the CPU supports every feature `accumulate_v3` is compiled with.
+        return unsafe { accumulate_v3(setup, ctx, raygen, x, y, a, b, acc) };
+    }
+    accumulate(setup, ctx, raygen, x, y, a, b, acc)
+}
+
+/// Which copy of the render loop runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SimdLevel {
+    /// The portable x86-64 (or other architecture's) baseline.
+    Baseline,
+    /// x86-64-v3: AVX2, BMI1/2, FMA, LZCNT, MOVBE.
+    V3,
+}
+
+static SIMD_OVERRIDE: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
+
+/// Forces the baseline render loop (for tests and the benchmark's comparison) or restores
+/// detection (`None`).
+pub fn force_simd_level(level: Option<SimdLevel>) {
+    let v = match level {
+        None => 0,
+        Some(SimdLevel::Baseline) => 1,
+        Some(SimdLevel::V3) => 2,
+    };
+    SIMD_OVERRIDE.store(v, Ordering::Relaxed);
+}
+
+/// The render loop this process uses: V3 when the CPU supports it (and it is not forced off
+/// by [`force_simd_level`] or the `SNELL_SIMD=baseline` environment variable).
+pub fn simd_level() -> SimdLevel {
+    static DETECTED: std::sync::OnceLock<SimdLevel> = std::sync::OnceLock::new();
+    let detected = *DETECTED.get_or_init(|| {
+        let off = std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"));
+        #[cfg(target_arch = "x86_64")]
+        if !off
+            && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("bmi1")
+            && std::arch::is_x86_feature_detected!("bmi2")
+            && std::arch::is_x86_feature_detected!("lzcnt")
+            && std::arch::is_x86_feature_detected!("movbe")
+        {
+            return SimdLevel::V3;
+        }
+        let _ = off;
+        SimdLevel::Baseline
+    });
+    match SIMD_OVERRIDE.load(Ordering::Relaxed) {
+        1 => SimdLevel::Baseline,
+        2 if detected == SimdLevel::V3 => SimdLevel::V3,
+        _ => detected,
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
+unsafe fn accumulate_v3(
+    setup: &Setup,
+    ctx: &Context,
+    raygen: &RayGen,
+    x: u32,
+    y: u32,
+    a: u32,
+    b: u32,
+    acc: &mut PixelSums,
+) -> u64 {
+    accumulate(setup, ctx, raygen, x, y, a, b, acc)
+}
+
+/// Adds samples `a..b` of pixel (`x`, `y`) to `acc`; returns how many were dropped as
+/// non-finite. Always inlined, with the per-ray functions it calls, so that
+/// `accumulate_v3` is a whole copy of the render loop in the wider instruction set.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn accumulate(
     setup: &Setup,
     ctx: &Context,

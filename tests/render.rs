@@ -273,8 +273,10 @@ fn glass_slab_and_sphere_transmit_the_fresnel_fraction() {
 }
 
 /// The same image, to the bit, for 1 and 2 threads (and for a split sample range).
-#[test]
-fn renders_are_bit_identical_for_any_thread_count() {
+/// A closed white room with a glass ball, an area lamp and a point light; with `tiles`, a
+/// floor of 200 small triangles too, so that the scene is queried through the BVH rather
+/// than exhaustively (small scenes, `accel::flat`).
+fn glass_room(tiles: bool) -> (Scene, Camera) {
     let mut b = SceneBuilder::new("test", &LoadOptions::default());
     let white = b.add_material(mat(
         "white",
@@ -314,6 +316,24 @@ fn renders_are_bit_identical_for_any_thread_count() {
         SphereHint::Detect,
     );
     b.add_sphere("ball", DVec3::new(0.0, 0.0, 0.0), 0.6, glass);
+    if tiles {
+        for i in 0..10 {
+            for j in 0..10 {
+                let c = Vec3::new(-2.0 + 0.4 * i as f32, -0.99, -2.0 + 0.4 * j as f32);
+                b.add_mesh(
+                    quad(
+                        c,
+                        Vec3::new(0.0, 0.0, 0.38),
+                        Vec3::new(0.38, 0.0, 0.0),
+                        white,
+                    ),
+                    DMat4::IDENTITY,
+                    "tile",
+                    SphereHint::Detect,
+                );
+            }
+        }
+    }
     b.add_light(
         Light::Point {
             position: Vec3::new(1.0, 2.0, 1.0),
@@ -331,27 +351,60 @@ fn renders_are_bit_identical_for_any_thread_count() {
         70f32.to_radians(),
     )
     .unwrap();
-    for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
-        let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
-        let one = RenderOptions {
-            threads: Some(1),
-            ..Default::default()
-        };
-        let two = RenderOptions {
-            threads: Some(2),
-            ..Default::default()
-        };
-        let (a, _) = render::render(&s, &one).unwrap();
-        let (b, _) = render::render(&s, &two).unwrap();
-        assert_eq!(a.nonfinite_count(), 0);
-        assert!(a.mean_rgb()[0] > 0.0);
-        let bits = |f: &snell::film::Film| {
-            f.beauty
-                .iter()
-                .flatten()
-                .map(|v| v.to_bits())
-                .collect::<Vec<_>>()
-        };
-        assert_eq!(bits(&a), bits(&b), "{kind:?}");
+    (scene, cam)
+}
+
+fn film_bits(f: &snell::film::Film) -> Vec<u32> {
+    f.beauty
+        .iter()
+        .flatten()
+        .map(|v| v.to_bits())
+        .collect::<Vec<_>>()
+}
+
+#[test]
+fn renders_are_bit_identical_for_any_thread_count() {
+    for tiles in [false, true] {
+        let (scene, cam) = glass_room(tiles);
+        for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
+            let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
+            let one = RenderOptions {
+                threads: Some(1),
+                ..Default::default()
+            };
+            let two = RenderOptions {
+                threads: Some(2),
+                ..Default::default()
+            };
+            let (a, _) = render::render(&s, &one).unwrap();
+            let (b, _) = render::render(&s, &two).unwrap();
+            assert_eq!(a.nonfinite_count(), 0);
+            assert!(a.mean_rgb()[0] > 0.0);
+            assert_eq!(film_bits(&a), film_bits(&b), "{kind:?}, tiles {tiles}");
+        }
+    }
+}
+
+/// The render loop is compiled twice (portable and x86-64-v3, chosen at run time): both
+/// copies must give the same bits, or tiles rendered on different farm machines would not
+/// merge exactly.
+#[test]
+fn renders_are_bit_identical_for_both_render_loops() {
+    use snell::render::SimdLevel;
+    let level = render::simd_level();
+    if level != SimdLevel::V3 {
+        eprintln!("note: this CPU has no x86-64-v3; comparing the baseline loop with itself");
+    }
+    for tiles in [false, true] {
+        let (scene, cam) = glass_room(tiles);
+        for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
+            let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
+            render::force_simd_level(Some(SimdLevel::Baseline));
+            let (a, _) = render::render(&s, &quiet()).unwrap();
+            render::force_simd_level(None);
+            let (b, _) = render::render(&s, &quiet()).unwrap();
+            assert!(a.mean_rgb()[0] > 0.0);
+            assert_eq!(film_bits(&a), film_bits(&b), "{kind:?}, tiles {tiles}");
+        }
     }
 }

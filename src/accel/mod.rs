@@ -16,6 +16,7 @@
 //! harmless (`t_scale`), and primitive boxes are padded against the rounding of the slab test.
 //! Rays spawned at a triangle skip it (`Ray::skip`), which that epsilon used to do by accident.
 
+mod flat;
 pub mod sphere;
 pub mod triangle;
 
@@ -162,6 +163,8 @@ pub struct Accel<'s> {
     /// Per BVH slot: triangle vertices, or `[centre, (radius, 0, 0), 0]` for a sphere.
     data: Vec<[Vec3; 3]>,
     prims: Vec<PrimRef>,
+    /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
+    flat: Option<flat::Flat>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
     /// obvhs distance per world distance, a power of two so that conversions are exact.
@@ -229,12 +232,12 @@ impl<'s> Accel<'s> {
         let mut core = Duration::default();
         let bvh = obvhs::cwbvh::builder::build_cwbvh(&aabbs, params, &mut core);
         // Reorder once so that slot i holds the data of the primitive the BVH stores there.
-        let data = bvh
+        let data: Vec<[Vec3; 3]> = bvh
             .primitive_indices
             .iter()
             .map(|&i| data[i as usize])
             .collect();
-        let prims = bvh
+        let prims: Vec<PrimRef> = bvh
             .primitive_indices
             .iter()
             .map(|&i| prims[i as usize])
@@ -245,11 +248,14 @@ impl<'s> Accel<'s> {
                 .round()
                 .clamp(-100.0, 100.0) as i32,
         );
+        let flat =
+            (prims.len() <= flat::FLAT_MAX_PRIMITIVES).then(|| flat::Flat::new(&data, &prims));
         Accel {
             scene,
             bvh,
             data,
             prims,
+            flat,
             triangle_test: TriangleTest::Watertight,
             t_scale,
             build_time: start.elapsed(),
@@ -269,55 +275,92 @@ impl<'s> Accel<'s> {
             + self.prims.len() * std::mem::size_of::<PrimRef>()
     }
 
-    #[inline]
-    fn test_slot(&self, slot: usize, ray: &Ray, sh: &RayShear, tmax: f32) -> f32 {
+    /// The hit of `ray` with the primitive in `slot` in (0, `tmax`): its distance and, for a
+    /// triangle, barycentrics.
+    #[inline(always)]
+    fn test_slot(
+        &self,
+        slot: usize,
+        ray: &Ray,
+        sh: &RayShear,
+        tmax: f32,
+    ) -> Option<(f32, Option<[f32; 3]>)> {
         if slot as u32 == ray.skip {
-            return f32::INFINITY;
+            return None;
         }
         let (o, d) = (ray.o, ray.d);
         let v = &self.data[slot];
-        let hit = if self.prims[slot].mesh == PrimRef::SPHERE {
-            sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax)
+        if self.prims[slot].mesh == PrimRef::SPHERE {
+            sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax).map(|t| (t, None))
         } else {
             match self.triangle_test {
-                TriangleTest::Watertight => {
-                    triangle::intersect_watertight(o, sh, v, 0.0, tmax).map(|h| h.t)
-                }
+                TriangleTest::Watertight => triangle::intersect_watertight(o, sh, v, 0.0, tmax),
                 TriangleTest::MollerTrumbore => {
-                    triangle::intersect_moller_trumbore(o, d, v, 0.0, tmax).map(|h| h.t)
+                    triangle::intersect_moller_trumbore(o, d, v, 0.0, tmax)
                 }
             }
-        };
-        hit.unwrap_or(f32::INFINITY)
+            .map(|h| (h.t, Some(h.b)))
+        }
     }
 
-    /// The closest hit along `ray`, if any.
+    /// The small-scene index, when it is in use (it runs the watertight test only).
+    #[inline]
+    fn flat(&self) -> Option<&flat::Flat> {
+        match self.triangle_test {
+            TriangleTest::Watertight => self.flat.as_ref(),
+            TriangleTest::MollerTrumbore => None,
+        }
+    }
+
+    /// The closest hit along `ray`, if any. (Always inlined, as every per-ray function: the
+    /// render loop is compiled twice, see `render::accumulate_dispatch`.)
+    #[inline(always)]
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
+        if let Some(f) = self.flat() {
+            let h = f.closest(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax)?;
+            return Some(self.hit_record(ray, h.slot as usize, h.t, h.b));
+        }
         let k = self.t_scale;
         let mut rh = RayHit::none();
+        // The barycentrics of the closest hit so far: obvhs keeps a returned t exactly when it
+        // is below the current r.tmax, so whatever passes that test here is what it keeps.
+        let mut best_b = None;
         // k is a power of two: the conversions between world and obvhs distances are exact.
         if !self.bvh.ray_traverse(bvh_ray(ray, k), &mut rh, |r, slot| {
-            self.test_slot(slot, ray, &sh, r.tmax / k) * k
+            match self.test_slot(slot, ray, &sh, r.tmax / k) {
+                Some((t, b)) if t * k < r.tmax => {
+                    best_b = b;
+                    t * k
+                }
+                _ => f32::INFINITY,
+            }
         }) {
             return None;
         }
-        Some(self.hit_record(ray, &sh, rh.primitive_id as usize, rh.t / k))
+        Some(self.hit_record(ray, rh.primitive_id as usize, rh.t / k, best_b))
     }
 
     /// Whether anything blocks `ray` before its `tmax`.
+    #[inline(always)]
     pub fn occluded(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
+        if let Some(f) = self.flat() {
+            return f.any(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
+        }
         let k = self.t_scale;
         !self.bvh.ray_traverse_miss(bvh_ray(ray, k), |r, slot| {
-            self.test_slot(slot, ray, &sh, r.tmax / k) * k
+            self.test_slot(slot, ray, &sh, r.tmax / k)
+                .map_or(f32::INFINITY, |(t, _)| t * k)
         })
     }
 
-    /// Reconstructs the full hit record of the closest hit (done once per ray, not per test).
-    fn hit_record(&self, ray: &Ray, sh: &RayShear, slot: usize, t: f32) -> Hit {
+    /// Reconstructs the full hit record of the closest hit (done once per ray, not per test)
+    /// from its distance and, for a triangle, the barycentrics of the test.
+    #[inline(always)]
+    fn hit_record(&self, ray: &Ray, slot: usize, t: f32, b: Option<[f32; 3]>) -> Hit {
         let pr = self.prims[slot];
         let v = &self.data[slot];
         if pr.mesh == PrimRef::SPHERE {
@@ -340,16 +383,7 @@ impl<'s> Accel<'s> {
             };
         }
         let mesh = &self.scene.meshes[pr.mesh as usize];
-        let b = match self.triangle_test {
-            TriangleTest::Watertight => {
-                triangle::intersect_watertight(ray.o, sh, v, 0.0, f32::INFINITY)
-            }
-            TriangleTest::MollerTrumbore => {
-                triangle::intersect_moller_trumbore(ray.o, ray.d, v, 0.0, f32::INFINITY)
-            }
-        }
-        .map(|h| h.b)
-        .unwrap_or([1.0 / 3.0; 3]);
+        let b = b.unwrap_or([1.0 / 3.0; 3]);
         let (p, p_err) = triangle::hit_point(v, b);
         let ng = (v[1] - v[0]).cross(v[2] - v[0]).normalize_or(Vec3::Z);
         let idx = mesh.indices[pr.index as usize];
@@ -408,7 +442,7 @@ pub enum RayOffset {
 
 /// The origin for a ray leaving `p` (error bound `err`, unit geometric normal `ng`) in direction
 /// `w`: pushed to the side of the surface `w` points to.
-#[inline]
+#[inline(always)]
 pub fn offset_origin(p: Vec3, err: Vec3, ng: Vec3, w: Vec3, mode: RayOffset) -> Vec3 {
     let n = if w.dot(ng) < 0.0 { -ng } else { ng };
     match mode {
@@ -417,23 +451,38 @@ pub fn offset_origin(p: Vec3, err: Vec3, ng: Vec3, w: Vec3, mode: RayOffset) -> 
             let d = ng.abs().dot(err);
             let po = p + n * d;
             // Round away from p: the addition itself may have rounded back towards the surface.
-            let step = |x: f32, dir: f32| {
-                if dir > 0.0 {
-                    x.next_up()
-                } else if dir < 0.0 {
-                    x.next_down()
-                } else {
-                    x
-                }
-            };
-            Vec3::new(step(po.x, n.x), step(po.y, n.y), step(po.z, n.z))
+            Vec3::new(
+                ulp_step(po.x, n.x),
+                ulp_step(po.y, n.y),
+                ulp_step(po.z, n.z),
+            )
         }
     }
 }
 
+/// `x` moved one ulp in the direction of the sign of `dir` (`next_up`/`next_down`; unchanged
+/// for `dir == 0` and for non-finite `x`), on the bits: a third of the instructions of the
+/// std functions' general case, and this runs three times per spawned ray.
+#[inline(always)]
+fn ulp_step(x: f32, dir: f32) -> f32 {
+    if dir == 0.0 || !x.is_finite() {
+        return x;
+    }
+    if x == 0.0 {
+        return f32::from_bits(1).copysign(dir);
+    }
+    let bits = x.to_bits();
+    // Same sign: the magnitude grows (bits + 1); opposite: it shrinks towards zero.
+    f32::from_bits(if (x > 0.0) == (dir > 0.0) {
+        bits + 1
+    } else {
+        bits - 1
+    })
+}
+
 impl Hit {
     /// A ray leaving this hit in unit direction `w`.
-    #[inline]
+    #[inline(always)]
     pub fn spawn(&self, w: Vec3, mode: RayOffset) -> Ray {
         Ray {
             skip: self.skip(mode),
@@ -453,7 +502,7 @@ impl Hit {
 
     /// A shadow ray from this hit towards point `target`, stopping short of it by the relative
     /// amount `1e-4` (the target may itself be a surface with its own error).
-    #[inline]
+    #[inline(always)]
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
         let w = target - self.p;
         // From the front, towards the outside, start on the smooth surface (see `p_shading`).
@@ -517,11 +566,19 @@ mod tests {
         }
     }
 
-    /// Oracle: the BVH must return what brute force over every primitive returns.
+    /// Oracle: the BVH, and the exhaustive index of small scenes, must return what brute
+    /// force over every primitive returns.
     #[test]
     fn bvh_matches_brute_force() {
-        let scene = scene_with(400);
+        for n in [20, 400] {
+            bvh_matches_brute_force_with(n);
+        }
+    }
+
+    fn bvh_matches_brute_force_with(n: usize) {
+        let scene = scene_with(n);
         let accel = Accel::build(&scene);
+        assert_eq!(accel.flat.is_some(), n < flat::FLAT_MAX_PRIMITIVES);
         let mut s = crate::sampling::Sampler::new(0, 0, 42);
         for _ in 0..5000 {
             let o = Vec3::new(s.next_f32() * 2.0 - 0.2, s.next_f32() * 2.0 - 0.2, 1.5);
@@ -544,6 +601,81 @@ mod tests {
             assert_eq!(got, best);
             assert_eq!(accel.occluded(&ray), best.is_finite());
         }
+    }
+
+    /// Rays through the shared diagonal and vertices of a quad, where edge functions round to
+    /// zero and the packet lanes hand over to the scalar test: no ray leaks, and the small-
+    /// scene index agrees with the BVH.
+    #[test]
+    fn small_scene_index_is_watertight_on_shared_edges() {
+        let m = Mesh {
+            positions: vec![
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+            ],
+            indices: vec![[0, 1, 2], [0, 2, 3]],
+            ..Default::default()
+        };
+        let scene = Scene {
+            meshes: vec![m],
+            materials: vec![crate::scene::Material::default_grey()],
+            ..Default::default()
+        };
+        let flat = Accel::build(&scene);
+        assert!(flat.flat.is_some());
+        let mut bvh = Accel::build(&scene);
+        bvh.flat = None;
+        for i in 1..64 {
+            let x = i as f32 / 64.0;
+            for o in [Vec3::new(x, x, 1.0), Vec3::new(0.3, 0.7, 2.0)] {
+                let ray = Ray::new(o, (Vec3::new(x, x, 0.0) - o).normalize());
+                let a = flat.intersect(&ray).expect("leak through the diagonal");
+                let b = bvh.intersect(&ray).unwrap();
+                assert_eq!(a.t, b.t);
+                assert!(flat.occluded(&ray));
+                // The triangle the ray would leave is skipped; the other one still hides it.
+                let skip = Ray {
+                    skip: a.slot,
+                    ..ray
+                };
+                assert_eq!(
+                    flat.intersect(&skip).map(|h| h.t),
+                    bvh.intersect(&skip).map(|h| h.t)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn ulp_step_is_next_up_and_next_down() {
+        let xs = [
+            0.0f32,
+            -0.0,
+            1.0,
+            -1.0,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            f32::MAX,
+            -f32::MAX,
+            3.5e-20,
+            -7.25e12,
+        ];
+        for x in xs {
+            assert_eq!(ulp_step(x, 1.0).to_bits(), x.next_up().to_bits(), "{x} up");
+            assert_eq!(
+                ulp_step(x, -0.5).to_bits(),
+                x.next_down().to_bits(),
+                "{x} down"
+            );
+            assert_eq!(ulp_step(x, 0.0).to_bits(), x.to_bits());
+        }
+        assert!(ulp_step(f32::NAN, 1.0).is_nan());
+        // Unlike next_down(inf) = MAX: an origin at infinity is not moved.
+        assert_eq!(ulp_step(f32::INFINITY, -1.0), f32::INFINITY);
     }
 
     #[test]

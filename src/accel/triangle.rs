@@ -51,6 +51,12 @@ impl RayShear {
         }
     }
 
+    /// The axis permutation `[kx, ky, kz]` and the shear `[sx, sy, sz]`.
+    #[inline(always)]
+    pub(crate) fn parts(&self) -> ([usize; 3], [f32; 3]) {
+        (self.k, self.s)
+    }
+
     /// Ray-space (sheared, origin-relative) coordinates of `p - o`, from the permuted
     /// components `p[k] - o[k]`.
     #[inline(always)]

@@ -307,7 +307,7 @@ impl LightSet {
     }
 
     /// Samples one emitter chosen by power.
-    #[inline]
+    #[inline(always)]
     pub fn sample(&self, scene: &Scene, p: Vec3, u_pick: f32, u: Vec2) -> Option<LightSample> {
         let (i, sel) = self.pick(u_pick)?;
         self.sample_one(scene, i, sel, p, u)

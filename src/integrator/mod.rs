@@ -64,6 +64,7 @@ impl<'a> Context<'a> {
     }
 
     /// Radiance along the camera ray.
+    #[inline(always)]
     pub fn sample(&self, ray: Ray, sampler: &mut Sampler) -> SampleResult {
         match self.kind {
             IntegratorKind::Whitted => whitted::sample(self, ray, sampler),

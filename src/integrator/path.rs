@@ -9,7 +9,8 @@ use super::{bsdf, first_hit, frame, mis, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
 use crate::sampling::Sampler;
 
-/// One camera sample.
+/// One camera sample. (Always inlined: see `render::accumulate`.)
+#[inline(always)]
 pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
