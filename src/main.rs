@@ -457,8 +457,13 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The first Ctrl-C asks the render to stop after its current sample pass (and write what it
-/// has); a second one exits at once.
+/// The first Ctrl-C, SIGTERM or SIGHUP asks the render to stop after its current sample pass
+/// (and write what it has); a second one exits at once.
+///
+/// SIGTERM counts because it is what Slurm and Kubernetes send to a pre-empted or cancelled job
+/// some seconds before SIGKILL: a farm part then leaves a valid, shorter batch instead of
+/// nothing. The handler (ctrlc's `termination` feature) cannot tell the signals apart, so the
+/// exit codes are the same for all three.
 fn interrupt_flag() -> Arc<AtomicBool> {
     let flag = Arc::new(AtomicBool::new(false));
     let f = flag.clone();
@@ -467,10 +472,14 @@ fn interrupt_flag() -> Arc<AtomicBool> {
             eprintln!("\ninterrupted twice: exiting without writing");
             std::process::exit(130);
         }
-        eprintln!("\ninterrupt: finishing the current sample pass (Ctrl-C again to quit now)");
+        eprintln!(
+            "\ninterrupt: finishing the current sample pass (Ctrl-C or SIGTERM again to quit now)"
+        );
     });
     if let Err(e) = handler {
-        eprintln!("warning: cannot catch Ctrl-C ({e}); an interrupt will lose the render");
+        eprintln!(
+            "warning: cannot catch Ctrl-C or SIGTERM ({e}); an interrupt will lose the render"
+        );
     }
     flag
 }

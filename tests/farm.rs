@@ -247,20 +247,19 @@ fn gnu_parallel_recipe_merges_to_the_single_render() {
     assert_eq!(bits(&farm), bits(&full));
 }
 
-fn sigint(child: &std::process::Child) {
+fn send(child: &std::process::Child, signal: &str) {
     let st = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
+        .args([&format!("-{signal}"), &child.id().to_string()])
         .status()
         .expect("kill");
     assert!(st.success());
 }
 
-/// Ctrl-C stops at the next sample pass and writes a valid EXR of what was rendered (with the
-/// samples taken in the header); a second Ctrl-C exits at once and writes nothing.
-#[test]
-fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
+/// The first `signal` stops at the next sample pass and writes a valid EXR of what was rendered
+/// (with the samples taken in the header); a second one exits at once and writes nothing.
+fn interrupt_writes_the_samples_taken_and_twice_exits_at_once(signal: &str) {
     use std::time::{Duration, Instant};
-    let d = dir("sigint");
+    let d = dir(&format!("sig{signal}"));
     let out = d.join("int.exr");
     let spawn = |out: &std::path::Path| {
         Command::new(env!("CARGO_BIN_EXE_snell"))
@@ -274,11 +273,11 @@ fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
     };
     let child = spawn(&out);
     std::thread::sleep(Duration::from_millis(1500));
-    sigint(&child);
+    send(&child, signal);
     let t = Instant::now();
     let o = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{err}");
+    assert!(o.status.success(), "SIG{signal}: {:?} {err}", o.status);
     assert!(t.elapsed() < Duration::from_secs(60));
     let (film, _) = snell::output::exr::read_film(&out).unwrap();
     assert!(film.spp > 0 && film.spp < 1600, "spp {}", film.spp);
@@ -289,11 +288,23 @@ fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
     let before = std::fs::read(&out).unwrap();
     let child = spawn(&out);
     std::thread::sleep(Duration::from_millis(1500));
-    sigint(&child);
+    send(&child, signal);
     std::thread::sleep(Duration::from_millis(50));
-    sigint(&child);
+    send(&child, signal);
     let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(130));
+    assert_eq!(o.status.code(), Some(130), "SIG{signal}: {:?}", o.status);
     assert_eq!(std::fs::read(&out).unwrap(), before);
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
+}
+
+/// Ctrl-C.
+#[test]
+fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
+    interrupt_writes_the_samples_taken_and_twice_exits_at_once("INT");
+}
+
+/// SIGTERM, what Slurm and Kubernetes send to a pre-empted job before SIGKILL, behaves as Ctrl-C.
+#[test]
+fn sigterm_writes_the_samples_taken_and_twice_exits_at_once() {
+    interrupt_writes_the_samples_taken_and_twice_exits_at_once("TERM");
 }
