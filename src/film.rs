@@ -127,6 +127,25 @@ impl PixelSums {
     }
 }
 
+/// What a render was made from besides its size, window and samples, recorded in the EXR
+/// header (`snell.seed`, `snell.integrator`, `snell.maxDepth`, `snell.camera`, `snell.scene`)
+/// so that `snell merge` can refuse parts of different renders. A field is `None` when its
+/// file was written by a snell that did not record it.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Provenance {
+    /// `--seed`.
+    pub seed: Option<u64>,
+    /// The integrator's name (`path`, `whitted`); a string, so that a file naming one this
+    /// build does not know still reads.
+    pub integrator: Option<String>,
+    /// `--max-depth` as resolved (the integrator's default when not given).
+    pub max_depth: Option<u32>,
+    /// [`crate::fingerprint::camera`] of the camera rendered.
+    pub camera: Option<u64>,
+    /// [`crate::fingerprint::scene`] of the scene rendered.
+    pub scene: Option<u64>,
+}
+
 /// A rendered image region with its layers, row-major, top row first.
 #[derive(Clone, Debug)]
 pub struct Film {
@@ -149,6 +168,8 @@ pub struct Film {
     /// The exact sums the pixels were divided from, when kept (sample batches for a merge);
     /// empty otherwise.
     pub sums: Vec<PixelSums>,
+    /// What the film was rendered from.
+    pub provenance: Provenance,
 }
 
 impl Film {
@@ -166,6 +187,7 @@ impl Film {
             normal: vec![[0.0; 3]; n],
             depth: vec![f32::INFINITY; n],
             sums: Vec::new(),
+            provenance: Provenance::default(),
         }
     }
 

@@ -12,6 +12,7 @@ pub mod compare;
 pub mod error;
 pub mod export;
 pub mod film;
+pub mod fingerprint;
 pub mod integrator;
 pub mod merge;
 pub mod output;

@@ -444,10 +444,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
             setup.width,
             setup.height,
             setup.spp,
-            match setup.integrator {
-                IntegratorKind::Whitted => "whitted",
-                IntegratorKind::Path => "path",
-            },
+            setup.integrator.name(),
             stats.render_seconds,
             stats.build_seconds,
             stats.rays as f64 / stats.render_seconds.max(1e-9) / 1e6,

@@ -7,11 +7,16 @@
 //! single-process render does, so batches merge bit for bit too. Batches without sums (a plain
 //! `--spp N` render used as samples 0..N) are averaged weighted by their sample counts (the
 //! `snell.spp` header attribute) in f64 instead, which agrees to about 1e-7, with a warning.
+//!
+//! Parts must also come from the same render: the seed, integrator, max depth, camera and
+//! scene recorded in their headers ([`Provenance`]) must agree.
 
 use std::path::{Path, PathBuf};
 
-use crate::film::Film;
-use crate::output::exr::{read_film, Aovs};
+use crate::film::{Film, Provenance};
+use crate::output::exr::{
+    read_film, Aovs, ATTR_CAMERA, ATTR_INTEGRATOR, ATTR_MAX_DEPTH, ATTR_SCENE, ATTR_SEED,
+};
 use crate::{Error, Result};
 
 /// A merged frame.
@@ -50,6 +55,7 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
             return Err(mismatch(p, first_path, "different layers".into()));
         }
     }
+    let provenance = check_provenance(&films, &mut warnings)?;
 
     // ---- group sample batches by window; check that their sample ranges tile 0..n ----
     let mut windows: Vec<([u32; 4], Vec<&Film>)> = Vec::new();
@@ -114,6 +120,7 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
     let mut out = Film::new(fw, fh, [x0, y0, x1, y1]);
     out.spp = s1 - s0;
     out.first_sample = s0;
+    out.provenance = provenance;
     if all_sums {
         out.sums = vec![Default::default(); out.beauty.len()];
     }
@@ -219,6 +226,98 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
         aovs: *aovs,
         warnings,
     })
+}
+
+/// A [`Provenance`] field: its header attribute, what makes it differ, its value as text.
+type Field = (
+    &'static str,
+    &'static str,
+    fn(&Provenance) -> Option<String>,
+);
+
+const FIELDS: [Field; 5] = [
+    (ATTR_SEED, "--seed", |p| p.seed.map(|v| v.to_string())),
+    (ATTR_INTEGRATOR, "--integrator", |p| p.integrator.clone()),
+    (ATTR_MAX_DEPTH, "--max-depth", |p| {
+        p.max_depth.map(|v| v.to_string())
+    }),
+    (
+        ATTR_CAMERA,
+        "camera (--camera, --look-from, --look-at, --up, --fov)",
+        |p| p.camera.map(|v| format!("{v:016x}")),
+    ),
+    (
+        ATTR_SCENE,
+        "scene (the scene file or what it loads, --scene, --point-light, --background, \
+         --light-units, --no-auto-spheres)",
+        |p| p.scene.map(|v| format!("{v:016x}")),
+    ),
+];
+
+/// Refuses a part whose seed, integrator, max depth, camera or scene differs from another
+/// part's, naming both files and the attribute. Parts from an older snell, which did not
+/// record these, are let through with a warning. Returns what the merged file can claim: the
+/// fields every part records (they are then equal).
+fn check_provenance(
+    films: &[(PathBuf, (Film, Aovs))],
+    warnings: &mut Vec<String>,
+) -> Result<Provenance> {
+    for (name, cause, get) in FIELDS {
+        let mut reference: Option<(&Path, String)> = None;
+        for (p, (f, _)) in films {
+            let Some(v) = get(&f.provenance) else {
+                continue;
+            };
+            match &reference {
+                None => reference = Some((p, v)),
+                Some((rp, rv)) if *rv != v => {
+                    return Err(mismatch(
+                        p,
+                        rp,
+                        format!("{name} {v} vs {rv}: rendered with a different {cause}"),
+                    ))
+                }
+                Some(_) => {}
+            }
+        }
+    }
+    let unrecorded: Vec<String> = films
+        .iter()
+        .filter(|(_, (f, _))| {
+            FIELDS
+                .iter()
+                .any(|(_, _, get)| get(&f.provenance).is_none())
+        })
+        .map(|(p, _)| p.display().to_string())
+        .collect();
+    if !unrecorded.is_empty() {
+        warnings.push(format!(
+            "{} do not record the seed, integrator, max depth, camera and scene (written by an \
+             older snell): merged without checking that every part was rendered with the same",
+            unrecorded.join(", ")
+        ));
+    }
+    let (_, (first, _)) = &films[0];
+    let mut common = first.provenance.clone();
+    for (_, (f, _)) in &films[1..] {
+        let p = &f.provenance;
+        if p.seed.is_none() {
+            common.seed = None;
+        }
+        if p.integrator.is_none() {
+            common.integrator = None;
+        }
+        if p.max_depth.is_none() {
+            common.max_depth = None;
+        }
+        if p.camera.is_none() {
+            common.camera = None;
+        }
+        if p.scene.is_none() {
+            common.scene = None;
+        }
+    }
+    Ok(common)
 }
 
 fn mismatch(p: &Path, first: &Path, what: String) -> Error {

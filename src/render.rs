@@ -13,7 +13,7 @@ use glam::{DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
-use crate::film::{Film, PixelSums};
+use crate::film::{Film, PixelSums, Provenance};
 use crate::integrator::Context;
 use crate::sampling::Sampler;
 use crate::scene::{Camera, Light, Scene};
@@ -30,6 +30,14 @@ pub enum IntegratorKind {
 }
 
 impl IntegratorKind {
+    /// The name on the command line and in the EXR header.
+    pub fn name(self) -> &'static str {
+        match self {
+            IntegratorKind::Whitted => "whitted",
+            IntegratorKind::Path => "path",
+        }
+    }
+
     /// The default `--max-depth` of this integrator.
     pub fn default_max_depth(self) -> u32 {
         match self {
@@ -50,6 +58,20 @@ pub struct Setup {
     pub integrator: IntegratorKind,
     pub max_depth: u32,
     pub seed: u64,
+}
+
+impl Setup {
+    /// What a render of this setup is made from, for the EXR header. Hashes the whole scene:
+    /// about 30 ms per million triangles, small beside the BVH build.
+    pub fn provenance(&self) -> Provenance {
+        Provenance {
+            seed: Some(self.seed),
+            integrator: Some(self.integrator.name().to_string()),
+            max_depth: Some(self.max_depth),
+            camera: Some(crate::fingerprint::camera(&self.camera)),
+            scene: Some(crate::fingerprint::scene(&self.scene)),
+        }
+    }
 }
 
 /// Render choices as the user states them; [`resolve`] turns them into a [`Setup`].
@@ -411,6 +433,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut film = Film::new(setup.width, setup.height, window);
     film.spp = done - s0;
     film.first_sample = s0;
+    film.provenance = setup.provenance();
     if opts.keep_sums {
         film.sums = vec![PixelSums::default(); film.beauty.len()];
     }

@@ -202,6 +202,152 @@ fn mismatched_parts_are_refused() {
     assert!(!d.join("m.exr").exists());
 }
 
+/// Tile `tile` of 2 of a small render with `extra` flags, written to `out`.
+fn half(out: &std::path::Path, tile: &str, extra: &[&str]) {
+    let base = ["render", SCENE, "--width", "32", "--spp", "2", "--quiet"];
+    snell(
+        &[
+            &base[..],
+            &["--tile", tile, "-o", out.to_str().unwrap()],
+            extra,
+        ]
+        .concat(),
+    );
+}
+
+fn merge(parts: &[&std::path::Path], out: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_snell"))
+        .arg("merge")
+        .args(parts)
+        .arg("-o")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn renders_record_seed_integrator_depth_camera_and_scene() {
+    let d = dir("provenance");
+    let a = d.join("a.exr");
+    half(&a, "0/2", &["--seed", "12345678901"]);
+    let (f, _) = snell::output::exr::read_film(&a).unwrap();
+    let p = &f.provenance;
+    assert_eq!(p.seed, Some(12345678901));
+    assert_eq!(p.integrator.as_deref(), Some("path"));
+    assert_eq!(p.max_depth, Some(16));
+    assert!(p.camera.is_some() && p.scene.is_some(), "{p:?}");
+    // The same scene loaded from another path is the same scene.
+    let copy = d.join("copy");
+    std::fs::create_dir_all(&copy).unwrap();
+    for f in ["room.gltf", "room.bin"] {
+        std::fs::copy(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/models/").to_string() + f,
+            copy.join(f),
+        )
+        .unwrap();
+    }
+    let b = d.join("b.exr");
+    snell(&[
+        "render",
+        copy.join("room.gltf").to_str().unwrap(),
+        "--width",
+        "32",
+        "--spp",
+        "2",
+        "--quiet",
+        "--tile",
+        "1/2",
+        "--seed",
+        "12345678901",
+        "-o",
+        b.to_str().unwrap(),
+    ]);
+    let m = d.join("m.exr");
+    let out = merge(&[&a, &b], &m);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (f, _) = snell::output::exr::read_film(&m).unwrap();
+    assert_eq!(&f.provenance, p, "the merge keeps what its parts agree on");
+}
+
+/// Parts of different renders are refused with exit code 2, naming both files and the header
+/// attribute that differs, and nothing is written.
+#[test]
+fn parts_of_different_renders_are_refused() {
+    let d = dir("different");
+    let a = d.join("a.exr");
+    half(&a, "0/2", &[]);
+    for (flags, attribute) in [
+        (&["--seed", "7"][..], "snell.seed 7 vs 0"),
+        (
+            &["--integrator", "whitted"],
+            "snell.integrator whitted vs path",
+        ),
+        (&["--max-depth", "3"], "snell.maxDepth 3 vs 16"),
+        (&["--fov", "50"], "snell.camera"),
+        (&["--background", "0.1,0.1,0.1"], "snell.scene"),
+    ] {
+        let b = d.join("b.exr");
+        half(&b, "1/2", flags);
+        let m = d.join("m.exr");
+        let out = merge(&[&a, &b], &m);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{flags:?}: {err}");
+        assert!(err.contains(attribute), "{flags:?}: {err}");
+        assert!(
+            err.contains(&format!("{} does not fit {}", b.display(), a.display())),
+            "{flags:?}: {err}"
+        );
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(!m.exists());
+    }
+}
+
+/// A part written before snell recorded seed, integrator, depth, camera and scene merges, with
+/// a warning naming it.
+#[test]
+fn parts_without_the_render_attributes_merge_with_a_warning() {
+    let d = dir("older");
+    let (a, b, full) = (d.join("a.exr"), d.join("b.exr"), d.join("full.exr"));
+    half(&a, "0/2", &[]);
+    half(&b, "1/2", &[]);
+    snell(&[
+        "render",
+        SCENE,
+        "--width",
+        "32",
+        "--spp",
+        "2",
+        "--quiet",
+        "-o",
+        full.to_str().unwrap(),
+    ]);
+    let (mut f, aovs) = snell::output::exr::read_film(&b).unwrap();
+    f.provenance = Default::default();
+    snell::output::exr::write_exr(&b, &f, aovs, false).unwrap();
+    let m = d.join("m.exr");
+    let out = merge(&[&a, &b], &m);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("warning:")
+            && err.contains(&b.display().to_string())
+            && err.contains("older snell"),
+        "{err}"
+    );
+    assert!(!err.contains(&a.display().to_string()), "{err}");
+    assert_eq!(bits(&m), bits(&full));
+    let (f, _) = snell::output::exr::read_film(&m).unwrap();
+    assert_eq!(
+        f.provenance,
+        Default::default(),
+        "the merge claims nothing it did not check"
+    );
+}
+
 /// The documented local recipe (docs/farm.md): GNU parallel runs 3 tiles × 2 batches, then the
 /// script merges. Fails, rather than skips, without GNU parallel (scripts/test.sh installs it).
 #[test]

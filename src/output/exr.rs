@@ -1,6 +1,7 @@
 //! The EXR: beauty `R,G,B,A` at the top level plus `albedo.{R,G,B}`, `normal.{X,Y,Z}`,
 //! `depth.Z` layers in one part (the layout Blender's compositor and Nuke read as layers),
-//! with the sample count and window in the header for merging farm parts.
+//! with the sample count, window and what the render was made from (seed, integrator, depth,
+//! camera and scene fingerprints) in the header for merging farm parts.
 //!
 //! Sample batches (`render --sample-range`, `merge --keep-sums`) also carry the exact
 //! fixed-point pixel sums ([`PixelSums`]) as 32-bit unsigned channels `snell.sum.*`, so that
@@ -10,7 +11,7 @@ use std::path::Path;
 
 use exr::prelude::*;
 
-use crate::film::{Film, PixelSums};
+use crate::film::{Film, PixelSums, Provenance};
 use crate::{Error, Result};
 
 /// Which compositing layers to write besides the beauty.
@@ -37,6 +38,19 @@ pub const ATTR_SPP: &str = "snell.spp";
 pub const ATTR_FIRST_SAMPLE: &str = "snell.firstSample";
 /// Header attribute holding the full image size and the window: `W H X0 Y0 X1 Y1`.
 pub const ATTR_WINDOW: &str = "snell.window";
+
+/// Header attribute holding `--seed`, in decimal (a string: EXR has no 64-bit integer type).
+pub const ATTR_SEED: &str = "snell.seed";
+/// Header attribute holding the integrator's name, `path` or `whitted`.
+pub const ATTR_INTEGRATOR: &str = "snell.integrator";
+/// Header attribute holding the resolved `--max-depth`.
+pub const ATTR_MAX_DEPTH: &str = "snell.maxDepth";
+/// Header attribute holding the camera's fingerprint, 16 hex digits
+/// ([`crate::fingerprint::camera`]).
+pub const ATTR_CAMERA: &str = "snell.camera";
+/// Header attribute holding the scene's fingerprint, 16 hex digits
+/// ([`crate::fingerprint::scene`]).
+pub const ATTR_SCENE: &str = "snell.scene";
 
 /// Prefix of the channels holding the exact sums.
 const SUM_PREFIX: &str = "snell.sum.";
@@ -139,6 +153,23 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
             .as_str(),
         )),
     );
+    let text = |v: String| AttributeValue::Text(Text::from(v.as_str()));
+    let p = &film.provenance;
+    let provenance = [
+        (ATTR_SEED, p.seed.map(|v| text(v.to_string()))),
+        (ATTR_INTEGRATOR, p.integrator.clone().map(text)),
+        (
+            ATTR_MAX_DEPTH,
+            p.max_depth.map(|v| AttributeValue::I32(v as i32)),
+        ),
+        (ATTR_CAMERA, p.camera.map(|v| text(format!("{v:016x}")))),
+        (ATTR_SCENE, p.scene.map(|v| text(format!("{v:016x}")))),
+    ];
+    for (name, value) in provenance {
+        if let Some(v) = value {
+            attrs.other.insert(Text::from(name), v);
+        }
+    }
     attrs.software_name = Some(Text::from(concat!("snell ", env!("CARGO_PKG_VERSION"))));
     let layer = Layer::new(
         size,
@@ -233,10 +264,12 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
             format!("window '{window_text}' does not match the {w}×{h} pixels"),
         ));
     }
+    let provenance = read_provenance(path, &layer.attributes)?;
     let (r, g, b, a) = (need("R")?, need("G")?, need("B")?, need("A")?);
     let mut film = Film::new(fw, fh, [x0, y0, x1, y1]);
     film.spp = spp;
     film.first_sample = first_sample;
+    film.provenance = provenance;
     for i in 0..n {
         film.beauty[i] = [r[i], g[i], b[i], a[i]];
     }
@@ -279,6 +312,45 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
     }
     film.sums = read_sums(path, &layer.channel_data.list, n)?;
     Ok((film, aovs))
+}
+
+/// The `snell.seed`, … attributes; each `None` when absent (a file from an older snell), an
+/// error when present but unreadable.
+fn read_provenance(path: &Path, attrs: &LayerAttributes) -> Result<Provenance> {
+    let attr = |name: &str| attrs.other.get(&Text::from(name));
+    let text = |name: &str| -> Result<Option<String>> {
+        match attr(name) {
+            None => Ok(None),
+            Some(AttributeValue::Text(t)) => Ok(Some(t.to_string())),
+            Some(_) => Err(Error::bad(path, name, "not a string attribute")),
+        }
+    };
+    let parsed = |name: &str, radix: u32| -> Result<Option<u64>> {
+        text(name)?
+            .map(|t| {
+                u64::from_str_radix(&t, radix)
+                    .map_err(|_| Error::bad(path, name, format!("cannot read '{t}'")))
+            })
+            .transpose()
+    };
+    let max_depth = match attr(ATTR_MAX_DEPTH) {
+        None => None,
+        Some(AttributeValue::I32(v)) if *v >= 0 => Some(*v as u32),
+        Some(_) => {
+            return Err(Error::bad(
+                path,
+                ATTR_MAX_DEPTH,
+                "not a non-negative integer attribute",
+            ))
+        }
+    };
+    Ok(Provenance {
+        seed: parsed(ATTR_SEED, 10)?,
+        integrator: text(ATTR_INTEGRATOR)?,
+        max_depth,
+        camera: parsed(ATTR_CAMERA, 16)?,
+        scene: parsed(ATTR_SCENE, 16)?,
+    })
 }
 
 /// The exact sums from the `snell.sum.*` channels; empty when the file has none.

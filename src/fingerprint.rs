@@ -1,0 +1,239 @@
+//! Fingerprints of what a render shows, written to the EXR header (`snell.camera`,
+//! `snell.scene`) so that `snell merge` can refuse parts of different renders.
+//!
+//! They hash the resolved scene and camera rather than the file named on the command line:
+//! farm machines mount the scene under different paths, and the image also depends on the
+//! `.bin`, `.mtl` and images beside it and on the flags that change the scene (`--scene`,
+//! `--point-light`, `--background`, `--light-units`, `--no-auto-spheres`). The hash is our own
+//! (not `std`'s `DefaultHasher`, whose output may change between Rust releases), over the f32
+//! bits in a fixed order, so every build of the same snell on every platform agrees.
+
+use glam::Vec3;
+
+use crate::scene::{Bsdf, Camera, Light, Scene, TextureRef};
+
+/// A 64-bit streaming hash over integer words (the FxHash step, with a final avalanche).
+/// Not cryptographic: it guards against mistakes, not against forged files.
+struct Hasher(u64);
+
+impl Hasher {
+    const K: u64 = 0x517c_c1b7_2722_0a95;
+
+    fn new(domain: &str) -> Self {
+        let mut h = Hasher(0);
+        h.str(domain);
+        h
+    }
+
+    #[inline]
+    fn u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(Self::K);
+    }
+
+    #[inline]
+    fn u32(&mut self, x: u32) {
+        self.u64(x as u64);
+    }
+
+    #[inline]
+    fn f32(&mut self, x: f32) {
+        self.u32(x.to_bits());
+    }
+
+    #[inline]
+    fn vec3(&mut self, v: Vec3) {
+        self.f32(v.x);
+        self.f32(v.y);
+        self.f32(v.z);
+    }
+
+    /// A length prefix, so that consecutive lists cannot trade elements unnoticed.
+    fn len(&mut self, n: usize) {
+        self.u64(n as u64);
+    }
+
+    fn str(&mut self, s: &str) {
+        self.len(s.len());
+        for b in s.bytes() {
+            self.u32(b as u32);
+        }
+    }
+
+    fn texture_ref(&mut self, t: &Option<TextureRef>) {
+        match t {
+            None => self.u32(0),
+            Some(t) => {
+                self.u32(1);
+                self.u32(t.texture);
+                for w in t.wrap {
+                    self.u32(w as u32);
+                }
+                self.u32(t.filter as u32);
+                self.vec3(t.transform[0]);
+                self.vec3(t.transform[1]);
+            }
+        }
+    }
+
+    /// splitmix64's finaliser: every input bit reaches every output bit.
+    fn finish(&self) -> u64 {
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+}
+
+/// The fingerprint of everything in `scene` that the image depends on: geometry, materials,
+/// textures, lights, background and the world offset. Names, notes and warnings are left
+/// out; so are the file's cameras (the camera rendered has [`camera`]).
+pub fn scene(scene: &Scene) -> u64 {
+    let mut h = Hasher::new("snell.scene 1");
+    let o = scene.world_offset;
+    for c in [o.x, o.y, o.z] {
+        h.u64(c.to_bits());
+    }
+    h.vec3(scene.background);
+    h.len(scene.meshes.len());
+    for m in &scene.meshes {
+        h.u32(m.material);
+        for list in [&m.positions, &m.normals] {
+            h.len(list.len());
+            for v in list {
+                h.vec3(*v);
+            }
+        }
+        h.len(m.uvs.len());
+        for uv in &m.uvs {
+            h.f32(uv.x);
+            h.f32(uv.y);
+        }
+        h.len(m.indices.len());
+        for t in &m.indices {
+            h.u64(t[0] as u64 | (t[1] as u64) << 32);
+            h.u32(t[2]);
+        }
+    }
+    h.len(scene.spheres.len());
+    for s in &scene.spheres {
+        h.vec3(s.center);
+        h.f32(s.radius);
+        h.u32(s.material);
+    }
+    h.len(scene.materials.len());
+    for m in &scene.materials {
+        match m.bsdf {
+            Bsdf::Diffuse { albedo } => {
+                h.u32(0);
+                h.vec3(albedo);
+            }
+            Bsdf::Mirror { color } => {
+                h.u32(1);
+                h.vec3(color);
+            }
+            Bsdf::Dielectric { ior, tint } => {
+                h.u32(2);
+                h.f32(ior);
+                h.vec3(tint);
+            }
+        }
+        h.vec3(m.emission);
+        h.u32(m.double_sided as u32);
+        h.texture_ref(&m.textures.base_color);
+        h.texture_ref(&m.textures.emission);
+        h.f32(m.textures.coat);
+    }
+    h.len(scene.textures.len());
+    for t in &scene.textures {
+        h.u32(t.width);
+        h.u32(t.height);
+        h.u32(t.encoding as u32);
+        h.len(t.texels.len());
+        for v in &t.texels {
+            h.vec3(*v);
+        }
+    }
+    h.len(scene.lights.len());
+    for l in &scene.lights {
+        match *l {
+            Light::Point {
+                position,
+                intensity,
+            } => {
+                h.u32(0);
+                h.vec3(position);
+                h.vec3(intensity);
+            }
+            Light::Spot {
+                position,
+                direction,
+                intensity,
+                inner,
+                outer,
+            } => {
+                h.u32(1);
+                h.vec3(position);
+                h.vec3(direction);
+                h.vec3(intensity);
+                h.f32(inner);
+                h.f32(outer);
+            }
+            Light::Directional {
+                direction,
+                irradiance,
+            } => {
+                h.u32(2);
+                h.vec3(direction);
+                h.vec3(irradiance);
+            }
+        }
+    }
+    h.finish()
+}
+
+/// The fingerprint of the camera's view: position, orientation and field of view (its name
+/// and the file's aspect ratio do not change the image of a given size).
+pub fn camera(camera: &Camera) -> u64 {
+    let mut h = Hasher::new("snell.camera 1");
+    h.vec3(camera.position);
+    h.vec3(camera.forward);
+    h.vec3(camera.up);
+    h.f32(camera.yfov);
+    h.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_hash_is_fixed() {
+        // A change here changes every header: parts from before and after would not merge.
+        let cam = Camera::look_at("c", Vec3::ZERO, Vec3::Z, Vec3::Y, 1.0).unwrap();
+        assert_eq!(camera(&cam), camera(&cam.clone()));
+        assert_eq!(format!("{:016x}", camera(&cam)), "2b611c7bfa0676bf");
+        let mut moved = cam.clone();
+        moved.position.x = 1e-7;
+        assert_ne!(camera(&moved), camera(&cam));
+    }
+
+    #[test]
+    fn a_scene_change_changes_the_fingerprint() {
+        let a = Scene {
+            background: Vec3::ONE,
+            ..Default::default()
+        };
+        let mut b = a.clone();
+        assert_eq!(scene(&a), scene(&b));
+        b.background.y = 0.5;
+        assert_ne!(scene(&a), scene(&b));
+        let mut c = a.clone();
+        c.source = "elsewhere/room.gltf".into();
+        assert_eq!(scene(&a), scene(&c), "the path is not part of the scene");
+        c.lights.push(Light::Point {
+            position: Vec3::ZERO,
+            intensity: Vec3::ONE,
+        });
+        assert_ne!(scene(&a), scene(&c));
+    }
+}
