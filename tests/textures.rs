@@ -375,3 +375,84 @@ fn mtl_map_kd_with_options_and_missing_files() {
         "{msg}"
     );
 }
+
+/// Each image is read and decoded once at load time: the decode that checks it is the one the
+/// material samples. Images nothing samples (an unused glTF image, an MTL `bump`) are still
+/// read, and still refused when broken.
+#[test]
+fn each_image_is_read_once_and_unsampled_ones_are_still_checked() {
+    use std::cell::RefCell;
+    use std::collections::HashMap;
+    use std::path::Path;
+    let red = png(1, 1, |_, _| [255, 0, 0]);
+    let reads: RefCell<HashMap<String, usize>> = RefCell::default();
+    let count = |name: &str| *reads.borrow_mut().entry(name.to_string()).or_default() += 1;
+
+    // glTF: images[0] is sampled, images[1] is not.
+    let mat = json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0,
+        "baseColorTexture": { "index": 0 } } });
+    let images = json!([{ "uri": "tex.png" }, { "uri": "unused.png" }]);
+    let text = quad_gltf(mat, images, json!([{}]));
+    let load = |unused: Vec<u8>| {
+        reads.borrow_mut().clear();
+        gltf::load_from_memory(
+            "quad.gltf",
+            text.as_bytes(),
+            &|u: &str| {
+                count(u);
+                match u {
+                    "tex.png" => Some(red.clone()),
+                    "unused.png" => Some(unused.clone()),
+                    _ => None,
+                }
+            },
+            &LoadOptions::default(),
+        )
+    };
+    let s = load(red.clone()).unwrap();
+    assert_eq!(s.textures.len(), 1, "only the sampled image is kept");
+    assert_eq!(albedo_at(&s, Vec2::splat(0.5)), Vec3::new(1.0, 0.0, 0.0));
+    assert_eq!(reads.borrow()["tex.png"], 1);
+    assert_eq!(reads.borrow()["unused.png"], 1);
+    let e = load(b"\x89PNG\r\n\x1a\nbroken".to_vec())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("quad.gltf: images[1]: 'unused.png': unreadable Png image"),
+        "{e}"
+    );
+
+    // OBJ from memory: the map_Kd texture comes from the library's reader, once.
+    let obj = "mtllib s.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl a\nf 1/1 2/2 3/3\n";
+    let load = |bump: Vec<u8>| {
+        reads.borrow_mut().clear();
+        obj::load_from_memory(
+            Path::new("s.obj"),
+            obj.as_bytes(),
+            &|p: &Path| {
+                let name = p.to_string_lossy().into_owned();
+                count(&name);
+                match name.as_str() {
+                    "s.mtl" => Ok(b"newmtl a\nmap_Kd t.png\nbump b.png\n".to_vec()),
+                    "t.png" => Ok(red.clone()),
+                    "b.png" => Ok(bump.clone()),
+                    _ => Err(std::io::ErrorKind::NotFound.into()),
+                }
+            },
+            &LoadOptions::default(),
+        )
+    };
+    let s = load(red.clone()).unwrap();
+    assert_eq!(s.textures.len(), 1, "the bump map is checked, not kept");
+    let uv = s.meshes[0].uvs[0];
+    assert_eq!(albedo_at(&s, uv), Vec3::new(1.0, 0.0, 0.0));
+    assert_eq!(reads.borrow()["t.png"], 1);
+    assert_eq!(reads.borrow()["b.png"], 1);
+    let e = load(b"\xff\xd8\xff\xe0 not really".to_vec())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("s.mtl: line 3: texture file 'b.png': unreadable Jpeg image"),
+        "{e}"
+    );
+}

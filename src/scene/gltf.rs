@@ -21,8 +21,8 @@ use gltf::json;
 use gltf::json::validation::{Checked, Validate};
 use gltf::mesh::{Mode, Semantic};
 
-use super::builder::{check_image, ImageCheck, LocalMesh, SphereHint};
-use super::texture::{Filter, Wrap};
+use super::builder::{LocalMesh, SphereHint};
+use super::texture::{check_image, load_texture, Filter, ImageCheck, Wrap};
 use super::{
     Bsdf, Light, LightUnits, LoadOptions, Material, MaterialTextures, Scene, SceneBuilder, Texture,
     TextureRef,
@@ -85,12 +85,11 @@ fn load_bytes(name: &str, bytes: &[u8], read: &UriReader, opts: &LoadOptions) ->
     validate(name, &root, &mut builder)?;
     let doc = gltf::Document::from_json_without_validation(root);
     let buffers = load_buffers(name, &doc, bin, read)?;
-    check_images(name, &doc, &buffers, read, &mut builder)?;
+    let textures = decode_images(name, &doc, &buffers, read, &mut builder)?;
     let ctx = Ctx {
         name,
         doc: &doc,
         buffers: &buffers,
-        read,
         precise: &precise,
     };
     let mut st = State {
@@ -98,6 +97,7 @@ fn load_bytes(name: &str, bytes: &[u8], read: &UriReader, opts: &LoadOptions) ->
         meshes: HashMap::new(),
         materials: HashMap::new(),
         images: HashMap::new(),
+        textures,
         camera_names: HashSet::new(),
         counts: Counts::default(),
     };
@@ -455,17 +455,35 @@ fn load_buffers<'b>(
     Ok(out)
 }
 
-/// Reads and decodes every image, so that a missing or corrupt texture file is an error naming
-/// it now (textures are not rendered yet; formats snell cannot read are a warning).
-fn check_images(
+/// Reads and decodes every image once, so that a missing or corrupt one is an error naming it
+/// now (formats snell cannot read are a warning). The images a material's base-colour or
+/// emissive slot samples come back as textures, for [`texture_ref`] to bind; the others are
+/// only checked.
+fn decode_images(
     name: &str,
     doc: &gltf::Document,
     buffers: &[Cow<'_, [u8]>],
     read: &UriReader,
     builder: &mut SceneBuilder,
-) -> Result<()> {
+) -> Result<Vec<Option<Texture>>> {
+    let root = doc.as_json();
+    // Every material, used by the scene or not: which materials the walk reaches is not known
+    // yet. Indices are in range: `validate` checked them.
+    let mut sampled = HashSet::new();
+    for m in &root.materials {
+        let slots = [
+            &m.pbr_metallic_roughness.base_color_texture,
+            &m.emissive_texture,
+        ];
+        for info in slots.into_iter().flatten() {
+            if let Some(t) = root.textures.get(info.index.value()) {
+                sampled.insert(t.source.value());
+            }
+        }
+    }
+    let mut out = Vec::with_capacity(root.images.len());
     // From the JSON, not `gltf::Image::source`, which panics on a bufferView without mimeType.
-    for (i, img) in doc.as_json().images.iter().enumerate() {
+    for (i, img) in root.images.iter().enumerate() {
         let element = format!("images[{i}]");
         let mime = img.mime_type.as_ref().map(|m| m.0.as_str());
         let (bytes, label, file): (Cow<'_, [u8]>, String, &str) = match (&img.uri, img.buffer_view)
@@ -507,15 +525,30 @@ fn check_images(
                 ))
             }
         };
-        match check_image(file, mime, &bytes) {
-            Ok(ImageCheck::Readable) => {}
-            Ok(ImageCheck::Unsupported(f)) => builder.warn(format!(
-                "{element} ({label}): {f} images are not supported: ignored"
-            )),
+        let checked = if sampled.contains(&i) {
+            let texture_name = img.name.clone().unwrap_or_else(|| element.clone());
+            load_texture(&texture_name, file, mime, &bytes).map(|c| match c {
+                ImageCheck::Readable(t) => ImageCheck::Readable(Some(t)),
+                ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+            })
+        } else {
+            check_image(file, mime, &bytes).map(|c| match c {
+                ImageCheck::Readable(()) => ImageCheck::Readable(None),
+                ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+            })
+        };
+        match checked {
+            Ok(ImageCheck::Readable(t)) => out.push(t),
+            Ok(ImageCheck::Unsupported(f)) => {
+                builder.warn(format!(
+                    "{element} ({label}): {f} images are not supported: ignored"
+                ));
+                out.push(None);
+            }
             Err(e) => return Err(Error::bad(name, element, format!("{label}: {e}"))),
         }
     }
-    Ok(())
+    Ok(out)
 }
 
 fn read_uri(name: &str, element: &str, uri: &str, read: &UriReader) -> Result<Vec<u8>> {
@@ -616,13 +649,12 @@ fn base64_decode(s: &str) -> std::result::Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// What every stage of the walk reads: the document and its loaded buffers.
+/// What every stage of the walk reads: the document and its loaded buffers (images are read
+/// before the walk, by `decode_images`).
 struct Ctx<'a> {
     name: &'a str,
     doc: &'a gltf::Document,
     buffers: &'a [Cow<'a, [u8]>],
-    /// Reads external URIs (images; buffers are loaded up front).
-    read: &'a UriReader<'a>,
     /// f64 node transforms where they matter (empty otherwise), indexed like `nodes`.
     precise: &'a [PreciseTrs],
 }
@@ -881,8 +913,11 @@ struct State {
     meshes: HashMap<usize, Vec<Arc<LocalMesh>>>,
     /// glTF material index (`None`: the default) → builder material index.
     materials: HashMap<Option<usize>, u32>,
-    /// glTF image index → builder texture index (each image decoded once).
+    /// glTF image index → builder texture index.
     images: HashMap<usize, u32>,
+    /// The images materials sample, decoded by [`decode_images`] (indexed like `images`; `None`
+    /// for the others, for an unsupported format, and once moved into the builder).
+    textures: Vec<Option<Texture>>,
     camera_names: HashSet<String>,
     counts: Counts,
 }
@@ -1797,8 +1832,9 @@ fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Mater
     Ok(())
 }
 
-/// A texture reference: the decoded image (cached per glTF image), the sampler's wrap modes and
-/// filter, and the texture transform.
+/// A texture reference: the image [`decode_images`] decoded (moved into the builder on first
+/// use), the sampler's wrap modes and filter, and the texture transform. `None` when the image
+/// is in a format snell does not read (already reported): the material keeps its factor.
 fn texture_ref(
     ctx: &Ctx,
     st: &mut State,
@@ -1806,16 +1842,15 @@ fn texture_ref(
     at: &str,
 ) -> Result<Option<TextureRef>> {
     let tex = info.texture();
-    let t = tex.index();
-    let img = tex.source();
-    let texture = match st.images.get(&img.index()) {
+    let i = tex.source().index();
+    let texture = match st.images.get(&i) {
         Some(&k) => k,
         None => {
-            let Some(decoded) = decode_image(ctx, &img, &format!("{at} (textures[{t}])"))? else {
+            let Some(decoded) = st.textures.get_mut(i).and_then(Option::take) else {
                 return Ok(None);
             };
             let k = st.builder.add_texture(decoded);
-            st.images.insert(img.index(), k);
+            st.images.insert(i, k);
             k
         }
     };
@@ -1845,48 +1880,6 @@ fn texture_ref(
         r = r.with_transform(Vec2::from(o), rot, Vec2::from(sc));
     }
     Ok(Some(r))
-}
-
-/// Decodes a glTF image from its buffer view, data URI or external file.
-fn decode_image(ctx: &Ctx, img: &gltf::Image, at: &str) -> Result<Option<Texture>> {
-    let i = img.index();
-    let el = format!("{at} → images[{i}]");
-    // From the JSON: `gltf::Image::source` panics on a bufferView without mimeType.
-    let json = &ctx.doc.as_json().images[i];
-    let (bytes, what): (Cow<[u8]>, String) = match (&json.uri, json.buffer_view) {
-        (Some(uri), None) => {
-            let what = if uri.starts_with("data:") {
-                "the data URI".to_owned()
-            } else {
-                format!("'{uri}'")
-            };
-            (Cow::Owned(read_uri(ctx.name, &el, uri, ctx.read)?), what)
-        }
-        (None, Some(v)) => {
-            let view =
-                ctx.doc.views().nth(v.value()).ok_or_else(|| {
-                    ctx.bad(&el, format!("bufferView {} does not exist", v.value()))
-                })?;
-            (
-                Cow::Borrowed(ctx.view_bytes(&view)?),
-                format!("bufferViews[{}]", v.value()),
-            )
-        }
-        _ => return Err(ctx.bad(el, "an image needs exactly one of uri and bufferView")),
-    };
-    let name = img
-        .name()
-        .map(str::to_owned)
-        .unwrap_or_else(|| format!("images[{i}]"));
-    // A format snell does not decode was reported by `check_images`: the factor alone.
-    let mime = json.mime_type.as_ref().map(|m| m.0.as_str());
-    let file = json.uri.as_deref().unwrap_or("");
-    if super::texture::format_supported(file, mime, &bytes) == Some(false) {
-        return Ok(None);
-    }
-    Texture::decode(&name, &bytes)
-        .map(Some)
-        .map_err(|e| ctx.bad(el, format!("{what}: {e}")))
 }
 
 #[cfg(test)]

@@ -16,8 +16,8 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Vec2, Vec3};
 
-use super::builder::{check_image, ImageCheck, LocalMesh, SceneBuilder, SphereHint};
-use super::texture::Wrap;
+use super::builder::{LocalMesh, SceneBuilder, SphereHint};
+use super::texture::{check_image, load_texture, ImageCheck, Wrap};
 use super::{Bsdf, LoadOptions, Material, MaterialTextures, Scene, Texture, TextureRef};
 use crate::{Error, Result};
 
@@ -63,16 +63,22 @@ fn load_with(
         read,
         warnings: Vec::new(),
         error: None,
+        textures: HashMap::new(),
     });
     let mut reader = scan.text.as_bytes();
     let loaded = tobj::load_obj_buf(&mut reader, &tobj::GPU_LOAD_OPTIONS, |name| {
         libs.borrow_mut().load(dir, name, &scan.mtllibs)
     });
-    let libs = libs.into_inner();
-    if let Some(e) = libs.error {
+    let MtlLibs {
+        warnings: lib_warnings,
+        error,
+        textures: mut decoded,
+        ..
+    } = libs.into_inner();
+    if let Some(e) = error {
         return Err(e);
     }
-    for w in libs.warnings {
+    for w in lib_warnings {
         builder.warn(w);
     }
     // The scan rejects everything tobj would; an error here is a gap in the scan.
@@ -102,8 +108,15 @@ fn load_with(
     for m in &materials {
         let mut mapped = map_material(m, &mut warnings);
         if let Some(spec) = &m.diffuse_texture {
-            mapped.textures.base_color =
-                diffuse_texture(path, dir, &m.name, spec, &mut images, &mut builder)?;
+            mapped.textures.base_color = diffuse_texture(
+                path,
+                dir,
+                &m.name,
+                spec,
+                &mut images,
+                &mut decoded,
+                &mut builder,
+            )?;
         }
         builder.add_material(mapped);
     }
@@ -459,6 +472,9 @@ struct MtlLibs<'r> {
     warnings: Vec<String>,
     /// The first fatal problem; tobj is told the load failed and the error is returned after.
     error: Option<Error>,
+    /// The `map_Kd` images, decoded while checking (`None`: a format snell does not read),
+    /// by path, for `diffuse_texture` to take.
+    textures: HashMap<PathBuf, Option<Texture>>,
 }
 
 impl MtlLibs<'_> {
@@ -526,16 +542,29 @@ impl MtlLibs<'_> {
 
 impl MtlLibs<'_> {
     /// Reads and decodes each texture a library names (once per file), so that a missing or
-    /// corrupt one is reported with its line now; textures are not rendered yet.
-    fn check_textures(&mut self, mtl: &Path, textures: &[(String, usize)]) -> Result<()> {
+    /// corrupt one is reported with its line now. The `map_Kd` images, which are rendered, are
+    /// kept in [`MtlLibs::textures`]; the others (`bump`, `map_Ks`, …) are only checked.
+    fn check_textures(&mut self, mtl: &Path, textures: &[MtlTexture]) -> Result<()> {
         let dir = mtl.parent().unwrap_or(Path::new(""));
+        let sampled: HashSet<&str> = textures
+            .iter()
+            .filter(|t| t.sampled)
+            .map(|t| t.file.as_str())
+            .collect();
         let mut seen = HashSet::new();
-        for (name, line) in textures {
+        for MtlTexture {
+            file: name, line, ..
+        } in textures
+        {
             if !seen.insert(name.as_str()) {
                 continue;
             }
             let at = format!("line {line}");
             let path = dir.join(name.replace('\\', "/"));
+            if self.textures.contains_key(&path) {
+                // Decoded for another library that names it too.
+                continue;
+            }
             let bytes = match (self.read)(&path) {
                 Ok(b) => b,
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
@@ -553,12 +582,29 @@ impl MtlLibs<'_> {
                     ))
                 }
             };
-            match check_image(name, None, &bytes) {
-                Ok(ImageCheck::Readable) => {}
-                Ok(ImageCheck::Unsupported(f)) => self.warnings.push(format!(
-                    "{}: line {line}: texture '{name}': {f} images are not supported: ignored",
-                    mtl.display()
-                )),
+            let checked = if sampled.contains(name.as_str()) {
+                load_texture(name, name, None, &bytes).map(|c| match c {
+                    ImageCheck::Readable(t) => ImageCheck::Readable(Some(t)),
+                    ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+                })
+            } else {
+                check_image(name, None, &bytes).map(|c| match c {
+                    ImageCheck::Readable(()) => ImageCheck::Readable(None),
+                    ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+                })
+            };
+            match checked {
+                Ok(ImageCheck::Readable(Some(t))) => {
+                    self.textures.insert(path, Some(t));
+                }
+                Ok(ImageCheck::Readable(None)) => {}
+                Ok(ImageCheck::Unsupported(f)) => {
+                    self.warnings.push(format!(
+                        "{}: line {line}: texture '{name}': {f} images are not supported: ignored",
+                        mtl.display()
+                    ));
+                    self.textures.insert(path, None);
+                }
                 Err(e) => {
                     return Err(Error::bad(
                         mtl,
@@ -576,8 +622,17 @@ impl MtlLibs<'_> {
 struct MtlScan {
     text: String,
     warnings: Vec<String>,
-    /// Texture files the materials name (`map_Kd` …), with their line.
-    textures: Vec<(String, usize)>,
+    /// Texture files the materials name (`map_Kd` …).
+    textures: Vec<MtlTexture>,
+}
+
+/// A texture statement of an MTL file.
+struct MtlTexture {
+    /// The file name: the statement's last token.
+    file: String,
+    line: usize,
+    /// A `map_Kd`, which snell renders (the others are only checked).
+    sampled: bool,
 }
 
 /// Statements that name a texture file (its name is the last token, after any options).
@@ -670,7 +725,11 @@ fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
             k if k.starts_with('#') => {}
             k if !in_material => before_newmtl.add(k, n),
             k if is_texture_statement(k) => match t.last() {
-                Some(f) => textures.push((f.to_string(), n)),
+                Some(f) => textures.push(MtlTexture {
+                    file: f.to_string(),
+                    line: n,
+                    sampled: k.eq_ignore_ascii_case("map_Kd"),
+                }),
                 None => {
                     return Err(Error::bad(file, at(), format!("'{k}' without a file name")));
                 }
@@ -1064,14 +1123,16 @@ fn convert_mesh(
 // ---------------------------------------------------------------------------------------------
 
 /// Binds a `map_Kd` statement: options `-o` (offset) and `-s` (scale) become the texture
-/// transform, `-clamp on` clamps; other options are skipped with a warning. The file is read
-/// relative to the OBJ's folder (where Blender writes it) and decoded once per path.
+/// transform, `-clamp on` clamps; other options are skipped with a warning. The file is found
+/// relative to the OBJ's folder (where Blender writes it); its texture is the one decoded when
+/// the library was checked (`decoded`, by path), and is added to the builder once per path.
 fn diffuse_texture(
     obj: &Path,
     dir: &Path,
     material: &str,
     spec: &str,
     images: &mut HashMap<PathBuf, u32>,
+    decoded: &mut HashMap<PathBuf, Option<Texture>>,
     builder: &mut SceneBuilder,
 ) -> Result<Option<TextureRef>> {
     let element = format!("material '{material}' map_Kd");
@@ -1145,14 +1206,28 @@ fn diffuse_texture(
     let texture = match images.get(&full) {
         Some(&k) => k,
         None => {
-            let bytes = std::fs::read(&full)
-                .map_err(|e| bad(format!("cannot read '{}': {e}", full.display())))?;
-            // A format snell does not decode was reported when the library was read.
-            if super::texture::format_supported(&file, None, &bytes) == Some(false) {
-                return Ok(None);
-            }
-            let t = Texture::decode(&file, &bytes)
-                .map_err(|e| bad(format!("'{}': {e}", full.display())))?;
+            let t = match decoded.remove(&full) {
+                Some(Some(t)) => t,
+                // A format snell does not decode was reported when the library was read.
+                Some(None) => return Ok(None),
+                // The check resolved the name differently: relative to a library in another
+                // folder, or (a name with spaces) its last word only. Read this path now.
+                None => {
+                    let bytes = std::fs::read(&full)
+                        .map_err(|e| bad(format!("cannot read '{}': {e}", full.display())))?;
+                    match load_texture(&file, &file, None, &bytes) {
+                        Ok(ImageCheck::Readable(t)) => t,
+                        Ok(ImageCheck::Unsupported(f)) => {
+                            builder.warn(format!(
+                                "{}: {element}: {f} images are not supported: ignored",
+                                obj.display()
+                            ));
+                            return Ok(None);
+                        }
+                        Err(e) => return Err(bad(format!("'{}': {e}", full.display()))),
+                    }
+                }
+            };
             let k = builder.add_texture(t);
             images.insert(full, k);
             k

@@ -9,12 +9,9 @@
 
 use glam::{Vec2, Vec3};
 
-/// Largest image snell decodes (either side, in texels): larger files are refused before their
+/// Largest image snell samples (either side, in texels): larger files are refused before their
 /// pixels are allocated.
 pub const MAX_SIDE: u32 = 16_384;
-
-/// Bytes the decoder may allocate for one image.
-const MAX_ALLOC: u64 = 1 << 30;
 
 /// How texture coordinates outside [0, 1] map back into the image (glTF sampler wrap modes).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -123,34 +120,80 @@ impl MaterialTextures {
     }
 }
 
-/// Whether snell decodes the format of an image (PNG, JPEG), judged from its bytes, else its
-/// MIME type, else its file name; `None` when it is no image format at all.
-pub fn format_supported(name: &str, mime: Option<&str>, bytes: &[u8]) -> Option<bool> {
+/// What reading a texture image found.
+#[derive(Debug, PartialEq)]
+pub enum ImageCheck<T> {
+    /// It decodes (PNG, JPEG): the texture, or `()` for an image that was only validated.
+    Readable(T),
+    /// A format snell does not read (TGA, BMP, KTX2…), named: a warning, the texture is ignored.
+    Unsupported(String),
+}
+
+/// Decodes an image that a material samples (`file` is its file name or URI, for the format
+/// when the bytes do not tell; `name` names the texture in `snell info`). Loaders call this
+/// once per image, at load time, so that a missing, truncated or corrupt image is reported
+/// when the scene loads, not mid-render. `Err` is the human-readable reason the image is
+/// unreadable, for the caller to locate.
+pub fn load_texture(
+    name: &str,
+    file: &str,
+    mime: Option<&str>,
+    bytes: &[u8],
+) -> Result<ImageCheck<Texture>, String> {
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_SIDE);
+    limits.max_image_height = Some(MAX_SIDE);
+    Ok(match decode(file, mime, bytes, limits)? {
+        ImageCheck::Readable(img) => ImageCheck::Readable(Texture::from_image(name, img)?),
+        ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+    })
+}
+
+/// Decodes an image that no material samples (a glTF image no material uses, an MTL `bump`
+/// map) and drops it: a file that is there must still be readable. The checks and messages
+/// of [`load_texture`], without its size bound ([`MAX_SIDE`]), since nothing is kept.
+pub fn check_image(file: &str, mime: Option<&str>, bytes: &[u8]) -> Result<ImageCheck<()>, String> {
+    Ok(match decode(file, mime, bytes, image::Limits::default())? {
+        ImageCheck::Readable(_) => ImageCheck::Readable(()),
+        ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+    })
+}
+
+/// The format comes from the bytes, else from the MIME type, else from the file extension.
+/// The image crate's default limits (512 MiB per allocation) bound a forged header.
+fn decode(
+    file: &str,
+    mime: Option<&str>,
+    bytes: &[u8],
+    limits: image::Limits,
+) -> Result<ImageCheck<image::DynamicImage>, String> {
+    use image::ImageFormat;
+    if bytes.is_empty() {
+        return Err("empty file".into());
+    }
     let format = image::guess_format(bytes)
         .ok()
-        .or_else(|| mime.and_then(image::ImageFormat::from_mime_type))
-        .or_else(|| image::ImageFormat::from_path(name).ok())?;
-    Some(format.reading_enabled())
+        .or_else(|| mime.and_then(ImageFormat::from_mime_type))
+        .or_else(|| ImageFormat::from_path(file).ok());
+    let Some(format) = format else {
+        return Err("not an image in any known format".into());
+    };
+    if !format.reading_enabled() {
+        return Ok(ImageCheck::Unsupported(format!("{format:?}")));
+    }
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
+    reader.limits(limits);
+    reader.decode().map(ImageCheck::Readable).map_err(|e| {
+        // Decoder messages may span lines; errors are one line.
+        let e: Vec<String> = e.to_string().split_whitespace().map(String::from).collect();
+        format!("unreadable {format:?} image: {}", e.join(" "))
+    })
 }
 
 impl Texture {
-    /// Decodes a PNG or JPEG held in memory. The error is a reason for a message that the
-    /// caller locates (file, glTF element).
-    pub fn decode(name: &str, bytes: &[u8]) -> Result<Texture, String> {
-        let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(|e| format!("cannot read the image: {e}"))?;
-        if reader.format().is_none() {
-            return Err("not a PNG or JPEG image (snell reads those two)".into());
-        }
-        let mut limits = image::Limits::default();
-        limits.max_image_width = Some(MAX_SIDE);
-        limits.max_image_height = Some(MAX_SIDE);
-        limits.max_alloc = Some(MAX_ALLOC);
-        reader.limits(limits);
-        let img = reader
-            .decode()
-            .map_err(|e| format!("cannot decode the image: {e}"))?;
+    /// Texels from a decoded image: 8-bit images keep their sRGB-encoded values (decoded after
+    /// filtering), deeper ones are decoded to linear now.
+    fn from_image(name: &str, img: image::DynamicImage) -> Result<Texture, String> {
         let (width, height) = (img.width(), img.height());
         if width == 0 || height == 0 {
             return Err("the image is empty".into());
@@ -339,17 +382,28 @@ mod tests {
 
     #[test]
     fn garbage_is_refused_with_a_reason() {
-        assert!(Texture::decode("x", b"not an image").is_err());
+        let decode = |bytes: &[u8]| match load_texture("x", "x.png", None, bytes)? {
+            ImageCheck::Readable(t) => Ok(t),
+            ImageCheck::Unsupported(f) => Err(f),
+        };
+        assert!(decode(b"not an image").is_err());
+        assert_eq!(check_image("x", None, b"").unwrap_err(), "empty file");
         let mut png = Vec::new();
         image::RgbImage::from_pixel(2, 2, image::Rgb([255, 128, 0]))
             .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
             .unwrap();
-        let t = Texture::decode("x", &png).unwrap();
+        assert_eq!(check_image("x", None, &png), Ok(ImageCheck::Readable(())));
+        let t = decode(&png).unwrap();
         assert_eq!((t.width, t.height), (2, 2));
         assert_eq!(t.encoding, Encoding::Srgb);
         let got = t.sample(&TextureRef::new(0), Vec2::splat(0.5));
         assert!((got.y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
         assert!((t.average.y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
-        assert!(Texture::decode("x", &png[..png.len() / 2]).is_err());
+        let e = decode(&png[..png.len() / 2]).unwrap_err();
+        assert!(e.starts_with("unreadable Png image"), "{e}");
+        assert_eq!(
+            check_image("x.tga", None, &[0; 64]),
+            Ok(ImageCheck::Unsupported("Tga".into()))
+        );
     }
 }
