@@ -407,17 +407,17 @@ fn interrupt_writes_the_samples_taken_and_twice_exits_at_once(signal: &str) {
     use std::time::{Duration, Instant};
     let d = dir(&format!("sig{signal}"));
     let out = d.join("int.exr");
-    let spawn = |out: &std::path::Path| {
+    let spawn = |out: &std::path::Path, spp: &str| {
         Command::new(env!("CARGO_BIN_EXE_snell"))
             .args([
-                "render", SCENE, "--width", "160", "--spp", "1600", "--quiet", "-o",
+                "render", SCENE, "--width", "160", "--spp", spp, "--quiet", "-o",
             ])
             .arg(out)
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap()
     };
-    let child = spawn(&out);
+    let child = spawn(&out, "1600");
     std::thread::sleep(Duration::from_millis(1500));
     send(&child, signal);
     let t = Instant::now();
@@ -430,9 +430,12 @@ fn interrupt_writes_the_samples_taken_and_twice_exits_at_once(signal: &str) {
     assert!(err.contains(&format!("{} of 1600", film.spp)), "{err}");
     assert_eq!(film.nonfinite_count(), 0);
 
-    // Twice: exit 130 at once, the earlier file untouched, no temporary left.
+    // Twice: exit 130 at once, the earlier file untouched, no temporary left. Sample passes
+    // of 10000 samples (seconds even on a fast machine), so that the pass running at the
+    // first signal cannot end before the second arrives, however late a loaded machine
+    // schedules it.
     let before = std::fs::read(&out).unwrap();
-    let child = spawn(&out);
+    let child = spawn(&out, "160000");
     std::thread::sleep(Duration::from_millis(1500));
     send(&child, signal);
     std::thread::sleep(Duration::from_millis(50));
