@@ -202,6 +202,152 @@ fn mismatched_parts_are_refused() {
     assert!(!d.join("m.exr").exists());
 }
 
+/// Tile `tile` of 2 of a small render with `extra` flags, written to `out`.
+fn half(out: &std::path::Path, tile: &str, extra: &[&str]) {
+    let base = ["render", SCENE, "--width", "32", "--spp", "2", "--quiet"];
+    snell(
+        &[
+            &base[..],
+            &["--tile", tile, "-o", out.to_str().unwrap()],
+            extra,
+        ]
+        .concat(),
+    );
+}
+
+fn merge(parts: &[&std::path::Path], out: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_snell"))
+        .arg("merge")
+        .args(parts)
+        .arg("-o")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn renders_record_seed_integrator_depth_camera_and_scene() {
+    let d = dir("provenance");
+    let a = d.join("a.exr");
+    half(&a, "0/2", &["--seed", "12345678901"]);
+    let (f, _) = snell::output::exr::read_film(&a).unwrap();
+    let p = &f.provenance;
+    assert_eq!(p.seed, Some(12345678901));
+    assert_eq!(p.integrator.as_deref(), Some("path"));
+    assert_eq!(p.max_depth, Some(16));
+    assert!(p.camera.is_some() && p.scene.is_some(), "{p:?}");
+    // The same scene loaded from another path is the same scene.
+    let copy = d.join("copy");
+    std::fs::create_dir_all(&copy).unwrap();
+    for f in ["room.gltf", "room.bin"] {
+        std::fs::copy(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/models/").to_string() + f,
+            copy.join(f),
+        )
+        .unwrap();
+    }
+    let b = d.join("b.exr");
+    snell(&[
+        "render",
+        copy.join("room.gltf").to_str().unwrap(),
+        "--width",
+        "32",
+        "--spp",
+        "2",
+        "--quiet",
+        "--tile",
+        "1/2",
+        "--seed",
+        "12345678901",
+        "-o",
+        b.to_str().unwrap(),
+    ]);
+    let m = d.join("m.exr");
+    let out = merge(&[&a, &b], &m);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (f, _) = snell::output::exr::read_film(&m).unwrap();
+    assert_eq!(&f.provenance, p, "the merge keeps what its parts agree on");
+}
+
+/// Parts of different renders are refused with exit code 2, naming both files and the header
+/// attribute that differs, and nothing is written.
+#[test]
+fn parts_of_different_renders_are_refused() {
+    let d = dir("different");
+    let a = d.join("a.exr");
+    half(&a, "0/2", &[]);
+    for (flags, attribute) in [
+        (&["--seed", "7"][..], "snell.seed 7 vs 0"),
+        (
+            &["--integrator", "whitted"],
+            "snell.integrator whitted vs path",
+        ),
+        (&["--max-depth", "3"], "snell.maxDepth 3 vs 16"),
+        (&["--fov", "50"], "snell.camera"),
+        (&["--background", "0.1,0.1,0.1"], "snell.scene"),
+    ] {
+        let b = d.join("b.exr");
+        half(&b, "1/2", flags);
+        let m = d.join("m.exr");
+        let out = merge(&[&a, &b], &m);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{flags:?}: {err}");
+        assert!(err.contains(attribute), "{flags:?}: {err}");
+        assert!(
+            err.contains(&format!("{} does not fit {}", b.display(), a.display())),
+            "{flags:?}: {err}"
+        );
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(!m.exists());
+    }
+}
+
+/// A part written before snell recorded seed, integrator, depth, camera and scene merges, with
+/// a warning naming it.
+#[test]
+fn parts_without_the_render_attributes_merge_with_a_warning() {
+    let d = dir("older");
+    let (a, b, full) = (d.join("a.exr"), d.join("b.exr"), d.join("full.exr"));
+    half(&a, "0/2", &[]);
+    half(&b, "1/2", &[]);
+    snell(&[
+        "render",
+        SCENE,
+        "--width",
+        "32",
+        "--spp",
+        "2",
+        "--quiet",
+        "-o",
+        full.to_str().unwrap(),
+    ]);
+    let (mut f, aovs) = snell::output::exr::read_film(&b).unwrap();
+    f.provenance = Default::default();
+    snell::output::exr::write_exr(&b, &f, aovs, false).unwrap();
+    let m = d.join("m.exr");
+    let out = merge(&[&a, &b], &m);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("warning:")
+            && err.contains(&b.display().to_string())
+            && err.contains("older snell"),
+        "{err}"
+    );
+    assert!(!err.contains(&a.display().to_string()), "{err}");
+    assert_eq!(bits(&m), bits(&full));
+    let (f, _) = snell::output::exr::read_film(&m).unwrap();
+    assert_eq!(
+        f.provenance,
+        Default::default(),
+        "the merge claims nothing it did not check"
+    );
+}
+
 /// The documented local recipe (docs/farm.md): GNU parallel runs 3 tiles × 2 batches, then the
 /// script merges. Fails, rather than skips, without GNU parallel (scripts/test.sh installs it).
 #[test]
@@ -247,53 +393,67 @@ fn gnu_parallel_recipe_merges_to_the_single_render() {
     assert_eq!(bits(&farm), bits(&full));
 }
 
-fn sigint(child: &std::process::Child) {
+fn send(child: &std::process::Child, signal: &str) {
     let st = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
+        .args([&format!("-{signal}"), &child.id().to_string()])
         .status()
         .expect("kill");
     assert!(st.success());
 }
 
-/// Ctrl-C stops at the next sample pass and writes a valid EXR of what was rendered (with the
-/// samples taken in the header); a second Ctrl-C exits at once and writes nothing.
-#[test]
-fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
+/// The first `signal` stops at the next sample pass and writes a valid EXR of what was rendered
+/// (with the samples taken in the header); a second one exits at once and writes nothing.
+fn interrupt_writes_the_samples_taken_and_twice_exits_at_once(signal: &str) {
     use std::time::{Duration, Instant};
-    let d = dir("sigint");
+    let d = dir(&format!("sig{signal}"));
     let out = d.join("int.exr");
-    let spawn = |out: &std::path::Path| {
+    let spawn = |out: &std::path::Path, spp: &str| {
         Command::new(env!("CARGO_BIN_EXE_snell"))
             .args([
-                "render", SCENE, "--width", "160", "--spp", "1600", "--quiet", "-o",
+                "render", SCENE, "--width", "160", "--spp", spp, "--quiet", "-o",
             ])
             .arg(out)
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap()
     };
-    let child = spawn(&out);
+    let child = spawn(&out, "1600");
     std::thread::sleep(Duration::from_millis(1500));
-    sigint(&child);
+    send(&child, signal);
     let t = Instant::now();
     let o = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{err}");
+    assert!(o.status.success(), "SIG{signal}: {:?} {err}", o.status);
     assert!(t.elapsed() < Duration::from_secs(60));
     let (film, _) = snell::output::exr::read_film(&out).unwrap();
     assert!(film.spp > 0 && film.spp < 1600, "spp {}", film.spp);
     assert!(err.contains(&format!("{} of 1600", film.spp)), "{err}");
     assert_eq!(film.nonfinite_count(), 0);
 
-    // Twice: exit 130 at once, the earlier file untouched, no temporary left.
+    // Twice: exit 130 at once, the earlier file untouched, no temporary left. Sample passes
+    // of 10000 samples (seconds even on a fast machine), so that the pass running at the
+    // first signal cannot end before the second arrives, however late a loaded machine
+    // schedules it.
     let before = std::fs::read(&out).unwrap();
-    let child = spawn(&out);
+    let child = spawn(&out, "160000");
     std::thread::sleep(Duration::from_millis(1500));
-    sigint(&child);
+    send(&child, signal);
     std::thread::sleep(Duration::from_millis(50));
-    sigint(&child);
+    send(&child, signal);
     let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(130));
+    assert_eq!(o.status.code(), Some(130), "SIG{signal}: {:?}", o.status);
     assert_eq!(std::fs::read(&out).unwrap(), before);
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
+}
+
+/// Ctrl-C.
+#[test]
+fn ctrl_c_writes_the_samples_taken_and_twice_exits_at_once() {
+    interrupt_writes_the_samples_taken_and_twice_exits_at_once("INT");
+}
+
+/// SIGTERM, what Slurm and Kubernetes send to a pre-empted job before SIGKILL, behaves as Ctrl-C.
+#[test]
+fn sigterm_writes_the_samples_taken_and_twice_exits_at_once() {
+    interrupt_writes_the_samples_taken_and_twice_exits_at_once("TERM");
 }
