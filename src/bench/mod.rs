@@ -53,7 +53,8 @@ pub struct BenchOptions {
     pub runs: Option<u32>,
     /// Worker threads for snell (default: all cores). Mitsuba uses all cores.
     pub threads: Option<usize>,
-    /// Only these sections (comma-separated: `render`, `traversal`, `scaling`); default all.
+    /// Only these sections (comma-separated: `render`, `traversal`, `scaling`, `simd`);
+    /// default all.
     pub only: Option<String>,
     /// Arguments that make this executable call [`run`] again, for the memory probes run in
     /// child processes (`current_exe() ARGS…` with `SNELL_BENCH_PROBE` set). Default `["bench"]`.
@@ -257,6 +258,9 @@ struct Results {
     presets: Vec<PresetResult>,
     scaling: Vec<ScalingResult>,
     native: Option<(SpeedProbe, SpeedProbe)>,
+    /// This build's render loop forced to the portable baseline, and as dispatched at run
+    /// time (x86-64-v3 where the CPU has it), with the level that was dispatched.
+    simd: Option<(SpeedProbe, SpeedProbe, render::SimdLevel)>,
     notes: Vec<String>,
 }
 
@@ -322,12 +326,17 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
             .map(|t| t.trim().to_ascii_lowercase())
             .filter(|t| !t.is_empty())
             .collect(),
-        None => vec!["render".into(), "traversal".into(), "scaling".into()],
+        None => vec![
+            "render".into(),
+            "traversal".into(),
+            "scaling".into(),
+            "simd".into(),
+        ],
     };
     for s in &sections {
-        if !["render", "traversal", "scaling"].contains(&s.as_str()) {
+        if !["render", "traversal", "scaling", "simd"].contains(&s.as_str()) {
             return Err(Error::Usage(format!(
-                "--only {s}: sections are render, traversal, scaling"
+                "--only {s}: sections are render, traversal, scaling, simd"
             )));
         }
     }
@@ -499,6 +508,41 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
     }
 
+    if sections.iter().any(|s| s == "simd") {
+        eprintln!("\nrender loop: portable baseline against run-time dispatch");
+        let me = std::env::current_exe().map_err(|e| Error::Other(format!("current_exe: {e}")))?;
+        let args = opts
+            .probe_args
+            .clone()
+            .unwrap_or_else(|| vec!["bench".into()]);
+        let spec = format!(
+            "speed:{}:{}",
+            cfg.room_size.min(256),
+            if opts.quick { 16 } else { 64 }
+        );
+        let mut a = Vec::new();
+        let mut b = Vec::new();
+        for _ in 0..cfg.runs {
+            a.push(run_speed_probe_env(
+                &me,
+                &args,
+                &spec,
+                opts.threads,
+                Some("baseline"),
+            )?);
+            b.push(run_speed_probe_env(&me, &args, &spec, opts.threads, None)?);
+        }
+        let (a, b) = (median_probe(&a), median_probe(&b));
+        eprintln!(
+            "  emissive room: {:.3} → {:.3} M samples/s ({:.2}×, {:?})",
+            a.samples_per_second / 1e6,
+            b.samples_per_second / 1e6,
+            b.samples_per_second / a.samples_per_second,
+            render::simd_level()
+        );
+        res.simd = Some((a, b, render::simd_level()));
+    }
+
     if let Some(native) = &opts.native_exe {
         let me = std::env::current_exe().map_err(|e| Error::Other(format!("current_exe: {e}")))?;
         let args = opts
@@ -516,15 +560,7 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
             a.push(run_speed_probe(&me, &args, &spec, opts.threads)?);
             b.push(run_speed_probe(native, &args, &spec, opts.threads)?);
         }
-        let med = |v: &[SpeedProbe]| SpeedProbe {
-            samples_per_second: median(&v.iter().map(|p| p.samples_per_second).collect::<Vec<_>>()),
-            closest_rays_per_second: median(
-                &v.iter()
-                    .map(|p| p.closest_rays_per_second)
-                    .collect::<Vec<_>>(),
-            ),
-        };
-        res.native = Some((med(&a), med(&b)));
+        res.native = Some((median_probe(&a), median_probe(&b)));
     }
 
     let load_end = loadavg();
@@ -1042,14 +1078,41 @@ fn speed_probe_main(spec: &str) -> Result<()> {
     Ok(())
 }
 
+/// Medians of each field over several probes.
+fn median_probe(v: &[SpeedProbe]) -> SpeedProbe {
+    SpeedProbe {
+        samples_per_second: median(&v.iter().map(|p| p.samples_per_second).collect::<Vec<_>>()),
+        closest_rays_per_second: median(
+            &v.iter()
+                .map(|p| p.closest_rays_per_second)
+                .collect::<Vec<_>>(),
+        ),
+    }
+}
+
 fn run_speed_probe(
     exe: &Path,
     args: &[String],
     spec: &str,
     threads: Option<usize>,
 ) -> Result<SpeedProbe> {
+    run_speed_probe_env(exe, args, spec, threads, None)
+}
+
+/// A speed probe in a child, with `SNELL_SIMD` set to `simd` if given.
+fn run_speed_probe_env(
+    exe: &Path,
+    args: &[String],
+    spec: &str,
+    threads: Option<usize>,
+    simd: Option<&str>,
+) -> Result<SpeedProbe> {
     let mut cmd = std::process::Command::new(exe);
     cmd.args(args).env(memory::PROBE_ENV, spec);
+    match simd {
+        Some(v) => cmd.env("SNELL_SIMD", v),
+        None => cmd.env_remove("SNELL_SIMD"),
+    };
     if let Some(t) = threads {
         cmd.env("RAYON_NUM_THREADS", t.to_string());
     }
@@ -1767,6 +1830,22 @@ fn write_outputs(
                 ),
             });
         }
+    }
+
+    if let Some((base, disp, level)) = &res.simd {
+        let _ = writeln!(
+            md,
+            "## Render loop: portable baseline and run-time x86-64-v3\n"
+        );
+        let _ = writeln!(
+            md,
+            "The render loop is compiled twice and picked at run time (`render::accumulate_dispatch`); `SNELL_SIMD=baseline` forces the portable copy. Emissive room, medians of {} child processes each.\n\n| loop | emissive room M samples/s |\n|---|---:|\n| portable baseline | {:.3} |\n| dispatched ({:?}) | {:.3} |\n| dispatched / baseline | {:.2}× |\n",
+            cfg.runs,
+            base.samples_per_second / 1e6,
+            level,
+            disp.samples_per_second / 1e6,
+            disp.samples_per_second / base.samples_per_second
+        );
     }
 
     if let Some((base, native)) = &res.native {
