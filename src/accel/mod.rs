@@ -156,6 +156,19 @@ impl PrimRef {
     pub const SPHERE: u32 = u32::MAX;
 }
 
+/// Name of the obvhs build preset [`Accel::build`] uses.
+///
+/// `fast` rather than obvhs's `medium`: on the 1 M-triangle mesh `snell bench` measured
+/// 0.88 s against 1.07 s to build (`docs/performance.md`, presets table), with closest-hit
+/// speed within the run's noise (1.62 against 1.33–1.55 M rays/s); `fastest` builds faster
+/// still but drops reinsertion and leaves one primitive per leaf.
+pub const DEFAULT_PRESET: &str = "fast";
+
+/// The obvhs parameters of [`DEFAULT_PRESET`].
+pub fn default_build_params() -> BvhBuildParams {
+    BvhBuildParams::fast_build()
+}
+
 /// The scene's acceleration structure and ray queries.
 pub struct Accel<'s> {
     scene: &'s Scene,
@@ -180,9 +193,9 @@ pub struct Accel<'s> {
 }
 
 impl<'s> Accel<'s> {
-    /// Builds the BVH over all of `scene`'s primitives (medium obvhs preset).
+    /// Builds the BVH over all of `scene`'s primitives ([`DEFAULT_PRESET`]).
     pub fn build(scene: &'s Scene) -> Self {
-        Self::build_with(scene, BvhBuildParams::medium_build())
+        Self::build_with(scene, default_build_params())
     }
 
     /// Builds with explicit obvhs parameters (the benchmark compares presets).

@@ -875,12 +875,13 @@ fn bench_traversal(
         heavy.triangle_count(),
         cfg.traversal_rays
     );
-    let medium = obvhs::BvhBuildParams::medium_build();
-    let accel = Accel::build_with(heavy, medium);
+    // The preset Accel::build uses, so that these figures are the renderer's.
+    let preset = crate::accel::default_build_params();
+    let accel = Accel::build_with(heavy, preset);
     let rays = make_rays(&accel, heavy, cfg.traversal_rays);
     let closest = rays.closest();
     let tris = obvhs_triangles(heavy);
-    let raw = RawBvh::build(&tris, medium, false);
+    let raw = RawBvh::build(&tris, preset, false);
 
     let mut sc = Vec::new();
     let mut rc = Vec::new();
@@ -901,8 +902,8 @@ fn bench_traversal(
     let mut sb = Vec::new();
     let mut rb = Vec::new();
     for _ in 0..cfg.runs {
-        sb.push(Accel::build_with(heavy, medium).build_time.as_secs_f64());
-        rb.push(RawBvh::build(&tris, medium, false).build_seconds);
+        sb.push(Accel::build_with(heavy, preset).build_time.as_secs_f64());
+        rb.push(RawBvh::build(&tris, preset, false).build_seconds);
     }
     let tr = TraversalResult {
         triangles: heavy.triangle_count(),
@@ -1516,8 +1517,10 @@ fn write_outputs(
         write_text(&out.join("traversal.csv"), &csv)?;
         let _ = writeln!(
             md,
-            "## Traversal on the {}-triangle mesh ({} threads, medium preset)\n",
-            t.triangles, t.threads
+            "## Traversal on the {}-triangle mesh ({} threads, {} preset)\n",
+            t.triangles,
+            t.threads,
+            crate::accel::DEFAULT_PRESET
         );
         let _ = writeln!(
             md,
@@ -1552,7 +1555,8 @@ fn write_outputs(
         );
         let _ = writeln!(
             md,
-            "\nBuild (medium): snell Accel {:.3} s, raw obvhs {:.3} s; BVH + primitive data: snell {:.1} B/triangle, raw {:.1} B/triangle.\n",
+            "\nBuild ({}): snell Accel {:.3} s, raw obvhs {:.3} s; BVH + primitive data: snell {:.1} B/triangle, raw {:.1} B/triangle.\n",
+            crate::accel::DEFAULT_PRESET,
             t.snell_build,
             t.raw_build,
             t.snell_bytes as f64 / t.triangles as f64,
@@ -1576,7 +1580,11 @@ fn write_outputs(
         targets.push(Target {
             name: format!("BVH build for 1 M triangles ≤ 1 s on {} threads", t.threads),
             pass: Some(t.snell_build <= 1.0),
-            detail: format!("{:.3} s (medium preset, Accel::build)", t.snell_build),
+            detail: format!(
+                "{:.3} s ({} preset, Accel::build)",
+                t.snell_build,
+                crate::accel::DEFAULT_PRESET
+            ),
         });
     }
     if !res.presets.is_empty() {
@@ -1655,8 +1663,11 @@ fn write_outputs(
         );
         let _ = writeln!(
             md,
-            "## Scaling ({}×{}, path depth 8, {} spp, medium preset)\n",
-            cfg.scaling_size, cfg.scaling_size, cfg.scaling_spp
+            "## Scaling ({}×{}, path depth 8, {} spp, {} preset)\n",
+            cfg.scaling_size,
+            cfg.scaling_size,
+            cfg.scaling_spp,
+            crate::accel::DEFAULT_PRESET
         );
         let _ = writeln!(md, "Resident memory from `/proc/self/status` of a fresh child process that makes the scene (through `SceneBuilder`, as the loaders do) and builds the BVH: *steady* = VmRSS with scene + BVH minus the baseline; *peak* = highest VmHWM of load and build minus the baseline; *trimmed* = VmRSS after glibc `malloc_trim(0)` (the gap to steady is memory the allocator kept after the build freed it); *accounted* = bytes of the scene arrays + `Accel::memory_bytes`.\n");
         let _ = writeln!(md, "| triangles | build s | render s | steady B/tri | peak B/tri | trimmed B/tri | accounted B/tri |");
