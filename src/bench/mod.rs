@@ -511,28 +511,7 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
     if sections.iter().any(|s| s == "simd") {
         eprintln!("\nrender loop: portable baseline against run-time dispatch");
         let me = std::env::current_exe().map_err(|e| Error::Other(format!("current_exe: {e}")))?;
-        let args = opts
-            .probe_args
-            .clone()
-            .unwrap_or_else(|| vec!["bench".into()]);
-        let spec = format!(
-            "speed:{}:{}",
-            cfg.room_size.min(256),
-            if opts.quick { 16 } else { 64 }
-        );
-        let mut a = Vec::new();
-        let mut b = Vec::new();
-        for _ in 0..cfg.runs {
-            a.push(run_speed_probe_env(
-                &me,
-                &args,
-                &spec,
-                opts.threads,
-                Some("baseline"),
-            )?);
-            b.push(run_speed_probe_env(&me, &args, &spec, opts.threads, None)?);
-        }
-        let (a, b) = (median_probe(&a), median_probe(&b));
+        let (a, b) = probe_pair(&cfg, opts, (&me, Some("baseline")), (&me, None))?;
         eprintln!(
             "  emissive room: {:.3} → {:.3} M samples/s ({:.2}×, {:?})",
             a.samples_per_second / 1e6,
@@ -545,22 +524,7 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
 
     if let Some(native) = &opts.native_exe {
         let me = std::env::current_exe().map_err(|e| Error::Other(format!("current_exe: {e}")))?;
-        let args = opts
-            .probe_args
-            .clone()
-            .unwrap_or_else(|| vec!["bench".into()]);
-        let spec = format!(
-            "speed:{}:{}",
-            cfg.room_size.min(256),
-            if opts.quick { 16 } else { 64 }
-        );
-        let mut a = Vec::new();
-        let mut b = Vec::new();
-        for _ in 0..cfg.runs {
-            a.push(run_speed_probe(&me, &args, &spec, opts.threads)?);
-            b.push(run_speed_probe(native, &args, &spec, opts.threads)?);
-        }
-        res.native = Some((median_probe(&a), median_probe(&b)));
+        res.native = Some(probe_pair(&cfg, opts, (&me, None), (native, None))?);
     }
 
     let load_end = loadavg();
@@ -1079,6 +1043,44 @@ fn speed_probe_main(spec: &str) -> Result<()> {
     Ok(())
 }
 
+/// Speed probes of two builds or settings (executable, `SNELL_SIMD` value), interleaved
+/// `cfg.runs` times: the medians of each.
+fn probe_pair(
+    cfg: &Config,
+    opts: &BenchOptions,
+    first: (&Path, Option<&str>),
+    second: (&Path, Option<&str>),
+) -> Result<(SpeedProbe, SpeedProbe)> {
+    let args = opts
+        .probe_args
+        .clone()
+        .unwrap_or_else(|| vec!["bench".into()]);
+    let spec = format!(
+        "speed:{}:{}",
+        cfg.room_size.min(256),
+        if opts.quick { 16 } else { 64 }
+    );
+    let mut a = Vec::new();
+    let mut b = Vec::new();
+    for _ in 0..cfg.runs {
+        a.push(run_speed_probe(
+            first.0,
+            &args,
+            &spec,
+            opts.threads,
+            first.1,
+        )?);
+        b.push(run_speed_probe(
+            second.0,
+            &args,
+            &spec,
+            opts.threads,
+            second.1,
+        )?);
+    }
+    Ok((median_probe(&a), median_probe(&b)))
+}
+
 /// Medians of each field over several probes.
 fn median_probe(v: &[SpeedProbe]) -> SpeedProbe {
     SpeedProbe {
@@ -1091,17 +1093,8 @@ fn median_probe(v: &[SpeedProbe]) -> SpeedProbe {
     }
 }
 
-fn run_speed_probe(
-    exe: &Path,
-    args: &[String],
-    spec: &str,
-    threads: Option<usize>,
-) -> Result<SpeedProbe> {
-    run_speed_probe_env(exe, args, spec, threads, None)
-}
-
 /// A speed probe in a child, with `SNELL_SIMD` set to `simd` if given.
-fn run_speed_probe_env(
+fn run_speed_probe(
     exe: &Path,
     args: &[String],
     spec: &str,
