@@ -30,7 +30,7 @@ use snell::film::Film;
 use snell::render::{self, IntegratorKind, RenderOptions, Setup};
 use snell::scene::builder::{LocalMesh, SphereHint};
 use snell::scene::spheres::uv_sphere;
-use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Mesh, Scene, SceneBuilder};
+use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Scene, SceneBuilder};
 
 use plot::{Chart, Kind, Scale, Series, XAxis};
 
@@ -442,91 +442,6 @@ fn case1_scale(out: &Path, sum: &mut String) {
 // Case 2: watertightness
 // =============================================================================================
 
-fn icosphere(levels: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
-    let t = (1.0 + 5f64.sqrt()) / 2.0;
-    let mut p: Vec<DVec3> = [
-        [-1.0, t, 0.0],
-        [1.0, t, 0.0],
-        [-1.0, -t, 0.0],
-        [1.0, -t, 0.0],
-        [0.0, -1.0, t],
-        [0.0, 1.0, t],
-        [0.0, -1.0, -t],
-        [0.0, 1.0, -t],
-        [t, 0.0, -1.0],
-        [t, 0.0, 1.0],
-        [-t, 0.0, -1.0],
-        [-t, 0.0, 1.0],
-    ]
-    .iter()
-    .map(|v| DVec3::from(*v).normalize())
-    .collect();
-    let mut f: Vec<[u32; 3]> = vec![
-        [0, 11, 5],
-        [0, 5, 1],
-        [0, 1, 7],
-        [0, 7, 10],
-        [0, 10, 11],
-        [1, 5, 9],
-        [5, 11, 4],
-        [11, 10, 2],
-        [10, 7, 6],
-        [7, 1, 8],
-        [3, 9, 4],
-        [3, 4, 2],
-        [3, 2, 6],
-        [3, 6, 8],
-        [3, 8, 9],
-        [4, 9, 5],
-        [2, 4, 11],
-        [6, 2, 10],
-        [8, 6, 7],
-        [9, 8, 1],
-    ];
-    for _ in 0..levels {
-        let mut mid: HashMap<(u32, u32), u32> = HashMap::new();
-        let mut next = Vec::with_capacity(f.len() * 4);
-        for tri in &f {
-            let mut m = [0u32; 3];
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                m[k] = *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
-                    p.push(((p[a as usize] + p[b as usize]) * 0.5).normalize());
-                    (p.len() - 1) as u32
-                });
-            }
-            next.push([tri[0], m[0], m[2]]);
-            next.push([tri[1], m[1], m[0]]);
-            next.push([tri[2], m[2], m[1]]);
-            next.push(m);
-        }
-        f = next;
-    }
-    (p, f)
-}
-
-fn weld(p: &[DVec3], f: &[[u32; 3]], tol: f64) -> (Vec<DVec3>, Vec<[u32; 3]>) {
-    let mut map: HashMap<[i64; 3], u32> = HashMap::new();
-    let mut out = Vec::new();
-    let ids: Vec<u32> = p
-        .iter()
-        .map(|q| {
-            let k = (*q / tol).round();
-            *map.entry([k.x as i64, k.y as i64, k.z as i64])
-                .or_insert_with(|| {
-                    out.push(*q);
-                    (out.len() - 1) as u32
-                })
-        })
-        .collect();
-    let tris = f
-        .iter()
-        .map(|t| t.map(|i| ids[i as usize]))
-        .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
-        .collect();
-    (out, tris)
-}
-
 fn close_holes(p: &mut Vec<Vec3>, f: &mut Vec<[u32; 3]>) {
     let mut id: HashMap<[u32; 3], u32> = HashMap::new();
     let canon: Vec<u32> = (0..p.len())
@@ -571,58 +486,6 @@ fn close_holes(p: &mut Vec<Vec3>, f: &mut Vec<[u32; 3]>) {
             }
         }
     }
-}
-
-fn is_closed(p: &[Vec3], f: &[[u32; 3]]) -> bool {
-    let mut id: HashMap<[u32; 3], u32> = HashMap::new();
-    let ids: Vec<u32> = p
-        .iter()
-        .map(|q| {
-            let n = id.len() as u32;
-            *id.entry(q.to_array().map(f32::to_bits)).or_insert(n)
-        })
-        .collect();
-    let mut edges: HashMap<(u32, u32), u32> = HashMap::new();
-    for t in f {
-        let v = t.map(|i| ids[i as usize]);
-        for k in 0..3 {
-            let (a, b) = (v[k], v[(k + 1) % 3]);
-            *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
-        }
-    }
-    !edges.is_empty() && edges.values().all(|&n| n == 2)
-}
-
-fn raw_scene(p: Vec<Vec3>, f: Vec<[u32; 3]>) -> Scene {
-    Scene {
-        meshes: vec![Mesh {
-            name: "closed".into(),
-            positions: p,
-            indices: f,
-            material: 0,
-            ..Default::default()
-        }],
-        materials: vec![Material::default_grey()],
-        ..Default::default()
-    }
-}
-
-fn targets(p: &[Vec3], f: &[[u32; 3]], per_edge: u32) -> Vec<Vec3> {
-    let mut out: Vec<Vec3> = p.to_vec();
-    let mut seen = std::collections::HashSet::new();
-    for t in f {
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            if !seen.insert((a.min(b), a.max(b))) {
-                continue;
-            }
-            let (pa, pb) = (p[a as usize], p[b as usize]);
-            for j in 1..=per_edge {
-                out.push(pa + (pb - pa) * (j as f32 / (per_edge + 1) as f32));
-            }
-        }
-    }
-    out
 }
 
 /// Interior points of a closed mesh by exact crossing parity along three directions.
