@@ -14,6 +14,7 @@ pub mod export;
 pub mod film;
 pub mod fingerprint;
 pub mod integrator;
+pub mod memory;
 pub mod merge;
 pub mod output;
 pub mod render;

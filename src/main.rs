@@ -562,6 +562,7 @@ fn exit_code(e: &anyhow::Error) -> ExitCode {
 }
 
 fn main() -> ExitCode {
+    snell::memory::return_large_frees_to_the_system();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => match e.kind() {

@@ -15,7 +15,7 @@
 
 use glam::{BVec4A, Vec3, Vec4};
 
-use super::{sphere, triangle, PrimRef};
+use super::{is_sphere, sphere, triangle};
 use triangle::RayShear;
 
 /// Scenes with at most this many primitives are queried exhaustively instead of through
@@ -49,12 +49,12 @@ pub(super) struct FlatHit {
 }
 
 impl Flat {
-    /// Packs the primitives of `data`/`prims` (indexed by slot).
-    pub fn new(data: &[[Vec3; 3]], prims: &[PrimRef]) -> Self {
+    /// Packs the primitives of `data` (indexed by slot).
+    pub fn new(data: &[[Vec3; 3]]) -> Self {
         let mut tris = Vec::new();
         let mut spheres = Vec::new();
-        for (slot, (v, p)) in data.iter().zip(prims).enumerate() {
-            if p.mesh == PrimRef::SPHERE {
+        for (slot, v) in data.iter().enumerate() {
+            if is_sphere(v) {
                 spheres.push((slot as u32, v[0], v[1].x));
             } else {
                 tris.push(slot as u32);

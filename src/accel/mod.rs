@@ -16,6 +16,7 @@
 //! harmless (`t_scale`), and primitive boxes are padded against the rounding of the slab test.
 //! Rays spawned at a triangle skip it (`Ray::skip`), which that epsilon used to do by accident.
 
+pub mod build;
 mod flat;
 pub mod sphere;
 pub mod triangle;
@@ -25,6 +26,7 @@ use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3, Vec3A};
 use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::RayHit, BvhBuildParams};
+use rayon::prelude::*;
 
 use crate::scene::Scene;
 use triangle::RayShear;
@@ -173,9 +175,17 @@ pub fn default_build_params() -> BvhBuildParams {
 pub struct Accel<'s> {
     scene: &'s Scene,
     bvh: CwBvh,
-    /// Per BVH slot: triangle vertices, or `[centre, (radius, 0, 0), 0]` for a sphere.
+    /// Per BVH slot: triangle vertices, or a sphere as `[centre, (radius, NaN, NaN), NaN]`
+    /// (see [`is_sphere`]), so that the traversal callback reads one array.
     data: Vec<[Vec3; 3]>,
-    prims: Vec<PrimRef>,
+    /// Per BVH slot: the primitive's id, triangles numbered through the meshes in order and
+    /// spheres after them (obvhs's `primitive_indices`, taken over: 4 bytes per slot where a
+    /// `PrimRef` would be 8).
+    ids: Vec<u32>,
+    /// The id of each mesh's first triangle.
+    mesh_first: Vec<u32>,
+    /// Triangles in the scene (the first sphere's id).
+    triangles: u32,
     /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
     flat: Option<flat::Flat>,
     /// Which triangle test the callback runs.
@@ -200,24 +210,31 @@ impl<'s> Accel<'s> {
 
     /// Builds with explicit obvhs parameters (the benchmark compares presets).
     pub fn build_with(scene: &'s Scene, params: BvhBuildParams) -> Self {
+        let split = scene.triangle_count() + scene.spheres.len() >= build::SPLIT_MIN_PRIMITIVES;
+        Self::build_split(scene, params, split)
+    }
+
+    /// [`Accel::build_with`], choosing whether the BVH conversion runs split (`accel::build`).
+    fn build_split(scene: &'s Scene, params: BvhBuildParams, split: bool) -> Self {
         let start = Instant::now();
-        let mut prims = Vec::with_capacity(scene.triangle_count() + scene.spheres.len());
-        let mut data = Vec::with_capacity(prims.capacity());
-        for (mi, m) in scene.meshes.iter().enumerate() {
-            for (ti, t) in m.indices.iter().enumerate() {
-                prims.push(PrimRef {
-                    mesh: mi as u32,
-                    index: ti as u32,
-                });
-                data.push(t.map(|i| m.positions[i as usize]));
-            }
+        let triangles = scene.triangle_count();
+        let mut data = Vec::with_capacity(triangles + scene.spheres.len());
+        let mut mesh_first = Vec::with_capacity(scene.meshes.len());
+        for m in &scene.meshes {
+            mesh_first.push(data.len() as u32);
+            data.par_extend(m.indices.par_iter().map(|t| {
+                let v = t.map(|i| m.positions[i as usize]);
+                // Loaders refuse non-finite vertices; a hand-made scene's become a point that
+                // no ray hits (and that the sphere marker cannot be mistaken for).
+                if v.iter().all(|p| p.is_finite()) {
+                    v
+                } else {
+                    [Vec3::ZERO; 3]
+                }
+            }));
         }
-        for (si, s) in scene.spheres.iter().enumerate() {
-            prims.push(PrimRef {
-                mesh: PrimRef::SPHERE,
-                index: si as u32,
-            });
-            data.push([s.center, Vec3::new(s.radius, 0.0, 0.0), Vec3::ZERO]);
+        for s in &scene.spheres {
+            data.push([s.center, Vec3::new(s.radius, f32::NAN, f32::NAN), Vec3::NAN]);
         }
         // The slab test rounds: a ray through a vertex or an edge can graze the box of the
         // triangle it hits and miss it (measured: 1 escape in 146 k rays from inside an
@@ -228,10 +245,9 @@ impl<'s> Accel<'s> {
         // (obvhs evaluates (q·extent + p − o)/d with p the node's grid origin).
         let diag = scene.bounds().map_or(0.0, |(lo, hi)| (hi - lo).length());
         let aabbs: Vec<Aabb> = data
-            .iter()
-            .zip(&prims)
-            .map(|(d, p)| {
-                let (lo, hi) = if p.mesh == PrimRef::SPHERE {
+            .par_iter()
+            .map(|d| {
+                let (lo, hi) = if is_sphere(d) {
                     let r = Vec3::splat(d[1].x);
                     (d[0] - r, d[0] + r)
                 } else {
@@ -242,32 +258,30 @@ impl<'s> Accel<'s> {
                 Aabb::new((lo - pad).into(), (hi + pad).into())
             })
             .collect();
-        let mut core = Duration::default();
-        let bvh = obvhs::cwbvh::builder::build_cwbvh(&aabbs, params, &mut core);
-        // Reorder once so that slot i holds the data of the primitive the BVH stores there.
+        let mut bvh = build::build_cwbvh_with(&aabbs, params, split);
+        drop(aabbs);
+        // Reorder once so that slot i holds the data of the primitive the BVH stores there;
+        // the index list itself becomes the slot → id table.
         let data: Vec<[Vec3; 3]> = bvh
             .primitive_indices
-            .iter()
+            .par_iter()
             .map(|&i| data[i as usize])
             .collect();
-        let prims: Vec<PrimRef> = bvh
-            .primitive_indices
-            .iter()
-            .map(|&i| prims[i as usize])
-            .collect();
+        let ids = std::mem::take(&mut bvh.primitive_indices);
         let t_scale = 2f32.powi(
             (2f32.powi(40) / diag.max(f32::MIN_POSITIVE))
                 .log2()
                 .round()
                 .clamp(-100.0, 100.0) as i32,
         );
-        let flat =
-            (prims.len() <= flat::FLAT_MAX_PRIMITIVES).then(|| flat::Flat::new(&data, &prims));
+        let flat = (data.len() <= flat::FLAT_MAX_PRIMITIVES).then(|| flat::Flat::new(&data));
         Accel {
             scene,
             bvh,
             data,
-            prims,
+            ids,
+            mesh_first,
+            triangles: triangles as u32,
             flat,
             triangle_test: TriangleTest::Watertight,
             t_scale,
@@ -285,7 +299,25 @@ impl<'s> Accel<'s> {
         self.bvh.nodes.len() * std::mem::size_of::<obvhs::cwbvh::node::CwBvhNode>()
             + self.bvh.primitive_indices.len() * 4
             + self.data.len() * std::mem::size_of::<[Vec3; 3]>()
-            + self.prims.len() * std::mem::size_of::<PrimRef>()
+            + self.ids.len() * 4
+            + self.mesh_first.len() * 4
+    }
+
+    /// The primitive with id `id` (see `ids`).
+    #[inline]
+    fn prim_ref(&self, id: u32) -> PrimRef {
+        if id >= self.triangles {
+            return PrimRef {
+                mesh: PrimRef::SPHERE,
+                index: id - self.triangles,
+            };
+        }
+        // The last mesh starting at or before id (empty meshes share their successor's start).
+        let mesh = self.mesh_first.partition_point(|&f| f <= id) - 1;
+        PrimRef {
+            mesh: mesh as u32,
+            index: id - self.mesh_first[mesh],
+        }
     }
 
     /// The hit of `ray` with the primitive in `slot` in (0, `tmax`): its distance and, for a
@@ -303,7 +335,7 @@ impl<'s> Accel<'s> {
         }
         let (o, d) = (ray.o, ray.d);
         let v = &self.data[slot];
-        if self.prims[slot].mesh == PrimRef::SPHERE {
+        if is_sphere(v) {
             sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax).map(|t| (t, None))
         } else {
             match self.triangle_test {
@@ -374,7 +406,7 @@ impl<'s> Accel<'s> {
     /// from its distance and, for a triangle, the barycentrics of the test.
     #[inline(always)]
     fn hit_record(&self, ray: &Ray, slot: usize, t: f32, b: Option<[f32; 3]>) -> Hit {
-        let pr = self.prims[slot];
+        let pr = self.prim_ref(self.ids[slot]);
         let v = &self.data[slot];
         if pr.mesh == PrimRef::SPHERE {
             let s = &self.scene.spheres[pr.index as usize];
@@ -440,6 +472,13 @@ impl<'s> Accel<'s> {
             slot: slot as u32,
         }
     }
+}
+
+/// Whether slot data holds a sphere (marked by NaN where a triangle has its third vertex;
+/// `build_with` never stores a non-finite triangle).
+#[inline(always)]
+fn is_sphere(v: &[Vec3; 3]) -> bool {
+    v[2].x.is_nan()
 }
 
 /// How secondary-ray origins leave the surface.
@@ -584,14 +623,22 @@ mod tests {
     #[test]
     fn bvh_matches_brute_force() {
         for n in [20, 400] {
-            bvh_matches_brute_force_with(n);
+            bvh_matches_brute_force_with(n, false);
+        }
+        // The split conversion (used from 65 536 primitives on), forced on smaller scenes:
+        // the root joins eight subtrees, or fewer where the frontier reaches leaves.
+        for n in [3, 5, 400, 3000] {
+            bvh_matches_brute_force_with(n, true);
         }
     }
 
-    fn bvh_matches_brute_force_with(n: usize) {
+    fn bvh_matches_brute_force_with(n: usize, split: bool) {
         let scene = scene_with(n);
-        let accel = Accel::build(&scene);
+        let mut accel = Accel::build_split(&scene, default_build_params(), split);
         assert_eq!(accel.flat.is_some(), n < flat::FLAT_MAX_PRIMITIVES);
+        if split {
+            accel.flat = None;
+        }
         let mut s = crate::sampling::Sampler::new(0, 0, 42);
         for _ in 0..5000 {
             let o = Vec3::new(s.next_f32() * 2.0 - 0.2, s.next_f32() * 2.0 - 0.2, 1.5);

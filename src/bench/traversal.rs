@@ -109,8 +109,8 @@ pub fn obvhs_triangles(scene: &Scene) -> Vec<Triangle> {
 }
 
 impl RawBvh {
-    /// Builds from the triangles' boxes exactly as [`Accel`] does (`build_cwbvh`), so the tree
-    /// is the same; with `from_tris`, through obvhs' own `build_cwbvh_from_tris` instead
+    /// Builds from the triangles' boxes with the builder [`Accel`] uses
+    /// (`accel::build::build_cwbvh`), so the tree has the same shape; with `from_tris`, through obvhs' own `build_cwbvh_from_tris` instead
     /// (which honours the preset's `pre_split`).
     pub fn build(tris: &[Triangle], params: BvhBuildParams, from_tris: bool) -> RawBvh {
         let start = Instant::now();
@@ -118,7 +118,7 @@ impl RawBvh {
         let bvh = if from_tris {
             obvhs::cwbvh::builder::build_cwbvh_from_tris(tris, params, &mut core)
         } else {
-            obvhs::cwbvh::builder::build_cwbvh(tris, params, &mut core)
+            crate::accel::build::build_cwbvh(tris, params)
         };
         let tris = bvh
             .primitive_indices
