@@ -3,10 +3,11 @@
 //! glibc's malloc raises its mmap threshold each time a large mmapped block is freed (up to
 //! 32 MiB), so after the first few it serves large blocks from the heap, where freed memory
 //! stays resident. Loading and building a big scene frees hundreds of megabytes of such
-//! temporaries (the BVH build's peak is about 3× what the scene and BVH keep), and on the
-//! 1 M-triangle mesh the resident set after the build was 117 bytes per triangle for 72
-//! bytes of live arrays. With the threshold fixed, every block of 256 KiB or more is mapped
-//! on its own and unmapped when freed.
+//! temporaries (the BVH build's peak is about 4× what the scene and BVH keep). On the
+//! 1 M-triangle mesh (`snell bench`'s memory probe) the resident set after the build was
+//! 168–180 bytes per triangle for 72 bytes of live arrays, 91–94 after `malloc_trim`; with
+//! the threshold fixed it is 74, and `malloc_trim` finds nothing left to return. Every
+//! block of 256 KiB or more is now mapped on its own and unmapped when freed.
 
 /// Fixes glibc's mmap threshold at 256 KiB (a no-op with other C libraries). Call it once,
 /// before the first large allocation; the `snell` binary does so at start-up.
@@ -22,5 +23,70 @@ pub fn return_large_frees_to_the_system() {
         unsafe {
             mallopt(M_MMAP_THRESHOLD, 256 * 1024);
         }
+    }
+}
+
+/// The `snell` binary's global allocator: the system allocator, with blocks of 4 MiB or more
+/// marked for transparent huge pages (`madvise(MADV_HUGEPAGE)`, Linux).
+///
+/// The BVH build touches about 300 bytes of temporaries per triangle, and every 4 KiB page
+/// of them costs a page fault; rays on a large mesh walk nodes and triangles spread over
+/// tens of megabytes, and every 4 KiB page costs a TLB entry. Where the kernel's policy is
+/// `madvise` (the Debian default), only marked memory gets 2 MiB pages.
+pub struct LargePages;
+
+#[cfg(target_os = "linux")]
+fn advise_huge(p: *mut u8, size: usize) {
+    const HUGE: usize = 2 << 20;
+    const MADV_HUGEPAGE: i32 = 14;
+    extern "C" {
+        fn madvise(addr: *mut std::ffi::c_void, len: usize, advice: i32) -> i32;
+    }
+    let start = (p as usize).next_multiple_of(HUGE);
+    let end = (p as usize + size) & !(HUGE - 1);
+    if end > start {
+        // SAFETY: the range lies inside the block just allocated; MADV_HUGEPAGE changes only
+        // how the kernel backs it, never its contents (failure is harmless and ignored).
+        unsafe {
+            madvise(start as *mut std::ffi::c_void, end - start, MADV_HUGEPAGE);
+        }
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn advise_huge(_: *mut u8, _: usize) {}
+
+/// Blocks from this size on are marked.
+const LARGE: usize = 4 << 20;
+
+// SAFETY: every method forwards to `System` with the same arguments; the advice only touches
+// memory of the block being returned.
+unsafe impl std::alloc::GlobalAlloc for LargePages {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let p = unsafe { std::alloc::System.alloc(layout) };
+        if !p.is_null() && layout.size() >= LARGE {
+            advise_huge(p, layout.size());
+        }
+        p
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let p = unsafe { std::alloc::System.alloc_zeroed(layout) };
+        if !p.is_null() && layout.size() >= LARGE {
+            advise_huge(p, layout.size());
+        }
+        p
+    }
+
+    unsafe fn realloc(&self, p: *mut u8, layout: std::alloc::Layout, size: usize) -> *mut u8 {
+        let q = unsafe { std::alloc::System.realloc(p, layout, size) };
+        if !q.is_null() && size >= LARGE {
+            advise_huge(q, size);
+        }
+        q
+    }
+
+    unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {
+        unsafe { std::alloc::System.dealloc(p, layout) }
     }
 }

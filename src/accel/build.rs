@@ -3,10 +3,12 @@
 //!
 //! obvhs's own `build_cwbvh` runs the conversion on one thread, and on 1 M triangles that was
 //! 0.56–0.64 s of a 0.97–1.06 s build (PLOC 0.33 s, reinsertion 0.07 s; measured with phase
-//! timers, `fast` preset, 2 threads). Converting the subtrees under the top of the BVH2 on
-//! rayon's pool and joining them under one root node we encode here splits that work across
-//! the cores. The tree differs from a one-piece conversion only at the root: its children are
-//! the top subtrees rather than what the conversion's cost model would have merged there.
+//! timers, `fast` preset, 2 threads). Here the BVH2 is cut into up to eight subtrees of
+//! similar primitive counts, obvhs converts each on rayon's pool, and a root node encoded
+//! here joins them. The tree differs from a one-piece conversion only at the root, whose
+//! children the cut chooses instead of the conversion's cost model; the surface-area cost of
+//! the two trees is within 3 % on `snell bench`'s mesh (1.95 against 1.90 for inner nodes,
+//! leaves equal), and a test keeps it within 5 %.
 
 use glam::{Vec3, Vec3A};
 use obvhs::{
@@ -50,16 +52,36 @@ pub fn build_cwbvh_with<T: Boundable>(prims: &[T], params: BvhBuildParams, split
         None,
     );
     let max_leaf = params.max_prims_per_leaf.clamp(1, 3);
-    let top = if split { frontier(&bvh2) } else { vec![0] };
+    let top = if split {
+        frontier(&bvh2, max_leaf)
+    } else {
+        Vec::new()
+    };
     if top.len() < 2 {
         return convert(&bvh2, max_leaf);
     }
-    let parts: Vec<CwBvh> = top
+    // Frontier nodes of at most `max_leaf` primitives become leaves of the root (as the
+    // conversion's cost model makes them); the others are converted on the pool.
+    let children: Vec<Child> = top
         .par_iter()
-        .map(|&root| convert(&subtree(&bvh2, root), max_leaf))
+        .map(|&(node, count)| {
+            let aabb = *bvh2.nodes[node].aabb();
+            if count <= max_leaf {
+                Child::Leaf(aabb, leaf_primitives(&bvh2, node))
+            } else {
+                Child::Inner(aabb, convert(&subtree(&bvh2, node), max_leaf))
+            }
+        })
         .collect();
-    let boxes: Vec<Aabb> = top.iter().map(|&i| *bvh2.nodes[i].aabb()).collect();
-    join(*bvh2.nodes[0].aabb(), &boxes, parts)
+    join(*bvh2.nodes[0].aabb(), children)
+}
+
+/// A child of the joined root.
+enum Child {
+    /// A leaf: its box and its primitives (at most 3).
+    Leaf(Aabb, Vec<u32>),
+    /// A subtree converted on its own.
+    Inner(Aabb, CwBvh),
 }
 
 /// obvhs's conversion of a whole BVH2 (`max_leaf` primitives per leaf at most).
@@ -76,27 +98,86 @@ fn convert(bvh2: &Bvh2, max_leaf: u32) -> CwBvh {
     }
 }
 
-/// Up to [`SPLIT_WAYS`] BVH2 nodes that together cover every primitive: the root, then
-/// repeatedly the inner node of the largest surface area replaced by its two children.
-fn frontier(bvh2: &Bvh2) -> Vec<usize> {
-    let mut top = vec![0usize];
+/// Up to [`SPLIT_WAYS`] BVH2 nodes that together hold every primitive, with their primitive
+/// counts: the root, then repeatedly the node of the most primitives (while it has more than
+/// `max_leaf`) replaced by its two children. Splitting by count rather than by box keeps the
+/// parts' work even and isolates small nodes of large boxes (a ground quad beside a million-
+/// triangle mesh) as leaves, which is where the one-piece conversion puts them too; splitting
+/// by box made each of that quad's two triangles an inner node of the root and cost 10 % of
+/// closest-hit speed on `snell bench`'s mesh.
+fn frontier(bvh2: &Bvh2, max_leaf: u32) -> Vec<(usize, u32)> {
+    let counts = top_counts(bvh2, 0, 0);
+    let count = |i: usize| counts.iter().find(|c| c.0 == i).map_or(0, |c| c.1);
+    let mut top = vec![(0usize, count(0))];
     while top.len() < SPLIT_WAYS {
-        let Some((k, _)) = top
+        let (k, &(node, n)) = top
             .iter()
             .enumerate()
-            .filter(|(_, &i)| !bvh2.nodes[i].is_leaf())
-            .max_by(|a, b| {
-                let area = |i: usize| bvh2.nodes[i].aabb().half_area();
-                area(*a.1).total_cmp(&area(*b.1))
-            })
-        else {
+            .max_by_key(|(_, c)| c.1)
+            .expect("the frontier is never empty");
+        if n <= max_leaf || bvh2.nodes[node].is_leaf() {
             break;
-        };
-        let first = bvh2.nodes[top[k]].first_index as usize;
-        top[k] = first;
-        top.insert(k + 1, first + 1);
+        }
+        let first = bvh2.nodes[node].first_index as usize;
+        top[k] = (first, count(first));
+        top.insert(k + 1, (first + 1, count(first + 1)));
     }
     top
+}
+
+/// How deep [`top_counts`] records counts: the frontier's seven splits never go deeper.
+const COUNT_DEPTH: usize = SPLIT_WAYS;
+
+/// The primitive counts of the nodes at most [`COUNT_DEPTH`] levels below `node`, which
+/// itself is `depth` levels below the root (the first levels count on the pool).
+fn top_counts(bvh2: &Bvh2, node: usize, depth: usize) -> Vec<(usize, u32)> {
+    fn count(bvh2: &Bvh2, node: usize) -> u32 {
+        let n = &bvh2.nodes[node];
+        if n.is_leaf() {
+            n.prim_count
+        } else {
+            let c = n.first_index as usize;
+            count(bvh2, c) + count(bvh2, c + 1)
+        }
+    }
+    let n = &bvh2.nodes[node];
+    if n.is_leaf() || depth == COUNT_DEPTH {
+        return vec![(node, count(bvh2, node))];
+    }
+    let c = n.first_index as usize;
+    let (mut a, b) = if depth < 3 {
+        rayon::join(
+            || top_counts(bvh2, c, depth + 1),
+            || top_counts(bvh2, c + 1, depth + 1),
+        )
+    } else {
+        (
+            top_counts(bvh2, c, depth + 1),
+            top_counts(bvh2, c + 1, depth + 1),
+        )
+    };
+    // The children's own counts come first in their lists.
+    let total = a[0].1 + b[0].1;
+    a.extend(b);
+    a.insert(0, (node, total));
+    a
+}
+
+/// The primitives (original indices) in the subtree under `node`.
+fn leaf_primitives(bvh2: &Bvh2, node: usize) -> Vec<u32> {
+    let mut out = Vec::new();
+    let mut todo = vec![node];
+    while let Some(i) = todo.pop() {
+        let n = &bvh2.nodes[i];
+        if n.is_leaf() {
+            let a = n.first_index as usize;
+            out.extend_from_slice(&bvh2.primitive_indices[a..a + n.prim_count as usize]);
+        } else {
+            todo.push(n.first_index as usize + 1);
+            todo.push(n.first_index as usize);
+        }
+    }
+    out
 }
 
 /// The subtree under `root` as a BVH2 of its own, with its own primitive index list holding
@@ -133,15 +214,20 @@ fn subtree(bvh2: &Bvh2, root: usize) -> Bvh2 {
     }
 }
 
-/// One CWBVH whose root has the roots of `parts` (with boxes `boxes`) as its internal
-/// children; `total` bounds them all.
-fn join(total: Aabb, boxes: &[Aabb], parts: Vec<CwBvh>) -> CwBvh {
-    let k = parts.len();
-    debug_assert!(k <= SPLIT_WAYS && k == boxes.len());
-    let slots = octant_slots(&total, boxes);
-    // Internal children are stored contiguously in slot order.
-    let mut by_slot: Vec<usize> = (0..k).collect();
-    by_slot.sort_by_key(|&j| slots[j]);
+/// One CWBVH whose root has `children` (leaves, and the roots of converted subtrees);
+/// `total` bounds them all.
+fn join(total: Aabb, children: Vec<Child>) -> CwBvh {
+    let k = children.len();
+    debug_assert!(k <= SPLIT_WAYS);
+    let boxes: Vec<Aabb> = children
+        .iter()
+        .map(|c| match c {
+            Child::Leaf(b, _) | Child::Inner(b, _) => *b,
+        })
+        .collect();
+    let slots = octant_slots(&total, &boxes);
+    let mut order: Vec<usize> = (0..k).collect();
+    order.sort_by_key(|&j| slots[j]);
 
     let mut root = CwBvhNode {
         p: total.min.into(),
@@ -151,8 +237,38 @@ fn join(total: Aabb, boxes: &[Aabb], parts: Vec<CwBvh>) -> CwBvh {
     };
     let (e, scale) = quantization(&total);
     root.e = e;
-    for (j, b) in boxes.iter().enumerate() {
+    let inner = children
+        .iter()
+        .filter(|c| matches!(c, Child::Inner(..)))
+        .count();
+    let total_nodes = 1 + children
+        .iter()
+        .map(|c| match c {
+            Child::Inner(_, t) => t.nodes.len(),
+            Child::Leaf(..) => 0,
+        })
+        .sum::<usize>();
+    let mut nodes = Vec::with_capacity(total_nodes);
+    nodes.push(root);
+    nodes.resize(1 + inner, CwBvhNode::default());
+    // The root's leaf primitives come first (offsets from primitive_base_idx 0), then each
+    // subtree's; internal children are stored contiguously in slot order, each subtree's
+    // nodes 1.. after all of them.
+    let mut prims = Vec::new();
+    for &j in &order {
+        if let Child::Leaf(_, p) = &children[j] {
+            let s = slots[j];
+            debug_assert!((1..=3).contains(&p.len()) && prims.len() + p.len() <= 24);
+            // Leaf: the count in unary in the high three bits, the offset in the low five.
+            root.child_meta[s] = prims.len() as u8 | (((1u8 << p.len()) - 1) << 5);
+            prims.extend_from_slice(p);
+        }
+    }
+    let mut rank = 0;
+    let mut base = 1 + inner;
+    for &j in &order {
         let s = slots[j];
+        let b = &boxes[j];
         let lo = ((Vec3::from(b.min) - root.p) / scale).floor();
         let hi = ((Vec3::from(b.max) - root.p) / scale).ceil();
         let q = |x: f32| x.clamp(0.0, 255.0) as u8;
@@ -162,24 +278,12 @@ fn join(total: Aabb, boxes: &[Aabb], parts: Vec<CwBvh>) -> CwBvh {
         root.child_max_x[s] = q(hi.x);
         root.child_max_y[s] = q(hi.y);
         root.child_max_z[s] = q(hi.z);
+        let Child::Inner(_, part) = &children[j] else {
+            continue;
+        };
         root.imask |= 1 << s;
         // Internal child: 001 in the high bits, 24 + slot in the low five.
         root.child_meta[s] = (24 + s as u8) | 0b0010_0000;
-    }
-
-    let total_nodes = 1 + parts.iter().map(|p| p.nodes.len()).sum::<usize>();
-    let total_prims = parts
-        .iter()
-        .map(|p| p.primitive_indices.len())
-        .sum::<usize>();
-    let mut nodes = Vec::with_capacity(total_nodes);
-    nodes.push(root);
-    nodes.resize(1 + k, CwBvhNode::default());
-    let mut prims = Vec::with_capacity(total_prims);
-    // Each part's node 0 goes to 1 + its rank in slot order; its nodes 1.. follow the roots.
-    let mut base = 1 + k;
-    for (rank, &j) in by_slot.iter().enumerate() {
-        let part = &parts[j];
         let prim_base = prims.len() as u32;
         let remap = |mut n: CwBvhNode| {
             // Children of any node come after it, so child_base_idx ≥ 1 in the part.
@@ -191,7 +295,9 @@ fn join(total: Aabb, boxes: &[Aabb], parts: Vec<CwBvh>) -> CwBvh {
         nodes.extend(part.nodes[1..].iter().map(|&n| remap(n)));
         prims.extend_from_slice(&part.primitive_indices);
         base += part.nodes.len() - 1;
+        rank += 1;
     }
+    nodes[0] = root;
     CwBvh {
         nodes,
         primitive_indices: prims,
@@ -290,7 +396,7 @@ mod tests {
             w.sort_unstable();
             assert_eq!(a, w, "n = {n}");
             assert_eq!(a, (0..n as u32).collect::<Vec<_>>());
-            if n >= 9 {
+            if n >= 1000 {
                 assert_eq!(split.nodes[0].imask.count_ones(), SPLIT_WAYS as u32);
             }
         }
@@ -327,6 +433,48 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Surface-area cost of a tree relative to its root box: Σ child-box area over inner
+    /// children plus Σ area × primitive count over leaves (the expected node and primitive
+    /// tests of a random ray that enters the root).
+    fn sah(t: &CwBvh) -> f64 {
+        let root = t.total_aabb.half_area() as f64;
+        let mut cost = 0.0;
+        for n in &t.nodes {
+            for c in 0..8 {
+                if n.is_child_empty(c) {
+                    continue;
+                }
+                let a = n.child_aabb(c).half_area() as f64 / root;
+                cost += if n.is_leaf(c) {
+                    0.3 * a * leaf_range(n, c).1 as f64
+                } else {
+                    a
+                };
+            }
+        }
+        cost
+    }
+
+    /// The split tree costs about what the one-piece conversion's does, also with a few
+    /// primitives of large boxes beside many small ones (the bench mesh's ground quad), which
+    /// a split by box area used to turn into inner nodes of the root (10 % slower rays).
+    #[test]
+    fn split_tree_costs_what_the_whole_conversion_costs() {
+        let mut b = boxes(20_000);
+        b.push(Aabb::new(
+            Vec3A::new(-50.0, -1.0, -50.0),
+            Vec3A::new(50.0, -0.9, 50.0),
+        ));
+        b.push(Aabb::new(
+            Vec3A::new(-50.0, -1.0, -50.0),
+            Vec3A::new(50.0, -0.95, 50.0),
+        ));
+        let params = crate::accel::default_build_params();
+        let split = sah(&build_cwbvh_with(&b, params, true));
+        let whole = sah(&build_cwbvh_with(&b, params, false));
+        assert!(split <= whole * 1.05, "split {split:.3}, whole {whole:.3}");
     }
 
     fn leaf_range(n: &CwBvhNode, c: usize) -> (usize, usize) {
