@@ -196,7 +196,7 @@ struct BenchArgs {
     /// Worker threads for snell.
     #[arg(long)]
     threads: Option<usize>,
-    /// Only these sections: render, traversal, scaling (comma-separated).
+    /// Only these sections: render, traversal, scaling, simd (comma-separated).
     #[arg(long)]
     only: Option<String>,
     /// Another snell build (e.g. target-cpu=native) whose speed to compare.
