@@ -708,6 +708,60 @@ mod tests {
         }
     }
 
+    /// Every slot's id leads back to the primitive whose data the slot holds, across meshes
+    /// of which one is empty, and to the spheres after the triangles.
+    #[test]
+    fn slot_ids_map_back_to_their_primitives() {
+        let tri_mesh = |n: u32, z: f32| {
+            let mut m = Mesh::default();
+            for k in 0..n {
+                let x = k as f32;
+                m.positions.extend([
+                    Vec3::new(x, 0.0, z),
+                    Vec3::new(x + 0.5, 0.0, z),
+                    Vec3::new(x, 0.5, z),
+                ]);
+                m.indices.push([3 * k, 3 * k + 1, 3 * k + 2]);
+            }
+            m
+        };
+        let mut scene = scene_with(0);
+        scene.meshes = vec![tri_mesh(2, 0.0), Mesh::default(), tri_mesh(3, 1.0)];
+        scene.spheres.push(Sphere {
+            name: "t".into(),
+            center: Vec3::new(3.0, 3.0, 3.0),
+            radius: 0.5,
+            material: 0,
+        });
+        let accel = Accel::build(&scene);
+        assert_eq!(accel.data.len(), 7);
+        let mut seen = Vec::new();
+        for slot in 0..accel.data.len() {
+            let pr = accel.prim_ref(accel.ids[slot]);
+            let v = &accel.data[slot];
+            if pr.mesh == PrimRef::SPHERE {
+                assert!(is_sphere(v));
+                assert_eq!(v[0], scene.spheres[pr.index as usize].center);
+            } else {
+                let m = &scene.meshes[pr.mesh as usize];
+                let want = m.indices[pr.index as usize].map(|i| m.positions[i as usize]);
+                assert_eq!(*v, want);
+            }
+            seen.push((pr.mesh, pr.index));
+        }
+        seen.sort_unstable();
+        let want = [
+            (0, 0),
+            (0, 1),
+            (2, 0),
+            (2, 1),
+            (2, 2),
+            (PrimRef::SPHERE, 0),
+            (PrimRef::SPHERE, 1),
+        ];
+        assert_eq!(seen, want);
+    }
+
     #[test]
     fn ulp_step_is_next_up_and_next_down() {
         let xs = [
