@@ -59,31 +59,31 @@ fn advise_huge(_: *mut u8, _: usize) {}
 /// Blocks from this size on are marked.
 const LARGE: usize = 4 << 20;
 
+/// `p` (a block of `size` bytes just returned by `System`, or null) with the huge-page advice
+/// given when it is large.
+fn advised(p: *mut u8, size: usize) -> *mut u8 {
+    if !p.is_null() && size >= LARGE {
+        advise_huge(p, size);
+    }
+    p
+}
+
 // SAFETY: every method forwards to `System` with the same arguments; the advice only touches
 // memory of the block being returned.
 unsafe impl std::alloc::GlobalAlloc for LargePages {
     unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        let p = unsafe { std::alloc::System.alloc(layout) };
-        if !p.is_null() && layout.size() >= LARGE {
-            advise_huge(p, layout.size());
-        }
-        p
+        advised(unsafe { std::alloc::System.alloc(layout) }, layout.size())
     }
 
     unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
-        let p = unsafe { std::alloc::System.alloc_zeroed(layout) };
-        if !p.is_null() && layout.size() >= LARGE {
-            advise_huge(p, layout.size());
-        }
-        p
+        advised(
+            unsafe { std::alloc::System.alloc_zeroed(layout) },
+            layout.size(),
+        )
     }
 
     unsafe fn realloc(&self, p: *mut u8, layout: std::alloc::Layout, size: usize) -> *mut u8 {
-        let q = unsafe { std::alloc::System.realloc(p, layout, size) };
-        if !q.is_null() && size >= LARGE {
-            advise_huge(q, size);
-        }
-        q
+        advised(unsafe { std::alloc::System.realloc(p, layout, size) }, size)
     }
 
     unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {

@@ -35,14 +35,13 @@ pub fn build_cwbvh<T: Boundable>(prims: &[T], params: BvhBuildParams) -> CwBvh {
 
 /// [`build_cwbvh`], choosing whether to convert the top subtrees in parallel.
 pub fn build_cwbvh_with<T: Boundable>(prims: &[T], params: BvhBuildParams, split: bool) -> CwBvh {
-    let aabbs = prims;
-    if aabbs.is_empty() {
+    if prims.is_empty() {
         return CwBvh::default();
     }
-    let mut bvh2 = PlocBuilder::with_capacity(aabbs.len()).build(
+    let mut bvh2 = PlocBuilder::with_capacity(prims.len()).build(
         params.ploc_search_distance,
-        aabbs,
-        (0..aabbs.len() as u32).collect::<Vec<_>>(),
+        prims,
+        (0..prims.len() as u32).collect::<Vec<_>>(),
         params.sort_precision,
         params.search_depth_threshold,
     );

@@ -296,8 +296,8 @@ impl<'s> Accel<'s> {
 
     /// Bytes held by the BVH and the per-primitive arrays.
     pub fn memory_bytes(&self) -> usize {
+        // obvhs's primitive_indices is empty: `ids` took it over.
         self.bvh.nodes.len() * std::mem::size_of::<obvhs::cwbvh::node::CwBvhNode>()
-            + self.bvh.primitive_indices.len() * 4
             + self.data.len() * std::mem::size_of::<[Vec3; 3]>()
             + self.ids.len() * 4
             + self.mesh_first.len() * 4
