@@ -99,8 +99,9 @@ impl PixelSums {
         self.alpha += narrow(alpha);
     }
 
-    /// Adds the first hit of a sample that hit something.
-    #[inline]
+    /// Adds the first hit of a sample that hit something. (Always inlined into the render
+    /// loop's copies, as the per-ray functions.)
+    #[inline(always)]
     pub fn add_hit(&mut self, albedo: [f32; 3], normal: [f32; 3], depth: f32) {
         self.hits += 1;
         for c in 0..3 {

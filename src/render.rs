@@ -464,13 +464,14 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     ))
 }
 
-/// [`accumulate`] compiled for x86-64-v3 (AVX2, BMI, FMA) when the CPU has it, else for the
-/// portable baseline: the binary runs on any x86-64 and still gets most of what
-/// `target-cpu=native` measured (`docs/performance.md`).
+/// [`accumulate`] compiled for x86-64-v4 (AVX-512) or x86-64-v3 (AVX2, BMI, FMA) when the CPU
+/// has it, else for the portable baseline: the binary runs on any x86-64 and still gets most
+/// of what `target-cpu=native` measured (`docs/performance.md`). The v4 copy inlines the
+/// small-scene index's sixteen-lane test (`accel::flat`), which the others call.
 ///
 /// The image does not depend on the choice: Rust never contracts `a * b + c` into a fused
-/// multiply-add, and the wider instructions compute the same IEEE operations, so both copies
-/// round identically (checked by `tests/render.rs`, which renders with both).
+/// multiply-add, and the wider instructions compute the same IEEE operations, so all copies
+/// round identically (checked by `tests/render.rs`, which renders with each).
 #[allow(clippy::too_many_arguments)]
 #[inline]
 fn accumulate_dispatch(
@@ -484,37 +485,43 @@ fn accumulate_dispatch(
     acc: &mut PixelSums,
 ) -> u64 {
     #[cfg(target_arch = "x86_64")]
-    if simd_level() == SimdLevel::V3 {
-        // SAFETY: the CPU supports every feature `accumulate_v3` is compiled with.
-        return unsafe { accumulate_v3(setup, ctx, raygen, x, y, a, b, acc) };
+    match simd_level() {
+        // SAFETY: the CPU supports every feature the copy is compiled with.
+        SimdLevel::V4 => return unsafe { accumulate_v4(setup, ctx, raygen, x, y, a, b, acc) },
+        SimdLevel::V3 => return unsafe { accumulate_v3(setup, ctx, raygen, x, y, a, b, acc) },
+        SimdLevel::Baseline => {}
     }
     accumulate(setup, ctx, raygen, x, y, a, b, acc)
 }
 
 /// Which copy of the render loop runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum SimdLevel {
     /// The portable x86-64 (or other architecture's) baseline.
     Baseline,
     /// x86-64-v3: AVX2, BMI1/2, FMA, LZCNT, MOVBE.
     V3,
+    /// x86-64-v4: v3 and AVX-512 F, BW, CD, DQ, VL.
+    V4,
 }
 
 static SIMD_OVERRIDE: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
 
-/// Forces the baseline render loop (for tests and the benchmark's comparison) or restores
-/// detection (`None`).
+/// Caps the render loop at `level` (for tests and the benchmark's comparison; a level the CPU
+/// lacks gives what it has) or restores detection (`None`).
 pub fn force_simd_level(level: Option<SimdLevel>) {
     let v = match level {
         None => 0,
         Some(SimdLevel::Baseline) => 1,
         Some(SimdLevel::V3) => 2,
+        Some(SimdLevel::V4) => 3,
     };
     SIMD_OVERRIDE.store(v, Ordering::Relaxed);
 }
 
-/// The render loop this process uses: V3 when the CPU supports it (and it is not forced off
-/// by [`force_simd_level`] or the `SNELL_SIMD=baseline` environment variable).
+/// The render loop this process uses: the widest the CPU supports (unless capped by
+/// [`force_simd_level`], or forced to the baseline by the `SNELL_SIMD=baseline` environment
+/// variable).
 pub fn simd_level() -> SimdLevel {
     static DETECTED: std::sync::OnceLock<SimdLevel> = std::sync::OnceLock::new();
     let detected = *DETECTED.get_or_init(|| {
@@ -528,22 +535,49 @@ pub fn simd_level() -> SimdLevel {
             && std::arch::is_x86_feature_detected!("lzcnt")
             && std::arch::is_x86_feature_detected!("movbe")
         {
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512bw")
+                && std::arch::is_x86_feature_detected!("avx512cd")
+                && std::arch::is_x86_feature_detected!("avx512dq")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+            {
+                return SimdLevel::V4;
+            }
             return SimdLevel::V3;
         }
         let _ = off;
         SimdLevel::Baseline
     });
-    match SIMD_OVERRIDE.load(Ordering::Relaxed) {
+    let cap = match SIMD_OVERRIDE.load(Ordering::Relaxed) {
         1 => SimdLevel::Baseline,
-        2 if detected == SimdLevel::V3 => SimdLevel::V3,
-        _ => detected,
-    }
+        2 => SimdLevel::V3,
+        _ => SimdLevel::V4,
+    };
+    detected.min(cap)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[allow(clippy::too_many_arguments)]
 #[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
 unsafe fn accumulate_v3(
+    setup: &Setup,
+    ctx: &Context,
+    raygen: &RayGen,
+    x: u32,
+    y: u32,
+    a: u32,
+    b: u32,
+    acc: &mut PixelSums,
+) -> u64 {
+    accumulate(setup, ctx, raygen, x, y, a, b, acc)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(
+    enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+)]
+unsafe fn accumulate_v4(
     setup: &Setup,
     ctx: &Context,
     raygen: &RayGen,

@@ -385,26 +385,43 @@ fn renders_are_bit_identical_for_any_thread_count() {
     }
 }
 
-/// The render loop is compiled twice (portable and x86-64-v3, chosen at run time): both
-/// copies must give the same bits, or tiles rendered on different farm machines would not
-/// merge exactly.
+/// The render loop is compiled three times (portable, x86-64-v3 and x86-64-v4, chosen at run
+/// time): every copy must give the same bits, or tiles rendered on different farm machines
+/// would not merge exactly.
 #[test]
-fn renders_are_bit_identical_for_both_render_loops() {
+fn renders_are_bit_identical_for_every_render_loop() {
     use snell::render::SimdLevel;
-    let level = render::simd_level();
-    if level != SimdLevel::V3 {
-        eprintln!("note: this CPU has no x86-64-v3; comparing the baseline loop with itself");
+    let best = render::simd_level();
+    if best != SimdLevel::V4 {
+        eprintln!(
+            "note: this CPU runs the render loop up to {best:?}; the wider copies are not compared"
+        );
     }
+    let levels: Vec<SimdLevel> = [SimdLevel::Baseline, SimdLevel::V3, SimdLevel::V4]
+        .into_iter()
+        .filter(|&l| l <= best)
+        .collect();
     for tiles in [false, true] {
         let (scene, cam) = glass_room(tiles);
         for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
             let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
-            render::force_simd_level(Some(SimdLevel::Baseline));
-            let (a, _) = render::render(&s, &quiet()).unwrap();
+            let bits: Vec<_> = levels
+                .iter()
+                .map(|&l| {
+                    render::force_simd_level(Some(l));
+                    let (f, _) = render::render(&s, &quiet()).unwrap();
+                    assert_eq!(render::simd_level(), l);
+                    assert!(f.mean_rgb()[0] > 0.0);
+                    film_bits(&f)
+                })
+                .collect();
             render::force_simd_level(None);
-            let (b, _) = render::render(&s, &quiet()).unwrap();
-            assert!(a.mean_rgb()[0] > 0.0);
-            assert_eq!(film_bits(&a), film_bits(&b), "{kind:?}, tiles {tiles}");
+            for (l, b) in levels.iter().zip(&bits).skip(1) {
+                assert!(
+                    *b == bits[0],
+                    "{l:?} differs from the baseline: {kind:?}, tiles {tiles}"
+                );
+            }
         }
     }
 }

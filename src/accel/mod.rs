@@ -188,6 +188,13 @@ pub struct Accel<'s> {
     triangles: u32,
     /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
     flat: Option<flat::Flat>,
+    /// Per BVH slot of a small scene (the `flat` index): the primitive, so that its hit record
+    /// needs no search through `mesh_first`. Empty for BVH scenes.
+    slot_prims: Vec<PrimRef>,
+    /// Per mesh: every triangle's three vertex normals are one normal, that of its plane
+    /// (a flat-shaded export). Such hits take the geometric normal and skip the
+    /// interpolation and the shading-point lift, which are no-ops there.
+    flat_shaded: Vec<bool>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
     /// obvhs distance per world distance, a power of two so that conversions are exact.
@@ -275,7 +282,8 @@ impl<'s> Accel<'s> {
                 .clamp(-100.0, 100.0) as i32,
         );
         let flat = (data.len() <= flat::FLAT_MAX_PRIMITIVES).then(|| flat::Flat::new(&data));
-        Accel {
+        let flat_shaded = scene.meshes.iter().map(is_flat_shaded).collect();
+        let mut accel = Accel {
             scene,
             bvh,
             data,
@@ -283,10 +291,17 @@ impl<'s> Accel<'s> {
             mesh_first,
             triangles: triangles as u32,
             flat,
+            slot_prims: Vec::new(),
+            flat_shaded,
             triangle_test: TriangleTest::Watertight,
             t_scale,
             build_time: start.elapsed(),
+        };
+        if accel.flat.is_some() {
+            accel.slot_prims = accel.ids.iter().map(|&id| accel.prim_ref(id)).collect();
         }
+        accel.build_time = start.elapsed();
+        accel
     }
 
     /// The scene this structure indexes.
@@ -406,7 +421,10 @@ impl<'s> Accel<'s> {
     /// from its distance and, for a triangle, the barycentrics of the test.
     #[inline(always)]
     fn hit_record(&self, ray: &Ray, slot: usize, t: f32, b: Option<[f32; 3]>) -> Hit {
-        let pr = self.prim_ref(self.ids[slot]);
+        let pr = match self.slot_prims.get(slot) {
+            Some(&pr) => pr,
+            None => self.prim_ref(self.ids[slot]),
+        };
         let v = &self.data[slot];
         if pr.mesh == PrimRef::SPHERE {
             let s = &self.scene.spheres[pr.index as usize];
@@ -434,7 +452,7 @@ impl<'s> Accel<'s> {
         let idx = mesh.indices[pr.index as usize];
         let mut ns = ng;
         let mut p_shading = p;
-        if !mesh.normals.is_empty() {
+        if !mesh.normals.is_empty() && !self.flat_shaded[pr.mesh as usize] {
             let vn = idx.map(|i| mesh.normals[i as usize]);
             let n = vn[0] * b[0] + vn[1] * b[1] + vn[2] * b[2];
             if let Some(n) = n.try_normalize() {
@@ -472,6 +490,21 @@ impl<'s> Accel<'s> {
             slot: slot as u32,
         }
     }
+}
+
+/// Whether every triangle of `m` has three equal vertex normals along its geometric normal
+/// (within 1e-6 in cosine, below which the shading normal differs from the geometric one by
+/// less than 0.1°; the lift of the shading point is then zero to rounding).
+fn is_flat_shaded(m: &crate::scene::Mesh) -> bool {
+    !m.normals.is_empty()
+        && m.indices.par_iter().all(|t| {
+            let [a, b, c] = t.map(|i| m.positions[i as usize]);
+            let n = t.map(|i| m.normals[i as usize]);
+            let Some(ng) = (b - a).cross(c - a).try_normalize() else {
+                return false;
+            };
+            n[0] == n[1] && n[1] == n[2] && n[0].dot(ng).abs() > 1.0 - 1e-6
+        })
 }
 
 /// Whether slot data holds a sphere (marked by NaN where a triangle has its third vertex;
@@ -570,7 +603,8 @@ impl Hit {
         if !(dist > 0.0) || !dist.is_finite() {
             return None;
         }
-        let d = v / dist;
+        // One division for the three components (the direction's last-bit rounding is free).
+        let d = v * (1.0 / dist);
         Some((
             Ray {
                 o,
@@ -660,6 +694,49 @@ mod tests {
             let got = accel.intersect(&ray).map(|h| h.t).unwrap_or(f32::INFINITY);
             assert_eq!(got, best);
             assert_eq!(accel.occluded(&ray), best.is_finite());
+        }
+    }
+
+    /// A flat-shaded mesh (three equal vertex normals along the plane's normal) is shaded
+    /// with its geometric normal; a smooth one with the interpolated normal, as before.
+    #[test]
+    fn flat_shaded_meshes_take_the_geometric_normal() {
+        let quad = |normals: Vec<Vec3>| Mesh {
+            positions: vec![
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+            ],
+            normals,
+            indices: vec![[0, 1, 2], [0, 2, 3]],
+            ..Default::default()
+        };
+        let tilted = Vec3::new(0.3, 0.0, 1.0).normalize();
+        let cases = [
+            (vec![Vec3::Z; 4], true),
+            // Against the winding: still flat, the normal kept on ng's side.
+            (vec![-Vec3::Z; 4], true),
+            (vec![Vec3::Z, tilted, Vec3::Z, Vec3::Z], false),
+        ];
+        for (normals, flat) in cases {
+            let m = quad(normals);
+            assert_eq!(is_flat_shaded(&m), flat);
+            let scene = Scene {
+                meshes: vec![m],
+                materials: vec![crate::scene::Material::default_grey()],
+                ..Default::default()
+            };
+            let accel = Accel::build(&scene);
+            let o = Vec3::new(0.8, 0.3, 1.0);
+            let h = accel.intersect(&Ray::new(o, -Vec3::Z)).unwrap();
+            assert_eq!(h.ng, Vec3::Z);
+            if flat {
+                assert_eq!(h.ns, h.ng);
+                assert_eq!(h.p_shading, h.p);
+            } else {
+                assert!(h.ns.dot(Vec3::Z) < 1.0 - 1e-4 && h.ns.x > 0.0, "{}", h.ns);
+            }
         }
     }
 

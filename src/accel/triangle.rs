@@ -45,9 +45,12 @@ impl RayShear {
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
+        // One division: the shear need not be the correctly rounded quotient, only the same
+        // for every triangle the ray is tested against (which is what makes it watertight).
+        let inv = 1.0 / d[kz];
         RayShear {
             k: [kx, ky, kz],
-            s: [d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]],
+            s: [d[kx] * inv, d[ky] * inv, inv],
         }
     }
 

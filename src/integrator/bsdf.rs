@@ -58,7 +58,7 @@ pub type Transmission = (Vec3, f32, f32);
 /// The two delta branches of a smooth dielectric: (reflected dir, F) and
 /// (transmitted dir, 1 − F, radiance scale) — `None` for transmission under total internal
 /// reflection. `ior` is the material's index; the ray is inside when `!front`.
-#[inline]
+#[inline(always)]
 pub fn dielectric_branches(f: &Frame, ior: f32) -> (Branch, Option<Transmission>) {
     // When inside, the normal is already flipped towards the ray (Frame) and the indices swap.
     let (n1, n2) = if f.front { (1.0, ior) } else { (ior, 1.0) };

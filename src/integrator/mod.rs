@@ -77,8 +77,9 @@ impl<'a> Context<'a> {
         &self.scene.materials[hit.material as usize]
     }
 
-    /// Whether a shadow ray from `hit` towards the light sample reaches it.
-    #[inline]
+    /// Whether a shadow ray from `hit` towards the light sample reaches it. (Always inlined,
+    /// so that it is part of the render loop's x86-64-v3 copy.)
+    #[inline(always)]
     pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         match target {
             Some(q) => match hit.spawn_to(q, self.offset) {
