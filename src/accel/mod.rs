@@ -373,7 +373,7 @@ impl<'s> Accel<'s> {
     }
 
     /// The closest hit along `ray`, if any. (Always inlined, as every per-ray function: the
-    /// render loop is compiled twice, see `render::accumulate_dispatch`.)
+    /// render loop is compiled three times, see `render::accumulate_dispatch`.)
     #[inline(always)]
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();

@@ -259,7 +259,7 @@ struct Results {
     scaling: Vec<ScalingResult>,
     native: Option<(SpeedProbe, SpeedProbe)>,
     /// This build's render loop forced to the portable baseline, and as dispatched at run
-    /// time (x86-64-v3 where the CPU has it), with the level that was dispatched.
+    /// time (x86-64-v3 or v4 where the CPU has it), with the level that was dispatched.
     simd: Option<(SpeedProbe, SpeedProbe, render::SimdLevel)>,
     notes: Vec<String>,
 }
@@ -1839,11 +1839,11 @@ fn write_outputs(
     if let Some((base, disp, level)) = &res.simd {
         let _ = writeln!(
             md,
-            "## Render loop: portable baseline and run-time x86-64-v3\n"
+            "## Render loop: portable baseline and run-time x86-64-v3/v4\n"
         );
         let _ = writeln!(
             md,
-            "The render loop is compiled twice and picked at run time (`render::accumulate_dispatch`); `SNELL_SIMD=baseline` forces the portable copy. Emissive room, medians of {} child processes each.\n\n| loop | emissive room M samples/s |\n|---|---:|\n| portable baseline | {:.3} |\n| dispatched ({:?}) | {:.3} |\n| dispatched / baseline | {:.2}× |\n",
+            "The render loop is compiled three times (portable, x86-64-v3, x86-64-v4) and picked at run time (`render::accumulate_dispatch`); on AVX-512 CPUs the small-scene index also tests sixteen triangles at a time (`accel::flat`). `SNELL_SIMD=baseline` forces the portable copy and the four-lane test. Emissive room, medians of {} child processes each.\n\n| loop | emissive room M samples/s |\n|---|---:|\n| portable baseline | {:.3} |\n| dispatched ({:?}) | {:.3} |\n| dispatched / baseline | {:.2}× |\n",
             cfg.runs,
             base.samples_per_second / 1e6,
             level,

@@ -78,7 +78,7 @@ impl<'a> Context<'a> {
     }
 
     /// Whether a shadow ray from `hit` towards the light sample reaches it. (Always inlined,
-    /// so that it is part of the render loop's x86-64-v3 copy.)
+    /// so that it is part of each copy of the render loop, see `render::accumulate_dispatch`.)
     #[inline(always)]
     pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         match target {
