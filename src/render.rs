@@ -556,43 +556,37 @@ pub fn simd_level() -> SimdLevel {
     detected.min(cap)
 }
 
-#[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-#[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
-unsafe fn accumulate_v3(
-    setup: &Setup,
-    ctx: &Context,
-    raygen: &RayGen,
-    x: u32,
-    y: u32,
-    a: u32,
-    b: u32,
-    acc: &mut PixelSums,
-) -> u64 {
-    accumulate(setup, ctx, raygen, x, y, a, b, acc)
+/// A copy of [`accumulate`] compiled with the target features `$features` (callers check that
+/// the CPU has them).
+macro_rules! loop_copy {
+    ($name:ident, $features:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        #[allow(clippy::too_many_arguments)]
+        #[target_feature(enable = $features)]
+        unsafe fn $name(
+            setup: &Setup,
+            ctx: &Context,
+            raygen: &RayGen,
+            x: u32,
+            y: u32,
+            a: u32,
+            b: u32,
+            acc: &mut PixelSums,
+        ) -> u64 {
+            accumulate(setup, ctx, raygen, x, y, a, b, acc)
+        }
+    };
 }
 
-#[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-#[target_feature(
-    enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
-)]
-unsafe fn accumulate_v4(
-    setup: &Setup,
-    ctx: &Context,
-    raygen: &RayGen,
-    x: u32,
-    y: u32,
-    a: u32,
-    b: u32,
-    acc: &mut PixelSums,
-) -> u64 {
-    accumulate(setup, ctx, raygen, x, y, a, b, acc)
-}
+loop_copy!(accumulate_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
+loop_copy!(
+    accumulate_v4,
+    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+);
 
 /// Adds samples `a..b` of pixel (`x`, `y`) to `acc`; returns how many were dropped as
-/// non-finite. Always inlined, with the per-ray functions it calls, so that
-/// `accumulate_v3` is a whole copy of the render loop in the wider instruction set.
+/// non-finite. Always inlined, with the per-ray functions it calls, so that `accumulate_v3`
+/// and `accumulate_v4` are whole copies of the render loop in the wider instruction sets.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn accumulate(
