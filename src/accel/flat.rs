@@ -205,12 +205,14 @@ impl Flat {
         data: &[[Vec3; 3]],
         tmax: f32,
     ) -> bool {
+        // Spheres first: in a room they are what blocks most shadow rays.
+        if self.any_sphere(o, d, tmax) {
+            return true;
+        }
         #[cfg(target_arch = "x86_64")]
         if !self.wide.is_empty() {
             // SAFETY: `wide` is only filled when the CPU has AVX-512F.
-            // Spheres first: they are what blocks most shadow rays in a room.
-            return self.any_sphere(o, d, tmax)
-                || unsafe { wide::any(&self.wide, o, sh, skip, data, tmax) };
+            return unsafe { wide::any(&self.wide, o, sh, skip, data, tmax) };
         }
         let lanes = Lanes::new(o, sh);
         for pk in &self.packets {
@@ -229,7 +231,7 @@ impl Flat {
                 }
             }
         }
-        self.any_sphere(o, d, tmax)
+        false
     }
 
     /// The spheres' part of [`Flat::any`].
