@@ -140,7 +140,7 @@ impl Flat {
             let h = lanes.test(pk, tmax);
             let lanes_used = pk.valid & !skip_mask(pk, skip);
             // A zero-edge lane's f32 result is not final either way: re-test it.
-            let mut retest = lanes_used & h.zero;
+            let retest = lanes_used & h.zero;
             let mut live = h.hit & lanes_used & !h.zero;
             let t = h.t.to_array();
             while live != 0 {
@@ -160,20 +160,7 @@ impl Flat {
                     });
                 }
             }
-            while retest != 0 {
-                let i = retest.trailing_zeros() as usize;
-                retest &= retest - 1;
-                let s = pk.slot[i];
-                if let Some(h) = triangle::intersect_watertight(o, sh, &data[s as usize], 0.0, tmax)
-                {
-                    tmax = h.t;
-                    best = Some(FlatHit {
-                        slot: s,
-                        t: h.t,
-                        b: Some(h.b),
-                    });
-                }
-            }
+            retest_closest(retest, &pk.slot, o, sh, data, &mut tmax, &mut best);
         }
         self.closest_sphere(o, d, &mut best, tmax);
         best
@@ -221,14 +208,8 @@ impl Flat {
             if h.hit & lanes_used & !h.zero != 0 {
                 return true;
             }
-            let mut retest = lanes_used & h.zero;
-            while retest != 0 {
-                let i = retest.trailing_zeros() as usize;
-                retest &= retest - 1;
-                let s = pk.slot[i] as usize;
-                if triangle::intersect_watertight(o, sh, &data[s], 0.0, tmax).is_some() {
-                    return true;
-                }
+            if retest_any(lanes_used & h.zero, &pk.slot, o, sh, data, tmax) {
+                return true;
             }
         }
         false
@@ -255,6 +236,54 @@ pub fn wide_available() -> bool {
         })
     }
     #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
+/// The scalar test on the lanes in `mask` (bit i: slot `slots[i]`), whose edge functions
+/// rounded to zero: lowers `tmax` and sets `best` for each closer hit, in lane order.
+#[inline(always)]
+fn retest_closest(
+    mut mask: u32,
+    slots: &[u32],
+    o: Vec3,
+    sh: &RayShear,
+    data: &[[Vec3; 3]],
+    tmax: &mut f32,
+    best: &mut Option<FlatHit>,
+) {
+    while mask != 0 {
+        let i = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let s = slots[i];
+        if let Some(h) = triangle::intersect_watertight(o, sh, &data[s as usize], 0.0, *tmax) {
+            *tmax = h.t;
+            *best = Some(FlatHit {
+                slot: s,
+                t: h.t,
+                b: Some(h.b),
+            });
+        }
+    }
+}
+
+/// Whether the scalar test finds a hit below `tmax` on any lane in `mask` (as
+/// [`retest_closest`]).
+#[inline(always)]
+fn retest_any(
+    mut mask: u32,
+    slots: &[u32],
+    o: Vec3,
+    sh: &RayShear,
+    data: &[[Vec3; 3]],
+    tmax: f32,
+) -> bool {
+    while mask != 0 {
+        let i = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        if triangle::intersect_watertight(o, sh, &data[slots[i] as usize], 0.0, tmax).is_some() {
+            return true;
+        }
+    }
     false
 }
 
@@ -349,7 +378,7 @@ mod wide {
 
     use glam::Vec3;
 
-    use super::{triangle, FlatHit, RayShear};
+    use super::{retest_any, retest_closest, FlatHit, RayShear};
 
     /// Sixteen values of one coordinate, aligned for a 512-bit load.
     #[derive(Clone, Copy, Debug)]
@@ -545,22 +574,8 @@ mod wide {
                     }
                 }
                 // A zero-edge lane's f32 result is not final either way: re-test it.
-                let mut retest = retest & (0xf << g);
-                while retest != 0 {
-                    let i = retest.trailing_zeros() as usize;
-                    retest &= retest - 1;
-                    let s = pk.slot[i];
-                    if let Some(h) =
-                        triangle::intersect_watertight(o, sh, &data[s as usize], 0.0, tmax)
-                    {
-                        tmax = h.t;
-                        best = Some(FlatHit {
-                            slot: s,
-                            t: h.t,
-                            b: Some(h.b),
-                        });
-                    }
-                }
+                let retest = u32::from(retest & (0xf << g));
+                retest_closest(retest, &pk.slot, o, sh, data, &mut tmax, &mut best);
             }
         }
         (best, tmax)
@@ -592,14 +607,8 @@ mod wide {
                     return true;
                 }
             }
-            let mut retest = used & h.zero;
-            while retest != 0 {
-                let i = retest.trailing_zeros() as usize;
-                retest &= retest - 1;
-                let s = pk.slot[i] as usize;
-                if triangle::intersect_watertight(o, sh, &data[s], 0.0, tmax).is_some() {
-                    return true;
-                }
+            if retest_any(u32::from(used & h.zero), &pk.slot, o, sh, data, tmax) {
+                return true;
             }
         }
         false
