@@ -525,7 +525,7 @@ pub fn force_simd_level(level: Option<SimdLevel>) {
 pub fn simd_level() -> SimdLevel {
     static DETECTED: std::sync::OnceLock<SimdLevel> = std::sync::OnceLock::new();
     let detected = *DETECTED.get_or_init(|| {
-        let off = std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"));
+        let off = crate::accel::simd_forced_baseline();
         #[cfg(target_arch = "x86_64")]
         if !off
             && std::arch::is_x86_feature_detected!("avx2")

@@ -40,6 +40,7 @@ struct Packet {
 /// The small-scene index: triangles in packets, spheres in a list.
 #[derive(Clone, Debug)]
 pub(super) struct Flat {
+    /// The triangles four to a packet, when the sixteen-lane test is not in use.
     packets: Vec<Packet>,
     /// The same triangles sixteen to a packet, when the sixteen-lane test is in use (AVX-512
     /// detected at build time; empty otherwise).
@@ -62,8 +63,8 @@ impl Flat {
         Self::with_lanes(data, wide_available())
     }
 
-    /// Packs the primitives of `data`; `sixteen`: also for the AVX-512 test (ignored where
-    /// the CPU lacks it).
+    /// Packs the primitives of `data`; `sixteen`: for the AVX-512 test instead of the
+    /// four-lane one (ignored where the CPU lacks it).
     pub fn with_lanes(data: &[[Vec3; 3]], sixteen: bool) -> Self {
         let mut tris = Vec::new();
         let mut spheres = Vec::new();
@@ -74,20 +75,6 @@ impl Flat {
                 tris.push(slot as u32);
             }
         }
-        let packets = tris
-            .chunks(4)
-            .map(|c| {
-                let slot = [0, 1, 2, 3].map(|i| c.get(i).copied().unwrap_or(c[0]));
-                let coord = |vert: usize, axis: usize| {
-                    Vec4::from_array(slot.map(|s| data[s as usize][vert][axis]))
-                };
-                Packet {
-                    p: [0, 1, 2].map(|vert| [0, 1, 2].map(|axis| coord(vert, axis))),
-                    slot,
-                    valid: (1u32 << c.len()) - 1,
-                }
-            })
-            .collect();
         #[cfg(target_arch = "x86_64")]
         let wide = if sixteen && wide_available() {
             tris.chunks(16)
@@ -96,8 +83,29 @@ impl Flat {
         } else {
             Vec::new()
         };
+        #[cfg(target_arch = "x86_64")]
+        let wide_in_use = !wide.is_empty();
         #[cfg(not(target_arch = "x86_64"))]
         let _ = sixteen;
+        #[cfg(not(target_arch = "x86_64"))]
+        let wide_in_use = false;
+        let packets = if wide_in_use {
+            Vec::new()
+        } else {
+            tris.chunks(4)
+                .map(|c| {
+                    let slot = [0, 1, 2, 3].map(|i| c.get(i).copied().unwrap_or(c[0]));
+                    let coord = |vert: usize, axis: usize| {
+                        Vec4::from_array(slot.map(|s| data[s as usize][vert][axis]))
+                    };
+                    Packet {
+                        p: [0, 1, 2].map(|vert| [0, 1, 2].map(|axis| coord(vert, axis))),
+                        slot,
+                        valid: (1u32 << c.len()) - 1,
+                    }
+                })
+                .collect()
+        };
         Flat {
             packets,
             #[cfg(target_arch = "x86_64")]
@@ -231,8 +239,7 @@ pub fn wide_available() -> bool {
     {
         static AVAILABLE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
         *AVAILABLE.get_or_init(|| {
-            let off = std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"));
-            !off && std::arch::is_x86_feature_detected!("avx512f")
+            !super::simd_forced_baseline() && std::arch::is_x86_feature_detected!("avx512f")
         })
     }
     #[cfg(not(target_arch = "x86_64"))]

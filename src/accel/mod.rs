@@ -18,6 +18,12 @@
 
 pub mod build;
 mod flat;
+
+/// Whether `SNELL_SIMD=baseline` asks for the portable code everywhere: the render loop's
+/// copy (`render::simd_level`) and the small-scene test's width.
+pub fn simd_forced_baseline() -> bool {
+    std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"))
+}
 pub mod sphere;
 pub mod triangle;
 
