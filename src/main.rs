@@ -417,6 +417,8 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         window,
         sample_range: a.sample_range,
         keep_sums: a.sample_range.is_some(),
+        // A sample batch keeps every layer's sums, whatever this part writes, for the merge.
+        beauty_only: !(a.aov.albedo || a.aov.normal || a.aov.depth) && a.sample_range.is_none(),
         interrupt: Some(interrupt_flag()),
         ..Default::default()
     };

@@ -274,6 +274,10 @@ pub struct RenderOptions {
     /// Keep the exact per-pixel sums in [`Film::sums`] (sample batches, so that `snell merge`
     /// adds them exactly).
     pub keep_sums: bool,
+    /// Accumulate the beauty and alpha only, leaving the albedo, normal and depth layers empty:
+    /// for renders that write none of them (`--aov none`; the benchmark, since Mitsuba renders
+    /// the beauty alone). Their fixed-point sums cost about 5 % of the emissive room's time.
+    pub beauty_only: bool,
 }
 
 /// What a render measured.
@@ -403,6 +407,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             break;
         }
         let (a, b) = (done, (done + pass).min(s1));
+        let layers = !opts.beauty_only;
         dropped_samples += pool.install(|| {
             tiles
                 .par_iter()
@@ -412,8 +417,17 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                     let mut k = 0;
                     for y in t[1]..t[3] {
                         for x in t[0]..t[2] {
-                            dropped +=
-                                accumulate_dispatch(setup, &ctx, &raygen, x, y, a, b, &mut acc[k]);
+                            dropped += accumulate_dispatch(
+                                setup,
+                                &ctx,
+                                &raygen,
+                                x,
+                                y,
+                                a,
+                                b,
+                                layers,
+                                &mut acc[k],
+                            );
                             k += 1;
                         }
                     }
@@ -482,16 +496,21 @@ fn accumulate_dispatch(
     y: u32,
     a: u32,
     b: u32,
+    layers: bool,
     acc: &mut PixelSums,
 ) -> u64 {
     #[cfg(target_arch = "x86_64")]
     match simd_level() {
         // SAFETY: the CPU supports every feature the copy is compiled with.
-        SimdLevel::V4 => return unsafe { accumulate_v4(setup, ctx, raygen, x, y, a, b, acc) },
-        SimdLevel::V3 => return unsafe { accumulate_v3(setup, ctx, raygen, x, y, a, b, acc) },
+        SimdLevel::V4 => {
+            return unsafe { accumulate_v4(setup, ctx, raygen, x, y, a, b, layers, acc) }
+        }
+        SimdLevel::V3 => {
+            return unsafe { accumulate_v3(setup, ctx, raygen, x, y, a, b, layers, acc) }
+        }
         SimdLevel::Baseline => {}
     }
-    accumulate(setup, ctx, raygen, x, y, a, b, acc)
+    accumulate(setup, ctx, raygen, x, y, a, b, layers, acc)
 }
 
 /// Which copy of the render loop runs.
@@ -571,9 +590,10 @@ macro_rules! loop_copy {
             y: u32,
             a: u32,
             b: u32,
+            layers: bool,
             acc: &mut PixelSums,
         ) -> u64 {
-            accumulate(setup, ctx, raygen, x, y, a, b, acc)
+            accumulate(setup, ctx, raygen, x, y, a, b, layers, acc)
         }
     };
 }
@@ -584,8 +604,8 @@ loop_copy!(
     "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
 );
 
-/// Adds samples `a..b` of pixel (`x`, `y`) to `acc`; returns how many were dropped as
-/// non-finite. Always inlined, with the per-ray functions it calls, so that `accumulate_v3`
+/// Adds samples `a..b` of pixel (`x`, `y`) to `acc` (the first-hit layers too if `layers`);
+/// returns how many were dropped as non-finite. Always inlined, with the per-ray functions it calls, so that `accumulate_v3`
 /// and `accumulate_v4` are whole copies of the render loop in the wider instruction sets.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
@@ -597,6 +617,7 @@ fn accumulate(
     y: u32,
     a: u32,
     b: u32,
+    layers: bool,
     acc: &mut PixelSums,
 ) -> u64 {
     let pixel = y as u64 * setup.width as u64 + x as u64;
@@ -611,7 +632,7 @@ fn accumulate(
             dropped += 1;
         }
         acc.add_alpha(r.alpha);
-        if r.alpha > 0.0 {
+        if layers && r.alpha > 0.0 {
             acc.add_hit(r.albedo.to_array(), r.normal.to_array(), r.depth);
         }
     }

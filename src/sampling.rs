@@ -76,11 +76,50 @@ pub fn basis(n: Vec3) -> (Vec3, Vec3) {
 /// Cosine-weighted direction on the hemisphere around unit `n`; pdf = cosθ/π.
 #[inline]
 pub fn cosine_hemisphere(n: Vec3, u: Vec2) -> Vec3 {
-    // Concentric map keeps strata compact (Shirley–Chiu).
-    let d = concentric_disk(u);
-    let z = (1.0 - d.length_squared()).max(0.0).sqrt();
+    to_world(n, cosine_local(u))
+}
+
+/// Cosine-weighted direction on the hemisphere around +z; pdf = z/π.
+///
+/// Malley's method with the polar map of the disk: radius √u₀, angle 2πu₁, height √(1 − u₀).
+/// With independent samples it has the concentric map's distribution, but it needs no
+/// division and its parts do not depend on each other, and it depends on `u` alone: the path
+/// tracer computes it before the intersection that gives the normal, so that its square roots
+/// and sine and cosine overlap the intersection instead of lengthening the path's serial
+/// chain. The result is unit length to a few ulp (r² + z² = 1 by construction), so it is not
+/// normalised again.
+#[inline]
+pub fn cosine_local(u: Vec2) -> Vec3 {
+    let r = u.x.sqrt();
+    let (s, c) = sin_cos_turn(u.y);
+    Vec3::new(r * c, r * s, (1.0 - u.x).sqrt())
+}
+
+/// sin and cos of the angle 2π`t` for `t` in [0, 1], within 4e-7: the nearest quarter turn
+/// is exact (`4t` rounded), the rest is at most an eighth of a turn, where short Taylor
+/// polynomials suffice. Inline arithmetic and selects: glibc's `sincosf` is a call, around
+/// which the render loop spills its vector registers, and it reduces arbitrary arguments.
+#[inline]
+pub fn sin_cos_turn(t: f32) -> (f32, f32) {
+    let q4 = t * 4.0;
+    let q = q4.round();
+    let x = (q4 - q) * std::f32::consts::FRAC_PI_2;
+    let x2 = x * x;
+    let s = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
+    let c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0))));
+    // Rotate by q quarter turns: (s, c) → (c, −s) → (−s, −c) → (−c, s).
+    let q = q as i32;
+    let (a, b) = if q & 1 != 0 { (c, s) } else { (s, c) };
+    let sin = if q & 2 != 0 { -a } else { a };
+    let cos = if (q + 1) & 2 != 0 { -b } else { b };
+    (sin, cos)
+}
+
+/// The local direction `w` (z along unit `n`) in world space.
+#[inline]
+pub fn to_world(n: Vec3, w: Vec3) -> Vec3 {
     let (t, b) = basis(n);
-    (t * d.x + b * d.y + n * z).normalize()
+    t * w.x + b * w.y + n * w.z
 }
 
 /// Uniform point on the unit disk (Shirley–Chiu concentric map).
@@ -178,6 +217,20 @@ mod tests {
     }
 
     #[test]
+    fn sin_cos_turn_is_within_4e7_of_the_f64_functions() {
+        let mut worst = 0.0f64;
+        for i in 0..=1_000_000u32 {
+            let t = i as f32 / 1_000_000.0;
+            let (s, c) = sin_cos_turn(t);
+            let a = std::f64::consts::TAU * t as f64;
+            worst = worst
+                .max((s as f64 - a.sin()).abs())
+                .max((c as f64 - a.cos()).abs());
+        }
+        assert!(worst < 4e-7, "worst error {worst:e}");
+    }
+
+    #[test]
     fn cosine_hemisphere_has_mean_cosine_two_thirds() {
         let mut s = Sampler::new(0, 0, 0);
         let n = Vec3::new(0.0, 1.0, 0.0);
@@ -185,6 +238,7 @@ mod tests {
         for _ in 0..100_000 {
             let d = cosine_hemisphere(n, s.next_2d());
             assert!(d.dot(n) >= 0.0);
+            assert!((d.length() - 1.0).abs() < 1e-6, "{d} is not unit length");
             sum += d.dot(n) as f64;
         }
         assert!((sum / 100_000.0 - 2.0 / 3.0).abs() < 0.005);

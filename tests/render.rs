@@ -362,6 +362,27 @@ fn film_bits(f: &snell::film::Film) -> Vec<u32> {
         .collect::<Vec<_>>()
 }
 
+/// `beauty_only` (`--aov none`, the benchmark) skips the first-hit layers' sums and nothing
+/// else: the beauty and alpha are the same bits.
+#[test]
+fn beauty_only_renders_give_the_same_beauty() {
+    let (scene, cam) = glass_room(false);
+    let s = setup(scene, cam, 32, 8, IntegratorKind::Path);
+    let (full, _) = render::render(&s, &quiet()).unwrap();
+    let (lean, _) = render::render(
+        &s,
+        &RenderOptions {
+            beauty_only: true,
+            ..quiet()
+        },
+    )
+    .unwrap();
+    assert!(full.mean_rgb()[0] > 0.0);
+    assert!(film_bits(&full) == film_bits(&lean));
+    assert!(full.albedo.iter().any(|a| a[0] > 0.0));
+    assert!(lean.albedo.iter().all(|a| a[0] == 0.0));
+}
+
 #[test]
 fn renders_are_bit_identical_for_any_thread_count() {
     for tiles in [false, true] {

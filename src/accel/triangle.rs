@@ -39,12 +39,11 @@ impl RayShear {
         } else {
             2
         };
-        let mut kx = (kz + 1) % 3;
-        let mut ky = (kx + 1) % 3;
         let d = d.to_array();
-        if d[kz] < 0.0 {
-            std::mem::swap(&mut kx, &mut ky);
-        }
+        // The x, y axes for each kz, swapped when d[kz] < 0: a table rather than a branch, as
+        // that sign is a coin flip from ray to ray and a mispredicted branch costs ~15 cycles.
+        const KXY: [[usize; 2]; 6] = [[1, 2], [2, 1], [2, 0], [0, 2], [0, 1], [1, 0]];
+        let [kx, ky] = KXY[kz * 2 + (d[kz] < 0.0) as usize];
         // One division: the shear need not be the correctly rounded quotient, only the same
         // for every triangle the ray is tested against (which is what makes it watertight).
         let inv = 1.0 / d[kz];

@@ -648,6 +648,7 @@ fn reference(bs: &BenchScene, opts: &BenchOptions, out: &Path) -> Result<Vec<[f3
         &setup,
         &RenderOptions {
             threads: None,
+            beauty_only: true,
             ..Default::default()
         },
     )?;
@@ -706,6 +707,7 @@ fn bench_scene(
     let mut rows = Vec::new();
     let render_opts = RenderOptions {
         threads: opts.threads,
+        beauty_only: true,
         ..Default::default()
     };
     for &spp in &bs.ladder {
@@ -970,6 +972,7 @@ fn bench_scaling(cfg: &Config, opts: &BenchOptions, heavy: &Scene) -> Result<Vec
                 &setup,
                 &RenderOptions {
                     threads: opts.threads,
+                    beauty_only: true,
                     ..Default::default()
                 },
             )?;
@@ -1027,7 +1030,13 @@ fn speed_probe_main(spec: &str) -> Result<()> {
             ..Default::default()
         },
     )?;
-    let (_, st) = render::render(&setup, &RenderOptions::default())?;
+    let (_, st) = render::render(
+        &setup,
+        &RenderOptions {
+            beauty_only: true,
+            ..Default::default()
+        },
+    )?;
     let sps = size as f64 * size as f64 * spp as f64 / st.render_seconds;
     let heavy = scenes::mesh_scene(1_000_000)?;
     let accel = Accel::build(&heavy);

@@ -4,10 +4,10 @@
 //! whether the lobe is a delta. Directions point away from the surface; the frame is the
 //! shading normal turned to the side the ray came from.
 
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 
 use super::specular::{fresnel_dielectric, reflect, refract};
-use crate::sampling::cosine_hemisphere;
+use crate::sampling::to_world;
 use crate::scene::Bsdf;
 
 /// The local geometry a BSDF needs at a hit, with both normals on the incident side.
@@ -113,16 +113,17 @@ pub fn eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
     }
 }
 
-/// Samples a direction. `u1` picks between reflection and refraction for dielectrics, `u2`
-/// is the 2D sample for diffuse.
+/// Samples a direction. `u1` picks between reflection and refraction for dielectrics;
+/// `cosine` is the direction a diffuse lobe takes, cosine-weighted about +z
+/// (`sampling::cosine_local`, which callers may compute before the hit is known).
 ///
 /// Always inlined into the integrators (one call site each): out of line, the `Option` of a
 /// 40-byte sample went through memory on every bounce.
 #[inline(always)]
-pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2) -> Option<BsdfSample> {
+pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, cosine: Vec3) -> Option<BsdfSample> {
     match bsdf {
         Bsdf::Diffuse { albedo } => {
-            let wi = cosine_hemisphere(f.ns, u2);
+            let wi = to_world(f.ns, cosine);
             let c = f.cos_above(wi);
             if c <= 0.0 {
                 return None;
@@ -167,6 +168,7 @@ pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2) -> Option<BsdfSample> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec2;
 
     fn frame(wo: Vec3, front: bool) -> Frame {
         Frame {
@@ -183,7 +185,13 @@ mod tests {
             albedo: Vec3::splat(0.5),
         };
         let f = frame(Vec3::Y, true);
-        let s = sample(&b, &f, 0.3, Vec2::new(0.2, 0.7)).unwrap();
+        let s = sample(
+            &b,
+            &f,
+            0.3,
+            crate::sampling::cosine_local(Vec2::new(0.2, 0.7)),
+        )
+        .unwrap();
         assert!((s.weight - Vec3::splat(0.5)).length() < 1e-6);
         let (fc, pdf) = eval(&b, &f, s.wi);
         assert!((fc / pdf - s.weight).length() < 1e-4);

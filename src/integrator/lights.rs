@@ -220,10 +220,15 @@ impl LightSet {
         if self.emitters.is_empty() {
             return None;
         }
-        let i = self
-            .cdf
-            .partition_point(|&c| c <= u)
-            .min(self.emitters.len() - 1);
+        // The cdf is sorted, so the entries ≤ u are a prefix. A few emitters are counted
+        // without branches: which one a sample picks is random, and a binary search's
+        // branches would be mispredicted on every other shading point.
+        let i = if self.cdf.len() <= 16 {
+            self.cdf.iter().map(|&c| (c <= u) as usize).sum()
+        } else {
+            self.cdf.partition_point(|&c| c <= u)
+        }
+        .min(self.emitters.len() - 1);
         Some((i, self.pmf[i]))
     }
 

@@ -7,7 +7,7 @@ use glam::Vec3;
 
 use super::{bsdf, first_hit, frame, mis, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
-use crate::sampling::Sampler;
+use crate::sampling::{cosine_local, Sampler};
 
 /// One camera sample. (Always inlined: see `render::accumulate`.)
 #[inline(always)]
@@ -25,6 +25,16 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
     let mut prev_delta = true;
 
     for depth in 0.. {
+        // ---- this bounce's random numbers: the light sample's, then the BSDF's, drawn for
+        // every material so that the stream stays aligned (not required, but keeps
+        // neighbouring pixels' noise comparable). They are drawn before the intersection,
+        // which consumes none (the stream's order is unchanged), so that the diffuse
+        // direction's square roots and sine and cosine overlap it. ----
+        let u_light = sampler.next_f32();
+        let u2_light = sampler.next_2d();
+        let u1 = sampler.next_f32();
+        let cosine = cosine_local(sampler.next_2d());
+
         // ---- intersect; escaped rays see the environment ----
         let Some(hit) = ctx.accel.intersect(&ray) else {
             l += throughput * ctx.scene.background;
@@ -51,11 +61,14 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
         let f = frame(&hit, ray.d);
         let is_delta = !matches!(b, crate::scene::Bsdf::Diffuse { .. });
 
+        // ---- BSDF sampling, before the light sample that it does not depend on: the next
+        // ray's serial chain (sample, spawn, intersect) then starts while the shadow ray's
+        // square roots and divisions are still in flight ----
+        let bs = bsdf::sample(&b, &f, u1, cosine);
+
         // ---- next-event estimation ----
         if !is_delta && !ctx.lights.is_empty() {
-            let u = sampler.next_f32();
-            let u2 = sampler.next_2d();
-            if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u, u2) {
+            if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u_light, u2_light) {
                 let (fc, pdf_b) = bsdf::eval(&b, &f, ls.wi);
                 if fc.max_element() > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
                     let w = if ls.pdf == 0.0 {
@@ -66,17 +79,9 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
                     l += throughput * fc * ls.weight * w;
                 }
             }
-        } else {
-            // Keep the sample stream aligned whatever the material (not required, but keeps
-            // neighbouring pixels' noise comparable).
-            sampler.next_f32();
-            sampler.next_2d();
         }
 
-        // ---- BSDF sampling ----
-        let u1 = sampler.next_f32();
-        let u2 = sampler.next_2d();
-        let Some(bs) = bsdf::sample(&b, &f, u1, u2) else {
+        let Some(bs) = bs else {
             break;
         };
         throughput *= bs.weight;

@@ -80,7 +80,7 @@ fn trace(
         }
         Bsdf::Mirror { color } => {
             if depth < ctx.max_depth && weight * color.max_element() > MIN_BRANCH_WEIGHT {
-                if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec2::ZERO) {
+                if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec3::Z) {
                     let w = weight * color.max_element();
                     l += color
                         * trace(
