@@ -379,6 +379,14 @@ impl Lanes {
 }
 
 /// The sixteen-lane (AVX-512F) form of the packet test.
+///
+/// Its functions are always inlined rather than compiled with `#[target_feature]` (which
+/// cannot be combined with `#[inline(always)]`): in the render loop's x86-64-v4 copy
+/// (`render::accumulate_v4`) they become AVX-512 code inside the loop. As calls, they cost 5 %
+/// of the emissive room's time (the loop spilled its vector registers around each). Inlined
+/// into code compiled without AVX-512 (the narrower loop copies when a test caps the loop on
+/// an AVX-512 CPU, unit tests), each intrinsic is a call instead: slower, same results. Every
+/// caller must run on a CPU with AVX-512F, which `Flat` ensures by filling `wide` only then.
 #[cfg(target_arch = "x86_64")]
 mod wide {
     use std::arch::x86_64::*;
@@ -434,8 +442,7 @@ mod wide {
         values: [[f32; 16]; 5],
     }
 
-    #[inline]
-    #[target_feature(enable = "avx512f")]
+    #[inline(always)]
     unsafe fn ray16(o: Vec3, sh: &RayShear) -> Ray16 {
         let (k, s) = sh.parts();
         let o = o.to_array();
@@ -455,8 +462,7 @@ mod wide {
     }
 
     /// Vertex `vert` of the sixteen triangles in ray space (`RayShear::apply`, lane-wise).
-    #[inline]
-    #[target_feature(enable = "avx512f")]
+    #[inline(always)]
     unsafe fn shear(pk: &Packet16, r: &Ray16, vert: usize) -> (__m512, __m512, __m512) {
         let [kx, ky, kz] = r.k;
         let p = &pk.p[vert];
@@ -480,8 +486,7 @@ mod wide {
     /// triangle with t_scaled and det of one sign (t > 0); [`finish`] divides for candidates
     /// only. A 512-bit division has about twice the latency of a scalar one, and the ray
     /// usually crosses one triangle of the packet in front of it.
-    #[inline]
-    #[target_feature(enable = "avx512f")]
+    #[inline(always)]
     unsafe fn test(pk: &Packet16, r: &Ray16) -> Hits16 {
         let (ax, ay, az) = shear(pk, r, 0);
         let (bx, by, bz) = shear(pk, r, 1);
@@ -531,8 +536,7 @@ mod wide {
     }
 
     /// Lanes of `pk` that hold a triangle other than slot `skip`.
-    #[inline]
-    #[target_feature(enable = "avx512f")]
+    #[inline(always)]
     unsafe fn used(pk: &Packet16, skip: u32) -> u16 {
         let slots = _mm512_loadu_si512(pk.slot.as_ptr().cast());
         pk.valid & !_mm512_cmpeq_epi32_mask(slots, _mm512_set1_epi32(skip as i32))
@@ -543,8 +547,7 @@ mod wide {
     ///
     /// # Safety
     /// The CPU must support AVX-512F.
-    #[inline]
-    #[target_feature(enable = "avx512f")]
+    #[inline(always)]
     pub(in crate::accel) unsafe fn closest(
         packets: &[Packet16],
         o: Vec3,
@@ -592,8 +595,7 @@ mod wide {
     ///
     /// # Safety
     /// The CPU must support AVX-512F.
-    #[inline]
-    #[target_feature(enable = "avx512f")]
+    #[inline(always)]
     pub(in crate::accel) unsafe fn any(
         packets: &[Packet16],
         o: Vec3,

@@ -194,9 +194,11 @@ pub struct Accel<'s> {
     triangles: u32,
     /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
     flat: Option<flat::Flat>,
-    /// Per BVH slot of a small scene (the `flat` index): the primitive, so that its hit record
-    /// needs no search through `mesh_first`. Empty for BVH scenes.
-    slot_prims: Vec<PrimRef>,
+    /// Per BVH slot of a small scene (the `flat` index): the primitive and, for a triangle, its
+    /// unit geometric normal, so that its hit record needs no search through `mesh_first` and
+    /// no normalisation (a square root and a division on each path's serial chain). Empty for
+    /// BVH scenes, where it would cost 16 bytes per triangle.
+    slot_prims: Vec<(PrimRef, Vec3)>,
     /// Per mesh: every triangle's three vertex normals are one normal, that of its plane
     /// (a flat-shaded export). Such hits take the geometric normal and skip the
     /// interpolation and the shading-point lift, which are no-ops there.
@@ -304,7 +306,9 @@ impl<'s> Accel<'s> {
             build_time: start.elapsed(),
         };
         if accel.flat.is_some() {
-            accel.slot_prims = accel.ids.iter().map(|&id| accel.prim_ref(id)).collect();
+            accel.slot_prims = (accel.ids.iter().zip(&accel.data))
+                .map(|(&id, v)| (accel.prim_ref(id), geometric_normal(v)))
+                .collect();
         }
         accel.build_time = start.elapsed();
         accel
@@ -427,9 +431,9 @@ impl<'s> Accel<'s> {
     /// from its distance and, for a triangle, the barycentrics of the test.
     #[inline(always)]
     fn hit_record(&self, ray: &Ray, slot: usize, t: f32, b: Option<[f32; 3]>) -> Hit {
-        let pr = match self.slot_prims.get(slot) {
-            Some(&pr) => pr,
-            None => self.prim_ref(self.ids[slot]),
+        let (pr, ng) = match self.slot_prims.get(slot) {
+            Some(&(pr, ng)) => (pr, Some(ng)),
+            None => (self.prim_ref(self.ids[slot]), None),
         };
         let v = &self.data[slot];
         if pr.mesh == PrimRef::SPHERE {
@@ -454,7 +458,7 @@ impl<'s> Accel<'s> {
         let mesh = &self.scene.meshes[pr.mesh as usize];
         let b = b.unwrap_or([1.0 / 3.0; 3]);
         let (p, p_err) = triangle::hit_point(v, b);
-        let ng = (v[1] - v[0]).cross(v[2] - v[0]).normalize_or(Vec3::Z);
+        let ng = ng.unwrap_or_else(|| geometric_normal(v));
         let idx = mesh.indices[pr.index as usize];
         let mut ns = ng;
         let mut p_shading = p;
@@ -496,6 +500,12 @@ impl<'s> Accel<'s> {
             slot: slot as u32,
         }
     }
+}
+
+/// The unit normal of triangle `v` by its winding (+z for a degenerate one, which no ray hits).
+#[inline(always)]
+fn geometric_normal(v: &[Vec3; 3]) -> Vec3 {
+    (v[1] - v[0]).cross(v[2] - v[0]).normalize_or(Vec3::Z)
 }
 
 /// Whether every triangle of `m` has three equal vertex normals along its geometric normal
@@ -556,19 +566,25 @@ pub fn offset_origin(p: Vec3, err: Vec3, ng: Vec3, w: Vec3, mode: RayOffset) -> 
 /// std functions' general case, and this runs three times per spawned ray.
 #[inline(always)]
 fn ulp_step(x: f32, dir: f32) -> f32 {
-    if dir == 0.0 || !x.is_finite() {
-        return x;
-    }
-    if x == 0.0 {
-        return f32::from_bits(1).copysign(dir);
-    }
+    // Selects rather than branches: the signs differ from ray to ray, and a mispredicted
+    // branch costs more than computing every case.
     let bits = x.to_bits();
     // Same sign: the magnitude grows (bits + 1); opposite: it shrinks towards zero.
-    f32::from_bits(if (x > 0.0) == (dir > 0.0) {
-        bits + 1
+    let stepped = f32::from_bits(if (x > 0.0) == (dir > 0.0) {
+        bits.wrapping_add(1)
     } else {
-        bits - 1
-    })
+        bits.wrapping_sub(1)
+    });
+    let moved = if x == 0.0 {
+        f32::from_bits(1).copysign(dir)
+    } else {
+        stepped
+    };
+    if dir == 0.0 || !x.is_finite() {
+        x
+    } else {
+        moved
+    }
 }
 
 impl Hit {
