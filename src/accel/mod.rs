@@ -611,6 +611,37 @@ impl Hit {
     /// amount `1e-4` (the target may itself be a surface with its own error).
     #[inline(always)]
     pub fn spawn_to(&self, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
+        let (o, _) = self.shadow_origin(target, mode);
+        self.ray_to(o, target, mode)
+    }
+
+    /// [`Hit::spawn_to`] for a light sample whose unit direction `wi` from `p` to `target` is
+    /// known. When the ray starts at `p` (no shading-point lift) with the error-bound offset,
+    /// its origin is within a few ulps of `p`, so it keeps `wi` and measures the distance along it with a dot product:
+    /// the square root and the division of a new direction were on the shadow ray's serial
+    /// chain.
+    #[inline(always)]
+    pub fn spawn_towards(&self, target: Vec3, wi: Vec3, mode: RayOffset) -> Option<Ray> {
+        let (o, lifted) = self.shadow_origin(target, mode);
+        if lifted || mode != RayOffset::ErrorBounds {
+            return self.ray_to(o, target, mode).map(|(r, _)| r);
+        }
+        let dist = (target - o).dot(wi);
+        if !(dist > 0.0) || !dist.is_finite() {
+            return None;
+        }
+        Some(Ray {
+            o,
+            d: wi,
+            tmax: dist * (1.0 - 1e-4),
+            skip: self.skip(mode),
+        })
+    }
+
+    /// The origin of a shadow ray towards `target`, and whether it was lifted off `p` onto
+    /// the smooth surface.
+    #[inline(always)]
+    fn shadow_origin(&self, target: Vec3, mode: RayOffset) -> (Vec3, bool) {
         let w = target - self.p;
         // From the front, towards the outside, start on the smooth surface (see `p_shading`).
         let base = if self.front && w.dot(self.ng) > 0.0 {
@@ -619,7 +650,12 @@ impl Hit {
             self.p
         };
         let err = self.p_err + (base - self.p).abs() * triangle::gamma(3);
-        let o = offset_origin(base, err, self.ng, w, mode);
+        (offset_origin(base, err, self.ng, w, mode), base != self.p)
+    }
+
+    /// The ray from `o` to `target`, stopping short by `1e-4` of the distance.
+    #[inline(always)]
+    fn ray_to(&self, o: Vec3, target: Vec3, mode: RayOffset) -> Option<(Ray, f32)> {
         let v = target - o;
         let dist = v.length();
         if !(dist > 0.0) || !dist.is_finite() {

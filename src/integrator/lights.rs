@@ -190,6 +190,7 @@ impl LightSet {
 
     /// Solid-angle pdf (including selection) that light sampling from `from` produces the
     /// point `hit` on an area light, for MIS of BSDF-sampled hits.
+    #[inline(always)]
     pub fn pdf_hit(&self, scene: &Scene, from: Vec3, hit: &Hit) -> f32 {
         let sel = self.pmf_of(hit.prim);
         if sel == 0.0 {
@@ -321,6 +322,9 @@ impl LightSet {
 
 /// Samples a punctual light from `p`: the sample and the distance to the light.
 /// `weight` is the irradiance at normal incidence (I/d² for point and spot, E for directional).
+/// Always inlined: it runs at every shading point of a scene with punctual lights, and as a
+/// call it made the render loop spill its vector registers.
+#[inline(always)]
 pub fn sample_punctual(light: &Light, p: Vec3, _scene_radius: f32) -> Option<(LightSample, f32)> {
     match *light {
         Light::Point {

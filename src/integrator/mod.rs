@@ -77,13 +77,15 @@ impl<'a> Context<'a> {
         &self.scene.materials[hit.material as usize]
     }
 
-    /// Whether a shadow ray from `hit` towards the light sample reaches it. (Always inlined,
+    /// Whether a shadow ray from `hit` towards the light sample (point `target`, or direction
+    /// `wi` alone for a distant light; `wi` is the unit direction from `hit.p`) reaches it.
+    /// (Always inlined,
     /// so that it is part of each copy of the render loop, see `render::accumulate_dispatch`.)
     #[inline(always)]
     pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         match target {
-            Some(q) => match hit.spawn_to(q, self.offset) {
-                Some((ray, _)) => !self.accel.occluded(&ray),
+            Some(q) => match hit.spawn_towards(q, wi, self.offset) {
+                Some(ray) => !self.accel.occluded(&ray),
                 None => false,
             },
             None => !self.accel.occluded(&hit.spawn(wi, self.offset)),

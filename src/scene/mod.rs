@@ -179,11 +179,18 @@ impl Camera {
 impl Scene {
     /// The BSDF of `m` at texture coordinates `uv`: the base-colour texture multiplies the
     /// colour of whichever model the material maps to.
-    #[inline]
+    ///
+    /// The untextured case is inlined into the render loop (a call there spills the loop's
+    /// vector registers on every bounce); the texture lookup stays out of line.
+    #[inline(always)]
     pub fn bsdf_at(&self, m: &Material, uv: Vec2) -> Bsdf {
-        let Some(r) = &m.textures.base_color else {
-            return m.bsdf;
-        };
+        match &m.textures.base_color {
+            None => m.bsdf,
+            Some(r) => self.textured_bsdf(m, r, uv),
+        }
+    }
+
+    fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {
         let t = self.textures[r.texture as usize].sample(r, uv);
         match m.bsdf {
             Bsdf::Diffuse { albedo } => Bsdf::Diffuse {
@@ -197,8 +204,8 @@ impl Scene {
         }
     }
 
-    /// The radiance `m` emits at texture coordinates `uv`.
-    #[inline]
+    /// The radiance `m` emits at texture coordinates `uv` (inlined as [`Scene::bsdf_at`]).
+    #[inline(always)]
     pub fn emission_at(&self, m: &Material, uv: Vec2) -> Vec3 {
         match &m.textures.emission {
             Some(r) => m.emission * self.textures[r.texture as usize].sample(r, uv),
