@@ -605,8 +605,9 @@ loop_copy!(
 );
 
 /// Adds samples `a..b` of pixel (`x`, `y`) to `acc` (the first-hit layers too if `layers`);
-/// returns how many were dropped as non-finite. Always inlined, with the per-ray functions it calls, so that `accumulate_v3`
-/// and `accumulate_v4` are whole copies of the render loop in the wider instruction sets.
+/// returns how many were dropped as non-finite. Always inlined, with the per-ray functions it
+/// calls, so that `accumulate_v3` and `accumulate_v4` are whole copies of the render loop in
+/// the wider instruction sets.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn accumulate(

@@ -197,7 +197,7 @@ pub struct Accel<'s> {
     /// Per BVH slot of a small scene (the `flat` index): the primitive and, for a triangle, its
     /// unit geometric normal, so that its hit record needs no search through `mesh_first` and
     /// no normalisation (a square root and a division on each path's serial chain). Empty for
-    /// BVH scenes, where it would cost 16 bytes per triangle.
+    /// BVH scenes, where it would cost 20 bytes per triangle.
     slot_prims: Vec<(PrimRef, Vec3)>,
     /// Per mesh: every triangle's three vertex normals are one normal, that of its plane
     /// (a flat-shaded export). Such hits take the geometric normal and skip the
@@ -617,9 +617,9 @@ impl Hit {
 
     /// [`Hit::spawn_to`] for a light sample whose unit direction `wi` from `p` to `target` is
     /// known. When the ray starts at `p` (no shading-point lift) with the error-bound offset,
-    /// its origin is within a few ulps of `p`, so it keeps `wi` and measures the distance along it with a dot product:
-    /// the square root and the division of a new direction were on the shadow ray's serial
-    /// chain.
+    /// its origin is within a few ulps of `p`, so it keeps `wi` and measures the distance
+    /// along it with a dot product: the square root and the division of a new direction were
+    /// on the shadow ray's serial chain.
     #[inline(always)]
     pub fn spawn_towards(&self, target: Vec3, wi: Vec3, mode: RayOffset) -> Option<Ray> {
         let (o, lifted) = self.shadow_origin(target, mode);
