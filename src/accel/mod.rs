@@ -25,13 +25,14 @@ pub fn simd_forced_baseline() -> bool {
     std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"))
 }
 pub mod sphere;
+mod traverse;
 pub mod triangle;
 
 use std::cell::Cell;
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3, Vec3A};
-use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::RayHit, BvhBuildParams};
+use obvhs::{aabb::Aabb, cwbvh::CwBvh, BvhBuildParams};
 use rayon::prelude::*;
 
 use crate::scene::Scene;
@@ -392,24 +393,15 @@ impl<'s> Accel<'s> {
             let h = f.closest(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax)?;
             return Some(self.hit_record(ray, h.slot as usize, h.t, h.b));
         }
-        let k = self.t_scale;
-        let mut rh = RayHit::none();
-        // The barycentrics of the closest hit so far: obvhs keeps a returned t exactly when it
-        // is below the current r.tmax, so whatever passes that test here is what it keeps.
-        let mut best_b = None;
-        // k is a power of two: the conversions between world and obvhs distances are exact.
-        if !self.bvh.ray_traverse(bvh_ray(ray, k), &mut rh, |r, slot| {
-            match self.test_slot(slot, ray, &sh, r.tmax / k) {
-                Some((t, b)) if t * k < r.tmax => {
-                    best_b = b;
-                    t * k
-                }
-                _ => f32::INFINITY,
-            }
-        }) {
-            return None;
-        }
-        Some(self.hit_record(ray, rh.primitive_id as usize, rh.t / k, best_b))
+        let mut test = SlotTest {
+            accel: self,
+            ray,
+            sh: &sh,
+            k: self.t_scale,
+            closest_b: None,
+        };
+        let (slot, t) = traverse::closest(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)?;
+        Some(self.hit_record(ray, slot as usize, t / self.t_scale, test.closest_b))
     }
 
     /// Whether anything blocks `ray` before its `tmax`.
@@ -420,11 +412,14 @@ impl<'s> Accel<'s> {
         if let Some(f) = self.flat() {
             return f.any(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
         }
-        let k = self.t_scale;
-        !self.bvh.ray_traverse_miss(bvh_ray(ray, k), |r, slot| {
-            self.test_slot(slot, ray, &sh, r.tmax / k)
-                .map_or(f32::INFINITY, |(t, _)| t * k)
-        })
+        let mut test = SlotTest {
+            accel: self,
+            ray,
+            sh: &sh,
+            k: self.t_scale,
+            closest_b: None,
+        };
+        traverse::any(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
     }
 
     /// Reconstructs the full hit record of the closest hit (done once per ray, not per test)
@@ -498,6 +493,34 @@ impl<'s> Accel<'s> {
             front: ray.d.dot(ng) < 0.0,
             prim: pr,
             slot: slot as u32,
+        }
+    }
+}
+
+/// The BVH traversal's primitive test: [`Accel::test_slot`] in obvhs distance units.
+struct SlotTest<'s, 'a> {
+    accel: &'s Accel<'a>,
+    ray: &'s Ray,
+    sh: &'s RayShear,
+    /// World to obvhs distance: a power of two, so the conversions are exact.
+    k: f32,
+    /// The barycentrics of the closest hit so far: the traversal keeps a returned t exactly
+    /// when it is below the current `tmax`, so whatever passes that test here is what it keeps.
+    closest_b: Option<[f32; 3]>,
+}
+
+impl traverse::PrimitiveTest for SlotTest<'_, '_> {
+    #[inline(always)]
+    fn test(&mut self, r: &obvhs::ray::Ray, slot: usize) -> f32 {
+        match self
+            .accel
+            .test_slot(slot, self.ray, self.sh, r.tmax / self.k)
+        {
+            Some((t, b)) if t * self.k < r.tmax => {
+                self.closest_b = b;
+                t * self.k
+            }
+            _ => f32::INFINITY,
         }
     }
 }

@@ -166,12 +166,17 @@ pub struct Pass {
 const CHUNK: usize = 2048;
 
 fn timed(pool: &rayon::ThreadPool, rays: &[Ray], f: &(dyn Fn(&Ray) -> bool + Sync)) -> Pass {
+    timed_chunks(pool, rays, &|c| c.iter().filter(|r| f(r)).count())
+}
+
+/// As [`timed`], with `count` giving the hits of a chunk of rays.
+fn timed_chunks(
+    pool: &rayon::ThreadPool,
+    rays: &[Ray],
+    count: &(dyn Fn(&[Ray]) -> usize + Sync),
+) -> Pass {
     let t = Instant::now();
-    let hits: usize = pool.install(|| {
-        rays.par_chunks(CHUNK)
-            .map(|c| c.iter().filter(|r| f(r)).count())
-            .sum()
-    });
+    let hits: usize = pool.install(|| rays.par_chunks(CHUNK).map(count).sum());
     let s = t.elapsed().as_secs_f64();
     Pass {
         rays_per_second: rays.len() as f64 / s.max(1e-12),
@@ -179,16 +184,61 @@ fn timed(pool: &rayon::ThreadPool, rays: &[Ray], f: &(dyn Fn(&Ray) -> bool + Syn
     }
 }
 
+/// How many of `rays` hit something (`closest`: closest-hit queries with the full hit record)
+/// or are blocked (shadow queries). Loops rather than iterator closures, and always inlined,
+/// so that the queries become part of each copy below: like the render loop
+/// (`render::accumulate_dispatch`), snell's queries run in the widest copy the CPU supports.
+#[inline(always)]
+fn count(a: &Accel, rays: &[Ray], closest: bool) -> usize {
+    let mut n = 0;
+    for r in rays {
+        n += if closest {
+            a.intersect(r).is_some()
+        } else {
+            a.occluded(r)
+        } as usize;
+    }
+    n
+}
+
+/// [`count`] compiled for x86-64-v3.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
+unsafe fn count_v3(a: &Accel, rays: &[Ray], closest: bool) -> usize {
+    count(a, rays, closest)
+}
+
+/// [`count`] compiled for x86-64-v4.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(
+    enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+)]
+unsafe fn count_v4(a: &Accel, rays: &[Ray], closest: bool) -> usize {
+    count(a, rays, closest)
+}
+
+/// [`count`] in the copy the render loop would use.
+fn count_dispatch(a: &Accel, rays: &[Ray], closest: bool) -> usize {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: the CPU supports every feature the copy is compiled with.
+    match crate::render::simd_level() {
+        crate::render::SimdLevel::V4 => return unsafe { count_v4(a, rays, closest) },
+        crate::render::SimdLevel::V3 => return unsafe { count_v3(a, rays, closest) },
+        crate::render::SimdLevel::Baseline => {}
+    }
+    count(a, rays, closest)
+}
+
 /// Closest hit through snell's Accel (full hit record, as the integrators get it).
 pub fn snell_closest(pool: &rayon::ThreadPool, a: &Accel, rays: &[Ray]) -> Pass {
-    let p = timed(pool, rays, &|r| a.intersect(r).is_some());
+    let p = timed_chunks(pool, rays, &|c| count_dispatch(a, c, true));
     pool.broadcast(|_| crate::accel::take_ray_count());
     p
 }
 
 /// Occlusion through snell's Accel.
 pub fn snell_shadow(pool: &rayon::ThreadPool, a: &Accel, rays: &[Ray]) -> Pass {
-    let p = timed(pool, rays, &|r| a.occluded(r));
+    let p = timed_chunks(pool, rays, &|c| count_dispatch(a, c, false));
     pool.broadcast(|_| crate::accel::take_ray_count());
     p
 }
