@@ -15,12 +15,15 @@
 //! component (`bvh_ray`), distances are scaled so that obvhs's absolute node epsilon is
 //! harmless (`t_scale`), and primitive boxes are padded against the rounding of the slab test.
 //! Rays spawned at a triangle skip it (`Ray::skip`), which that epsilon used to do by accident.
+//!
+//! The traversal loops themselves are in `traverse`: obvhs's, inlined into each copy of the
+//! render loop, with an AVX2 node test where the CPU has it.
 
 pub mod build;
 mod flat;
 
 /// Whether `SNELL_SIMD=baseline` asks for the portable code everywhere: the render loop's
-/// copy (`render::simd_level`) and the small-scene test's width.
+/// copy (`render::simd_level`), the small-scene test's width and the BVH node test.
 pub fn simd_forced_baseline() -> bool {
     std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"))
 }
