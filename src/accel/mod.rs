@@ -396,13 +396,7 @@ impl<'s> Accel<'s> {
             let h = f.closest(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax)?;
             return Some(self.hit_record(ray, h.slot as usize, h.t, h.b));
         }
-        let mut test = SlotTest {
-            accel: self,
-            ray,
-            sh: &sh,
-            k: self.t_scale,
-            closest_b: None,
-        };
+        let mut test = SlotTest::new(self, ray, &sh);
         let (slot, t) = traverse::closest(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)?;
         Some(self.hit_record(ray, slot as usize, t / self.t_scale, test.closest_b))
     }
@@ -415,13 +409,7 @@ impl<'s> Accel<'s> {
         if let Some(f) = self.flat() {
             return f.any(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
         }
-        let mut test = SlotTest {
-            accel: self,
-            ray,
-            sh: &sh,
-            k: self.t_scale,
-            closest_b: None,
-        };
+        let mut test = SlotTest::new(self, ray, &sh);
         traverse::any(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
     }
 
@@ -510,6 +498,19 @@ struct SlotTest<'s, 'a> {
     /// The barycentrics of the closest hit so far: the traversal keeps a returned t exactly
     /// when it is below the current `tmax`, so whatever passes that test here is what it keeps.
     closest_b: Option<[f32; 3]>,
+}
+
+impl<'s, 'a> SlotTest<'s, 'a> {
+    #[inline(always)]
+    fn new(accel: &'s Accel<'a>, ray: &'s Ray, sh: &'s RayShear) -> Self {
+        SlotTest {
+            accel,
+            ray,
+            sh,
+            k: accel.t_scale,
+            closest_b: None,
+        }
+    }
 }
 
 impl traverse::PrimitiveTest for SlotTest<'_, '_> {
