@@ -247,6 +247,7 @@ fn setup(
         integrator: kind,
         max_depth,
         seed,
+        sampler: Default::default(),
     }
 }
 

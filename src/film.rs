@@ -129,13 +129,15 @@ impl PixelSums {
 }
 
 /// What a render was made from besides its size, window and samples, recorded in the EXR
-/// header (`snell.seed`, `snell.integrator`, `snell.maxDepth`, `snell.camera`, `snell.scene`)
+/// header (`snell.seed`, `snell.sampler`, `snell.integrator`, `snell.maxDepth`, `snell.camera`, `snell.scene`)
 /// so that `snell merge` can refuse parts of different renders. A field is `None` when its
 /// file was written by a snell that did not record it.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Provenance {
     /// `--seed`.
     pub seed: Option<u64>,
+    /// `--sampler`'s name (`sobol`, `independent`).
+    pub sampler: Option<String>,
     /// The integrator's name (`path`, `whitted`); a string, so that a file naming one this
     /// build does not know still reads.
     pub integrator: Option<String>,

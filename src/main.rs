@@ -14,6 +14,7 @@ use glam::{DVec3, Vec3};
 
 use snell::output::exr::Aovs;
 use snell::render::{IntegratorKind, RenderOptions, SetupOptions};
+use snell::sampling::Pattern;
 use snell::scene::{self, LightUnits, LoadOptions, Scene};
 
 /// The default scene, embedded so that `snell` works from any directory.
@@ -53,6 +54,12 @@ enum Cmd {
 enum IntegratorArg {
     Whitted,
     Path,
+}
+
+#[derive(Copy, Clone, ValueEnum)]
+enum SamplerArg {
+    Sobol,
+    Independent,
 }
 
 #[derive(Copy, Clone, ValueEnum)]
@@ -97,6 +104,10 @@ struct ViewArgs {
     /// Seed of the sample streams.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// How the samples' random numbers are made: scrambled Sobol' points for the pixel and the
+    /// first two bounces (less noise at equal samples), or independent uniforms throughout.
+    #[arg(long, value_enum, default_value = "sobol")]
+    sampler: SamplerArg,
     /// Camera by name or index.
     #[arg(long)]
     camera: Option<String>,
@@ -211,6 +222,9 @@ struct BenchArgs {
     /// Replace every scene's reference spp.
     #[arg(long)]
     ref_spp: Option<u32>,
+    /// snell's sample pattern on the ladder (the references use the default, sobol).
+    #[arg(long, value_enum, default_value = "sobol")]
+    sampler: SamplerArg,
 }
 
 #[derive(Args)]
@@ -364,6 +378,13 @@ fn load_scene(a: &SceneArgs) -> snell::Result<Scene> {
     }
 }
 
+fn pattern(a: SamplerArg) -> Pattern {
+    match a {
+        SamplerArg::Sobol => Pattern::Sobol,
+        SamplerArg::Independent => Pattern::Independent,
+    }
+}
+
 fn setup_options(v: &ViewArgs) -> SetupOptions {
     SetupOptions {
         width: v.width,
@@ -375,6 +396,7 @@ fn setup_options(v: &ViewArgs) -> SetupOptions {
         },
         max_depth: v.max_depth,
         seed: v.seed,
+        sampler: pattern(v.sampler),
         camera: v.camera.clone(),
         look_from: v.look_from,
         look_at: v.look_at,
@@ -604,6 +626,7 @@ fn main() -> ExitCode {
                     integrator: IntegratorArg::Path,
                     max_depth: None,
                     seed: 0,
+                    sampler: SamplerArg::Sobol,
                     camera: None,
                     look_from: None,
                     look_at: None,
@@ -643,6 +666,7 @@ fn main() -> ExitCode {
                 scenes: a.scenes.clone(),
                 ladder: a.ladder.clone(),
                 ref_spp: a.ref_spp,
+                sampler: pattern(a.sampler),
                 ..Default::default()
             };
             snell::bench::run(&opts)

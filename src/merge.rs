@@ -15,7 +15,8 @@ use std::path::{Path, PathBuf};
 
 use crate::film::{Film, Provenance};
 use crate::output::exr::{
-    read_film, Aovs, ATTR_CAMERA, ATTR_INTEGRATOR, ATTR_MAX_DEPTH, ATTR_SCENE, ATTR_SEED,
+    read_film, Aovs, ATTR_CAMERA, ATTR_INTEGRATOR, ATTR_MAX_DEPTH, ATTR_SAMPLER, ATTR_SCENE,
+    ATTR_SEED,
 };
 use crate::{Error, Result};
 
@@ -235,8 +236,9 @@ type Field = (
     fn(&Provenance) -> Option<String>,
 );
 
-const FIELDS: [Field; 5] = [
+const FIELDS: [Field; 6] = [
     (ATTR_SEED, "--seed", |p| p.seed.map(|v| v.to_string())),
+    (ATTR_SAMPLER, "--sampler", |p| p.sampler.clone()),
     (ATTR_INTEGRATOR, "--integrator", |p| p.integrator.clone()),
     (ATTR_MAX_DEPTH, "--max-depth", |p| {
         p.max_depth.map(|v| v.to_string())
@@ -254,7 +256,7 @@ const FIELDS: [Field; 5] = [
     ),
 ];
 
-/// Refuses a part whose seed, integrator, max depth, camera or scene differs from another
+/// Refuses a part whose seed, sampler, integrator, max depth, camera or scene differs from another
 /// part's, naming both files and the attribute. Parts from an older snell, which did not
 /// record these, are let through with a warning. Returns what the merged file can claim: the
 /// fields every part records (they are then equal).
@@ -292,7 +294,7 @@ fn check_provenance(
         .collect();
     if !unrecorded.is_empty() {
         warnings.push(format!(
-            "{} do not record the seed, integrator, max depth, camera and scene (written by an \
+            "{} do not record the seed, sampler, integrator, max depth, camera and scene (written by an \
              older snell): merged without checking that every part was rendered with the same",
             unrecorded.join(", ")
         ));
@@ -303,6 +305,9 @@ fn check_provenance(
         let p = &f.provenance;
         if p.seed.is_none() {
             common.seed = None;
+        }
+        if p.sampler.is_none() {
+            common.sampler = None;
         }
         if p.integrator.is_none() {
             common.integrator = None;

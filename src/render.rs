@@ -15,7 +15,7 @@ use rayon::prelude::*;
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
 use crate::film::{Film, PixelSums, Provenance};
 use crate::integrator::Context;
-use crate::sampling::Sampler;
+use crate::sampling::{Pattern, Sampler};
 use crate::scene::{Camera, Light, Scene};
 use crate::{Error, Result};
 
@@ -58,6 +58,8 @@ pub struct Setup {
     pub integrator: IntegratorKind,
     pub max_depth: u32,
     pub seed: u64,
+    /// How each sample's random numbers are made.
+    pub sampler: Pattern,
 }
 
 impl Setup {
@@ -66,6 +68,7 @@ impl Setup {
     pub fn provenance(&self) -> Provenance {
         Provenance {
             seed: Some(self.seed),
+            sampler: Some(self.sampler.name().to_string()),
             integrator: Some(self.integrator.name().to_string()),
             max_depth: Some(self.max_depth),
             camera: Some(crate::fingerprint::camera(&self.camera)),
@@ -83,6 +86,8 @@ pub struct SetupOptions {
     pub integrator: IntegratorKind,
     pub max_depth: Option<u32>,
     pub seed: u64,
+    /// `--sampler`.
+    pub sampler: Pattern,
     /// Camera by name or index.
     pub camera: Option<String>,
     /// World-space (file) coordinates.
@@ -223,6 +228,7 @@ pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
         integrator: o.integrator,
         max_depth,
         seed: o.seed,
+        sampler: o.sampler,
     })
 }
 
@@ -624,7 +630,7 @@ fn accumulate(
     let pixel = y as u64 * setup.width as u64 + x as u64;
     let mut dropped = 0;
     for s in a..b {
-        let mut sampler = Sampler::new(pixel, s as u64, setup.seed);
+        let mut sampler = Sampler::with_pattern(pixel, s as u64, setup.seed, setup.sampler);
         let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
         let r = ctx.sample(raygen.ray(pos), &mut sampler);
         if r.radiance.is_finite() {

@@ -1,8 +1,9 @@
 //! Random numbers and the warps that turn them into directions and points.
 //!
 //! Every camera sample owns a [`Sampler`] seeded from (pixel, sample index, seed) alone, as
-//! pbrt-v4's `IndependentSampler` does: the image is bit-identical for any thread count, tile
-//! order, crop or sample range.
+//! pbrt-v4's samplers are: the image is bit-identical for any thread count, tile order, crop or
+//! sample range. The [`Pattern`] says how its numbers are made: independent uniforms, or, by
+//! default, Owen-scrambled Sobol' points for the dimensions that matter most.
 
 use glam::{Vec2, Vec3};
 
@@ -14,21 +15,84 @@ fn mix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// A PCG32 stream for one camera sample.
+/// How the random numbers of a camera sample are made.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Pattern {
+    /// Independent uniforms (PCG32) in every dimension, as Mitsuba's `independent` sampler.
+    /// Per-pixel sample variances then estimate the error honestly.
+    Independent,
+    /// The first [`SOBOL_REQUESTS`] requests of a sample (the pixel position and the first
+    /// bounce of a path) from Sobol' points, independent uniforms after. Each request's order
+    /// of a pixel's samples is shuffled by a hash-based Owen scramble of the sample index
+    /// (Burley 2020, as Cycles' default sampler), which decorrelates the requests from each
+    /// other and from neighbouring pixels; the points are then randomised by a per-pixel,
+    /// per-request digital shift (an XOR). A pixel's first 2ᵐ samples are then a (0, m, 2)-net
+    /// in every 2D request: stratified in every grid of 2ᵐ equal cells, so the image converges
+    /// faster than with independent samples where the integrand is smooth.
+    #[default]
+    Sobol,
+}
+
+impl Pattern {
+    /// The name used by `--sampler` and the EXR header.
+    pub fn name(self) -> &'static str {
+        match self {
+            Pattern::Independent => "independent",
+            Pattern::Sobol => "sobol",
+        }
+    }
+
+    /// The pattern called `name` (see [`Pattern::name`]).
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Pattern::Independent, Pattern::Sobol]
+            .into_iter()
+            .find(|p| p.name() == name)
+    }
+}
+
+/// Requests (1D or 2D) of a sample served by Sobol' points under [`Pattern::Sobol`]: the pixel
+/// position, then the path tracer's four at the first hit (light choice, point on the light,
+/// lobe choice, direction). Each costs a few dozen integer operations more than an independent
+/// one, and measured on the bench scenes the second bounce's four buy a twentieth of what the
+/// first five do (`docs/performance.md`, session 8).
+pub const SOBOL_REQUESTS: u32 = 5;
+
+/// The random numbers of one camera sample: a PCG32 stream, preceded under
+/// [`Pattern::Sobol`] by scrambled Sobol' points.
 #[derive(Clone, Debug)]
 pub struct Sampler {
     state: u64,
     inc: u64,
+    /// The sample index with its bits reversed (what the Owen scramble of the index takes).
+    index_rev: u32,
+    /// Per-pixel key of the next Sobol' request; advanced by a Weyl step per request.
+    key: u32,
+    /// Sobol' requests left; 0 under [`Pattern::Independent`].
+    sobol_left: u32,
 }
 
 impl Sampler {
-    /// The stream of sample `sample` of pixel `pixel` (row-major index in the full image).
+    /// The independent stream of sample `sample` of pixel `pixel` (row-major index in the full
+    /// image).
     pub fn new(pixel: u64, sample: u64, seed: u64) -> Self {
+        Self::with_pattern(pixel, sample, seed, Pattern::Independent)
+    }
+
+    /// Sample `sample` of pixel `pixel` under `pattern`. The PCG32 stream is the same for
+    /// both patterns.
+    pub fn with_pattern(pixel: u64, sample: u64, seed: u64, pattern: Pattern) -> Self {
         let a = mix64(pixel ^ mix64(seed.wrapping_add(0x9e37_79b9_7f4a_7c15)));
         let b = mix64(sample.wrapping_add(a));
         let mut s = Sampler {
             state: 0,
             inc: (mix64(a ^ 0x5851_f42d_4c95_7f2d) << 1) | 1,
+            // Sobol' indices are 32-bit: a pixel's 2³² samples would take centuries.
+            index_rev: (sample as u32).reverse_bits(),
+            key: (a >> 32) as u32,
+            sobol_left: match pattern {
+                Pattern::Independent => 0,
+                Pattern::Sobol => SOBOL_REQUESTS,
+            },
         };
         s.next_u32();
         s.state = s.state.wrapping_add(b);
@@ -36,8 +100,18 @@ impl Sampler {
         s
     }
 
+    /// This request's point of Sobol' dimension 0 (the shuffled index, bit-reversed) and the
+    /// request's key, from which its scrambles' seeds are hashed.
+    #[inline(always)]
+    fn sobol_request(&mut self) -> (u32, u32) {
+        let k = self.key;
+        self.key = k.wrapping_add(0x9e37_79b9);
+        self.sobol_left -= 1;
+        (lk_permute(self.index_rev, hash32(k)), k)
+    }
+
     /// Next uniform 32-bit integer.
-    #[inline]
+    #[inline(always)]
     pub fn next_u32(&mut self) -> u32 {
         let old = self.state;
         self.state = old
@@ -48,17 +122,101 @@ impl Sampler {
         xorshifted.rotate_right(rot)
     }
 
-    /// Uniform in [0, 1).
-    #[inline]
+    /// Uniform in [0, 1): the next request's number.
+    #[inline(always)]
     pub fn next_f32(&mut self) -> f32 {
-        (self.next_u32() >> 8) as f32 * (1.0 / 16_777_216.0)
+        if self.sobol_left > 0 {
+            let (t, k) = self.sobol_request();
+            return unit(t ^ hash32(k ^ 0x68bc_21eb));
+        }
+        unit(self.next_u32())
     }
 
-    /// Two uniforms in [0, 1)².
-    #[inline]
+    /// Two uniforms in [0, 1)²: the next request's pair.
+    #[inline(always)]
     pub fn next_2d(&mut self) -> Vec2 {
-        Vec2::new(self.next_f32(), self.next_f32())
+        if self.sobol_left > 0 {
+            let (t, k) = self.sobol_request();
+            let x = t ^ hash32(k ^ 0x68bc_21eb);
+            let y = sobol1_of_reversed(t) ^ hash32(k ^ 0x02e5_be93);
+            return Vec2::new(unit(x), unit(y));
+        }
+        let x = unit(self.next_u32());
+        Vec2::new(x, unit(self.next_u32()))
     }
+}
+
+/// The top 24 bits of `x` as a float in [0, 1).
+#[inline(always)]
+fn unit(x: u32) -> f32 {
+    (x >> 8) as f32 * (1.0 / 16_777_216.0)
+}
+
+/// A 32-bit integer hash with low bias (Wellons' `lowbias32`): the seeds of the scrambles.
+#[inline(always)]
+fn hash32(mut x: u32) -> u32 {
+    x ^= x >> 16;
+    x = x.wrapping_mul(0x7feb_352d);
+    x ^= x >> 15;
+    x = x.wrapping_mul(0x846c_a68b);
+    x ^ (x >> 16)
+}
+
+/// A Laine–Karras style permutation: each output bit depends only on the same and lower input
+/// bits, so applied to bit-reversed numbers it is a nested uniform (Owen) scramble. The
+/// constants are Vegdahl's (2021), which scramble better than Laine and Karras's own.
+#[inline(always)]
+fn lk_permute(mut x: u32, seed: u32) -> u32 {
+    x ^= x.wrapping_mul(0x3d20_adea);
+    x = x.wrapping_add(seed);
+    x = x.wrapping_mul((seed >> 16) | 1);
+    x ^= x.wrapping_mul(0x0552_6c56);
+    x ^ x.wrapping_mul(0x53a2_2864)
+}
+
+/// Sobol' dimension 1 of the index whose bits reversed are `t`, from four byte tables.
+#[inline(always)]
+fn sobol1_of_reversed(t: u32) -> u32 {
+    let tab = &SOBOL1;
+    tab[0][(t & 0xff) as usize]
+        ^ tab[1][((t >> 8) & 0xff) as usize]
+        ^ tab[2][((t >> 16) & 0xff) as usize]
+        ^ tab[3][(t >> 24) as usize]
+}
+
+/// `SOBOL1[k][b]`: Sobol' dimension 1 of the index whose reversed bits are `b << 8k`. Bit j of
+/// the reversed index is bit 31 − j of the index. Dimension 1's generator (the polynomial
+/// x + 1) has the columns vⱼ = vⱼ₋₁ ⊕ (vⱼ₋₁ ≫ 1) from v₀ = 2³¹.
+static SOBOL1: [[u32; 256]; 4] = sobol1_tables();
+
+const fn sobol1_tables() -> [[u32; 256]; 4] {
+    let mut cols = [0u32; 32];
+    let mut v = 1u32 << 31;
+    let mut j = 0;
+    while j < 32 {
+        cols[j] = v;
+        v ^= v >> 1;
+        j += 1;
+    }
+    let mut tab = [[0u32; 256]; 4];
+    let mut byte = 0;
+    while byte < 4 {
+        let mut b = 0;
+        while b < 256 {
+            let mut x = 0u32;
+            let mut bit = 0;
+            while bit < 8 {
+                if b & (1 << bit) != 0 {
+                    x ^= cols[31 - (byte * 8 + bit)];
+                }
+                bit += 1;
+            }
+            tab[byte][b] = x;
+            b += 1;
+        }
+        byte += 1;
+    }
+    tab
 }
 
 /// An orthonormal basis (t, b) completing the unit vector `n` (Duff et al. 2017).
@@ -200,6 +358,114 @@ mod tests {
             sum += x as f64;
         }
         assert!((sum / n as f64 - 0.5).abs() < 0.005);
+    }
+
+    /// The first 2ᵐ samples of `request` (after `request` earlier requests of the path
+    /// tracer's kinds) of pixel `pixel` under the Sobol' pattern.
+    fn sobol_points(pixel: u64, request: u32, m: u32) -> Vec<Vec2> {
+        (0..1u64 << m)
+            .map(|i| {
+                let mut s = Sampler::with_pattern(pixel, i, 3, Pattern::Sobol);
+                for r in 0..request {
+                    if r % 2 == 0 {
+                        s.next_2d();
+                    } else {
+                        s.next_f32();
+                    }
+                }
+                s.next_2d()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn every_2d_sobol_request_is_a_0_m_2_net() {
+        for pixel in [0u64, 1, 77, 1 << 20] {
+            for request in [0, 2, 4] {
+                for m in [2u32, 5, 8, 10] {
+                    let pts = sobol_points(pixel, request, m);
+                    // Every grid of 2^a × 2^(m−a) cells holds exactly one point per cell.
+                    for a in 0..=m {
+                        let mut seen = vec![false; 1 << m];
+                        for p in &pts {
+                            let cx = (p.x * (1u32 << a) as f32) as usize;
+                            let cy = (p.y * (1u32 << (m - a)) as f32) as usize;
+                            let cell = (cx << (m - a)) | cy;
+                            assert!(!seen[cell], "pixel {pixel} request {request} m {m} a {a}");
+                            seen[cell] = true;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn sobol_dimension_1_matches_its_generator() {
+        // Direct: the XOR of the columns vₖ (v₀ = 2³¹, vₖ = vₖ₋₁ ⊕ vₖ₋₁ ≫ 1) for the set
+        // bits k of the index: indices 1 to 4 give 1/2, 3/4, 1/4 and 5/8.
+        let direct = |mut i: u32| {
+            let (mut v, mut x) = (1u32 << 31, 0u32);
+            while i != 0 {
+                if i & 1 != 0 {
+                    x ^= v;
+                }
+                i >>= 1;
+                v ^= v >> 1;
+            }
+            x
+        };
+        assert_eq!(
+            (1..5).map(direct).collect::<Vec<_>>(),
+            [0x8000_0000, 0xc000_0000, 0x4000_0000, 0xa000_0000]
+        );
+        let mut s = Sampler::new(1, 2, 3);
+        for i in (0..4096).chain((0..100_000).map(|_| s.next_u32())) {
+            assert_eq!(sobol1_of_reversed(i.reverse_bits()), direct(i), "index {i}");
+        }
+    }
+
+    #[test]
+    fn a_1d_sobol_request_is_stratified_and_later_requests_are_independent() {
+        let m = 9u32;
+        let mut seen = vec![false; 1 << m];
+        for i in 0..1u64 << m {
+            let mut s = Sampler::with_pattern(5, i, 0, Pattern::Sobol);
+            s.next_2d();
+            let u = s.next_f32();
+            let cell = (u * (1u32 << m) as f32) as usize;
+            assert!(!seen[cell], "two samples in stratum {cell}");
+            seen[cell] = true;
+        }
+        // Requests must not be correlated with each other (they share the sample index), and
+        // the independent numbers after the Sobol' requests must be uniform.
+        let n = 1u64 << 16;
+        let mut sums = [0.0f64; 4];
+        for k in 0..n {
+            let mut s = Sampler::with_pattern(k >> 6, k & 63, 0, Pattern::Sobol);
+            let p = s.next_2d();
+            let q = s.next_2d();
+            let mut late = 0.0;
+            for _ in SOBOL_REQUESTS - 2..SOBOL_REQUESTS + 2 {
+                late = s.next_f32();
+            }
+            let (x, y, z, w) = (p.x - 0.5, p.y - 0.5, q.x - 0.5, late - 0.5);
+            sums[0] += (x * z) as f64;
+            sums[1] += (y * q.y - 0.5 * y) as f64;
+            sums[2] += (x * w) as f64;
+            sums[3] += w as f64;
+        }
+        // Uncorrelated uniforms: each sum's standard deviation is n^½/12 (products) or
+        // n^½/√12; allow five of them.
+        let sd = (n as f64).sqrt();
+        for (i, v) in sums.iter().enumerate() {
+            let tol = if i == 3 {
+                5.0 * sd / 12f64.sqrt()
+            } else {
+                5.0 * sd / 12.0
+            };
+            assert!(v.abs() < tol, "sum {i} = {v}, tolerance {tol}");
+        }
     }
 
     #[test]

@@ -226,13 +226,14 @@ fn merge(parts: &[&std::path::Path], out: &std::path::Path) -> std::process::Out
 }
 
 #[test]
-fn renders_record_seed_integrator_depth_camera_and_scene() {
+fn renders_record_seed_sampler_integrator_depth_camera_and_scene() {
     let d = dir("provenance");
     let a = d.join("a.exr");
     half(&a, "0/2", &["--seed", "12345678901"]);
     let (f, _) = snell::output::exr::read_film(&a).unwrap();
     let p = &f.provenance;
     assert_eq!(p.seed, Some(12345678901));
+    assert_eq!(p.sampler.as_deref(), Some("sobol"));
     assert_eq!(p.integrator.as_deref(), Some("path"));
     assert_eq!(p.max_depth, Some(16));
     assert!(p.camera.is_some() && p.scene.is_some(), "{p:?}");
@@ -271,6 +272,14 @@ fn renders_record_seed_integrator_depth_camera_and_scene() {
     );
     let (f, _) = snell::output::exr::read_film(&m).unwrap();
     assert_eq!(&f.provenance, p, "the merge keeps what its parts agree on");
+    // The snell before `--sampler` recorded the seed but not the sampler, and always sampled
+    // independently: its files read as such.
+    let (mut g, aovs) = snell::output::exr::read_film(&a).unwrap();
+    g.provenance.sampler = None;
+    let old = d.join("old.exr");
+    snell::output::exr::write_exr(&old, &g, aovs, false).unwrap();
+    let (g, _) = snell::output::exr::read_film(&old).unwrap();
+    assert_eq!(g.provenance.sampler.as_deref(), Some("independent"));
 }
 
 /// Parts of different renders are refused with exit code 2, naming both files and the header
@@ -282,6 +291,10 @@ fn parts_of_different_renders_are_refused() {
     half(&a, "0/2", &[]);
     for (flags, attribute) in [
         (&["--seed", "7"][..], "snell.seed 7 vs 0"),
+        (
+            &["--sampler", "independent"],
+            "snell.sampler independent vs sobol",
+        ),
         (
             &["--integrator", "whitted"],
             "snell.integrator whitted vs path",

@@ -646,6 +646,7 @@ fn every_feature_setup(integrator: IntegratorKind, width: u32, height: u32, spp:
         integrator,
         max_depth: integrator.default_max_depth(),
         seed: 0,
+        sampler: Default::default(),
     }
 }
 

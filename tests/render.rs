@@ -75,6 +75,7 @@ fn setup(scene: Scene, camera: Camera, size: u32, spp: u32, kind: IntegratorKind
         integrator: kind,
         max_depth: kind.default_max_depth(),
         seed: 1,
+        sampler: Default::default(),
     }
 }
 

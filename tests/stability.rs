@@ -202,6 +202,7 @@ fn setup(
         integrator: kind,
         max_depth,
         seed: 7,
+        sampler: Default::default(),
     }
 }
 

@@ -31,6 +31,7 @@ use crate::accel::Accel;
 use crate::compare::{compare, read_rgb_exr, Metrics};
 use crate::output::exr::{write_exr, Aovs};
 use crate::render::{self, IntegratorKind, RenderOptions, Setup, SetupOptions};
+use crate::sampling::Pattern;
 use crate::scene::Scene;
 use crate::{Error, Result};
 use plot::{Chart, HLine, Series};
@@ -69,6 +70,8 @@ pub struct BenchOptions {
     pub ladder: Option<Vec<u32>>,
     /// Replaces every scene's reference spp (the cache file names carry it).
     pub ref_spp: Option<u32>,
+    /// snell's sample pattern on the ladder (the references always use the default).
+    pub sampler: Pattern,
 }
 
 impl Default for BenchOptions {
@@ -87,6 +90,7 @@ impl Default for BenchOptions {
             scenes: None,
             ladder: None,
             ref_spp: None,
+            sampler: Pattern::default(),
         }
     }
 }
@@ -588,7 +592,7 @@ fn utc_now() -> String {
     )
 }
 
-fn setup_for(bs: &BenchScene, spp: u32, seed: u64) -> Result<Setup> {
+fn setup_for(bs: &BenchScene, spp: u32, seed: u64, sampler: Pattern) -> Result<Setup> {
     render::resolve(
         bs.scene.clone(),
         &SetupOptions {
@@ -598,6 +602,7 @@ fn setup_for(bs: &BenchScene, spp: u32, seed: u64) -> Result<Setup> {
             integrator: bs.integrator,
             max_depth: Some(bs.max_depth),
             seed,
+            sampler,
             ..Default::default()
         },
     )
@@ -643,7 +648,7 @@ fn reference(bs: &BenchScene, opts: &BenchOptions, out: &Path) -> Result<Vec<[f3
         bs.size,
         integrator_name(bs.integrator)
     );
-    let setup = setup_for(bs, bs.ref_spp, REF_SEED)?;
+    let setup = setup_for(bs, bs.ref_spp, REF_SEED, Pattern::default())?;
     let (film, stats) = render::render(
         &setup,
         &RenderOptions {
@@ -688,7 +693,7 @@ fn bench_scene(
     let mut variants: Vec<String> = Vec::new();
     let mi_dir = out.join("mitsuba").join(bs.name);
     if let (Some(m), true) = (mi, bs.mitsuba) {
-        let setup = setup_for(bs, 1, 0)?;
+        let setup = setup_for(bs, 1, 0, opts.sampler)?;
         crate::export::mitsuba::export(&setup, &mi_dir)?;
         for v in &m.variants {
             match m.render(
@@ -711,7 +716,7 @@ fn bench_scene(
         ..Default::default()
     };
     for &spp in &bs.ladder {
-        let setup = setup_for(bs, spp, 0)?;
+        let setup = setup_for(bs, spp, 0, opts.sampler)?;
         let mut snell_t = Vec::new();
         let mut snell_cpu = Vec::new();
         let mut snell_build = Vec::new();
@@ -1257,8 +1262,9 @@ fn write_outputs(
     );
     let _ = writeln!(
         md,
-        "- snell threads: {}; every timing is the median of {} runs (renderers interleaved); total bench time {:.0} s",
+        "- snell threads: {}; snell sampler: {} (Mitsuba: independent); every timing is the median of {} runs (renderers interleaved); total bench time {:.0} s",
         opts.threads.map(|t| t.to_string()).unwrap_or_else(|| "all".into()),
+        opts.sampler.name(),
         cfg.runs,
         total_seconds
     );
@@ -1275,7 +1281,7 @@ fn write_outputs(
             md,
             "Seconds = the render alone (median); load = scene load + BVH build (snell) or \
              `load_file` (Mitsuba). Error against a high-spp snell reference of the same scene \
-             (other seed).\n"
+             (other seed, default sampler).\n"
         );
         let _ = writeln!(
             md,

@@ -702,6 +702,7 @@ mod tests {
             integrator: kind,
             max_depth: 6,
             seed: 7,
+            sampler: Default::default(),
         }
     }
 

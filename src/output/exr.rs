@@ -41,6 +41,8 @@ pub const ATTR_WINDOW: &str = "snell.window";
 
 /// Header attribute holding `--seed`, in decimal (a string: EXR has no 64-bit integer type).
 pub const ATTR_SEED: &str = "snell.seed";
+/// Header attribute holding the sample pattern's name, `sobol` or `independent`.
+pub const ATTR_SAMPLER: &str = "snell.sampler";
 /// Header attribute holding the integrator's name, `path` or `whitted`.
 pub const ATTR_INTEGRATOR: &str = "snell.integrator";
 /// Header attribute holding the resolved `--max-depth`.
@@ -157,6 +159,7 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
     let p = &film.provenance;
     let provenance = [
         (ATTR_SEED, p.seed.map(|v| text(v.to_string()))),
+        (ATTR_SAMPLER, p.sampler.clone().map(text)),
         (ATTR_INTEGRATOR, p.integrator.clone().map(text)),
         (
             ATTR_MAX_DEPTH,
@@ -344,8 +347,11 @@ fn read_provenance(path: &Path, attrs: &LayerAttributes) -> Result<Provenance> {
             ))
         }
     };
+    let seed = parsed(ATTR_SEED, 10)?;
     Ok(Provenance {
-        seed: parsed(ATTR_SEED, 10)?,
+        seed,
+        // Every snell that recorded the seed but not the sampler sampled independently.
+        sampler: text(ATTR_SAMPLER)?.or_else(|| seed.map(|_| "independent".to_string())),
         integrator: text(ATTR_INTEGRATOR)?,
         max_depth,
         camera: parsed(ATTR_CAMERA, 16)?,
