@@ -104,8 +104,9 @@ struct ViewArgs {
     /// Seed of the sample streams.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// How the samples' random numbers are made: scrambled Sobol' points for the pixel and the
-    /// first two bounces (less noise at equal samples), or independent uniforms throughout.
+    /// How the samples' random numbers are made: Sobol' points, stratified per pixel, for the
+    /// pixel position and the first bounce (less noise at equal samples), or independent
+    /// uniforms throughout.
     #[arg(long, value_enum, default_value = "sobol")]
     sampler: SamplerArg,
     /// Camera by name or index.

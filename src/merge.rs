@@ -256,9 +256,9 @@ const FIELDS: [Field; 6] = [
     ),
 ];
 
-/// Refuses a part whose seed, sampler, integrator, max depth, camera or scene differs from another
-/// part's, naming both files and the attribute. Parts from an older snell, which did not
-/// record these, are let through with a warning. Returns what the merged file can claim: the
+/// Refuses a part whose seed, sampler, integrator, max depth, camera or scene differs from
+/// another part's, naming both files and the attribute. Parts from an older snell, which did
+/// not record these, are let through with a warning. Returns what the merged file can claim: the
 /// fields every part records (they are then equal).
 fn check_provenance(
     films: &[(PathBuf, (Film, Aovs))],

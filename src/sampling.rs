@@ -3,7 +3,7 @@
 //! Every camera sample owns a [`Sampler`] seeded from (pixel, sample index, seed) alone, as
 //! pbrt-v4's samplers are: the image is bit-identical for any thread count, tile order, crop or
 //! sample range. The [`Pattern`] says how its numbers are made: independent uniforms, or, by
-//! default, Owen-scrambled Sobol' points for the dimensions that matter most.
+//! default, Sobol' points stratified per pixel for the dimensions that matter most.
 
 use glam::{Vec2, Vec3};
 
@@ -41,20 +41,13 @@ impl Pattern {
             Pattern::Sobol => "sobol",
         }
     }
-
-    /// The pattern called `name` (see [`Pattern::name`]).
-    pub fn from_name(name: &str) -> Option<Self> {
-        [Pattern::Independent, Pattern::Sobol]
-            .into_iter()
-            .find(|p| p.name() == name)
-    }
 }
 
 /// Requests (1D or 2D) of a sample served by Sobol' points under [`Pattern::Sobol`]: the pixel
 /// position, then the path tracer's four at the first hit (light choice, point on the light,
 /// lobe choice, direction). Each costs a few dozen integer operations more than an independent
-/// one, and measured on the bench scenes the second bounce's four buy a twentieth of what the
-/// first five do (`docs/performance.md`, session 8).
+/// one. On the bench scenes, the second bounce's four lowered the error at 64 spp by a further
+/// 1–4 % only, for about 3 % more time (`docs/performance.md`, session 8).
 pub const SOBOL_REQUESTS: u32 = 5;
 
 /// The random numbers of one camera sample: a PCG32 stream, preceded under
@@ -240,8 +233,10 @@ pub fn cosine_hemisphere(n: Vec3, u: Vec2) -> Vec3 {
 /// Cosine-weighted direction on the hemisphere around +z; pdf = z/π.
 ///
 /// Malley's method with the polar map of the disk: radius √u₀, angle 2πu₁, height √(1 − u₀).
-/// With independent samples it has the concentric map's distribution, but it needs no
-/// division and its parts do not depend on each other, and it depends on `u` alone: the path
+/// It has the concentric map's distribution, but it needs no division and its parts do not
+/// depend on each other. (Stratified points keep their strata less distorted through the
+/// concentric map: with the first bounce's Sobol' points it lowered mesh-1m's error by 2–7 %
+/// at equal spp, docs/performance.md, session 8.) And it depends on `u` alone: the path
 /// tracer computes it before the intersection that gives the normal, so that its square roots
 /// and sine and cosine overlap the intersection instead of lengthening the path's serial
 /// chain. The result is unit length to a few ulp (r² + z² = 1 by construction), so it is not

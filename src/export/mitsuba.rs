@@ -282,6 +282,8 @@ fn sensor(x: &mut Xml, setup: &Setup) {
     x.open("<transform name=\"to_world\">");
     x.line(&lookat(c.position, c.position + c.forward, c.up));
     x.close("</transform>");
+    // Mitsuba's default whatever `--sampler` says: none of its samplers is snell's Sobol'
+    // pattern, and the tests and the bench compare against Mitsuba as users run it.
     x.open("<sampler type=\"independent\">");
     x.line(&format!(
         "<integer name=\"sample_count\" value=\"{}\"/>",

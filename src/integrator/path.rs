@@ -26,10 +26,11 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
 
     for depth in 0.. {
         // ---- this bounce's random numbers: the light sample's, then the BSDF's, drawn for
-        // every material so that the stream stays aligned (not required, but keeps
-        // neighbouring pixels' noise comparable). They are drawn before the intersection,
-        // which consumes none (the stream's order is unchanged), so that the diffuse
-        // direction's square roots and sine and cosine overlap it. ----
+        // every material so that each keeps its place in the stream: the first bounce's are
+        // Sobol' requests (`sampling::SOBOL_REQUESTS`), stratified across a pixel's samples
+        // only if every sample uses them for the same thing. They are drawn before the
+        // intersection, which consumes none (the stream's order is unchanged), so that the
+        // diffuse direction's square roots and sine and cosine overlap it. ----
         let u_light = sampler.next_f32();
         let u2_light = sampler.next_2d();
         let u1 = sampler.next_f32();
