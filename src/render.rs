@@ -487,7 +487,8 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
 /// [`accumulate`] compiled for x86-64-v4 (AVX-512) or x86-64-v3 (AVX2, BMI, FMA) when the CPU
 /// has it, else for the portable baseline: the binary runs on any x86-64 and still gets most
 /// of what `target-cpu=native` measured (`docs/performance.md`). The v4 copy inlines the
-/// small-scene index's sixteen-lane test (`accel::flat`), which the others call.
+/// small-scene index's sixteen-lane test (`accel::flat`), the v3 copy its eight-lane one; a
+/// narrower copy capped on such a CPU calls them.
 ///
 /// The image does not depend on the choice: Rust never contracts `a * b + c` into a fused
 /// multiply-add, and the wider instructions compute the same IEEE operations, so all copies

@@ -13,9 +13,10 @@
 //! re-tested by the scalar test, which decides it in f64. The BVH oracle test holds for this
 //! path too: it returns what brute force over every primitive returns.
 //!
-//! On CPUs with AVX-512 the same test runs on sixteen lanes (`wide`): the 12 triangles of the
-//! benchmark room are one packet instead of three. The lanes are the same IEEE operations in
-//! the same order, so their results are the four-lane (and scalar) results bit for bit.
+//! On CPUs with AVX-512 the same test runs on sixteen lanes, and on CPUs with AVX2 on eight
+//! (`wide`): the 12 triangles of the benchmark room are one or two packets instead of three.
+//! The lanes are the same IEEE operations in the same order, so their results are the
+//! four-lane (and scalar) results bit for bit.
 
 use glam::{BVec4A, Vec3, Vec4};
 
@@ -40,12 +41,16 @@ struct Packet {
 /// The small-scene index: triangles in packets, spheres in a list.
 #[derive(Clone, Debug)]
 pub(super) struct Flat {
-    /// The triangles four to a packet, when the sixteen-lane test is not in use.
+    /// The triangles four to a packet, when no wider test is in use.
     packets: Vec<Packet>,
+    /// The same triangles eight to a packet, when the eight-lane test is in use (AVX2 but
+    /// not AVX-512 detected at build time; empty otherwise).
+    #[cfg(target_arch = "x86_64")]
+    eight: Vec<wide::Packet8>,
     /// The same triangles sixteen to a packet, when the sixteen-lane test is in use (AVX-512
     /// detected at build time; empty otherwise).
     #[cfg(target_arch = "x86_64")]
-    wide: Vec<wide::Packet16>,
+    sixteen: Vec<wide::Packet16>,
     /// (slot, centre, radius).
     spheres: Vec<(u32, Vec3, f32)>,
 }
@@ -60,12 +65,12 @@ pub(super) struct FlatHit {
 impl Flat {
     /// Packs the primitives of `data` (indexed by slot), for the widest test this CPU runs.
     pub fn new(data: &[[Vec3; 3]]) -> Self {
-        Self::with_lanes(data, wide_available())
+        Self::with_lanes(data, widest_lanes())
     }
 
-    /// Packs the primitives of `data`; `sixteen`: for the AVX-512 test instead of the
-    /// four-lane one (ignored where the CPU lacks it).
-    pub fn with_lanes(data: &[[Vec3; 3]], sixteen: bool) -> Self {
+    /// Packs the primitives of `data` for the test on `lanes` lanes (4, 8 or 16; capped at
+    /// the widest this CPU runs).
+    pub fn with_lanes(data: &[[Vec3; 3]], lanes: usize) -> Self {
         let mut tris = Vec::new();
         let mut spheres = Vec::new();
         for (slot, v) in data.iter().enumerate() {
@@ -75,20 +80,30 @@ impl Flat {
                 tris.push(slot as u32);
             }
         }
+        let lanes = lanes.min(widest_lanes());
         #[cfg(target_arch = "x86_64")]
-        let wide = if sixteen && wide_available() {
-            tris.chunks(16)
-                .map(|c| wide::Packet16::new(c, data))
-                .collect()
-        } else {
-            Vec::new()
+        let (eight, sixteen): (Vec<_>, Vec<_>) = match lanes {
+            16 => (
+                Vec::new(),
+                tris.chunks(16)
+                    .map(|c| wide::Packet16::new(c, data))
+                    .collect(),
+            ),
+            8 => (
+                tris.chunks(8)
+                    .map(|c| wide::Packet8::new(c, data))
+                    .collect(),
+                Vec::new(),
+            ),
+            _ => (Vec::new(), Vec::new()),
         };
         #[cfg(target_arch = "x86_64")]
-        let wide_in_use = !wide.is_empty();
+        let wide_in_use = !(eight.is_empty() && sixteen.is_empty());
         #[cfg(not(target_arch = "x86_64"))]
-        let _ = sixteen;
-        #[cfg(not(target_arch = "x86_64"))]
-        let wide_in_use = false;
+        let wide_in_use = {
+            let _ = lanes;
+            false
+        };
         let packets = if wide_in_use {
             Vec::new()
         } else {
@@ -109,18 +124,23 @@ impl Flat {
         Flat {
             packets,
             #[cfg(target_arch = "x86_64")]
-            wide,
+            eight,
+            #[cfg(target_arch = "x86_64")]
+            sixteen,
             spheres,
         }
     }
 
-    /// Whether queries run the sixteen-lane test.
+    /// How many lanes the queries' triangle test runs on.
     #[cfg(test)]
-    pub fn is_wide(&self) -> bool {
+    pub fn lanes(&self) -> usize {
         #[cfg(target_arch = "x86_64")]
-        return !self.wide.is_empty();
-        #[cfg(not(target_arch = "x86_64"))]
-        false
+        if !self.sixteen.is_empty() {
+            return 16;
+        } else if !self.eight.is_empty() {
+            return 8;
+        }
+        4
     }
 
     /// The closest hit in (0, `tmax`), skipping slot `skip`.
@@ -135,9 +155,16 @@ impl Flat {
         mut tmax: f32,
     ) -> Option<FlatHit> {
         #[cfg(target_arch = "x86_64")]
-        if !self.wide.is_empty() {
-            // SAFETY: `wide` is only filled when the CPU has AVX-512F.
-            let (mut best, t) = unsafe { wide::closest(&self.wide, o, sh, skip, data, tmax) };
+        if !self.sixteen.is_empty() || !self.eight.is_empty() {
+            // SAFETY: `sixteen` is only filled when the CPU has AVX-512F, `eight` when it
+            // has AVX2.
+            let (mut best, t) = unsafe {
+                if !self.sixteen.is_empty() {
+                    wide::closest(&self.sixteen, o, sh, skip, data, tmax)
+                } else {
+                    wide::closest(&self.eight, o, sh, skip, data, tmax)
+                }
+            };
             tmax = t;
             self.closest_sphere(o, d, &mut best, tmax);
             return best;
@@ -205,9 +232,14 @@ impl Flat {
             return true;
         }
         #[cfg(target_arch = "x86_64")]
-        if !self.wide.is_empty() {
-            // SAFETY: `wide` is only filled when the CPU has AVX-512F.
-            return unsafe { wide::any(&self.wide, o, sh, skip, data, tmax) };
+        if !self.sixteen.is_empty() {
+            // SAFETY: `sixteen` is only filled when the CPU has AVX-512F.
+            return unsafe { wide::any(&self.sixteen, o, sh, skip, data, tmax) };
+        }
+        #[cfg(target_arch = "x86_64")]
+        if !self.eight.is_empty() {
+            // SAFETY: `eight` is only filled when the CPU has AVX2.
+            return unsafe { wide::any(&self.eight, o, sh, skip, data, tmax) };
         }
         let lanes = Lanes::new(o, sh);
         for pk in &self.packets {
@@ -232,18 +264,27 @@ impl Flat {
     }
 }
 
-/// Whether this CPU runs the sixteen-lane test (AVX-512F), unless `SNELL_SIMD=baseline`
-/// asks for the portable code everywhere (as for the render loop, `render::simd_level`).
-pub fn wide_available() -> bool {
+/// The widest triangle test this CPU runs: 16 lanes with AVX-512F, 8 with AVX2, else 4;
+/// always 4 when `SNELL_SIMD=baseline` asks for the portable code everywhere (as for the
+/// render loop, `render::simd_level`).
+pub fn widest_lanes() -> usize {
     #[cfg(target_arch = "x86_64")]
     {
-        static AVAILABLE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-        *AVAILABLE.get_or_init(|| {
-            !super::simd_forced_baseline() && std::arch::is_x86_feature_detected!("avx512f")
+        static LANES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+        *LANES.get_or_init(|| {
+            if super::simd_forced_baseline() {
+                4
+            } else if std::arch::is_x86_feature_detected!("avx512f") {
+                16
+            } else if std::arch::is_x86_feature_detected!("avx2") {
+                8
+            } else {
+                4
+            }
         })
     }
     #[cfg(not(target_arch = "x86_64"))]
-    false
+    4
 }
 
 /// The scalar test on the lanes in `mask` (bit i: slot `slots[i]`), whose edge functions
@@ -378,15 +419,22 @@ impl Lanes {
     }
 }
 
-/// The sixteen-lane (AVX-512F) form of the packet test.
+/// The eight- and sixteen-lane forms of the packet test (AVX2, AVX-512F).
 ///
-/// Its functions are always inlined rather than compiled with `#[target_feature]` (which
-/// cannot be combined with `#[inline(always)]`): in the render loop's x86-64-v4 copy
-/// (`render::accumulate_v4`) they become AVX-512 code inside the loop. As calls, they cost 5 %
-/// of the emissive room's time (the loop spilled its vector registers around each). Inlined
-/// into code compiled without AVX-512 (the narrower loop copies when a test caps the loop on
-/// an AVX-512 CPU, unit tests), each intrinsic is a call instead: slower, same results. Every
-/// caller must run on a CPU with AVX-512F, which `Flat` ensures by filling `wide` only then.
+/// Their functions are always inlined rather than compiled with `#[target_feature]` (which
+/// cannot be combined with `#[inline(always)]`): in the render loop's x86-64-v3 and v4 copies
+/// (`render::accumulate_v3`, `accumulate_v4`) they become AVX2 and AVX-512 code inside the
+/// loop. As calls, they cost 5 % of the emissive room's time (the loop spilled its vector
+/// registers around each). Inlined into code compiled without those features (a narrower
+/// loop copy when a test caps the loop, unit tests), each intrinsic is a call instead: slower,
+/// same results. Every caller must run on a CPU with the packet's features, which `Flat`
+/// ensures by filling `eight` or `sixteen` only then.
+///
+/// Both widths stop before the division: a lane is a candidate when the ray crosses its
+/// triangle with t_scaled and det of one sign, and [`finish`] divides for candidates only. A
+/// wide division has up to twice the latency of a scalar one, and the ray usually crosses
+/// one triangle of the packet in front of it. One generic loop ([`closest`], [`any`]) serves
+/// both widths.
 #[cfg(target_arch = "x86_64")]
 mod wide {
     use std::arch::x86_64::*;
@@ -395,177 +443,73 @@ mod wide {
 
     use super::{retest_any, retest_closest, FlatHit, RayShear};
 
-    /// Sixteen values of one coordinate, aligned for a 512-bit load.
-    #[derive(Clone, Copy, Debug)]
-    #[repr(C, align(64))]
-    struct Lane16([f32; 16]);
-
-    /// Sixteen triangles, vertex-major as [`super::Packet`].
-    #[derive(Clone, Debug)]
-    pub(in crate::accel) struct Packet16 {
-        p: [[Lane16; 3]; 3],
-        /// BVH slots of the lanes; unused lanes repeat lane 0 (they are masked out).
-        slot: [u32; 16],
-        /// Bit i set: lane i holds a triangle.
-        valid: u16,
-    }
-
-    impl Packet16 {
-        /// The triangles of slots `slots` (1 to 16 of them).
-        pub fn new(slots: &[u32], data: &[[Vec3; 3]]) -> Self {
-            let slot: [u32; 16] =
-                std::array::from_fn(|i| slots.get(i).copied().unwrap_or(slots[0]));
-            Packet16 {
-                p: [0, 1, 2].map(|vert| {
-                    [0, 1, 2].map(|axis| Lane16(slot.map(|s| data[s as usize][vert][axis])))
-                }),
-                slot,
-                valid: ((1u32 << slots.len()) - 1) as u16,
-            }
-        }
-    }
-
-    /// The ray's constants in sixteen lanes: permuted origin and shear.
-    struct Ray16 {
-        k: [usize; 3],
-        o: [__m512; 3],
-        s: [__m512; 3],
-    }
-
-    /// What the sixteen lanes leave to the scalar code: lanes that may hit in front of the
-    /// origin, lanes to re-test (an edge function rounded to zero), and the values a
-    /// candidate's distance and barycentrics are finished from.
-    struct Hits16 {
-        candidates: u16,
-        zero: u16,
+    /// What the lanes leave to the scalar code: lanes that may hit in front of the origin,
+    /// lanes to re-test (an edge function rounded to zero), and the values a candidate's
+    /// distance and barycentrics are finished from.
+    pub(super) struct Hits<const N: usize> {
+        candidates: u32,
+        zero: u32,
         /// Edge functions, their sum and the scaled distance, as `[u, v, w, det, t_scaled]`.
-        values: [[f32; 16]; 5],
+        values: [[f32; N]; 5],
     }
 
-    #[inline(always)]
-    unsafe fn ray16(o: Vec3, sh: &RayShear) -> Ray16 {
-        let (k, s) = sh.parts();
-        let o = o.to_array();
-        Ray16 {
-            k,
-            o: [
-                _mm512_set1_ps(o[k[0]]),
-                _mm512_set1_ps(o[k[1]]),
-                _mm512_set1_ps(o[k[2]]),
-            ],
-            s: [
-                _mm512_set1_ps(s[0]),
-                _mm512_set1_ps(s[1]),
-                _mm512_set1_ps(s[2]),
-            ],
-        }
-    }
-
-    /// Vertex `vert` of the sixteen triangles in ray space (`RayShear::apply`, lane-wise).
-    #[inline(always)]
-    unsafe fn shear(pk: &Packet16, r: &Ray16, vert: usize) -> (__m512, __m512, __m512) {
-        let [kx, ky, kz] = r.k;
-        let p = &pk.p[vert];
-        let z = _mm512_sub_ps(_mm512_load_ps(p[kz].0.as_ptr()), r.o[2]);
-        (
-            _mm512_sub_ps(
-                _mm512_sub_ps(_mm512_load_ps(p[kx].0.as_ptr()), r.o[0]),
-                _mm512_mul_ps(r.s[0], z),
-            ),
-            _mm512_sub_ps(
-                _mm512_sub_ps(_mm512_load_ps(p[ky].0.as_ptr()), r.o[1]),
-                _mm512_mul_ps(r.s[1], z),
-            ),
-            _mm512_mul_ps(r.s[2], z),
-        )
-    }
-
-    /// The watertight test on sixteen lanes, up to the division: `super::Lanes::test`'s
-    /// operations in its order (separate multiplies and adds, no fused multiply-add), so each
-    /// lane's values are the scalar test's. A lane is a candidate when the ray crosses its
-    /// triangle with t_scaled and det of one sign (t > 0); [`finish`] divides for candidates
-    /// only. A 512-bit division has about twice the latency of a scalar one, and the ray
-    /// usually crosses one triangle of the packet in front of it.
-    #[inline(always)]
-    unsafe fn test(pk: &Packet16, r: &Ray16) -> Hits16 {
-        let (ax, ay, az) = shear(pk, r, 0);
-        let (bx, by, bz) = shear(pk, r, 1);
-        let (cx, cy, cz) = shear(pk, r, 2);
-        let u = _mm512_sub_ps(_mm512_mul_ps(cx, by), _mm512_mul_ps(cy, bx));
-        let v = _mm512_sub_ps(_mm512_mul_ps(ax, cy), _mm512_mul_ps(ay, cx));
-        let w = _mm512_sub_ps(_mm512_mul_ps(bx, ay), _mm512_mul_ps(by, ax));
-        let zero = _mm512_setzero_ps();
-        let z = _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(u, zero)
-            | _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(v, zero)
-            | _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(w, zero);
-        let neg = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(u, zero)
-            | _mm512_cmp_ps_mask::<_CMP_LT_OQ>(v, zero)
-            | _mm512_cmp_ps_mask::<_CMP_LT_OQ>(w, zero);
-        let pos = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(u, zero)
-            | _mm512_cmp_ps_mask::<_CMP_GT_OQ>(v, zero)
-            | _mm512_cmp_ps_mask::<_CMP_GT_OQ>(w, zero);
-        let det = _mm512_add_ps(_mm512_add_ps(u, v), w);
-        let t_scaled = _mm512_add_ps(
-            _mm512_add_ps(_mm512_mul_ps(u, az), _mm512_mul_ps(v, bz)),
-            _mm512_mul_ps(w, cz),
-        );
-        // t = t_scaled · (1/det) > 0 needs both of one sign and non-zero (NaN compares false).
-        let same_sign = (_mm512_cmp_ps_mask::<_CMP_GT_OQ>(det, zero)
-            & _mm512_cmp_ps_mask::<_CMP_GT_OQ>(t_scaled, zero))
-            | (_mm512_cmp_ps_mask::<_CMP_LT_OQ>(det, zero)
-                & _mm512_cmp_ps_mask::<_CMP_LT_OQ>(t_scaled, zero));
-        let mut values = [[0.0f32; 16]; 5];
-        for (dst, src) in values.iter_mut().zip([u, v, w, det, t_scaled]) {
-            _mm512_storeu_ps(dst.as_mut_ptr(), src);
-        }
-        Hits16 {
-            candidates: !(neg & pos) & same_sign,
-            zero: z,
-            values,
-        }
+    /// A packet of `N` triangles and its test.
+    pub(super) trait WidePacket<const N: usize> {
+        /// The ray's constants splatted across the lanes.
+        type Ray;
+        /// # Safety
+        /// The CPU must support the packet's features.
+        unsafe fn ray(o: Vec3, sh: &RayShear) -> Self::Ray;
+        /// The watertight test up to the division: `super::Lanes::test`'s operations in its
+        /// order (separate multiplies and adds, no fused multiply-add), so each lane's
+        /// values are the scalar test's.
+        ///
+        /// # Safety
+        /// As [`WidePacket::ray`].
+        unsafe fn test(&self, r: &Self::Ray) -> Hits<N>;
+        /// Lanes that hold a triangle other than slot `skip`.
+        ///
+        /// # Safety
+        /// As [`WidePacket::ray`].
+        unsafe fn used(&self, skip: u32) -> u32;
+        /// BVH slots of the lanes.
+        fn slots(&self) -> &[u32; N];
     }
 
     /// Lane `i`'s distance and barycentrics if it hits in (0, `tmax`): the scalar test's
     /// last steps on the lane's values.
     #[inline(always)]
-    fn finish(h: &Hits16, i: usize, tmax: f32) -> Option<(f32, [f32; 3])> {
+    fn finish<const N: usize>(h: &Hits<N>, i: usize, tmax: f32) -> Option<(f32, [f32; 3])> {
         let [u, v, w, det, t_scaled] = h.values.map(|a| a[i]);
         let inv = 1.0 / det;
         let t = t_scaled * inv;
         (t > 0.0 && t < tmax).then_some((t, [u * inv, v * inv, w * inv]))
     }
 
-    /// Lanes of `pk` that hold a triangle other than slot `skip`.
-    #[inline(always)]
-    unsafe fn used(pk: &Packet16, skip: u32) -> u16 {
-        let slots = _mm512_loadu_si512(pk.slot.as_ptr().cast());
-        pk.valid & !_mm512_cmpeq_epi32_mask(slots, _mm512_set1_epi32(skip as i32))
-    }
-
     /// The closest triangle hit in (0, `tmax`), skipping slot `skip`, and the new `tmax`: what
     /// `Flat::closest`'s four-lane loop returns.
     ///
     /// # Safety
-    /// The CPU must support AVX-512F.
+    /// The CPU must support `P`'s features.
     #[inline(always)]
-    pub(in crate::accel) unsafe fn closest(
-        packets: &[Packet16],
+    pub(super) unsafe fn closest<const N: usize, P: WidePacket<N>>(
+        packets: &[P],
         o: Vec3,
         sh: &RayShear,
         skip: u32,
         data: &[[Vec3; 3]],
         mut tmax: f32,
     ) -> (Option<FlatHit>, f32) {
-        let r = ray16(o, sh);
+        let r = P::ray(o, sh);
         let mut best = None;
         for pk in packets {
-            let h = test(pk, &r);
-            let used = used(pk, skip);
+            let h = pk.test(&r);
+            let used = pk.used(skip);
             let live = h.candidates & used & !h.zero;
             let retest = used & h.zero;
             // In the four-lane loop's order (each group of four: its hits, then its re-tests,
             // with a strict comparison), so that of two triangles at exactly the same distance
-            // the same one wins and the two paths give the same image bits.
+            // the same one wins and the paths give the same image bits.
             let mut groups = live | retest;
             while groups != 0 {
                 let g = groups.trailing_zeros() & !3;
@@ -577,15 +521,15 @@ mod wide {
                     if let Some((t, b)) = finish(&h, i, tmax) {
                         tmax = t;
                         best = Some(FlatHit {
-                            slot: pk.slot[i],
+                            slot: pk.slots()[i],
                             t,
                             b: Some(b),
                         });
                     }
                 }
                 // A zero-edge lane's f32 result is not final either way: re-test it.
-                let retest = u32::from(retest & (0xf << g));
-                retest_closest(retest, &pk.slot, o, sh, data, &mut tmax, &mut best);
+                let retest = retest & (0xf << g);
+                retest_closest(retest, pk.slots(), o, sh, data, &mut tmax, &mut best);
             }
         }
         (best, tmax)
@@ -594,20 +538,20 @@ mod wide {
     /// Whether a triangle lies in (0, `tmax`), skipping slot `skip`.
     ///
     /// # Safety
-    /// The CPU must support AVX-512F.
+    /// The CPU must support `P`'s features.
     #[inline(always)]
-    pub(in crate::accel) unsafe fn any(
-        packets: &[Packet16],
+    pub(super) unsafe fn any<const N: usize, P: WidePacket<N>>(
+        packets: &[P],
         o: Vec3,
         sh: &RayShear,
         skip: u32,
         data: &[[Vec3; 3]],
         tmax: f32,
     ) -> bool {
-        let r = ray16(o, sh);
+        let r = P::ray(o, sh);
         for pk in packets {
-            let h = test(pk, &r);
-            let used = used(pk, skip);
+            let h = pk.test(&r);
+            let used = pk.used(skip);
             let mut live = h.candidates & used & !h.zero;
             while live != 0 {
                 let i = live.trailing_zeros() as usize;
@@ -616,11 +560,243 @@ mod wide {
                     return true;
                 }
             }
-            if retest_any(u32::from(used & h.zero), &pk.slot, o, sh, data, tmax) {
+            if retest_any(used & h.zero, pk.slots(), o, sh, data, tmax) {
                 return true;
             }
         }
         false
+    }
+
+    /// `N` triangles' coordinates, vertex-major (`p[vertex][axis]`), with their slots; unused
+    /// lanes repeat lane 0 (they are masked out).
+    fn gather<const N: usize, L>(
+        slots: &[u32],
+        data: &[[Vec3; 3]],
+        lane: impl Fn([f32; N]) -> L,
+    ) -> ([[L; 3]; 3], [u32; N], u32) {
+        let slot: [u32; N] = std::array::from_fn(|i| slots.get(i).copied().unwrap_or(slots[0]));
+        let p = [0, 1, 2]
+            .map(|vert| [0, 1, 2].map(|axis| lane(slot.map(|s| data[s as usize][vert][axis]))));
+        (p, slot, (1u32 << slots.len()) - 1)
+    }
+
+    /// One vertex's coordinates in ray space (`RayShear::apply`), and the edge functions and
+    /// comparisons of the test, for any lane type: `$set1`, `$sub`, … are its intrinsics.
+    macro_rules! lane_test {
+        ($pk:expr, $r:expr, $load:ident, $sub:ident, $mul:ident, $add:ident,
+         $zero:expr, $lt:expr, $gt:expr, $eq:expr, $store:ident, $n:literal) => {{
+            let [kx, ky, kz] = $r.k;
+            // Not a closure: it would be compiled without the loop copy's target features,
+            // and its intrinsics would become calls.
+            macro_rules! shear {
+                ($vert:literal) => {{
+                    let p = &$pk.p[$vert];
+                    let z = $sub($load(p[kz].0.as_ptr()), $r.o[2]);
+                    (
+                        $sub($sub($load(p[kx].0.as_ptr()), $r.o[0]), $mul($r.s[0], z)),
+                        $sub($sub($load(p[ky].0.as_ptr()), $r.o[1]), $mul($r.s[1], z)),
+                        $mul($r.s[2], z),
+                    )
+                }};
+            }
+            let (ax, ay, az) = shear!(0);
+            let (bx, by, bz) = shear!(1);
+            let (cx, cy, cz) = shear!(2);
+            let u = $sub($mul(cx, by), $mul(cy, bx));
+            let v = $sub($mul(ax, cy), $mul(ay, cx));
+            let w = $sub($mul(bx, ay), $mul(by, ax));
+            let zero = $zero;
+            let z = $eq(u, zero) | $eq(v, zero) | $eq(w, zero);
+            let neg = $lt(u, zero) | $lt(v, zero) | $lt(w, zero);
+            let pos = $gt(u, zero) | $gt(v, zero) | $gt(w, zero);
+            let det = $add($add(u, v), w);
+            let t_scaled = $add($add($mul(u, az), $mul(v, bz)), $mul(w, cz));
+            // t = t_scaled · (1/det) > 0 needs both of one sign and non-zero (NaN compares
+            // false).
+            let same_sign =
+                ($gt(det, zero) & $gt(t_scaled, zero)) | ($lt(det, zero) & $lt(t_scaled, zero));
+            let mut values = [[0.0f32; $n]; 5];
+            for (dst, src) in values.iter_mut().zip([u, v, w, det, t_scaled]) {
+                $store(dst.as_mut_ptr(), src);
+            }
+            Hits {
+                candidates: u32::from(!(neg & pos) & same_sign),
+                zero: u32::from(z),
+                values,
+            }
+        }};
+    }
+
+    /// The ray's constants in `N` lanes: permuted origin and shear.
+    pub(super) struct RayLanes<V> {
+        k: [usize; 3],
+        o: [V; 3],
+        s: [V; 3],
+    }
+
+    /// The ray's permutation, permuted origin and shear, to be splatted.
+    #[inline(always)]
+    fn ray_parts(o: Vec3, sh: &RayShear) -> ([usize; 3], [f32; 3], [f32; 3]) {
+        let (k, s) = sh.parts();
+        let o = o.to_array();
+        (k, [o[k[0]], o[k[1]], o[k[2]]], s)
+    }
+
+    /// Eight values of one coordinate, aligned for a 256-bit load.
+    #[derive(Clone, Copy, Debug)]
+    #[repr(C, align(32))]
+    struct Lane8([f32; 8]);
+
+    /// Eight triangles (AVX2), vertex-major as [`super::Packet`].
+    #[derive(Clone, Debug)]
+    pub(in crate::accel) struct Packet8 {
+        p: [[Lane8; 3]; 3],
+        slot: [u32; 8],
+        /// Bit i set: lane i holds a triangle.
+        valid: u32,
+    }
+
+    impl Packet8 {
+        /// The triangles of slots `slots` (1 to 8 of them).
+        pub fn new(slots: &[u32], data: &[[Vec3; 3]]) -> Self {
+            let (p, slot, valid) = gather(slots, data, Lane8);
+            Packet8 { p, slot, valid }
+        }
+    }
+
+    /// An AVX comparison's lanes as bits.
+    #[inline(always)]
+    unsafe fn mask8<const C: i32>(a: __m256, b: __m256) -> u8 {
+        _mm256_movemask_ps(_mm256_cmp_ps::<C>(a, b)) as u8
+    }
+
+    impl WidePacket<8> for Packet8 {
+        type Ray = RayLanes<__m256>;
+
+        #[inline(always)]
+        unsafe fn ray(o: Vec3, sh: &RayShear) -> Self::Ray {
+            let (k, o, s) = ray_parts(o, sh);
+            RayLanes {
+                k,
+                o: [
+                    _mm256_set1_ps(o[0]),
+                    _mm256_set1_ps(o[1]),
+                    _mm256_set1_ps(o[2]),
+                ],
+                s: [
+                    _mm256_set1_ps(s[0]),
+                    _mm256_set1_ps(s[1]),
+                    _mm256_set1_ps(s[2]),
+                ],
+            }
+        }
+
+        #[inline(always)]
+        unsafe fn test(&self, r: &Self::Ray) -> Hits<8> {
+            lane_test!(
+                self,
+                r,
+                _mm256_load_ps,
+                _mm256_sub_ps,
+                _mm256_mul_ps,
+                _mm256_add_ps,
+                _mm256_setzero_ps(),
+                mask8::<_CMP_LT_OQ>,
+                mask8::<_CMP_GT_OQ>,
+                mask8::<_CMP_EQ_OQ>,
+                _mm256_storeu_ps,
+                8
+            )
+        }
+
+        #[inline(always)]
+        unsafe fn used(&self, skip: u32) -> u32 {
+            let slots = _mm256_loadu_si256(self.slot.as_ptr().cast());
+            let eq = _mm256_cmpeq_epi32(slots, _mm256_set1_epi32(skip as i32));
+            self.valid & !(_mm256_movemask_ps(_mm256_castsi256_ps(eq)) as u32)
+        }
+
+        #[inline(always)]
+        fn slots(&self) -> &[u32; 8] {
+            &self.slot
+        }
+    }
+
+    /// Sixteen values of one coordinate, aligned for a 512-bit load.
+    #[derive(Clone, Copy, Debug)]
+    #[repr(C, align(64))]
+    struct Lane16([f32; 16]);
+
+    /// Sixteen triangles (AVX-512F), vertex-major as [`super::Packet`].
+    #[derive(Clone, Debug)]
+    pub(in crate::accel) struct Packet16 {
+        p: [[Lane16; 3]; 3],
+        slot: [u32; 16],
+        /// Bit i set: lane i holds a triangle.
+        valid: u32,
+    }
+
+    impl Packet16 {
+        /// The triangles of slots `slots` (1 to 16 of them).
+        pub fn new(slots: &[u32], data: &[[Vec3; 3]]) -> Self {
+            let (p, slot, valid) = gather(slots, data, Lane16);
+            Packet16 { p, slot, valid }
+        }
+    }
+
+    impl WidePacket<16> for Packet16 {
+        type Ray = RayLanes<__m512>;
+
+        #[inline(always)]
+        unsafe fn ray(o: Vec3, sh: &RayShear) -> Self::Ray {
+            let (k, o, s) = ray_parts(o, sh);
+            RayLanes {
+                k,
+                o: [
+                    _mm512_set1_ps(o[0]),
+                    _mm512_set1_ps(o[1]),
+                    _mm512_set1_ps(o[2]),
+                ],
+                s: [
+                    _mm512_set1_ps(s[0]),
+                    _mm512_set1_ps(s[1]),
+                    _mm512_set1_ps(s[2]),
+                ],
+            }
+        }
+
+        #[inline(always)]
+        unsafe fn test(&self, r: &Self::Ray) -> Hits<16> {
+            lane_test!(
+                self,
+                r,
+                _mm512_load_ps,
+                _mm512_sub_ps,
+                _mm512_mul_ps,
+                _mm512_add_ps,
+                _mm512_setzero_ps(),
+                _mm512_cmp_ps_mask::<_CMP_LT_OQ>,
+                _mm512_cmp_ps_mask::<_CMP_GT_OQ>,
+                _mm512_cmp_ps_mask::<_CMP_EQ_OQ>,
+                _mm512_storeu_ps,
+                16
+            )
+        }
+
+        #[inline(always)]
+        unsafe fn used(&self, skip: u32) -> u32 {
+            let slots = _mm512_loadu_si512(self.slot.as_ptr().cast());
+            self.valid
+                & !u32::from(_mm512_cmpeq_epi32_mask(
+                    slots,
+                    _mm512_set1_epi32(skip as i32),
+                ))
+        }
+
+        #[inline(always)]
+        fn slots(&self) -> &[u32; 16] {
+            &self.slot
+        }
     }
 }
 
@@ -653,20 +829,29 @@ mod tests {
             .collect()
     }
 
-    /// The sixteen-lane test returns the four-lane test's slot, distance and barycentrics bit
-    /// for bit, and the same occlusion answers, from inside and outside the box and along its
-    /// edges and diagonals (where lanes hand over to the scalar test); both return brute
-    /// force's distance.
+    /// The eight- and sixteen-lane tests return the four-lane test's slot, distance and
+    /// barycentrics bit for bit, and the same occlusion answers, from inside and outside the
+    /// box and along its edges and diagonals (where lanes hand over to the scalar test); all
+    /// return brute force's distance.
     #[test]
-    fn sixteen_lanes_agree_with_four_bit_for_bit() {
+    fn wide_lanes_agree_with_four_bit_for_bit() {
         let data = box_data();
-        let four = Flat::with_lanes(&data, false);
-        let sixteen = Flat::with_lanes(&data, true);
-        if wide_available() {
-            assert!(!four.is_wide() && sixteen.is_wide());
-        } else {
-            // Both are the four-lane path: only the brute-force check below means anything.
-            eprintln!("note: no AVX-512F on this CPU; the sixteen-lane test is not exercised");
+        let four = Flat::with_lanes(&data, 4);
+        assert_eq!(four.lanes(), 4);
+        let wide: Vec<Flat> = [8, 16]
+            .into_iter()
+            .filter(|&n| n <= widest_lanes())
+            .map(|n| Flat::with_lanes(&data, n))
+            .collect();
+        for (f, n) in wide.iter().zip([8, 16]) {
+            assert_eq!(f.lanes(), n);
+        }
+        if wide.len() < 2 {
+            // Only the widths this CPU has are compared; the brute-force check holds for all.
+            eprintln!(
+                "note: this CPU runs {} lanes at most; wider tests are not exercised",
+                widest_lanes()
+            );
         }
         let mut s = Sampler::new(0, 0, 7);
         let mut hits = 0;
@@ -692,12 +877,23 @@ mod tests {
             };
             for tmax in [f32::INFINITY, (target - o).length()] {
                 let a = four.closest(o, d, &sh, skip, &data, tmax);
-                let b = sixteen.closest(o, d, &sh, skip, &data, tmax);
                 let key = |h: &Option<FlatHit>| {
                     h.as_ref()
                         .map(|h| (h.slot, h.t.to_bits(), h.b.map(|b| b.map(f32::to_bits))))
                 };
-                assert_eq!(key(&a), key(&b), "ray {i} from {o} along {d}");
+                for w in &wide {
+                    let b = w.closest(o, d, &sh, skip, &data, tmax);
+                    assert_eq!(
+                        key(&a),
+                        key(&b),
+                        "{} lanes, ray {i} from {o} along {d}",
+                        w.lanes()
+                    );
+                    assert_eq!(
+                        four.any(o, d, &sh, skip, &data, tmax),
+                        w.any(o, d, &sh, skip, &data, tmax)
+                    );
+                }
                 // And the distance is brute force's over every slot.
                 let mut best = tmax;
                 for (slot, v) in data.iter().enumerate() {
@@ -707,12 +903,8 @@ mod tests {
                         }
                     }
                 }
-                assert_eq!(b.as_ref().map(|h| h.t), (best < tmax).then_some(best));
-                hits += b.is_some() as u32;
-                assert_eq!(
-                    four.any(o, d, &sh, skip, &data, tmax),
-                    sixteen.any(o, d, &sh, skip, &data, tmax)
-                );
+                assert_eq!(a.as_ref().map(|h| h.t), (best < tmax).then_some(best));
+                hits += a.is_some() as u32;
             }
         }
         assert!(hits > 10_000, "{hits}");
