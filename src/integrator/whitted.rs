@@ -17,15 +17,81 @@ use crate::scene::Bsdf;
 const MIN_BRANCH_WEIGHT: f32 = 1e-5;
 
 /// One camera sample.
+#[inline(always)]
 pub fn sample(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
     };
-    res.radiance = trace(ctx, ray, 0, 1.0, sampler, Some(&mut res));
+    res.radiance = trace_dispatch(ctx, ray, sampler, &mut res);
     res
 }
 
+/// The radiance along a camera ray, from the copy of [`trace`] compiled for the render loop's
+/// instruction set (`render::simd_level`).
+///
+/// `trace` recurses, so unlike the path tracer it cannot be inlined into the render loop's
+/// copies. Compiled once for the portable baseline, it would call the small-scene index's
+/// eight- and sixteen-lane tests one intrinsic at a time (`accel::flat`): that made Whitted 7×
+/// slower on an AVX2 CPU. So it is compiled once per instruction set, as the loop is.
+#[inline(always)]
+fn trace_dispatch(
+    ctx: &Context,
+    ray: Ray,
+    sampler: &mut Sampler,
+    first: &mut SampleResult,
+) -> Vec3 {
+    #[cfg(target_arch = "x86_64")]
+    match crate::render::simd_level() {
+        // SAFETY: the CPU supports every feature the copy is compiled with.
+        crate::render::SimdLevel::V4 => {
+            return unsafe { trace_v4(ctx, ray, 0, 1.0, sampler, Some(first)) }
+        }
+        crate::render::SimdLevel::V3 => {
+            return unsafe { trace_v3(ctx, ray, 0, 1.0, sampler, Some(first)) }
+        }
+        crate::render::SimdLevel::Baseline => {}
+    }
+    trace(ctx, ray, 0, 1.0, sampler, Some(first))
+}
+
+/// A copy of [`trace`] compiled with the target features `$features` (the caller checks that
+/// the CPU has them), recursing into itself.
+macro_rules! trace_copy {
+    ($name:ident, $features:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = $features)]
+        unsafe fn $name(
+            ctx: &Context,
+            ray: Ray,
+            depth: u32,
+            weight: f32,
+            sampler: &mut Sampler,
+            first: Option<&mut SampleResult>,
+        ) -> Vec3 {
+            trace_body(
+                ctx,
+                ray,
+                depth,
+                weight,
+                sampler,
+                first,
+                |ray, depth, weight, s| {
+                    // SAFETY: as for this copy.
+                    unsafe { $name(ctx, ray, depth, weight, s, None) }
+                },
+            )
+        }
+    };
+}
+
+trace_copy!(trace_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
+trace_copy!(
+    trace_v4,
+    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+);
+
+/// The portable copy of the recursion.
 fn trace(
     ctx: &Context,
     ray: Ray,
@@ -33,6 +99,29 @@ fn trace(
     weight: f32,
     sampler: &mut Sampler,
     first: Option<&mut SampleResult>,
+) -> Vec3 {
+    trace_body(
+        ctx,
+        ray,
+        depth,
+        weight,
+        sampler,
+        first,
+        |ray, depth, weight, s| trace(ctx, ray, depth, weight, s, None),
+    )
+}
+
+/// The radiance along `ray`, at recursion depth `depth` with path weight `weight`; branches
+/// are traced with `recurse(ray, depth, weight, sampler)`.
+#[inline(always)]
+fn trace_body(
+    ctx: &Context,
+    ray: Ray,
+    depth: u32,
+    weight: f32,
+    sampler: &mut Sampler,
+    first: Option<&mut SampleResult>,
+    recurse: impl Fn(Ray, u32, f32, &mut Sampler) -> Vec3,
 ) -> Vec3 {
     let Some(hit) = ctx.accel.intersect(&ray) else {
         return ctx.scene.background;
@@ -82,15 +171,7 @@ fn trace(
             if depth < ctx.max_depth && weight * color.max_element() > MIN_BRANCH_WEIGHT {
                 if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec3::Z) {
                     let w = weight * color.max_element();
-                    l += color
-                        * trace(
-                            ctx,
-                            hit.spawn(s.wi, ctx.offset),
-                            depth + 1,
-                            w,
-                            sampler,
-                            None,
-                        );
+                    l += color * recurse(hit.spawn(s.wi, ctx.offset), depth + 1, w, sampler);
                 }
             }
         }
@@ -99,22 +180,14 @@ fn trace(
                 // Real glass reflects and refracts: trace both branches, weighted by Fresnel.
                 let ((r, fr), t) = bsdf::dielectric_branches(&f, ior);
                 if weight * fr > MIN_BRANCH_WEIGHT {
-                    l += fr
-                        * trace(
-                            ctx,
-                            hit.spawn(r, ctx.offset),
-                            depth + 1,
-                            weight * fr,
-                            sampler,
-                            None,
-                        );
+                    l += fr * recurse(hit.spawn(r, ctx.offset), depth + 1, weight * fr, sampler);
                 }
                 if let Some((t, ft, scale)) = t {
                     let w = weight * ft * tint.max_element();
                     if w > MIN_BRANCH_WEIGHT {
                         l += tint
                             * (ft * scale)
-                            * trace(ctx, hit.spawn(t, ctx.offset), depth + 1, w, sampler, None);
+                            * recurse(hit.spawn(t, ctx.offset), depth + 1, w, sampler);
                     }
                 }
             }
