@@ -52,15 +52,15 @@ fn trace_dispatch(
         }
         crate::render::SimdLevel::Baseline => {}
     }
-    trace(ctx, ray, 0, 1.0, sampler, Some(first))
+    // SAFETY: the portable copy has no requirement.
+    unsafe { trace(ctx, ray, 0, 1.0, sampler, Some(first)) }
 }
 
-/// A copy of [`trace`] compiled with the target features `$features` (the caller checks that
-/// the CPU has them), recursing into itself.
+/// A copy of the recursion, with the attributes given (target features for the wider copies;
+/// their callers check that the CPU has them), recursing into itself.
 macro_rules! trace_copy {
-    ($name:ident, $features:literal) => {
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = $features)]
+    ($(#[$attr:meta])* $name:ident) => {
+        $(#[$attr])*
         unsafe fn $name(
             ctx: &Context,
             ray: Ray,
@@ -69,47 +69,30 @@ macro_rules! trace_copy {
             sampler: &mut Sampler,
             first: Option<&mut SampleResult>,
         ) -> Vec3 {
-            trace_body(
-                ctx,
-                ray,
-                depth,
-                weight,
-                sampler,
-                first,
-                |ray, depth, weight, s| {
-                    // SAFETY: as for this copy.
-                    unsafe { $name(ctx, ray, depth, weight, s, None) }
-                },
-            )
+            trace_body(ctx, ray, depth, weight, sampler, first, |ray, depth, weight, s| {
+                // SAFETY: as for this copy.
+                unsafe { $name(ctx, ray, depth, weight, s, None) }
+            })
         }
     };
 }
 
-trace_copy!(trace_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
 trace_copy!(
-    trace_v4,
-    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+    /// The portable copy. (Unsafe only to share the macro: it has no requirement.)
+    trace
 );
-
-/// The portable copy of the recursion.
-fn trace(
-    ctx: &Context,
-    ray: Ray,
-    depth: u32,
-    weight: f32,
-    sampler: &mut Sampler,
-    first: Option<&mut SampleResult>,
-) -> Vec3 {
-    trace_body(
-        ctx,
-        ray,
-        depth,
-        weight,
-        sampler,
-        first,
-        |ray, depth, weight, s| trace(ctx, ray, depth, weight, s, None),
-    )
-}
+trace_copy!(
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
+    trace_v3
+);
+trace_copy!(
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(
+        enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+    )]
+    trace_v4
+);
 
 /// The radiance along `ray`, at recursion depth `depth` with path weight `weight`; branches
 /// are traced with `recurse(ray, depth, weight, sampler)`.
