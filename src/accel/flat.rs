@@ -109,15 +109,8 @@ impl Flat {
         } else {
             tris.chunks(4)
                 .map(|c| {
-                    let slot = [0, 1, 2, 3].map(|i| c.get(i).copied().unwrap_or(c[0]));
-                    let coord = |vert: usize, axis: usize| {
-                        Vec4::from_array(slot.map(|s| data[s as usize][vert][axis]))
-                    };
-                    Packet {
-                        p: [0, 1, 2].map(|vert| [0, 1, 2].map(|axis| coord(vert, axis))),
-                        slot,
-                        valid: (1u32 << c.len()) - 1,
-                    }
+                    let (p, slot, valid) = gather(c, data, Vec4::from_array);
+                    Packet { p, slot, valid }
                 })
                 .collect()
         };
@@ -287,6 +280,20 @@ pub fn widest_lanes() -> usize {
     4
 }
 
+/// The triangles of slots `slots` (1 to `N`) for a packet of `N` lanes: coordinates
+/// vertex-major (`p[vertex][axis]`, one lane value `lane(..)` each), slots, and the valid-lane
+/// bits. Unused lanes repeat lane 0 (they are masked out).
+fn gather<const N: usize, L>(
+    slots: &[u32],
+    data: &[[Vec3; 3]],
+    lane: impl Fn([f32; N]) -> L,
+) -> ([[L; 3]; 3], [u32; N], u32) {
+    let slot: [u32; N] = std::array::from_fn(|i| slots.get(i).copied().unwrap_or(slots[0]));
+    let p = [0, 1, 2]
+        .map(|vert| [0, 1, 2].map(|axis| lane(slot.map(|s| data[s as usize][vert][axis]))));
+    (p, slot, (1u32 << slots.len()) - 1)
+}
+
 /// The scalar test on the lanes in `mask` (bit i: slot `slots[i]`), whose edge functions
 /// rounded to zero: lowers `tmax` and sets `best` for each closer hit, in lane order.
 #[inline(always)]
@@ -441,7 +448,7 @@ mod wide {
 
     use glam::Vec3;
 
-    use super::{retest_any, retest_closest, FlatHit, RayShear};
+    use super::{gather, retest_any, retest_closest, FlatHit, RayShear};
 
     /// What the lanes leave to the scalar code: lanes that may hit in front of the origin,
     /// lanes to re-test (an edge function rounded to zero), and the values a candidate's
@@ -565,19 +572,6 @@ mod wide {
             }
         }
         false
-    }
-
-    /// `N` triangles' coordinates, vertex-major (`p[vertex][axis]`), with their slots; unused
-    /// lanes repeat lane 0 (they are masked out).
-    fn gather<const N: usize, L>(
-        slots: &[u32],
-        data: &[[Vec3; 3]],
-        lane: impl Fn([f32; N]) -> L,
-    ) -> ([[L; 3]; 3], [u32; N], u32) {
-        let slot: [u32; N] = std::array::from_fn(|i| slots.get(i).copied().unwrap_or(slots[0]));
-        let p = [0, 1, 2]
-            .map(|vert| [0, 1, 2].map(|axis| lane(slot.map(|s| data[s as usize][vert][axis]))));
-        (p, slot, (1u32 << slots.len()) - 1)
     }
 
     /// One vertex's coordinates in ray space (`RayShear::apply`), and the edge functions and
