@@ -30,6 +30,8 @@ const PALETTE: [Rgb; 8] = [
 /// Text is drawn at this many screen pixels per font pixel.
 const SCALE: u32 = 2;
 const ADVANCE: u32 = (font::GLYPH_W + 1) * SCALE;
+/// Left edge of the rotated y-axis title.
+const Y_TITLE_X: i64 = 12;
 const LINE_H: u32 = (font::GLYPH_H + 1) * SCALE;
 
 /// One line of a chart.
@@ -330,7 +332,6 @@ impl Chart {
             .chain(self.hlines.iter().map(|l| l.name.as_str()))
             .collect();
         let legend_w = entries.iter().map(|s| text_width(s)).max().unwrap_or(0) + 50;
-        let (left, right, top, bottom) = (96i64, w as i64 - legend_w - 20, 48i64, h as i64 - 64);
         let xs = self
             .series
             .iter()
@@ -342,6 +343,18 @@ impl Chart {
             .chain(self.hlines.iter().map(|l| l.y));
         let ax = Axis::from_values(xs, self.x_log, false);
         let ay = Axis::from_values(ys, self.y_log, self.y_from_zero);
+        // Room left of the plot for the widest y tick label and, left of it, the rotated axis
+        // title (one glyph high), so that the two never overlap.
+        let widest_tick = ay
+            .ticks()
+            .into_iter()
+            .filter(|&(_, major)| major)
+            .map(|(v, _)| text_width(&fmt_tick(v)))
+            .max()
+            .unwrap_or(0);
+        let title_w = (font::GLYPH_H * SCALE) as i64;
+        let left = (Y_TITLE_X + title_w + 8 + widest_tick + 10).max(96);
+        let (right, top, bottom) = (w as i64 - legend_w - 20, 48i64, h as i64 - 64);
         let to_px = |x: f64, y: f64| -> Option<(f64, f64)> {
             let fx = ax.frac(x)?;
             let fy = ay.frac(y)?;
@@ -439,7 +452,7 @@ impl Chart {
             BLACK,
         );
         c.text_vertical(
-            12,
+            Y_TITLE_X,
             (top + bottom) / 2 + text_width(&self.y_label) / 2,
             &self.y_label,
             BLACK,
@@ -531,5 +544,30 @@ mod tests {
         let c = ch.draw(400, 300);
         let coloured = c.px.iter().filter(|p| **p == PALETTE[0]).count();
         assert!(coloured > 50);
+    }
+
+    /// Long y tick labels (`0.002`, `5e-4`) stay clear of the rotated y-axis title's column.
+    #[test]
+    fn y_ticks_leave_room_for_the_axis_title() {
+        let ch = Chart {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: String::new(),
+            x_log: true,
+            y_log: true,
+            series: vec![Series {
+                name: "a".into(),
+                points: vec![(0.2, 0.012), (5.0, 2e-4)],
+                ..Default::default()
+            }],
+            ..Default::default()
+        };
+        let c = ch.draw(1000, 620);
+        let column = Y_TITLE_X + (font::GLYPH_H * SCALE) as i64;
+        for y in 0..c.h as usize {
+            for x in 0..column as usize {
+                assert_ne!(c.px[y * c.w as usize + x], BLACK, "ink at ({x}, {y})");
+            }
+        }
     }
 }
