@@ -527,6 +527,13 @@ impl traverse::PrimitiveTest for SlotTest<'_, '_> {
             _ => f32::INFINITY,
         }
     }
+
+    #[inline(always)]
+    fn prefetch(&self, first: usize, last: usize) {
+        if let Some(d) = self.accel.data.get(first..=last) {
+            traverse::prefetch_lines(d);
+        }
+    }
 }
 
 /// The unit normal of triangle `v` by its winding (+z for a degenerate one, which no ray hits).

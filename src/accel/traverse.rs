@@ -18,6 +18,9 @@
 //! The primitive test is a [`PrimitiveTest`] rather than a closure: a closure is compiled with
 //! the target features of the function that defines it, not of the loop copy it runs in, and
 //! LLVM would not inline the large test back into the loop.
+//!
+//! After each node test the traversal prefetches the hit children's nodes and leaf primitives
+//! ([`prefetch_hits`]), so that on scenes larger than the last-level cache their misses overlap.
 
 use glam::UVec2;
 use obvhs::cwbvh::CwBvh;
@@ -58,6 +61,68 @@ pub(super) trait PrimitiveTest {
     /// The distance (obvhs units) at which `ray` hits the primitive in `slot`, or anything not
     /// below `ray.tmax`.
     fn test(&mut self, ray: &Ray, slot: usize) -> f32;
+    /// Starts loading the data of slots `first..=last` (a node's hit leaves, about to be
+    /// tested). A hint: the default does nothing.
+    #[inline(always)]
+    fn prefetch(&self, _first: usize, _last: usize) {}
+}
+
+/// Starts loading what the node test's `hits` leads to: the primitives from the first hit
+/// leaf child's to the last's (through `test`) and, if an inner child was hit, the node's inner
+/// children (contiguous, so all of them: at most eleven lines, cheaper than finding the hit
+/// ones).
+///
+/// On a scene larger than the last-level cache each node and triangle is a miss, and the
+/// traversal reaches them one after another; issued here, the misses of a node's children
+/// overlap with each other and with the tests in between. Measured on `snell bench`'s
+/// 1 M-triangle mesh, whose 48 MB of BVH and triangle data exceed the test machine's 32 MB L3:
+/// closest-hit rays 1.3–1.4× faster against obvhs's own traversal in the same runs, the
+/// 16 spp render 1.09× (`docs/performance.md`, session 11). Prefetching only the hit inner
+/// children, which needs a loop over the hit mask, gained nothing.
+#[inline(always)]
+fn prefetch_hits(
+    bvh: &CwBvh,
+    node: &obvhs::cwbvh::node::CwBvhNode,
+    hits: u32,
+    test: &impl PrimitiveTest,
+) {
+    let prims = hits & 0x00ff_ffff;
+    if prims != 0 {
+        let base = node.primitive_base_idx as usize;
+        test.prefetch(
+            base + prims.trailing_zeros() as usize,
+            base + 31 - prims.leading_zeros() as usize,
+        );
+    }
+    if hits & 0xff00_0000 != 0 {
+        let first = node.child_base_idx as usize;
+        let n = node.imask.count_ones() as usize;
+        if let Some(nodes) = bvh.nodes.get(first..first + n) {
+            prefetch_lines(nodes);
+        }
+    }
+}
+
+/// Prefetches the cache lines `items` occupy (a hint: no effect on results).
+#[inline(always)]
+pub(super) fn prefetch_lines<T>(items: &[T]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let range = items.as_ptr_range();
+        let mut p = range.start as usize & !63;
+        while p < range.end as usize {
+            // SAFETY: `_mm_prefetch` never faults, whatever the address (SSE, in the
+            // x86-64 baseline).
+            unsafe {
+                std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(
+                    p as *const i8,
+                )
+            };
+            p += 64;
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = items;
 }
 
 /// The closest hit: as `CwBvh::ray_traverse`, the slot and distance of the primitive whose
@@ -85,7 +150,11 @@ fn closest_with<const WIDE: bool>(
         bvh,
         node,
         state,
-        node_hits::<WIDE>(node, &r, state.oct_inv4),
+        {
+            let h = node_hits::<WIDE>(node, &r, state.oct_inv4);
+            prefetch_hits(bvh, node, h, test);
+            h
+        },
         {
             let t = test.test(&r, state.primitive_id as usize);
             if t < r.tmax {
@@ -117,7 +186,11 @@ fn any_with<const WIDE: bool>(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTe
             bvh,
             node,
             state,
-            node_hits::<WIDE>(node, &ray, state.oct_inv4),
+            {
+                let h = node_hits::<WIDE>(node, &ray, state.oct_inv4);
+                prefetch_hits(bvh, node, h, test);
+                h
+            },
             {
                 if test.test(&ray, state.primitive_id as usize) < ray.tmax {
                     hit = true;
