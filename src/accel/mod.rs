@@ -209,6 +209,11 @@ pub struct Accel<'s> {
     flat_shaded: Vec<bool>,
     /// Which triangle test the callback runs.
     pub triangle_test: TriangleTest,
+    /// Whether BVH traversals prefetch the hit children (`traverse::prefetch_hits`): only when
+    /// the nodes and primitive data are larger than the last-level cache, where their loads
+    /// miss; on smaller trees the prefetches cost about 3.6 % (`docs/performance.md`,
+    /// session 11).
+    pub prefetch: bool,
     /// obvhs distance per world distance, a power of two so that conversions are exact.
     /// obvhs's CWBVH node test clamps the entry distance to an absolute 1e-4
     /// (`cwbvh::node::EPSILON`), which culled every box ending closer than 1e-4 world units to
@@ -306,9 +311,11 @@ impl<'s> Accel<'s> {
             slot_prims: Vec::new(),
             flat_shaded,
             triangle_test: TriangleTest::Watertight,
+            prefetch: false,
             t_scale,
             build_time: start.elapsed(),
         };
+        accel.prefetch = accel.memory_bytes() > last_level_cache_bytes();
         if accel.flat.is_some() {
             accel.slot_prims = (accel.ids.iter().zip(&accel.data))
                 .map(|(&id, v)| (accel.prim_ref(id), geometric_normal(v)))
@@ -529,11 +536,51 @@ impl traverse::PrimitiveTest for SlotTest<'_, '_> {
     }
 
     #[inline(always)]
+    fn prefetching(&self) -> bool {
+        self.accel.prefetch
+    }
+
+    #[inline(always)]
     fn prefetch(&self, first: usize, last: usize) {
         if let Some(d) = self.accel.data.get(first..=last) {
             traverse::prefetch_lines(d);
         }
     }
+}
+
+/// The size of the largest CPU cache (Linux: sysfs, read once), or 32 MiB where it is not
+/// known.
+fn last_level_cache_bytes() -> usize {
+    static BYTES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *BYTES.get_or_init(|| {
+        (0..8)
+            .filter_map(|i| {
+                let s = std::fs::read_to_string(format!(
+                    "/sys/devices/system/cpu/cpu0/cache/index{i}/size"
+                ))
+                .ok()?;
+                parse_cache_size(s.trim())
+            })
+            .max()
+            .unwrap_or(32 << 20)
+    })
+}
+
+/// A sysfs cache size such as `32768K` or `1M` in bytes.
+fn parse_cache_size(s: &str) -> Option<usize> {
+    let (digits, unit) = match s.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
+        Some((i, _)) => s.split_at(i),
+        None => (s, ""),
+    };
+    let n: usize = digits.parse().ok()?;
+    let k = match unit {
+        "" => 1,
+        "K" => 1 << 10,
+        "M" => 1 << 20,
+        "G" => 1 << 30,
+        _ => return None,
+    };
+    n.checked_mul(k)
 }
 
 /// The unit normal of triangle `v` by its winding (+z for a degenerate one, which no ray hits).
@@ -715,6 +762,16 @@ impl Hit {
 mod tests {
     use super::*;
     use crate::scene::{Mesh, Sphere};
+
+    #[test]
+    fn cache_sizes_parse_as_sysfs_writes_them() {
+        assert_eq!(parse_cache_size("32768K"), Some(32 << 20));
+        assert_eq!(parse_cache_size("1M"), Some(1 << 20));
+        assert_eq!(parse_cache_size("512"), Some(512));
+        assert_eq!(parse_cache_size("12X"), None);
+        assert_eq!(parse_cache_size(""), None);
+        assert!(last_level_cache_bytes() >= 1 << 10);
+    }
 
     fn scene_with(tris: usize) -> Scene {
         // A grid of small triangles in z = 0 plus one sphere.

@@ -19,8 +19,9 @@
 //! the target features of the function that defines it, not of the loop copy it runs in, and
 //! LLVM would not inline the large test back into the loop.
 //!
-//! After each node test the traversal prefetches the hit children's nodes and leaf primitives
-//! ([`prefetch_hits`]), so that on scenes larger than the last-level cache their misses overlap.
+//! After each node test the traversal may prefetch the hit children's nodes and leaf
+//! primitives ([`prefetch_hits`]), so that on trees larger than the last-level cache their
+//! misses overlap.
 
 use glam::UVec2;
 use obvhs::cwbvh::CwBvh;
@@ -61,6 +62,11 @@ pub(super) trait PrimitiveTest {
     /// The distance (obvhs units) at which `ray` hits the primitive in `slot`, or anything not
     /// below `ray.tmax`.
     fn test(&mut self, ray: &Ray, slot: usize) -> f32;
+    /// Whether the traversal prefetches ([`prefetch_hits`]). Default: no.
+    #[inline(always)]
+    fn prefetching(&self) -> bool {
+        false
+    }
     /// Starts loading the data of slots `first..=last` (a node's hit leaves, about to be
     /// tested). A hint: the default does nothing.
     #[inline(always)]
@@ -78,7 +84,9 @@ pub(super) trait PrimitiveTest {
 /// 1 M-triangle mesh, whose 48 MB of BVH and triangle data exceed the test machine's 32 MB L3:
 /// closest-hit rays 1.3–1.4× faster against obvhs's own traversal in the same runs, the
 /// 16 spp render 1.09× (`docs/performance.md`, session 11). Prefetching only the hit inner
-/// children, which needs a loop over the hit mask, gained nothing.
+/// children, which needs a loop over the hit mask, gained nothing. On a tree that fits in the
+/// cache the prefetches only cost (3.6 % on the Stanford bunny), so `Accel` turns them on
+/// only for trees larger than the last-level cache.
 #[inline(always)]
 fn prefetch_hits(
     bvh: &CwBvh,
@@ -86,6 +94,9 @@ fn prefetch_hits(
     hits: u32,
     test: &impl PrimitiveTest,
 ) {
+    if !test.prefetching() {
+        return;
+    }
     let prims = hits & 0x00ff_ffff;
     if prims != 0 {
         let base = node.primitive_base_idx as usize;
