@@ -62,7 +62,8 @@ pub(super) trait PrimitiveTest {
     /// The distance (obvhs units) at which `ray` hits the primitive in `slot`, or anything not
     /// below `ray.tmax`.
     fn test(&mut self, ray: &Ray, slot: usize) -> f32;
-    /// Whether the traversal prefetches ([`prefetch_hits`]). Default: no.
+    /// Whether the traversal prefetches ([`prefetch_hits`]), asked once per traversal.
+    /// Default: no.
     #[inline(always)]
     fn prefetching(&self) -> bool {
         false
@@ -94,9 +95,6 @@ fn prefetch_hits(
     hits: u32,
     test: &impl PrimitiveTest,
 ) {
-    if !test.prefetching() {
-        return;
-    }
     let prims = hits & 0x00ff_ffff;
     if prims != 0 {
         let base = node.primitive_base_idx as usize;
@@ -154,6 +152,7 @@ fn closest_with<const WIDE: bool>(
     test: &mut impl PrimitiveTest,
 ) -> Option<(u32, f32)> {
     let mut r = ray;
+    let prefetch = test.prefetching();
     let mut state = bvh.new_traversal(ray.direction);
     let mut node;
     let mut best = None;
@@ -163,7 +162,9 @@ fn closest_with<const WIDE: bool>(
         state,
         {
             let h = node_hits::<WIDE>(node, &r, state.oct_inv4);
-            prefetch_hits(bvh, node, h, test);
+            if prefetch {
+                prefetch_hits(bvh, node, h, test);
+            }
             h
         },
         {
@@ -189,6 +190,7 @@ pub(super) fn any(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTest) -> bool 
 
 #[inline(always)]
 fn any_with<const WIDE: bool>(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTest) -> bool {
+    let prefetch = test.prefetching();
     let mut state = bvh.new_traversal(ray.direction);
     let mut node;
     let mut hit = false;
@@ -199,7 +201,9 @@ fn any_with<const WIDE: bool>(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTe
             state,
             {
                 let h = node_hits::<WIDE>(node, &ray, state.oct_inv4);
-                prefetch_hits(bvh, node, h, test);
+                if prefetch {
+                    prefetch_hits(bvh, node, h, test);
+                }
                 h
             },
             {
