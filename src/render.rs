@@ -14,6 +14,7 @@ use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
 use crate::film::{Film, PixelSums, Provenance};
+use crate::integrator::lanes::Lanes;
 use crate::integrator::Context;
 use crate::sampling::{Pattern, Sampler};
 use crate::scene::{Camera, Light, Scene};
@@ -368,6 +369,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut ctx = Context::new(&accel, setup.integrator, setup.max_depth);
     ctx.offset = opts.offset;
     let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
+    // Small scenes that the eight-path loop serves run it: the same samples, bit for bit.
+    let lanes = if lanes_disabled() {
+        None
+    } else {
+        crate::integrator::lanes::Lanes::new(&ctx)
+    };
 
     let mut tiles = Vec::new();
     for ty in (y0..y1).step_by(TILE as usize) {
@@ -419,6 +426,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 .par_iter()
                 .zip(acc.par_iter_mut())
                 .map(|(t, acc)| {
+                    if let Some(lanes) = &lanes {
+                        let dropped =
+                            accumulate_tile_dispatch(lanes, setup, &raygen, *t, a, b, layers, acc);
+                        bar.inc(acc.len() as u64 * (b - a) as u64);
+                        return dropped;
+                    }
                     let mut dropped = 0;
                     let mut k = 0;
                     for y in t[1]..t[3] {
@@ -519,6 +532,63 @@ fn accumulate_dispatch(
     }
     accumulate(setup, ctx, raygen, x, y, a, b, layers, acc)
 }
+
+/// [`Lanes::accumulate_tile`] in the copy of the render loop that [`simd_level`] picks (see
+/// [`accumulate_dispatch`]).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn accumulate_tile_dispatch(
+    lanes: &Lanes,
+    setup: &Setup,
+    raygen: &RayGen,
+    tile: [u32; 4],
+    a: u32,
+    b: u32,
+    layers: bool,
+    acc: &mut [PixelSums],
+) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    match simd_level() {
+        // SAFETY: the CPU supports every feature the copy is compiled with.
+        SimdLevel::V4 => return unsafe { tile_v4(lanes, setup, raygen, tile, a, b, layers, acc) },
+        SimdLevel::V3 => return unsafe { tile_v3(lanes, setup, raygen, tile, a, b, layers, acc) },
+        SimdLevel::Baseline => {}
+    }
+    lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
+}
+
+/// Whether the `SNELL_LANES=off` environment variable turns the eight-path loop off (to
+/// compare it with the one-path loop, which must give the same image).
+pub fn lanes_disabled() -> bool {
+    std::env::var("SNELL_LANES").is_ok_and(|v| v == "off")
+}
+
+/// A copy of [`Lanes::accumulate_tile`] compiled with the target features `$features`.
+macro_rules! tile_copy {
+    ($name:ident, $features:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        #[allow(clippy::too_many_arguments)]
+        #[target_feature(enable = $features)]
+        unsafe fn $name(
+            lanes: &Lanes,
+            setup: &Setup,
+            raygen: &RayGen,
+            tile: [u32; 4],
+            a: u32,
+            b: u32,
+            layers: bool,
+            acc: &mut [PixelSums],
+        ) -> u64 {
+            lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
+        }
+    };
+}
+
+tile_copy!(tile_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
+tile_copy!(
+    tile_v4,
+    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+);
 
 /// Which copy of the render loop runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]

@@ -21,6 +21,7 @@
 
 pub mod build;
 mod flat;
+pub mod lanes;
 
 /// Whether `SNELL_SIMD=baseline` asks for the portable code everywhere: the render loop's
 /// copy (`render::simd_level`), the small-scene test's width and the BVH node test.
@@ -52,7 +53,12 @@ pub fn take_ray_count() -> u64 {
 
 #[inline]
 fn count_ray() {
-    RAYS.with(|c| c.set(c.get() + 1));
+    count_rays(1);
+}
+
+#[inline]
+fn count_rays(n: u64) {
+    RAYS.with(|c| c.set(c.get() + n));
 }
 
 /// The obvhs ray for `ray`, in obvhs distance units (world distance × `t_scale`).
@@ -646,7 +652,7 @@ pub fn offset_origin(p: Vec3, err: Vec3, ng: Vec3, w: Vec3, mode: RayOffset) -> 
 /// for `dir == 0` and for non-finite `x`), on the bits: a third of the instructions of the
 /// std functions' general case, and this runs three times per spawned ray.
 #[inline(always)]
-fn ulp_step(x: f32, dir: f32) -> f32 {
+pub(crate) fn ulp_step(x: f32, dir: f32) -> f32 {
     // Selects rather than branches: the signs differ from ray to ray, and a mispredicted
     // branch costs more than computing every case.
     let bits = x.to_bits();

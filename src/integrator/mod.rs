@@ -2,6 +2,7 @@
 //! BSDFs, the emitter table, the specular helpers).
 
 pub mod bsdf;
+pub mod lanes;
 pub mod lights;
 pub mod path;
 pub mod specular;

@@ -1,0 +1,577 @@
+//! The path tracer run on eight paths at once, for the small scenes that the eight-ray
+//! queries serve (`accel::lanes`): flat-shaded triangles and spheres, untextured materials,
+//! emissive triangles as the only lights, the error-bound ray offset.
+//!
+//! Each lane runs [`super::path::sample`]'s operations in the same order on its own sample,
+//! with its own sampler, so its radiance and first-hit layers are that function's bit for bit
+//! (`tests/render.rs` compares whole images): the lanes change how many instructions a bounce
+//! takes, not what it computes. A lane whose path ends takes the tile's next sample, so the
+//! lanes stay full while paths end at different depths; the film's fixed-point sums do not
+//! depend on the order in which samples finish.
+
+use glam::{Vec2, Vec3};
+
+use super::lights::EmissiveTriangle;
+use super::Context;
+use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
+use crate::accel::{offset_origin, RayOffset};
+use crate::film::PixelSums;
+use crate::render::{IntegratorKind, RayGen, Setup};
+use crate::sampling::{cosine_local, uniform_triangle, Sampler};
+use crate::scene::Bsdf;
+
+const DIFFUSE: u8 = 0;
+const MIRROR: u8 = 1;
+const DIELECTRIC: u8 = 2;
+
+/// What shading reads of a primitive's material, gathered once per scene.
+#[derive(Clone, Copy, Debug)]
+struct Shade {
+    kind: u8,
+    /// Albedo, mirror colour or glass tint (also the albedo layer's value).
+    color: Vec3,
+    ior: f32,
+    emission: Vec3,
+    emissive: bool,
+    double_sided: bool,
+    /// Selection probability and area, for an emissive triangle in the light table.
+    sel: f32,
+    area: f32,
+}
+
+/// The eight-path integrator's view of a scene, when it serves it.
+pub struct Lanes {
+    scene: LaneScene,
+    shade: Vec<Shade>,
+    lights: Vec<EmissiveTriangle>,
+    cdf: Vec<f32>,
+    pmf: Vec<f32>,
+    background: Vec3,
+    max_depth: u32,
+    rr_depth: u32,
+}
+
+impl Lanes {
+    /// The integrator for `ctx`, if it serves `ctx`'s scene and settings (else the one-path
+    /// loop runs).
+    pub fn new(ctx: &Context) -> Option<Self> {
+        if ctx.kind != IntegratorKind::Path || ctx.offset != RayOffset::ErrorBounds {
+            return None;
+        }
+        let scene = ctx.accel.lane_scene()?;
+        let (lights, cdf, pmf) = ctx.lights.triangles_only()?;
+        let mut shade = Vec::with_capacity(scene.prims.len());
+        for lp in &scene.prims {
+            let m = &ctx.scene.materials[lp.material as usize];
+            if m.textures.base_color.is_some() || m.textures.emission.is_some() {
+                return None;
+            }
+            let (kind, color, ior) = match m.bsdf {
+                Bsdf::Diffuse { albedo } => (DIFFUSE, albedo, 1.0),
+                Bsdf::Mirror { color } => (MIRROR, color, 1.0),
+                Bsdf::Dielectric { ior, tint } => (DIELECTRIC, tint, ior),
+            };
+            let sel = ctx.lights.pmf_of(lp.prim);
+            let area = ctx.lights.triangle_area(lp.prim);
+            if m.is_emissive() && sel > 0.0 && area.is_none() {
+                // An emitter that is not a triangle (a sphere): `path::sample` handles it.
+                return None;
+            }
+            shade.push(Shade {
+                kind,
+                color,
+                ior,
+                emission: m.emission,
+                emissive: m.is_emissive(),
+                double_sided: m.double_sided,
+                sel,
+                area: area.unwrap_or(0.0),
+            });
+        }
+        Some(Lanes {
+            scene,
+            shade,
+            lights,
+            cdf: cdf.to_vec(),
+            pmf: pmf.to_vec(),
+            background: ctx.scene.background,
+            max_depth: ctx.max_depth,
+            rr_depth: ctx.rr_depth,
+        })
+    }
+}
+
+/// The state of eight paths.
+struct Paths {
+    ray: Rays,
+    throughput: V,
+    l: V,
+    eta: F,
+    prev_p: V,
+    prev_pdf: F,
+    prev_delta: [bool; N],
+    depth: [u32; N],
+    sampler: [Sampler; N],
+    /// The first-hit layers.
+    alpha: F,
+    albedo: V,
+    normal: V,
+    hit_depth: F,
+    /// Which of the tile's pixels the lane's sample belongs to.
+    pixel: [u32; N],
+}
+
+/// Power heuristic (`super::mis`).
+#[inline(always)]
+fn mis(a: f32, b: f32) -> f32 {
+    let (a2, b2) = (a * a, b * b);
+    if a2 + b2 > 0.0 {
+        a2 / (a2 + b2)
+    } else {
+        0.0
+    }
+}
+
+#[inline(always)]
+fn max_element(v: Vec3) -> f32 {
+    let max = |a: f32, b: f32| if a > b { a } else { b };
+    max(max(v.x, v.y), v.z)
+}
+
+/// `v.normalize()` (glam: times the reciprocal of the length).
+#[inline(always)]
+fn normalize(v: Vec3) -> Vec3 {
+    v * (1.0 / v.dot(v).sqrt())
+}
+
+/// `bsdf::keep_side`.
+#[inline(always)]
+fn keep_side(w: Vec3, ng: Vec3, above: bool) -> Vec3 {
+    let c = w.dot(ng);
+    if (c > 0.0) == above || c == 0.0 {
+        w
+    } else {
+        normalize(w - ng * (2.0 * c))
+    }
+}
+
+/// `specular::reflect`.
+#[inline(always)]
+fn reflect(i: Vec3, n: Vec3) -> Vec3 {
+    i - n * (2.0 * i.dot(n))
+}
+
+/// `sampling::to_world` with `sampling::basis`.
+#[inline(always)]
+fn to_world(n: Vec3, w: Vec3) -> Vec3 {
+    let sign = 1f32.copysign(n.z);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    let t = Vec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    let bb = Vec3::new(b, sign + n.y * n.y * a, -n.y);
+    t * w.x + bb * w.y + n * w.z
+}
+
+/// `Frame::cos_above` for the flat-shaded frame (`ns` = `ng`, both on the incident side).
+#[inline(always)]
+fn cos_above(w: Vec3, ns: Vec3, ng: Vec3) -> f32 {
+    if w.dot(ng) <= 0.0 {
+        0.0
+    } else {
+        w.dot(ns).max(0.0)
+    }
+}
+
+/// A sampled direction of one lane (`bsdf::BsdfSample`), `valid` false for `None`.
+#[derive(Clone, Copy)]
+struct Bs {
+    wi: Vec3,
+    weight: Vec3,
+    pdf: f32,
+    delta: bool,
+    eta: f32,
+    valid: bool,
+}
+
+/// `bsdf::sample` for the three models, computed branch-free: every model's direction is
+/// evaluated and the lane's is selected.
+#[inline(always)]
+fn sample_bsdf(s: &Shade, d: Vec3, ns: Vec3, ng: Vec3, front: bool, u1: f32, cosine: Vec3) -> Bs {
+    // Diffuse.
+    let wd = to_world(ns, cosine);
+    let cd = cos_above(wd, ns, ng);
+    // Mirror (−wo = d exactly).
+    let r = keep_side(reflect(d, ns), ng, true);
+    // Dielectric (`bsdf::dielectric_branches`).
+    let (n1, n2) = if front { (1.0, s.ior) } else { (s.ior, 1.0) };
+    let eta = n1 / n2;
+    let wo = -d;
+    let cos_i = wo.dot(ns).max(0.0);
+    // `specular::fresnel_dielectric`.
+    let fr = {
+        let cos_i = cos_i.clamp(0.0, 1.0);
+        let sin2_t = eta * eta * (1.0 - cos_i * cos_i);
+        let cos_t = (1.0 - sin2_t).sqrt();
+        let rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+        let rp = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+        let f = (0.5 * (rs * rs + rp * rp)).clamp(0.0, 1.0);
+        if sin2_t >= 1.0 {
+            1.0
+        } else {
+            f
+        }
+    };
+    // `specular::refract`.
+    let c = d.dot(ns);
+    let k = 1.0 - eta * eta * (1.0 - c * c);
+    let t = keep_side(normalize(d * eta - ns * (eta * c + k.sqrt())), ng, false);
+    let scale = eta * eta;
+    let (fr, transmits, t, scale) = if eta == 1.0 {
+        (0.0, true, d, 1.0)
+    } else {
+        (fr, fr < 1.0 && !(k < 0.0), t, scale)
+    };
+    let refracted = transmits && u1 >= fr;
+    match s.kind {
+        DIFFUSE => Bs {
+            wi: wd,
+            weight: s.color,
+            pdf: cd * std::f32::consts::FRAC_1_PI,
+            delta: false,
+            eta: 1.0,
+            valid: !(cd <= 0.0),
+        },
+        MIRROR => Bs {
+            wi: r,
+            weight: s.color,
+            pdf: 1.0,
+            delta: true,
+            eta: 1.0,
+            valid: true,
+        },
+        _ => Bs {
+            wi: if refracted { t } else { r },
+            weight: if refracted {
+                s.color * scale
+            } else {
+                Vec3::ONE
+            },
+            pdf: 1.0,
+            delta: true,
+            eta: if refracted { 1.0 / scale.sqrt() } else { 1.0 },
+            valid: true,
+        },
+    }
+}
+
+/// `Hit::spawn`'s origin: `offset_origin` with the error-bound mode.
+#[inline(always)]
+fn offset(p: Vec3, err: Vec3, ng: Vec3, w: Vec3) -> Vec3 {
+    offset_origin(p, err, ng, w, RayOffset::ErrorBounds)
+}
+
+impl Lanes {
+    /// Adds samples `a..b` of every pixel of `tile` (`acc` in row-major order) to `acc`, as
+    /// `render::accumulate` does pixel by pixel; returns how many were dropped as
+    /// non-finite. Always inlined into each copy of the render loop.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub fn accumulate_tile(
+        &self,
+        setup: &Setup,
+        raygen: &RayGen,
+        tile: [u32; 4],
+        a: u32,
+        b: u32,
+        layers: bool,
+        acc: &mut [PixelSums],
+    ) -> u64 {
+        let tw = tile[2] - tile[0];
+        let total = (tile[2] - tile[0]) * (tile[3] - tile[1]) * (b - a);
+        let mut next = 0u32;
+        let mut dropped = 0;
+        let mut ps = Paths {
+            ray: Rays::default(),
+            throughput: V::default(),
+            l: V::default(),
+            eta: [1.0; N],
+            prev_p: V::default(),
+            prev_pdf: [1.0; N],
+            prev_delta: [true; N],
+            depth: [0; N],
+            sampler: std::array::from_fn(|_| Sampler::new(0, 0, 0)),
+            alpha: [0.0; N],
+            albedo: V::default(),
+            normal: V::default(),
+            hit_depth: [f32::INFINITY; N],
+            pixel: [0; N],
+        };
+        loop {
+            // ---- refill: a lane without a path takes the tile's next sample ----
+            for i in 0..N {
+                if ps.ray.active[i] || next >= total {
+                    continue;
+                }
+                let (k, s) = (next / (b - a), a + next % (b - a));
+                next += 1;
+                let (x, y) = (tile[0] + k % tw, tile[1] + k / tw);
+                let pixel = y as u64 * setup.width as u64 + x as u64;
+                let mut sampler = Sampler::with_pattern(pixel, s as u64, setup.seed, setup.sampler);
+                let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
+                let ray = raygen.ray(pos);
+                ps.sampler[i] = sampler;
+                ps.pixel[i] = k;
+                ps.ray.o.set(i, ray.o);
+                ps.ray.d.set(i, ray.d);
+                ps.ray.tmax[i] = ray.tmax;
+                ps.ray.skip[i] = ray.skip;
+                ps.ray.active[i] = true;
+                ps.throughput.set(i, Vec3::ONE);
+                ps.l.set(i, Vec3::ZERO);
+                ps.eta[i] = 1.0;
+                ps.prev_p.set(i, ray.o);
+                ps.prev_pdf[i] = 1.0;
+                ps.prev_delta[i] = true;
+                ps.depth[i] = 0;
+                ps.alpha[i] = 0.0;
+                ps.albedo.set(i, Vec3::ZERO);
+                ps.normal.set(i, Vec3::ZERO);
+                ps.hit_depth[i] = f32::INFINITY;
+            }
+            if !ps.ray.active.iter().any(|&a| a) {
+                break;
+            }
+            let ended = self.bounce(&mut ps);
+            // ---- paths that ended: their sample goes to the film ----
+            for i in 0..N {
+                if !ended[i] {
+                    continue;
+                }
+                ps.ray.active[i] = false;
+                let acc = &mut acc[ps.pixel[i] as usize];
+                let l = ps.l.get(i);
+                if l.is_finite() {
+                    acc.add_radiance(l.to_array());
+                } else {
+                    dropped += 1;
+                }
+                acc.add_alpha(ps.alpha[i]);
+                if layers && ps.alpha[i] > 0.0 {
+                    acc.add_hit(
+                        ps.albedo.get(i).to_array(),
+                        ps.normal.get(i).to_array(),
+                        ps.hit_depth[i],
+                    );
+                }
+            }
+        }
+        dropped
+    }
+
+    /// One bounce of every active path (`path::sample`'s loop body); returns the lanes whose
+    /// path ended.
+    #[inline(always)]
+    fn bounce(&self, ps: &mut Paths) -> [bool; N] {
+        let active = ps.ray.active;
+        // ---- this bounce's random numbers, in `path::sample`'s order ----
+        let mut u_light = [0.0; N];
+        let mut u2_light = [Vec2::ZERO; N];
+        let mut u1 = [0.0; N];
+        let mut cosine = V::default();
+        for i in 0..N {
+            if active[i] {
+                let s = &mut ps.sampler[i];
+                u_light[i] = s.next_f32();
+                u2_light[i] = s.next_2d();
+                u1[i] = s.next_f32();
+                cosine.set(i, cosine_local(s.next_2d()));
+            }
+        }
+
+        // ---- intersect ----
+        let h = self.scene.closest(&ps.ray);
+        let mut sh = [self.shade[0]; N];
+        for i in 0..N {
+            if h.prim[i] != Hits::NONE {
+                sh[i] = self.shade[h.prim[i] as usize];
+            }
+        }
+
+        // ---- escaped rays see the environment; emission found by BSDF sampling, MIS-weighted
+        // against light sampling; the end of the path ----
+        let mut ended = [false; N];
+        let mut go = [false; N];
+        for i in 0..N {
+            let hit = h.prim[i] != Hits::NONE;
+            let tp = ps.throughput.get(i);
+            let mut l = ps.l.get(i);
+            if active[i] && !hit {
+                l += tp * self.background;
+                ended[i] = true;
+            }
+            let s = &sh[i];
+            let (p, ng, front) = (h.p.get(i), h.ng.get(i), h.front[i]);
+            let depth = ps.depth[i];
+            if hit && depth == 0 {
+                ps.alpha[i] = 1.0;
+                ps.albedo.set(i, s.color);
+                ps.normal.set(i, ng);
+                ps.hit_depth[i] = h.t[i];
+            }
+            if hit && (front || s.double_sided) && s.emissive {
+                let w = if depth == 0 || ps.prev_delta[i] {
+                    1.0
+                } else {
+                    // `LightSet::pdf_hit` for a triangle.
+                    let dv = p - ps.prev_p.get(i);
+                    let cos_l = normalize(dv).dot(ng).abs();
+                    let pdf = if s.sel == 0.0 || cos_l <= 0.0 || s.area <= 0.0 {
+                        0.0
+                    } else {
+                        s.sel * dv.length_squared() / (cos_l * s.area)
+                    };
+                    mis(ps.prev_pdf[i], pdf)
+                };
+                l += tp * s.emission * w;
+            }
+            ps.l.set(i, l);
+            let scatters = front || s.double_sided || s.kind == DIELECTRIC;
+            if hit && (depth + 1 >= self.max_depth || !scatters) {
+                ended[i] = true;
+            }
+            go[i] = hit && !ended[i];
+        }
+
+        // ---- BSDF sampling ----
+        let mut bs = [Bs {
+            wi: Vec3::Z,
+            weight: Vec3::ZERO,
+            pdf: 0.0,
+            delta: true,
+            eta: 1.0,
+            valid: false,
+        }; N];
+        for i in 0..N {
+            let sgn = if h.front[i] { 1.0 } else { -1.0 };
+            let ng = h.ng.get(i) * sgn;
+            bs[i] = sample_bsdf(
+                &sh[i],
+                ps.ray.d.get(i),
+                ng,
+                ng,
+                h.front[i],
+                u1[i],
+                cosine.get(i),
+            );
+        }
+
+        // ---- next-event estimation ----
+        let mut shadow = Rays::default();
+        let mut contrib = V::default();
+        if !self.lights.is_empty() {
+            for i in 0..N {
+                if !(go[i] && sh[i].kind == DIFFUSE) {
+                    continue;
+                }
+                let u = u_light[i];
+                let e = self
+                    .cdf
+                    .iter()
+                    .map(|&c| (c <= u) as usize)
+                    .sum::<usize>()
+                    .min(self.lights.len() - 1);
+                let (t, sel) = (&self.lights[e], self.pmf[e]);
+                let (b1, b2) = uniform_triangle(u2_light[i]);
+                let q = t.a + t.e1 * b1 + t.e2 * b2;
+                let p = h.p.get(i);
+                let dd = q - p;
+                let dist2 = dd.length_squared();
+                if dist2 <= 0.0 || t.area <= 0.0 {
+                    continue;
+                }
+                let wi = dd / dist2.sqrt();
+                let cos_l = if t.two_sided {
+                    wi.dot(t.n).abs()
+                } else {
+                    -wi.dot(t.n)
+                };
+                if cos_l <= 0.0 {
+                    continue;
+                }
+                let pdf = sel * dist2 / (cos_l * t.area);
+                let weight = t.le / pdf;
+                let sgn = if h.front[i] { 1.0 } else { -1.0 };
+                let ngf = h.ng.get(i) * sgn;
+                let c = cos_above(wi, ngf, ngf);
+                let fc = sh[i].color * (c * std::f32::consts::FRAC_1_PI);
+                let pdf_b = c * std::f32::consts::FRAC_1_PI;
+                if !(max_element(fc) > 0.0) {
+                    continue;
+                }
+                // `Hit::spawn_towards` from an unlifted point.
+                let ng = h.ng.get(i);
+                let o = offset(p, h.p_err.get(i), ng, q - p);
+                let dist = (q - o).dot(wi);
+                if !(dist > 0.0) || !dist.is_finite() {
+                    continue;
+                }
+                shadow.o.set(i, o);
+                shadow.d.set(i, wi);
+                shadow.tmax[i] = dist * (1.0 - 1e-4);
+                shadow.skip[i] = h.skip[i];
+                shadow.active[i] = true;
+                let w = if pdf == 0.0 { 1.0 } else { mis(pdf, pdf_b) };
+                contrib.set(i, ps.throughput.get(i) * fc * weight * w);
+            }
+            if shadow.active.iter().any(|&a| a) {
+                let occ = self.scene.occluded(&shadow);
+                for i in 0..N {
+                    if shadow.active[i] && !occ[i] {
+                        ps.l.set(i, ps.l.get(i) + contrib.get(i));
+                    }
+                }
+            }
+        }
+
+        // ---- the next ray, Russian roulette ----
+        for i in 0..N {
+            if !go[i] {
+                continue;
+            }
+            let b = bs[i];
+            if !b.valid {
+                ended[i] = true;
+                continue;
+            }
+            let mut tp = ps.throughput.get(i) * b.weight;
+            ps.eta[i] *= b.eta;
+            let p = h.p.get(i);
+            ps.prev_p.set(i, p);
+            ps.prev_pdf[i] = b.pdf;
+            ps.prev_delta[i] = b.delta;
+            ps.ray
+                .o
+                .set(i, offset(p, h.p_err.get(i), h.ng.get(i), b.wi));
+            ps.ray.d.set(i, b.wi);
+            ps.ray.skip[i] = h.skip[i];
+            let depth = ps.depth[i];
+            if depth + 1 >= self.rr_depth {
+                let eta = ps.eta[i];
+                let q = (max_element(tp) * eta * eta).min(0.95);
+                if !(ps.sampler[i].next_f32() < q) {
+                    ps.throughput.set(i, tp);
+                    ended[i] = true;
+                    continue;
+                }
+                tp /= q;
+            }
+            ps.throughput.set(i, tp);
+            if max_element(tp) <= 0.0 {
+                ended[i] = true;
+                continue;
+            }
+            ps.depth[i] = depth + 1;
+        }
+        ended
+    }
+}
