@@ -427,8 +427,9 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 .zip(acc.par_iter_mut())
                 .map(|(t, acc)| {
                     if let Some(lanes) = &lanes {
-                        let dropped =
-                            accumulate_tile_dispatch(lanes, setup, &raygen, *t, a, b, layers, acc);
+                        let dropped = accumulate_tile_dispatch(
+                            lanes, &accel, setup, &raygen, *t, a, b, layers, acc,
+                        );
                         bar.inc(acc.len() as u64 * (b - a) as u64);
                         return dropped;
                     }
@@ -539,6 +540,7 @@ fn accumulate_dispatch(
 #[inline]
 fn accumulate_tile_dispatch(
     lanes: &Lanes,
+    accel: &Accel,
     setup: &Setup,
     raygen: &RayGen,
     tile: [u32; 4],
@@ -550,11 +552,15 @@ fn accumulate_tile_dispatch(
     #[cfg(target_arch = "x86_64")]
     match simd_level() {
         // SAFETY: the CPU supports every feature the copy is compiled with.
-        SimdLevel::V4 => return unsafe { tile_v4(lanes, setup, raygen, tile, a, b, layers, acc) },
-        SimdLevel::V3 => return unsafe { tile_v3(lanes, setup, raygen, tile, a, b, layers, acc) },
+        SimdLevel::V4 => {
+            return unsafe { tile_v4(lanes, accel, setup, raygen, tile, a, b, layers, acc) }
+        }
+        SimdLevel::V3 => {
+            return unsafe { tile_v3(lanes, accel, setup, raygen, tile, a, b, layers, acc) }
+        }
         SimdLevel::Baseline => {}
     }
-    lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
+    lanes.accumulate_tile(accel, setup, raygen, tile, a, b, layers, acc)
 }
 
 /// Whether the `SNELL_LANES=off` environment variable turns the eight-path loop off (to
@@ -571,6 +577,7 @@ macro_rules! tile_copy {
         #[target_feature(enable = $features)]
         unsafe fn $name(
             lanes: &Lanes,
+            accel: &Accel,
             setup: &Setup,
             raygen: &RayGen,
             tile: [u32; 4],
@@ -579,7 +586,7 @@ macro_rules! tile_copy {
             layers: bool,
             acc: &mut [PixelSums],
         ) -> u64 {
-            lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
+            lanes.accumulate_tile(accel, setup, raygen, tile, a, b, layers, acc)
         }
     };
 }

@@ -12,7 +12,7 @@
 
 use glam::Vec3;
 
-use super::{is_sphere, sphere, triangle, Accel, PrimRef, Ray};
+use super::{is_sphere, triangle, Accel, PrimRef, Ray};
 
 /// Rays per query.
 pub const N: usize = 8;
@@ -115,6 +115,12 @@ pub struct LaneScene {
     spheres: Vec<(Vec3, f32)>,
     /// Triangles then spheres: what each is.
     pub prims: Vec<LanePrim>,
+    /// Per accelerator slot of a triangle, and per scene sphere: the index into `prims`.
+    slot_prim: Vec<u32>,
+    sphere_prim: Vec<u32>,
+    /// Whether the triangle tests run the AVX2 kernel (`avx2`): the CPU has it and the render
+    /// loop's AVX2 copy runs, into which the kernel's intrinsics are inlined.
+    avx2: bool,
 }
 
 impl Accel<'_> {
@@ -156,10 +162,22 @@ impl Accel<'_> {
             }
         }
         tri_prims.extend(sphere_prims);
+        let nt = tris.len() as u32;
+        let mut slot_prim = vec![0; self.data.len()];
+        for (k, (_, _, slot)) in tris.iter().enumerate() {
+            slot_prim[*slot as usize] = k as u32;
+        }
+        let mut sphere_prim = vec![0; self.scene.spheres.len()];
+        for (k, lp) in tri_prims.iter().enumerate().skip(nt as usize) {
+            sphere_prim[lp.prim.index as usize] = k as u32;
+        }
         Some(LaneScene {
             tris,
             spheres,
             prims: tri_prims,
+            slot_prim,
+            sphere_prim,
+            avx2: avx2_in_use(),
         })
     }
 }
@@ -239,62 +257,35 @@ impl Shear {
     }
 }
 
-/// The f32 part of the watertight test of one triangle against the lanes: the edge
-/// functions, det and scaled t, whether the lane is a candidate, and whether an edge function
-/// rounded to zero (to be re-tested).
-struct TriLanes {
-    u: F,
-    v: F,
-    w: F,
-    det: F,
-    t_scaled: F,
-    candidate: [u32; N],
-    zero: [u32; N],
-}
-
+/// The f32 part of the watertight test of triangle `v` on lane `i`: the edge functions, det,
+/// scaled t, whether the lane is a candidate, and whether an edge function rounded to zero
+/// (to be re-tested). Called inside the lane loops of the queries, so that each loop is one
+/// pass of vector instructions.
 #[inline(always)]
-fn test_tri(sh: &Shear, v: &[Vec3; 3]) -> TriLanes {
-    let mut out = TriLanes {
-        u: [0.0; N],
-        v: [0.0; N],
-        w: [0.0; N],
-        det: [0.0; N],
-        t_scaled: [0.0; N],
-        candidate: [0; N],
-        zero: [0; N],
+fn tri_lane(sh: &Shear, v: &[Vec3; 3], i: usize) -> (f32, f32, f32, f32, f32, bool, bool) {
+    let [kx, ky, kz] = [sh.k[0][i], sh.k[1][i], sh.k[2][i]];
+    // `RayShear::apply`, on the permuted components.
+    let apply = |p: Vec3| {
+        let z = pick(kz, p.x, p.y, p.z) - sh.o[2][i];
+        (
+            (pick(kx, p.x, p.y, p.z) - sh.o[0][i]) - sh.s[0][i] * z,
+            (pick(ky, p.x, p.y, p.z) - sh.o[1][i]) - sh.s[1][i] * z,
+            sh.s[2][i] * z,
+        )
     };
-    for i in 0..N {
-        let [kx, ky, kz] = [sh.k[0][i], sh.k[1][i], sh.k[2][i]];
-        // `RayShear::apply`, on the permuted components.
-        let apply = |p: Vec3| {
-            let z = pick(kz, p.x, p.y, p.z) - sh.o[2][i];
-            (
-                (pick(kx, p.x, p.y, p.z) - sh.o[0][i]) - sh.s[0][i] * z,
-                (pick(ky, p.x, p.y, p.z) - sh.o[1][i]) - sh.s[1][i] * z,
-                sh.s[2][i] * z,
-            )
-        };
-        let (ax, ay, az) = apply(v[0]);
-        let (bx, by, bz) = apply(v[1]);
-        let (cx, cy, cz) = apply(v[2]);
-        let u = cx * by - cy * bx;
-        let vv = ax * cy - ay * cx;
-        let w = bx * ay - by * ax;
-        let zero = (u == 0.0) | (vv == 0.0) | (w == 0.0);
-        let neg = (u < 0.0) | (vv < 0.0) | (w < 0.0);
-        let pos = (u > 0.0) | (vv > 0.0) | (w > 0.0);
-        let det = u + vv + w;
-        let t_scaled = u * az + vv * bz + w * cz;
-        let same_sign = ((det > 0.0) & (t_scaled > 0.0)) | ((det < 0.0) & (t_scaled < 0.0));
-        out.u[i] = u;
-        out.v[i] = vv;
-        out.w[i] = w;
-        out.det[i] = det;
-        out.t_scaled[i] = t_scaled;
-        out.candidate[i] = (!(neg & pos) & same_sign) as u32;
-        out.zero[i] = zero as u32;
-    }
-    out
+    let (ax, ay, az) = apply(v[0]);
+    let (bx, by, bz) = apply(v[1]);
+    let (cx, cy, cz) = apply(v[2]);
+    let u = cx * by - cy * bx;
+    let vv = ax * cy - ay * cx;
+    let w = bx * ay - by * ax;
+    let zero = (u == 0.0) | (vv == 0.0) | (w == 0.0);
+    let neg = (u < 0.0) | (vv < 0.0) | (w < 0.0);
+    let pos = (u > 0.0) | (vv > 0.0) | (w > 0.0);
+    let det = u + vv + w;
+    let t_scaled = u * az + vv * bz + w * cz;
+    let same_sign = ((det > 0.0) & (t_scaled > 0.0)) | ((det < 0.0) & (t_scaled < 0.0));
+    (u, vv, w, det, t_scaled, !(neg & pos) & same_sign, zero)
 }
 
 /// `sphere::intersect` on the lanes: the nearest root in (0, `tmax`), or +∞.
@@ -325,6 +316,121 @@ fn test_sphere(r: &Rays, c: Vec3, radius: f32, tmax: &F) -> F {
 }
 
 impl LaneScene {
+    /// The triangles' part of [`LaneScene::closest`], portable.
+    #[inline(always)]
+    fn closest_tris(
+        &self,
+        r: &Rays,
+        sh: &Shear,
+        best_t: &mut F,
+        best: &mut [u32; N],
+        bary: &mut [F; 3],
+    ) {
+        let active: [u32; N] = r.active.map(u32::from);
+        for (g, group) in self.tris.chunks(4).enumerate() {
+            // Lanes with a zero edge function in this group: bit j for its triangle j.
+            let mut retest = [0u32; N];
+            for (j, (v, _, slot)) in group.iter().enumerate() {
+                let k = (g * 4 + j) as u32;
+                // Selects into fresh arrays: into copies of the old values, the compiler turns
+                // them into masked stores, from which the next triangle's loads cannot forward
+                // (a stall of the whole loop per triangle).
+                let (mut nt, mut nb, mut nbary) = ([0.0; N], [0; N], [[0.0; N]; 3]);
+                for i in 0..N {
+                    let (u, vv, w, det, t_scaled, candidate, zero) = tri_lane(sh, v, i);
+                    let used = (active[i] != 0) & (r.skip[i] != *slot);
+                    // `flat::wide::finish`.
+                    let inv = 1.0 / det;
+                    let t = t_scaled * inv;
+                    let take = used & candidate & !zero & (t > 0.0) & (t < best_t[i]);
+                    nt[i] = if take { t } else { best_t[i] };
+                    nb[i] = if take { k } else { best[i] };
+                    nbary[0][i] = if take { u * inv } else { bary[0][i] };
+                    nbary[1][i] = if take { vv * inv } else { bary[1][i] };
+                    nbary[2][i] = if take { w * inv } else { bary[2][i] };
+                    retest[i] |= ((used & zero) as u32) << j;
+                }
+                (*best_t, *best, *bary) = (nt, nb, nbary);
+            }
+            if retest.iter().any(|&m| m != 0) {
+                self.retest_group(r, sh, group, g * 4, &retest, best_t, best, bary);
+            }
+        }
+    }
+
+    /// The scalar re-test of the lanes in `retest` (bit j: triangle j of `group`, number
+    /// `first + j`), in triangle order: the zero-edge lanes of one group of four.
+    #[inline(always)]
+    fn retest_group(
+        &self,
+        r: &Rays,
+        sh: &Shear,
+        group: &[([Vec3; 3], Vec3, u32)],
+        first: usize,
+        retest: &[u32; N],
+        best_t: &mut F,
+        best: &mut [u32; N],
+        bary: &mut [F; 3],
+    ) {
+        for i in 0..N {
+            let mut m = retest[i];
+            while m != 0 {
+                let j = m.trailing_zeros() as usize;
+                m &= m - 1;
+                let ray = r.get(i);
+                let lane_sh = sh.lane(i, ray.d);
+                let (v, _, _) = &group[j];
+                if let Some(h) = triangle::intersect_watertight(ray.o, &lane_sh, v, 0.0, best_t[i])
+                {
+                    best_t[i] = h.t;
+                    best[i] = (first + j) as u32;
+                    for (a, b) in bary.iter_mut().zip(h.b) {
+                        a[i] = b;
+                    }
+                }
+            }
+        }
+    }
+
+    /// [`LaneScene::closest`] by the one-ray query per lane.
+    #[inline(always)]
+    pub fn closest_each(&self, accel: &Accel, r: &Rays) -> Hits {
+        let mut h = Hits {
+            prim: [Hits::NONE; N],
+            t: r.tmax,
+            p: V::default(),
+            p_err: V::default(),
+            ng: V::default(),
+            front: [false; N],
+            skip: [Ray::NO_SKIP; N],
+        };
+        for i in 0..N {
+            if !r.active[i] {
+                continue;
+            }
+            if let Some(hit) = accel.intersect(&r.get(i)) {
+                h.prim[i] = if hit.prim.mesh == PrimRef::SPHERE {
+                    self.sphere_prim[hit.prim.index as usize]
+                } else {
+                    self.slot_prim[hit.slot as usize]
+                };
+                h.t[i] = hit.t;
+                h.p.set(i, hit.p);
+                h.p_err.set(i, hit.p_err);
+                h.ng.set(i, hit.ng);
+                h.front[i] = hit.front;
+                h.skip[i] = hit.slot;
+            }
+        }
+        h
+    }
+
+    /// [`LaneScene::occluded`] by the one-ray query per lane.
+    #[inline(always)]
+    pub fn occluded_each(&self, accel: &Accel, r: &Rays) -> [bool; N] {
+        std::array::from_fn(|i| r.active[i] && accel.occluded(&r.get(i)))
+    }
+
     /// The closest hits of the active lanes of `r` (as [`Accel::intersect`] per lane).
     #[inline(always)]
     pub fn closest(&self, r: &Rays) -> Hits {
@@ -334,61 +440,19 @@ impl LaneScene {
         let mut best_t = r.tmax;
         let mut best = [Hits::NONE; N];
         let mut bary = [[0.0f32; N]; 3];
-        for (g, group) in self.tris.chunks(4).enumerate() {
-            // Lanes with a zero edge function in this group: bit j for its triangle j.
-            let mut retest = [0u32; N];
-            for (j, (v, _, slot)) in group.iter().enumerate() {
-                let h = test_tri(&sh, v);
-                let k = (g * 4 + j) as u32;
-                // Selects into new arrays rather than conditional stores: the compiler made
-                // those masked stores, which the next triangle's loads cannot forward from.
-                let (mut nt, mut nb, mut nbary) = (best_t, best, bary);
-                for i in 0..N {
-                    let used = (active[i] != 0) & (r.skip[i] != *slot);
-                    // `flat::wide::finish`.
-                    let inv = 1.0 / h.det[i];
-                    let t = h.t_scaled[i] * inv;
-                    let take = used
-                        & (h.candidate[i] != 0)
-                        & (h.zero[i] == 0)
-                        & (t > 0.0)
-                        & (t < best_t[i]);
-                    nt[i] = if take { t } else { best_t[i] };
-                    nb[i] = if take { k } else { best[i] };
-                    nbary[0][i] = if take { h.u[i] * inv } else { bary[0][i] };
-                    nbary[1][i] = if take { h.v[i] * inv } else { bary[1][i] };
-                    nbary[2][i] = if take { h.w[i] * inv } else { bary[2][i] };
-                    retest[i] |= ((used & (h.zero[i] != 0)) as u32) << j;
-                }
-                (best_t, best, bary) = (nt, nb, nbary);
-            }
-            if retest.iter().all(|&m| m == 0) {
-                continue;
-            }
-            for i in 0..N {
-                let mut m = retest[i];
-                while m != 0 {
-                    let j = m.trailing_zeros() as usize;
-                    m &= m - 1;
-                    let ray = r.get(i);
-                    let lane_sh = sh.lane(i, ray.d);
-                    let (v, _, _) = &group[j];
-                    if let Some(h) =
-                        triangle::intersect_watertight(ray.o, &lane_sh, v, 0.0, best_t[i])
-                    {
-                        best_t[i] = h.t;
-                        best[i] = (g * 4 + j) as u32;
-                        for (a, b) in bary.iter_mut().zip(h.b) {
-                            a[i] = b;
-                        }
-                    }
-                }
-            }
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is set only when the CPU has AVX2.
+            unsafe { avx2::closest(self, r, &sh, &mut best_t, &mut best, &mut bary) };
+        } else {
+            self.closest_tris(r, &sh, &mut best_t, &mut best, &mut bary);
         }
+        #[cfg(not(target_arch = "x86_64"))]
+        self.closest_tris(r, &sh, &mut best_t, &mut best, &mut bary);
         let nt = self.tris.len() as u32;
         for (s, &(c, radius)) in self.spheres.iter().enumerate() {
             let t = test_sphere(r, c, radius, &best_t);
-            let (mut nt_, mut nb) = (best_t, best);
+            let (mut nt_, mut nb) = ([0.0; N], [0; N]);
             for i in 0..N {
                 let take = (active[i] != 0) & (t[i] < best_t[i]);
                 nt_[i] = if take { t[i] } else { best_t[i] };
@@ -399,9 +463,33 @@ impl LaneScene {
         self.records(r, best, best_t, &bary)
     }
 
-    /// The hit records (`Accel::hit_record` for flat-shaded triangles and spheres).
+    /// The hit records (`Accel::hit_record` for flat-shaded triangles and spheres): the hit
+    /// primitives' data gathered lane by lane, then both records computed on every lane and
+    /// the lane's selected, so that the arithmetic is vectorised.
     #[inline(always)]
     fn records(&self, r: &Rays, best: [u32; N], t: F, bary: &[F; 3]) -> Hits {
+        let nt = self.tris.len();
+        let mut v = [V::default(); 3];
+        let mut ngs = V::default();
+        let mut slot = [Ray::NO_SKIP; N];
+        let mut centre = V::default();
+        let mut radius = [0.0f32; N];
+        let mut is_tri = [false; N];
+        for i in 0..N {
+            let k = best[i] as usize;
+            if k < nt {
+                let (tv, ng, s) = &self.tris[k];
+                for (a, p) in v.iter_mut().zip(tv) {
+                    a.set(i, *p);
+                }
+                ngs.set(i, *ng);
+                slot[i] = *s;
+                is_tri[i] = true;
+            } else if let Some(&(c, rad)) = self.spheres.get(k.wrapping_sub(nt)) {
+                centre.set(i, c);
+                radius[i] = rad;
+            }
+        }
         let mut h = Hits {
             prim: best,
             t,
@@ -411,27 +499,33 @@ impl LaneScene {
             front: [false; N],
             skip: [Ray::NO_SKIP; N],
         };
-        let nt = self.tris.len();
+        let (g7, g5, g1) = (triangle::gamma(7), triangle::gamma(5), triangle::gamma(1));
         for i in 0..N {
-            let k = best[i] as usize;
-            if best[i] == Hits::NONE {
-                continue;
-            }
             let (o, d) = (r.o.get(i), r.d.get(i));
-            let (p, n, err, skip) = if k < nt {
-                let (v, ng, slot) = &self.tris[k];
-                let (p, err) = triangle::hit_point(v, [bary[0][i], bary[1][i], bary[2][i]]);
-                (p, *ng, err, *slot)
+            // `triangle::hit_point`.
+            let (b0, b1, b2) = (bary[0][i], bary[1][i], bary[2][i]);
+            let (w0, w1, w2) = (v[0].get(i) * b0, v[1].get(i) * b1, v[2].get(i) * b2);
+            let tp = w0 + w1 + w2;
+            let terr = (w0.abs() + w1.abs() + w2.abs()) * g7;
+            // `sphere::hit_point`.
+            let c = centre.get(i);
+            let raw = o + d * t[i] - c;
+            let rcp = 1.0 / raw.dot(raw).sqrt();
+            let n = if rcp.is_finite() && rcp > 0.0 {
+                raw * rcp
             } else {
-                let (c, radius) = self.spheres[k - nt];
-                let (p, n, err) = sphere::hit_point(o, d, t[i], c, radius);
-                (p, n, err, Ray::NO_SKIP)
+                Vec3::Z
             };
-            h.p.set(i, p);
-            h.p_err.set(i, err);
-            h.ng.set(i, n);
-            h.front[i] = d.dot(n) < 0.0;
-            h.skip[i] = skip;
+            let local = n * radius[i];
+            let sp = c + local;
+            let serr = (local.abs() + c.abs()) * g5 + sp.abs() * g1;
+            let tri = is_tri[i];
+            let ng = if tri { ngs.get(i) } else { n };
+            h.p.set(i, if tri { tp } else { sp });
+            h.p_err.set(i, if tri { terr } else { serr });
+            h.ng.set(i, ng);
+            h.front[i] = d.dot(ng) < 0.0;
+            h.skip[i] = slot[i];
         }
         h
     }
@@ -450,19 +544,24 @@ impl LaneScene {
             }
         }
         let sh = Shear::new(r);
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            let mut h = hit.map(|b| if b != 0 { u32::MAX } else { 0 });
+            // SAFETY: `avx2` is set only when the CPU has AVX2.
+            unsafe { avx2::occluded(self, r, &sh, &mut h) };
+            return std::array::from_fn(|i| (h[i] != 0) & (active[i] != 0));
+        }
         for (v, _, slot) in &self.tris {
-            if (0..N).all(|i| (hit[i] | (active[i] ^ 1)) != 0) {
+            if (0..N).fold(1, |a, i| a & (hit[i] | (active[i] ^ 1))) != 0 {
                 break;
             }
-            let h = test_tri(&sh, v);
             let mut retest = [0u32; N];
             for i in 0..N {
+                let (_, _, _, det, t_scaled, candidate, zero) = tri_lane(&sh, v, i);
                 let used = (active[i] != 0) & (r.skip[i] != *slot);
-                let t = h.t_scaled[i] * (1.0 / h.det[i]);
-                hit[i] |=
-                    (used & (h.candidate[i] != 0) & (h.zero[i] == 0) & (t > 0.0) & (t < r.tmax[i]))
-                        as u32;
-                retest[i] = (used & (h.zero[i] != 0)) as u32 & (hit[i] ^ 1);
+                let t = t_scaled * (1.0 / det);
+                hit[i] |= (used & candidate & !zero & (t > 0.0) & (t < r.tmax[i])) as u32;
+                retest[i] = (used & zero) as u32 & (hit[i] ^ 1);
             }
             if retest.iter().all(|&m| m == 0) {
                 continue;
@@ -477,6 +576,277 @@ impl LaneScene {
             }
         }
         std::array::from_fn(|i| (hit[i] & active[i]) != 0)
+    }
+}
+
+/// Whether [`LaneScene`]'s queries run their AVX2 kernel: the CPU has AVX2 and the render
+/// loop runs its AVX2 (or wider) copy.
+fn avx2_in_use() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        crate::render::simd_level() >= crate::render::SimdLevel::V3
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The triangle tests of the queries in AVX2 intrinsics: the lanes' running results stay in
+/// registers across the triangles (the portable loops keep them in arrays, through memory),
+/// and a triangle that is no lane's candidate costs no division. The operations are the
+/// portable loops' (`tri_lane`), in the same order, so the results are the same bits.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    use super::{LaneScene, Rays, Shear, F, N};
+    use glam::Vec3;
+
+    /// The lanes' constants in registers.
+    struct Regs {
+        m: [[__m256; 2]; 3],
+        o: [__m256; 3],
+        s: [__m256; 3],
+        active: __m256,
+        skip: __m256i,
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx,avx2")]
+    unsafe fn regs(r: &Rays, sh: &Shear) -> Regs {
+        let active: [u32; N] = r.active.map(|a| if a { u32::MAX } else { 0 });
+        let mut m = [[_mm256_setzero_ps(); 2]; 3];
+        let mut o = [_mm256_setzero_ps(); 3];
+        let mut s = [_mm256_setzero_ps(); 3];
+        for a in 0..3 {
+            let k = _mm256_loadu_si256(sh.k[a].as_ptr() as *const __m256i);
+            for (v, mv) in m[a].iter_mut().enumerate() {
+                *mv = _mm256_castsi256_ps(_mm256_cmpeq_epi32(k, _mm256_set1_epi32(v as i32)));
+            }
+            o[a] = _mm256_loadu_ps(sh.o[a].as_ptr());
+            s[a] = _mm256_loadu_ps(sh.s[a].as_ptr());
+        }
+        Regs {
+            m,
+            o,
+            s,
+            active: _mm256_castsi256_ps(_mm256_loadu_si256(active.as_ptr() as *const __m256i)),
+            skip: _mm256_loadu_si256(r.skip.as_ptr() as *const __m256i),
+        }
+    }
+
+    /// `pick(k, x, y, z)` per lane: x where k = 0, y where k = 1, else z.
+    #[inline]
+    #[target_feature(enable = "avx,avx2")]
+    unsafe fn pick(m: &[__m256; 2], x: __m256, y: __m256, z: __m256) -> __m256 {
+        _mm256_blendv_ps(_mm256_blendv_ps(z, y, m[1]), x, m[0])
+    }
+
+    /// `tri_lane` on all lanes: u, v, w, det, scaled t, candidate and zero masks.
+    #[inline]
+    #[target_feature(enable = "avx,avx2")]
+    unsafe fn test(g: &Regs, v: &[Vec3; 3]) -> [__m256; 7] {
+        let apply = |p: Vec3| {
+            let (x, y, zc) = (
+                _mm256_set1_ps(p.x),
+                _mm256_set1_ps(p.y),
+                _mm256_set1_ps(p.z),
+            );
+            let z = _mm256_sub_ps(pick(&g.m[2], x, y, zc), g.o[2]);
+            (
+                _mm256_sub_ps(
+                    _mm256_sub_ps(pick(&g.m[0], x, y, zc), g.o[0]),
+                    _mm256_mul_ps(g.s[0], z),
+                ),
+                _mm256_sub_ps(
+                    _mm256_sub_ps(pick(&g.m[1], x, y, zc), g.o[1]),
+                    _mm256_mul_ps(g.s[1], z),
+                ),
+                _mm256_mul_ps(g.s[2], z),
+            )
+        };
+        let (ax, ay, az) = apply(v[0]);
+        let (bx, by, bz) = apply(v[1]);
+        let (cx, cy, cz) = apply(v[2]);
+        let u = _mm256_sub_ps(_mm256_mul_ps(cx, by), _mm256_mul_ps(cy, bx));
+        let vv = _mm256_sub_ps(_mm256_mul_ps(ax, cy), _mm256_mul_ps(ay, cx));
+        let w = _mm256_sub_ps(_mm256_mul_ps(bx, ay), _mm256_mul_ps(by, ax));
+        let z0 = _mm256_setzero_ps();
+        macro_rules! cmp3 {
+            ($op:ident) => {
+                _mm256_or_ps(
+                    _mm256_or_ps(_mm256_cmp_ps::<$op>(u, z0), _mm256_cmp_ps::<$op>(vv, z0)),
+                    _mm256_cmp_ps::<$op>(w, z0),
+                )
+            };
+        }
+        let zero = cmp3!(_CMP_EQ_OQ);
+        let neg = cmp3!(_CMP_LT_OQ);
+        let pos = cmp3!(_CMP_GT_OQ);
+        let det = _mm256_add_ps(_mm256_add_ps(u, vv), w);
+        let t_scaled = _mm256_add_ps(
+            _mm256_add_ps(_mm256_mul_ps(u, az), _mm256_mul_ps(vv, bz)),
+            _mm256_mul_ps(w, cz),
+        );
+        let same_sign = _mm256_or_ps(
+            _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_GT_OQ>(det, z0),
+                _mm256_cmp_ps::<_CMP_GT_OQ>(t_scaled, z0),
+            ),
+            _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_LT_OQ>(det, z0),
+                _mm256_cmp_ps::<_CMP_LT_OQ>(t_scaled, z0),
+            ),
+        );
+        let candidate = _mm256_andnot_ps(_mm256_and_ps(neg, pos), same_sign);
+        [u, vv, w, det, t_scaled, candidate, zero]
+    }
+
+    /// The lanes that test triangle `slot`: active and not skipping it.
+    #[inline]
+    #[target_feature(enable = "avx,avx2")]
+    unsafe fn used(g: &Regs, slot: u32) -> __m256 {
+        let skipped =
+            _mm256_castsi256_ps(_mm256_cmpeq_epi32(g.skip, _mm256_set1_epi32(slot as i32)));
+        _mm256_andnot_ps(skipped, g.active)
+    }
+
+    /// The triangles' part of `LaneScene::closest`.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[inline]
+    #[target_feature(enable = "avx,avx2")]
+    pub(super) unsafe fn closest(
+        ls: &LaneScene,
+        r: &Rays,
+        sh: &Shear,
+        best_t: &mut F,
+        best: &mut [u32; N],
+        bary: &mut [F; 3],
+    ) {
+        let g = regs(r, sh);
+        let mut bt = _mm256_loadu_ps(best_t.as_ptr());
+        let mut bk = _mm256_castsi256_ps(_mm256_loadu_si256(best.as_ptr() as *const __m256i));
+        let mut b = [
+            _mm256_loadu_ps(bary[0].as_ptr()),
+            _mm256_loadu_ps(bary[1].as_ptr()),
+            _mm256_loadu_ps(bary[2].as_ptr()),
+        ];
+        let one = _mm256_set1_ps(1.0);
+        let zero_v = _mm256_setzero_ps();
+        for (gi, group) in ls.tris.chunks(4).enumerate() {
+            let mut retest = [0u32; 4];
+            let mut any_retest = 0;
+            for (j, (v, _, slot)) in group.iter().enumerate() {
+                let [u, vv, w, det, t_scaled, candidate, zero] = test(&g, v);
+                let used = used(&g, *slot);
+                let live = _mm256_andnot_ps(zero, _mm256_and_ps(used, candidate));
+                let rt = _mm256_movemask_ps(_mm256_and_ps(used, zero)) as u32;
+                retest[j] = rt;
+                any_retest |= rt;
+                if _mm256_movemask_ps(live) == 0 {
+                    continue;
+                }
+                // `flat::wide::finish`.
+                let inv = _mm256_div_ps(one, det);
+                let t = _mm256_mul_ps(t_scaled, inv);
+                let take = _mm256_and_ps(
+                    live,
+                    _mm256_and_ps(
+                        _mm256_cmp_ps::<_CMP_GT_OQ>(t, zero_v),
+                        _mm256_cmp_ps::<_CMP_LT_OQ>(t, bt),
+                    ),
+                );
+                bt = _mm256_blendv_ps(bt, t, take);
+                let k = _mm256_castsi256_ps(_mm256_set1_epi32((gi * 4 + j) as i32));
+                bk = _mm256_blendv_ps(bk, k, take);
+                b[0] = _mm256_blendv_ps(b[0], _mm256_mul_ps(u, inv), take);
+                b[1] = _mm256_blendv_ps(b[1], _mm256_mul_ps(vv, inv), take);
+                b[2] = _mm256_blendv_ps(b[2], _mm256_mul_ps(w, inv), take);
+            }
+            if any_retest != 0 {
+                _mm256_storeu_ps(best_t.as_mut_ptr(), bt);
+                _mm256_storeu_si256(best.as_mut_ptr() as *mut __m256i, _mm256_castps_si256(bk));
+                for a in 0..3 {
+                    _mm256_storeu_ps(bary[a].as_mut_ptr(), b[a]);
+                }
+                // Lane-major masks for the scalar re-test.
+                let mut lanes = [0u32; N];
+                for (j, m) in retest.iter().enumerate() {
+                    for (i, l) in lanes.iter_mut().enumerate() {
+                        *l |= ((m >> i) & 1) << j;
+                    }
+                }
+                ls.retest_group(r, sh, group, gi * 4, &lanes, best_t, best, bary);
+                bt = _mm256_loadu_ps(best_t.as_ptr());
+                bk = _mm256_castsi256_ps(_mm256_loadu_si256(best.as_ptr() as *const __m256i));
+                b = [
+                    _mm256_loadu_ps(bary[0].as_ptr()),
+                    _mm256_loadu_ps(bary[1].as_ptr()),
+                    _mm256_loadu_ps(bary[2].as_ptr()),
+                ];
+            }
+        }
+        _mm256_storeu_ps(best_t.as_mut_ptr(), bt);
+        _mm256_storeu_si256(best.as_mut_ptr() as *mut __m256i, _mm256_castps_si256(bk));
+        for a in 0..3 {
+            _mm256_storeu_ps(bary[a].as_mut_ptr(), b[a]);
+        }
+    }
+
+    /// The triangles' part of `LaneScene::occluded`: sets `hit` (all ones per blocked lane)
+    /// for the lanes that a triangle blocks; `hit` comes in with the spheres' answer.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[inline]
+    #[target_feature(enable = "avx,avx2")]
+    pub(super) unsafe fn occluded(ls: &LaneScene, r: &Rays, sh: &Shear, hit: &mut [u32; N]) {
+        let g = regs(r, sh);
+        let mut h = _mm256_castsi256_ps(_mm256_loadu_si256(hit.as_ptr() as *const __m256i));
+        let tmax = _mm256_loadu_ps(r.tmax.as_ptr());
+        let one = _mm256_set1_ps(1.0);
+        let zero_v = _mm256_setzero_ps();
+        for (v, _, slot) in &ls.tris {
+            // Done when every active lane is blocked.
+            if _mm256_movemask_ps(_mm256_andnot_ps(h, g.active)) == 0 {
+                break;
+            }
+            let [_, _, _, det, t_scaled, candidate, zero] = test(&g, v);
+            let used = _mm256_andnot_ps(h, used(&g, *slot));
+            let live = _mm256_andnot_ps(zero, _mm256_and_ps(used, candidate));
+            if _mm256_movemask_ps(live) != 0 {
+                let t = _mm256_mul_ps(t_scaled, _mm256_div_ps(one, det));
+                let blocked = _mm256_and_ps(
+                    live,
+                    _mm256_and_ps(
+                        _mm256_cmp_ps::<_CMP_GT_OQ>(t, zero_v),
+                        _mm256_cmp_ps::<_CMP_LT_OQ>(t, tmax),
+                    ),
+                );
+                h = _mm256_or_ps(h, blocked);
+            }
+            let mut rt = _mm256_movemask_ps(_mm256_andnot_ps(h, _mm256_and_ps(used, zero))) as u32;
+            if rt != 0 {
+                let mut lanes = [0u32; N];
+                _mm256_storeu_si256(lanes.as_mut_ptr() as *mut __m256i, _mm256_castps_si256(h));
+                while rt != 0 {
+                    let i = rt.trailing_zeros() as usize;
+                    rt &= rt - 1;
+                    let ray = r.get(i);
+                    let lane_sh = sh.lane(i, ray.d);
+                    if super::triangle::intersect_watertight(ray.o, &lane_sh, v, 0.0, r.tmax[i])
+                        .is_some()
+                    {
+                        lanes[i] = u32::MAX;
+                    }
+                }
+                h = _mm256_castsi256_ps(_mm256_loadu_si256(lanes.as_ptr() as *const __m256i));
+            }
+        }
+        _mm256_storeu_si256(hit.as_mut_ptr() as *mut __m256i, _mm256_castps_si256(h));
     }
 }
 

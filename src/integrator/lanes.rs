@@ -14,7 +14,7 @@ use glam::{Vec2, Vec3};
 use super::lights::EmissiveTriangle;
 use super::Context;
 use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
-use crate::accel::{offset_origin, RayOffset};
+use crate::accel::{offset_origin, Accel, RayOffset};
 use crate::film::PixelSums;
 use crate::render::{IntegratorKind, RayGen, Setup};
 use crate::sampling::{cosine_local, uniform_triangle, Sampler};
@@ -49,6 +49,7 @@ pub struct Lanes {
     background: Vec3,
     max_depth: u32,
     rr_depth: u32,
+    each: bool,
 }
 
 impl Lanes {
@@ -97,6 +98,7 @@ impl Lanes {
             background: ctx.scene.background,
             max_depth: ctx.max_depth,
             rr_depth: ctx.rr_depth,
+            each: std::env::var("SNELL_LANES").is_ok_and(|v| v == "each"),
         })
     }
 }
@@ -104,6 +106,8 @@ impl Lanes {
 /// The state of eight paths.
 struct Paths {
     ray: Rays,
+    /// This bounce's shadow rays (every field is set for every lane before the query).
+    shadow: Rays,
     throughput: V,
     l: V,
     eta: F,
@@ -182,28 +186,29 @@ fn cos_above(w: Vec3, ns: Vec3, ng: Vec3) -> f32 {
     }
 }
 
-/// A sampled direction of one lane (`bsdf::BsdfSample`), `valid` false for `None`.
-#[derive(Clone, Copy)]
-struct Bs {
-    wi: Vec3,
-    weight: Vec3,
-    pdf: f32,
-    delta: bool,
-    eta: f32,
-    valid: bool,
-}
-
-/// `bsdf::sample` for the three models, computed branch-free: every model's direction is
-/// evaluated and the lane's is selected.
+/// `bsdf::sample` for the three models on one lane, branch-free (every model's direction is
+/// computed and the lane's selected, so that the lane loop is vectorised): direction, weight,
+/// pdf, delta, eta and whether there is a sample (`None` otherwise).
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn sample_bsdf(s: &Shade, d: Vec3, ns: Vec3, ng: Vec3, front: bool, u1: f32, cosine: Vec3) -> Bs {
+fn sample_bsdf(
+    kind: u32,
+    color: Vec3,
+    ior: f32,
+    d: Vec3,
+    ns: Vec3,
+    ng: Vec3,
+    front: bool,
+    u1: f32,
+    cosine: Vec3,
+) -> (Vec3, Vec3, f32, bool, f32, bool) {
     // Diffuse.
     let wd = to_world(ns, cosine);
     let cd = cos_above(wd, ns, ng);
     // Mirror (−wo = d exactly).
     let r = keep_side(reflect(d, ns), ng, true);
     // Dielectric (`bsdf::dielectric_branches`).
-    let (n1, n2) = if front { (1.0, s.ior) } else { (s.ior, 1.0) };
+    let (n1, n2) = if front { (1.0, ior) } else { (ior, 1.0) };
     let eta = n1 / n2;
     let wo = -d;
     let cos_i = wo.dot(ns).max(0.0);
@@ -225,43 +230,34 @@ fn sample_bsdf(s: &Shade, d: Vec3, ns: Vec3, ng: Vec3, front: bool, u1: f32, cos
     let c = d.dot(ns);
     let k = 1.0 - eta * eta * (1.0 - c * c);
     let t = keep_side(normalize(d * eta - ns * (eta * c + k.sqrt())), ng, false);
-    let scale = eta * eta;
-    let (fr, transmits, t, scale) = if eta == 1.0 {
-        (0.0, true, d, 1.0)
-    } else {
-        (fr, fr < 1.0 && !(k < 0.0), t, scale)
-    };
+    let index_one = eta == 1.0;
+    let scale = if index_one { 1.0 } else { eta * eta };
+    let fr = if index_one { 0.0 } else { fr };
+    let transmits = index_one || (fr < 1.0 && !(k < 0.0));
+    let t = if index_one { d } else { t };
     let refracted = transmits && u1 >= fr;
-    match s.kind {
-        DIFFUSE => Bs {
-            wi: wd,
-            weight: s.color,
-            pdf: cd * std::f32::consts::FRAC_1_PI,
-            delta: false,
-            eta: 1.0,
-            valid: !(cd <= 0.0),
-        },
-        MIRROR => Bs {
-            wi: r,
-            weight: s.color,
-            pdf: 1.0,
-            delta: true,
-            eta: 1.0,
-            valid: true,
-        },
-        _ => Bs {
-            wi: if refracted { t } else { r },
-            weight: if refracted {
-                s.color * scale
-            } else {
-                Vec3::ONE
-            },
-            pdf: 1.0,
-            delta: true,
-            eta: if refracted { 1.0 / scale.sqrt() } else { 1.0 },
-            valid: true,
-        },
-    }
+    let diffuse = kind == DIFFUSE as u32;
+    let mirror = kind == MIRROR as u32;
+    let specular_wi = if !mirror && refracted { t } else { r };
+    let wi = if diffuse { wd } else { specular_wi };
+    let glass_weight = if refracted { color * scale } else { Vec3::ONE };
+    let weight = if diffuse || mirror {
+        color
+    } else {
+        glass_weight
+    };
+    let pdf = if diffuse {
+        cd * std::f32::consts::FRAC_1_PI
+    } else {
+        1.0
+    };
+    let eta_out = if !diffuse && !mirror && refracted {
+        1.0 / scale.sqrt()
+    } else {
+        1.0
+    };
+    let valid = !diffuse || !(cd <= 0.0);
+    (wi, weight, pdf, !diffuse, eta_out, valid)
 }
 
 /// `Hit::spawn`'s origin: `offset_origin` with the error-bound mode.
@@ -278,6 +274,7 @@ impl Lanes {
     #[inline(always)]
     pub fn accumulate_tile(
         &self,
+        accel: &Accel,
         setup: &Setup,
         raygen: &RayGen,
         tile: [u32; 4],
@@ -292,6 +289,7 @@ impl Lanes {
         let mut dropped = 0;
         let mut ps = Paths {
             ray: Rays::default(),
+            shadow: Rays::default(),
             throughput: V::default(),
             l: V::default(),
             eta: [1.0; N],
@@ -341,7 +339,7 @@ impl Lanes {
             if !ps.ray.active.iter().any(|&a| a) {
                 break;
             }
-            let ended = self.bounce(&mut ps);
+            let ended = self.bounce(accel, &mut ps);
             // ---- paths that ended: their sample goes to the film ----
             for i in 0..N {
                 if !ended[i] {
@@ -369,93 +367,127 @@ impl Lanes {
     }
 
     /// One bounce of every active path (`path::sample`'s loop body); returns the lanes whose
-    /// path ended.
+    /// path ended. The stages are loops over the lanes on arrays, with selects rather than
+    /// branches, so that the compiler vectorises them; what depends on a lane's primitive or
+    /// emitter is gathered first by a scalar loop.
     #[inline(always)]
-    fn bounce(&self, ps: &mut Paths) -> [bool; N] {
+    fn bounce(&self, accel: &Accel, ps: &mut Paths) -> [bool; N] {
         let active = ps.ray.active;
         // ---- this bounce's random numbers, in `path::sample`'s order ----
         let mut u_light = [0.0; N];
-        let mut u2_light = [Vec2::ZERO; N];
+        let mut u2 = [Vec2::ZERO; N];
         let mut u1 = [0.0; N];
         let mut cosine = V::default();
         for i in 0..N {
             if active[i] {
                 let s = &mut ps.sampler[i];
                 u_light[i] = s.next_f32();
-                u2_light[i] = s.next_2d();
+                u2[i] = s.next_2d();
                 u1[i] = s.next_f32();
                 cosine.set(i, cosine_local(s.next_2d()));
             }
         }
 
-        // ---- intersect ----
-        let h = self.scene.closest(&ps.ray);
-        let mut sh = [self.shade[0]; N];
+        // ---- intersect, and gather the hit primitives' materials ----
+        let h = if self.each {
+            self.scene.closest_each(accel, &ps.ray)
+        } else {
+            self.scene.closest(&ps.ray)
+        };
+        let mut kind = [0u32; N];
+        let mut color = V::default();
+        let mut ior = [1.0f32; N];
+        let mut emission = V::default();
+        let mut emissive = [false; N];
+        let mut two_sided = [false; N];
+        let mut sel = [0.0f32; N];
+        let mut area = [0.0f32; N];
         for i in 0..N {
-            if h.prim[i] != Hits::NONE {
-                sh[i] = self.shade[h.prim[i] as usize];
-            }
+            let k = if h.prim[i] == Hits::NONE {
+                0
+            } else {
+                h.prim[i]
+            };
+            let s = &self.shade[k as usize];
+            kind[i] = s.kind as u32;
+            color.set(i, s.color);
+            ior[i] = s.ior;
+            emission.set(i, s.emission);
+            emissive[i] = s.emissive;
+            two_sided[i] = s.double_sided;
+            sel[i] = s.sel;
+            area[i] = s.area;
         }
 
         // ---- escaped rays see the environment; emission found by BSDF sampling, MIS-weighted
-        // against light sampling; the end of the path ----
+        // against light sampling; first-hit layers; the end of the path ----
         let mut ended = [false; N];
         let mut go = [false; N];
+        // Fresh arrays (see `LaneScene::closest`).
+        let (mut l_out, mut alpha, mut albedo, mut normal, mut hit_depth) =
+            (V::default(), [0.0; N], V::default(), V::default(), [0.0; N]);
         for i in 0..N {
             let hit = h.prim[i] != Hits::NONE;
             let tp = ps.throughput.get(i);
-            let mut l = ps.l.get(i);
-            if active[i] && !hit {
-                l += tp * self.background;
-                ended[i] = true;
-            }
-            let s = &sh[i];
+            let l = ps.l.get(i);
+            let l = if active[i] && !hit {
+                l + tp * self.background
+            } else {
+                l
+            };
             let (p, ng, front) = (h.p.get(i), h.ng.get(i), h.front[i]);
             let depth = ps.depth[i];
-            if hit && depth == 0 {
-                ps.alpha[i] = 1.0;
-                ps.albedo.set(i, s.color);
-                ps.normal.set(i, ng);
-                ps.hit_depth[i] = h.t[i];
-            }
-            if hit && (front || s.double_sided) && s.emissive {
-                let w = if depth == 0 || ps.prev_delta[i] {
-                    1.0
+            let first = hit && depth == 0;
+            alpha[i] = if first { 1.0 } else { ps.alpha[i] };
+            albedo.set(
+                i,
+                if first {
+                    color.get(i)
                 } else {
-                    // `LightSet::pdf_hit` for a triangle.
-                    let dv = p - ps.prev_p.get(i);
-                    let cos_l = normalize(dv).dot(ng).abs();
-                    let pdf = if s.sel == 0.0 || cos_l <= 0.0 || s.area <= 0.0 {
-                        0.0
-                    } else {
-                        s.sel * dv.length_squared() / (cos_l * s.area)
-                    };
-                    mis(ps.prev_pdf[i], pdf)
-                };
-                l += tp * s.emission * w;
-            }
-            ps.l.set(i, l);
-            let scatters = front || s.double_sided || s.kind == DIELECTRIC;
-            if hit && (depth + 1 >= self.max_depth || !scatters) {
-                ended[i] = true;
-            }
-            go[i] = hit && !ended[i];
+                    ps.albedo.get(i)
+                },
+            );
+            normal.set(i, if first { ng } else { ps.normal.get(i) });
+            hit_depth[i] = if first { h.t[i] } else { ps.hit_depth[i] };
+            // `LightSet::pdf_hit` for a triangle.
+            let dv = p - ps.prev_p.get(i);
+            let cos_l = normalize(dv).dot(ng).abs();
+            let pdf = if sel[i] == 0.0 || cos_l <= 0.0 || area[i] <= 0.0 {
+                0.0
+            } else {
+                sel[i] * dv.length_squared() / (cos_l * area[i])
+            };
+            let w = if depth == 0 || ps.prev_delta[i] {
+                1.0
+            } else {
+                mis(ps.prev_pdf[i], pdf)
+            };
+            let lit = hit && (front || two_sided[i]) && emissive[i];
+            l_out.set(i, if lit { l + tp * emission.get(i) * w } else { l });
+            let scatters = front || two_sided[i] || kind[i] == DIELECTRIC as u32;
+            let end = (active[i] && !hit) || (hit && (depth + 1 >= self.max_depth || !scatters));
+            ended[i] = end;
+            go[i] = hit && !end;
         }
+        (ps.alpha, ps.albedo, ps.normal, ps.hit_depth) = (alpha, albedo, normal, hit_depth);
 
         // ---- BSDF sampling ----
-        let mut bs = [Bs {
-            wi: Vec3::Z,
-            weight: Vec3::ZERO,
-            pdf: 0.0,
-            delta: true,
-            eta: 1.0,
-            valid: false,
-        }; N];
+        let mut wi = V::default();
+        let mut weight = V::default();
+        let mut bpdf = [0.0f32; N];
+        let mut delta = [false; N];
+        let mut beta = [1.0f32; N];
+        let mut valid = [false; N];
         for i in 0..N {
-            let sgn = if h.front[i] { 1.0 } else { -1.0 };
-            let ng = h.ng.get(i) * sgn;
-            bs[i] = sample_bsdf(
-                &sh[i],
+            let ng = if h.front[i] {
+                h.ng.get(i)
+            } else {
+                h.ng.get(i) * -1.0
+            };
+            let b = sample_bsdf(
+                kind[i],
+                color.get(i),
+                ior[i],
                 ps.ray.d.get(i),
                 ng,
                 ng,
@@ -463,16 +495,26 @@ impl Lanes {
                 u1[i],
                 cosine.get(i),
             );
+            wi.set(i, b.0);
+            weight.set(i, b.1);
+            bpdf[i] = b.2;
+            delta[i] = b.3;
+            beta[i] = b.4;
+            valid[i] = b.5;
         }
 
         // ---- next-event estimation ----
-        let mut shadow = Rays::default();
-        let mut contrib = V::default();
         if !self.lights.is_empty() {
+            // The emitter each lane picks, and its data.
+            let mut la = V::default();
+            let mut le1 = V::default();
+            let mut le2 = V::default();
+            let mut ln = V::default();
+            let mut larea = [0.0f32; N];
+            let mut lle = V::default();
+            let mut ltwo = [false; N];
+            let mut lsel = [0.0f32; N];
             for i in 0..N {
-                if !(go[i] && sh[i].kind == DIFFUSE) {
-                    continue;
-                }
                 let u = u_light[i];
                 let e = self
                     .cdf
@@ -480,97 +522,104 @@ impl Lanes {
                     .map(|&c| (c <= u) as usize)
                     .sum::<usize>()
                     .min(self.lights.len() - 1);
-                let (t, sel) = (&self.lights[e], self.pmf[e]);
-                let (b1, b2) = uniform_triangle(u2_light[i]);
-                let q = t.a + t.e1 * b1 + t.e2 * b2;
+                let t = &self.lights[e];
+                la.set(i, t.a);
+                le1.set(i, t.e1);
+                le2.set(i, t.e2);
+                ln.set(i, t.n);
+                larea[i] = t.area;
+                lle.set(i, t.le);
+                ltwo[i] = t.two_sided;
+                lsel[i] = self.pmf[e];
+            }
+            let shadow = &mut ps.shadow;
+            let mut contrib = V::default();
+            for i in 0..N {
+                let (b1, b2) = uniform_triangle(u2[i]);
+                let q = la.get(i) + le1.get(i) * b1 + le2.get(i) * b2;
                 let p = h.p.get(i);
                 let dd = q - p;
                 let dist2 = dd.length_squared();
-                if dist2 <= 0.0 || t.area <= 0.0 {
-                    continue;
-                }
-                let wi = dd / dist2.sqrt();
-                let cos_l = if t.two_sided {
-                    wi.dot(t.n).abs()
+                let wl = dd / dist2.sqrt();
+                let cos_l = if ltwo[i] {
+                    wl.dot(ln.get(i)).abs()
                 } else {
-                    -wi.dot(t.n)
+                    -wl.dot(ln.get(i))
                 };
-                if cos_l <= 0.0 {
-                    continue;
-                }
-                let pdf = sel * dist2 / (cos_l * t.area);
-                let weight = t.le / pdf;
-                let sgn = if h.front[i] { 1.0 } else { -1.0 };
-                let ngf = h.ng.get(i) * sgn;
-                let c = cos_above(wi, ngf, ngf);
-                let fc = sh[i].color * (c * std::f32::consts::FRAC_1_PI);
-                let pdf_b = c * std::f32::consts::FRAC_1_PI;
-                if !(max_element(fc) > 0.0) {
-                    continue;
-                }
-                // `Hit::spawn_towards` from an unlifted point.
+                let pdf = lsel[i] * dist2 / (cos_l * larea[i]);
+                let lweight = lle.get(i) / pdf;
                 let ng = h.ng.get(i);
+                let ngf = if h.front[i] { ng } else { ng * -1.0 };
+                let c = cos_above(wl, ngf, ngf);
+                let fc = color.get(i) * (c * std::f32::consts::FRAC_1_PI);
+                let pdf_b = c * std::f32::consts::FRAC_1_PI;
+                // `Hit::spawn_towards` from an unlifted point.
                 let o = offset(p, h.p_err.get(i), ng, q - p);
-                let dist = (q - o).dot(wi);
-                if !(dist > 0.0) || !dist.is_finite() {
-                    continue;
-                }
+                let dist = (q - o).dot(wl);
+                let sampled = go[i]
+                    && kind[i] == DIFFUSE as u32
+                    && !(dist2 <= 0.0 || larea[i] <= 0.0)
+                    && !(cos_l <= 0.0)
+                    && max_element(fc) > 0.0
+                    && dist > 0.0
+                    && dist.is_finite();
                 shadow.o.set(i, o);
-                shadow.d.set(i, wi);
+                shadow.d.set(i, wl);
                 shadow.tmax[i] = dist * (1.0 - 1e-4);
                 shadow.skip[i] = h.skip[i];
-                shadow.active[i] = true;
+                shadow.active[i] = sampled;
                 let w = if pdf == 0.0 { 1.0 } else { mis(pdf, pdf_b) };
-                contrib.set(i, ps.throughput.get(i) * fc * weight * w);
+                contrib.set(i, ps.throughput.get(i) * fc * lweight * w);
             }
             if shadow.active.iter().any(|&a| a) {
-                let occ = self.scene.occluded(&shadow);
+                let occ = if self.each {
+                    self.scene.occluded_each(accel, shadow)
+                } else {
+                    self.scene.occluded(shadow)
+                };
+                let mut l_new = V::default();
                 for i in 0..N {
-                    if shadow.active[i] && !occ[i] {
-                        ps.l.set(i, ps.l.get(i) + contrib.get(i));
-                    }
+                    let add = shadow.active[i] && !occ[i];
+                    let l = l_out.get(i);
+                    l_new.set(i, if add { l + contrib.get(i) } else { l });
                 }
+                l_out = l_new;
             }
         }
+        ps.l = l_out;
 
         // ---- the next ray, Russian roulette ----
+        let mut u_rr = [1.0f32; N];
         for i in 0..N {
-            if !go[i] {
-                continue;
+            if go[i] && valid[i] && ps.depth[i] + 1 >= self.rr_depth {
+                u_rr[i] = ps.sampler[i].next_f32();
             }
-            let b = bs[i];
-            if !b.valid {
-                ended[i] = true;
-                continue;
-            }
-            let mut tp = ps.throughput.get(i) * b.weight;
-            ps.eta[i] *= b.eta;
+        }
+        for i in 0..N {
+            let cont = go[i] && valid[i];
+            let tp = ps.throughput.get(i) * weight.get(i);
+            let eta = ps.eta[i] * beta[i];
             let p = h.p.get(i);
-            ps.prev_p.set(i, p);
-            ps.prev_pdf[i] = b.pdf;
-            ps.prev_delta[i] = b.delta;
-            ps.ray
-                .o
-                .set(i, offset(p, h.p_err.get(i), h.ng.get(i), b.wi));
-            ps.ray.d.set(i, b.wi);
-            ps.ray.skip[i] = h.skip[i];
+            let o = offset(p, h.p_err.get(i), h.ng.get(i), wi.get(i));
             let depth = ps.depth[i];
-            if depth + 1 >= self.rr_depth {
-                let eta = ps.eta[i];
-                let q = (max_element(tp) * eta * eta).min(0.95);
-                if !(ps.sampler[i].next_f32() < q) {
-                    ps.throughput.set(i, tp);
-                    ended[i] = true;
-                    continue;
-                }
-                tp /= q;
+            let rr = depth + 1 >= self.rr_depth;
+            let q = (max_element(tp) * eta * eta).min(0.95);
+            let survives = !rr || u_rr[i] < q;
+            let tp_rr = if rr { tp / q } else { tp };
+            let tp_out = if survives { tp_rr } else { tp };
+            let alive = cont && survives && !(max_element(tp_out) <= 0.0);
+            if cont {
+                ps.throughput.set(i, tp_out);
+                ps.eta[i] = eta;
+                ps.prev_p.set(i, p);
+                ps.prev_pdf[i] = bpdf[i];
+                ps.prev_delta[i] = delta[i];
+                ps.ray.o.set(i, o);
+                ps.ray.d.set(i, wi.get(i));
+                ps.ray.skip[i] = h.skip[i];
             }
-            ps.throughput.set(i, tp);
-            if max_element(tp) <= 0.0 {
-                ended[i] = true;
-                continue;
-            }
-            ps.depth[i] = depth + 1;
+            ps.depth[i] = if alive { depth + 1 } else { depth };
+            ended[i] |= go[i] && !alive;
         }
         ended
     }
