@@ -10,6 +10,10 @@
 //! The lane loops are plain arrays that the compiler turns into vector instructions in each
 //! copy of the render loop.
 
+// Lane loops index several arrays by the lane number on purpose: that is the form the
+// compiler vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use glam::Vec3;
 
 use super::{is_sphere, triangle, Accel, PrimRef, Ray};
@@ -360,6 +364,7 @@ impl LaneScene {
 
     /// The scalar re-test of the lanes in `retest` (bit j: triangle j of `group`, number
     /// `first + j`), in triangle order: the zero-edge lanes of one group of four.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn retest_group(
         &self,

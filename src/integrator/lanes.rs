@@ -9,6 +9,10 @@
 //! lanes stay full while paths end at different depths; the film's fixed-point sums do not
 //! depend on the order in which samples finish.
 
+// Lane loops index several arrays by the lane number on purpose: that is the form the
+// compiler vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use glam::{Vec2, Vec3};
 
 use super::lights::EmissiveTriangle;
