@@ -107,12 +107,8 @@ impl Sampler {
     #[inline(always)]
     pub fn next_u32(&mut self) -> u32 {
         let old = self.state;
-        self.state = old
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(self.inc);
-        let xorshifted = (((old >> 18) ^ old) >> 27) as u32;
-        let rot = (old >> 59) as u32;
-        xorshifted.rotate_right(rot)
+        self.state = old.wrapping_mul(PCG_MUL).wrapping_add(self.inc);
+        pcg_output(old)
     }
 
     /// Uniform in [0, 1): the next request's number.
@@ -143,6 +139,137 @@ impl Sampler {
 #[inline(always)]
 fn unit(x: u32) -> f32 {
     (x >> 8) as f32 * (1.0 / 16_777_216.0)
+}
+
+/// PCG32's multiplier.
+const PCG_MUL: u64 = 6_364_136_223_846_793_005;
+
+/// PCG32's output of state `old` (`Sampler::next_u32`).
+#[inline(always)]
+fn pcg_output(old: u64) -> u32 {
+    let xorshifted = (((old >> 18) ^ old) >> 27) as u32;
+    xorshifted.rotate_right((old >> 59) as u32)
+}
+
+/// `L` samplers stored by field, for the eight-path integrator: lanes in the independent part
+/// of their stream draw their numbers in loops the compiler vectorises, and each lane's
+/// numbers are its [`Sampler`]'s, in the same order.
+#[derive(Clone, Debug)]
+pub struct SamplerLanes<const L: usize> {
+    state: [u64; L],
+    inc: [u64; L],
+    index_rev: [u32; L],
+    key: [u32; L],
+    sobol_left: [u32; L],
+}
+
+impl<const L: usize> Default for SamplerLanes<L> {
+    fn default() -> Self {
+        SamplerLanes {
+            state: [0; L],
+            inc: [1; L],
+            index_rev: [0; L],
+            key: [0; L],
+            sobol_left: [0; L],
+        }
+    }
+}
+
+impl<const L: usize> SamplerLanes<L> {
+    /// Lane `i` continues `s`'s stream.
+    #[inline(always)]
+    pub fn set(&mut self, i: usize, s: &Sampler) {
+        self.state[i] = s.state;
+        self.inc[i] = s.inc;
+        self.index_rev[i] = s.index_rev;
+        self.key[i] = s.key;
+        self.sobol_left[i] = s.sobol_left;
+    }
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> Sampler {
+        Sampler {
+            state: self.state[i],
+            inc: self.inc[i],
+            index_rev: self.index_rev[i],
+            key: self.key[i],
+            sobol_left: self.sobol_left[i],
+        }
+    }
+
+    /// For each lane in `active`, the requests `next_f32`, `next_2d`, `next_f32`, `next_2d` of
+    /// its sampler: the six numbers in that order (lanes not active get zeros and keep their
+    /// state).
+    #[inline(always)]
+    pub fn draw_1_2_1_2(&mut self, active: &[bool; L]) -> [[f32; L]; 6] {
+        let mut out = [[0.0f32; L]; 6];
+        // The independent lanes: six PCG32 steps on every lane, kept where they apply.
+        let mut st = self.state;
+        for k in 0..6 {
+            let mut o = [0.0f32; L];
+            for i in 0..L {
+                let old = st[i];
+                st[i] = old.wrapping_mul(PCG_MUL).wrapping_add(self.inc[i]);
+                o[i] = unit(pcg_output(old));
+            }
+            out[k] = o;
+        }
+        let mut sobol = false;
+        for i in 0..L {
+            let pcg = active[i] && self.sobol_left[i] == 0;
+            sobol |= active[i] && self.sobol_left[i] != 0;
+            self.state[i] = if pcg { st[i] } else { self.state[i] };
+            for o in out.iter_mut() {
+                o[i] = if pcg { o[i] } else { 0.0 };
+            }
+        }
+        // The lanes still in their Sobol' requests, one at a time.
+        if sobol {
+            for i in 0..L {
+                if active[i] && self.sobol_left[i] != 0 {
+                    let mut s = self.get(i);
+                    let a = s.next_f32();
+                    let b = s.next_2d();
+                    let c = s.next_f32();
+                    let d = s.next_2d();
+                    [
+                        out[0][i], out[1][i], out[2][i], out[3][i], out[4][i], out[5][i],
+                    ] = [a, b.x, b.y, c, d.x, d.y];
+                    self.set(i, &s);
+                }
+            }
+        }
+        out
+    }
+
+    /// `next_f32` of each lane in `mask` (others get 1 and keep their state).
+    #[inline(always)]
+    pub fn next_f32_where(&mut self, mask: &[bool; L]) -> [f32; L] {
+        let mut out = [1.0f32; L];
+        if !mask.iter().any(|&m| m) {
+            return out;
+        }
+        let pcg_lanes: [bool; L] = std::array::from_fn(|i| mask[i] && self.sobol_left[i] == 0);
+        for i in 0..L {
+            if mask[i] && !pcg_lanes[i] {
+                let mut s = self.get(i);
+                out[i] = s.next_f32();
+                self.set(i, &s);
+            }
+        }
+        for i in 0..L {
+            let old = self.state[i];
+            let pcg = pcg_lanes[i];
+            let u = unit(pcg_output(old));
+            out[i] = if pcg { u } else { out[i] };
+            self.state[i] = if pcg {
+                old.wrapping_mul(PCG_MUL).wrapping_add(self.inc[i])
+            } else {
+                old
+            };
+        }
+        out
+    }
 }
 
 /// A 32-bit integer hash with low bias (Wellons' `lowbias32`): the seeds of the scrambles.

@@ -21,7 +21,7 @@ use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
 use crate::accel::{offset_origin, Accel, RayOffset};
 use crate::film::PixelSums;
 use crate::render::{IntegratorKind, RayGen, Setup};
-use crate::sampling::{cosine_local, uniform_triangle, Sampler};
+use crate::sampling::{uniform_triangle, Sampler, SamplerLanes};
 use crate::scene::Bsdf;
 
 const DIFFUSE: u8 = 0;
@@ -119,7 +119,7 @@ struct Paths {
     prev_pdf: F,
     prev_delta: [bool; N],
     depth: [u32; N],
-    sampler: [Sampler; N],
+    sampler: SamplerLanes<N>,
     /// The first-hit layers.
     alpha: F,
     albedo: V,
@@ -264,6 +264,32 @@ fn sample_bsdf(
     (wi, weight, pdf, !diffuse, eta_out, valid)
 }
 
+/// `sampling::cosine_local` on every lane, in a loop the compiler vectorises (the scalar
+/// one's operations in the same order; its `round` is written as truncation and a select,
+/// exact for the non-negative arguments it gets).
+#[inline(always)]
+fn cosine_lanes(ux: &F, uy: &F) -> V {
+    let mut out = V::default();
+    for i in 0..N {
+        let r = ux[i].sqrt();
+        let q4 = uy[i] * 4.0;
+        let tr = q4.trunc();
+        let q = if q4 - tr >= 0.5 { tr + 1.0 } else { tr };
+        let x = (q4 - q) * std::f32::consts::FRAC_PI_2;
+        let x2 = x * x;
+        let s = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
+        let c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0))));
+        let q = q as i32;
+        let (a, b) = if q & 1 != 0 { (c, s) } else { (s, c) };
+        let sin = if q & 2 != 0 { -a } else { a };
+        let cos = if (q + 1) & 2 != 0 { -b } else { b };
+        out.x[i] = r * cos;
+        out.y[i] = r * sin;
+        out.z[i] = (1.0 - ux[i]).sqrt();
+    }
+    out
+}
+
 /// `Hit::spawn`'s origin: `offset_origin` with the error-bound mode.
 #[inline(always)]
 fn offset(p: Vec3, err: Vec3, ng: Vec3, w: Vec3) -> Vec3 {
@@ -301,7 +327,7 @@ impl Lanes {
             prev_pdf: [1.0; N],
             prev_delta: [true; N],
             depth: [0; N],
-            sampler: std::array::from_fn(|_| Sampler::new(0, 0, 0)),
+            sampler: SamplerLanes::default(),
             alpha: [0.0; N],
             albedo: V::default(),
             normal: V::default(),
@@ -321,7 +347,7 @@ impl Lanes {
                 let mut sampler = Sampler::with_pattern(pixel, s as u64, setup.seed, setup.sampler);
                 let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
                 let ray = raygen.ray(pos);
-                ps.sampler[i] = sampler;
+                ps.sampler.set(i, &sampler);
                 ps.pixel[i] = k;
                 ps.ray.o.set(i, ray.o);
                 ps.ray.d.set(i, ray.d);
@@ -381,16 +407,13 @@ impl Lanes {
         let mut u_light = [0.0; N];
         let mut u2 = [Vec2::ZERO; N];
         let mut u1 = [0.0; N];
-        let mut cosine = V::default();
+        let [ul, u2x, u2y, uu1, ucx, ucy] = ps.sampler.draw_1_2_1_2(&active);
         for i in 0..N {
-            if active[i] {
-                let s = &mut ps.sampler[i];
-                u_light[i] = s.next_f32();
-                u2[i] = s.next_2d();
-                u1[i] = s.next_f32();
-                cosine.set(i, cosine_local(s.next_2d()));
-            }
+            u_light[i] = ul[i];
+            u2[i] = Vec2::new(u2x[i], u2y[i]);
+            u1[i] = uu1[i];
         }
+        let cosine = cosine_lanes(&ucx, &ucy);
 
         // ---- intersect, and gather the hit primitives' materials ----
         let h = if self.each {
@@ -593,12 +616,9 @@ impl Lanes {
         ps.l = l_out;
 
         // ---- the next ray, Russian roulette ----
-        let mut u_rr = [1.0f32; N];
-        for i in 0..N {
-            if go[i] && valid[i] && ps.depth[i] + 1 >= self.rr_depth {
-                u_rr[i] = ps.sampler[i].next_f32();
-            }
-        }
+        let draw: [bool; N] =
+            std::array::from_fn(|i| go[i] && valid[i] && ps.depth[i] + 1 >= self.rr_depth);
+        let u_rr = ps.sampler.next_f32_where(&draw);
         for i in 0..N {
             let cont = go[i] && valid[i];
             let tp = ps.throughput.get(i) * weight.get(i);
