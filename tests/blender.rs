@@ -16,7 +16,7 @@ fn models() -> PathBuf {
 }
 
 fn out_dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("snell-blender-{}", std::process::id()));
+    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("snell-blender");
     std::fs::create_dir_all(&d).unwrap();
     d
 }

@@ -5,7 +5,8 @@ use std::path::PathBuf;
 use snell::compare::{compare, compare_files, read_rgb_exr, write_heatmap};
 
 fn tmp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("snell-compare-{name}-{}", std::process::id()));
+    let dir =
+        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-compare-{name}"));
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }

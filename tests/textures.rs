@@ -10,7 +10,8 @@ use snell::scene::texture::srgb_to_linear;
 use snell::scene::{gltf, obj, LoadOptions, Scene};
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("snell-textures-{name}-{}", std::process::id()));
+    let d =
+        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-textures-{name}"));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
