@@ -955,6 +955,7 @@ fn load_reads_the_bin_next_to_the_file_and_names_a_missing_one() {
 
 fn temp_dir(tag: &str) -> PathBuf {
     let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-gltf-{tag}"));
+    let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).expect("temp dir");
     d
 }

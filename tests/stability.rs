@@ -313,6 +313,7 @@ fn case1_default_room_file_scaled_and_far_matches_scale_one() {
     let t0 = Instant::now();
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("snell-stability-sweep");
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp dir");
     std::fs::copy(models.join("room.bin"), dir.join("room.bin")).expect("copy room.bin");
     let gltf: serde_json::Value = serde_json::from_str(
