@@ -11,14 +11,15 @@ use std::process::Command;
 
 use snell::compare::{compare_files, Metrics};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 fn models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("models/blender")
 }
 
 fn out_dir() -> PathBuf {
-    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("snell-blender");
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch::shared("snell-blender")
 }
 
 /// Renders `file` as a Blender user would and compares it with Cycles.

@@ -4,6 +4,9 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 const ROOM: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/room.gltf");
 
 fn snell(args: &[&str], cwd: Option<&PathBuf>) -> Output {
@@ -16,10 +19,7 @@ fn snell(args: &[&str], cwd: Option<&PathBuf>) -> Output {
 }
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-cli-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch::fresh(&format!("snell-cli-{name}"))
 }
 
 fn json_field(json: &str, key: &str) -> f64 {

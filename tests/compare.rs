@@ -4,12 +4,11 @@ use std::path::PathBuf;
 
 use snell::compare::{compare, compare_files, read_rgb_exr, write_heatmap};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 fn tmp_dir(name: &str) -> PathBuf {
-    let dir =
-        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-compare-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch::fresh(&format!("snell-compare-{name}"))
 }
 
 /// A smooth, non-constant test image.

@@ -4,6 +4,9 @@
 use std::path::PathBuf;
 use std::process::Command;
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 fn snell(args: &[&str]) {
     let out = Command::new(env!("CARGO_BIN_EXE_snell"))
         .args(args)
@@ -17,10 +20,7 @@ fn snell(args: &[&str]) {
 }
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-farm-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch::fresh(&format!("snell-farm-{name}"))
 }
 
 fn bits(path: &std::path::Path) -> Vec<u32> {

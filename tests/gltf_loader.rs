@@ -8,6 +8,9 @@ use serde_json::{json, Value};
 use snell::scene::gltf::{load, load_from_memory};
 use snell::scene::{spheres, Bsdf, Light, LightUnits, LoadOptions, Material, Mesh, Scene};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 const FLOAT: u32 = 5126;
 const U8: u32 = 5121;
 const U16: u32 = 5123;
@@ -954,10 +957,7 @@ fn load_reads_the_bin_next_to_the_file_and_names_a_missing_one() {
 }
 
 fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-gltf-{tag}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
+    scratch::fresh(&format!("snell-gltf-{tag}"))
 }
 
 #[test]

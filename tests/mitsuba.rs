@@ -26,6 +26,9 @@ use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
 use snell::render::{IntegratorKind, RenderOptions, Setup};
 use snell::scene::{Bsdf, Camera, Light, Material, Mesh, Scene, Sphere};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const SNELL: &str = env!("CARGO_BIN_EXE_snell");
 
@@ -53,12 +56,7 @@ fn mitsuba_python() -> PathBuf {
 }
 
 fn work_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("mitsuba")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch::fresh(&format!("mitsuba/{name}"))
 }
 
 fn model(name: &str) -> PathBuf {

@@ -6,12 +6,12 @@ use std::path::{Path, PathBuf};
 use glam::{DVec3, Vec3};
 use snell::scene::{obj, spheres, Bsdf, LoadOptions, Material, Scene};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 /// A fresh directory for one test's files.
 fn temp_dir(test: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-obj-{test}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create temp dir");
-    dir
+    scratch::fresh(&format!("snell-obj-{test}"))
 }
 
 /// Writes `scene.obj` (and `scene.mtl` when given) and returns the OBJ path.

@@ -87,6 +87,8 @@ fn emitter(radiance: Vec3) -> Material {
 
 #[path = "support/geometry.rs"]
 mod geometry;
+#[path = "support/scratch.rs"]
+mod scratch;
 use geometry::*;
 
 /// What the room contains besides its walls.
@@ -312,9 +314,7 @@ fn case1_room_renders_alike_at_every_scale_far_from_the_origin() {
 fn case1_default_room_file_scaled_and_far_matches_scale_one() {
     let t0 = Instant::now();
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("snell-stability-sweep");
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = scratch::fresh("snell-stability-sweep");
     std::fs::copy(models.join("room.bin"), dir.join("room.bin")).expect("copy room.bin");
     let gltf: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(models.join("room.gltf")).expect("room.gltf"),

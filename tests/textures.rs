@@ -9,12 +9,11 @@ use serde_json::json;
 use snell::scene::texture::srgb_to_linear;
 use snell::scene::{gltf, obj, LoadOptions, Scene};
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 fn dir(name: &str) -> PathBuf {
-    let d =
-        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("snell-textures-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch::fresh(&format!("snell-textures-{name}"))
 }
 
 /// A PNG of `w`×`h` sRGB texels given by `f(x, y)`.
