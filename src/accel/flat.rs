@@ -71,9 +71,27 @@ impl Flat {
     /// Packs the primitives of `data` for the test on `lanes` lanes (4, 8 or 16; capped at
     /// the widest this CPU runs).
     pub fn with_lanes(data: &[[Vec3; 3]], lanes: usize) -> Self {
+        Self::with_lanes_where(data, lanes, |_| true)
+    }
+
+    /// Packs the primitives of `data` whose slot `keep` accepts, for the widest test this CPU
+    /// runs.
+    pub fn new_where(data: &[[Vec3; 3]], keep: impl Fn(usize) -> bool) -> Self {
+        Self::with_lanes_where(data, widest_lanes(), keep)
+    }
+
+    /// [`Flat::with_lanes`] over the slots that `keep` accepts.
+    pub fn with_lanes_where(
+        data: &[[Vec3; 3]],
+        lanes: usize,
+        keep: impl Fn(usize) -> bool,
+    ) -> Self {
         let mut tris = Vec::new();
         let mut spheres = Vec::new();
         for (slot, v) in data.iter().enumerate() {
+            if !keep(slot) {
+                continue;
+            }
             if is_sphere(v) {
                 spheres.push((slot as u32, v[0], v[1].x));
             } else {
@@ -122,6 +140,22 @@ impl Flat {
             sixteen,
             spheres,
         }
+    }
+
+    /// How many primitives are packed.
+    #[cfg(test)]
+    pub fn primitives(&self) -> usize {
+        #[cfg(target_arch = "x86_64")]
+        let n = self.eight.iter().map(|p| p.count()).sum::<usize>()
+            + self.sixteen.iter().map(|p| p.count()).sum::<usize>();
+        #[cfg(not(target_arch = "x86_64"))]
+        let n = 0;
+        n + self
+            .packets
+            .iter()
+            .map(|p| p.valid.count_ones() as usize)
+            .sum::<usize>()
+            + self.spheres.len()
     }
 
     /// How many lanes the queries' triangle test runs on.
@@ -656,6 +690,12 @@ mod wide {
             let (p, slot, valid) = gather(slots, data, Lane8);
             Packet8 { p, slot, valid }
         }
+
+        /// How many triangles it holds.
+        #[cfg(test)]
+        pub fn count(&self) -> usize {
+            self.valid.count_ones() as usize
+        }
     }
 
     /// An AVX comparison's lanes as bits.
@@ -735,6 +775,12 @@ mod wide {
         pub fn new(slots: &[u32], data: &[[Vec3; 3]]) -> Self {
             let (p, slot, valid) = gather(slots, data, Lane16);
             Packet16 { p, slot, valid }
+        }
+
+        /// How many triangles it holds.
+        #[cfg(test)]
+        pub fn count(&self) -> usize {
+            self.valid.count_ones() as usize
         }
     }
 

@@ -21,6 +21,7 @@
 
 pub mod build;
 mod flat;
+mod hull;
 
 /// Whether `SNELL_SIMD=baseline` asks for the portable code everywhere: the render loop's
 /// copy (`render::simd_level`), the small-scene test's width and the BVH node test.
@@ -32,6 +33,8 @@ mod traverse;
 pub mod triangle;
 
 use std::cell::Cell;
+#[cfg(test)]
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3, Vec3A};
@@ -198,6 +201,11 @@ pub struct Accel<'s> {
     triangles: u32,
     /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
     flat: Option<flat::Flat>,
+    /// The same without the triangles that bound the scene (`hull`), for shadow rays between
+    /// points of the scene; `None` when none bounds it (or the scene is not small).
+    occluders: Option<flat::Flat>,
+    /// The planes of those triangles.
+    hull: hull::Hull,
     /// Per BVH slot of a small scene (the `flat` index): the primitive and, for a triangle, its
     /// unit geometric normal, so that its hit record needs no search through `mesh_first` and
     /// no normalisation (a square root and a division on each path's serial chain). Empty for
@@ -299,7 +307,7 @@ impl<'s> Accel<'s> {
                 .clamp(-100.0, 100.0) as i32,
         );
         let flat = (data.len() <= flat::FLAT_MAX_PRIMITIVES).then(|| flat::Flat::new(&data));
-        let flat_shaded = scene.meshes.iter().map(is_flat_shaded).collect();
+        let flat_shaded: Vec<bool> = scene.meshes.iter().map(is_flat_shaded).collect();
         let mut accel = Accel {
             scene,
             bvh,
@@ -308,6 +316,8 @@ impl<'s> Accel<'s> {
             mesh_first,
             triangles: triangles as u32,
             flat,
+            occluders: None,
+            hull: hull::Hull::default(),
             slot_prims: Vec::new(),
             flat_shaded,
             triangle_test: TriangleTest::Watertight,
@@ -320,6 +330,16 @@ impl<'s> Accel<'s> {
             accel.slot_prims = (accel.ids.iter().zip(&accel.data))
                 .map(|(&id, v)| (accel.prim_ref(id), geometric_normal(v)))
                 .collect();
+            // Only triangles without a lifted shading point: a lift could start a shadow ray
+            // on the far side of a bounding plane.
+            let (bounds, hull) = hull::Hull::new(&accel.data, |slot| {
+                let mesh = accel.slot_prims[slot].0.mesh as usize;
+                accel.scene.meshes[mesh].normals.is_empty() || accel.flat_shaded[mesh]
+            });
+            if !hull.is_empty() {
+                accel.occluders = Some(flat::Flat::new_where(&accel.data, |slot| !bounds[slot]));
+            }
+            accel.hull = hull;
         }
         accel.build_time = start.elapsed();
         accel
@@ -411,9 +431,32 @@ impl<'s> Accel<'s> {
     /// Whether anything blocks `ray` before its `tmax`.
     #[inline(always)]
     pub fn occluded(&self, ray: &Ray) -> bool {
+        self.occluded_from(ray, false)
+    }
+
+    /// [`Accel::occluded`] for a ray between two points of the scene: from a surface point to
+    /// one on the scene's geometry or to one that [`Accel::bounds_contain`] (its `tmax`
+    /// ending there). Such a ray need not test the triangles that bound the scene (`hull`).
+    #[inline(always)]
+    pub fn occluded_within(&self, ray: &Ray) -> bool {
+        self.occluded_from(ray, true)
+    }
+
+    /// Whether `q` lies on the scene's side of every triangle that bounds a small scene (true
+    /// when none does): a shadow ray to it may then use [`Accel::occluded_within`].
+    pub fn bounds_contain(&self, q: Vec3) -> bool {
+        self.hull.contains(q) || self.hull.is_empty()
+    }
+
+    #[inline(always)]
+    fn occluded_from(&self, ray: &Ray, within: bool) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
         if let Some(f) = self.flat() {
+            let f = match (&self.occluders, within) {
+                (Some(o), true) => o,
+                _ => f,
+            };
             return f.any(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
         }
         let mut test = SlotTest::new(self, ray, &sh);
@@ -813,6 +856,59 @@ mod tests {
         for n in [3, 5, 400, 3000] {
             bvh_matches_brute_force_with(n, true);
         }
+    }
+
+    /// Shadow rays between points of the emissive room (camera-ray hits to points on every
+    /// triangle and sphere) get the same answer without the bounding triangles, of which the
+    /// room has ten.
+    #[test]
+    fn shadow_rays_within_the_room_skip_its_walls() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/room-emissive.gltf");
+        let scene = crate::scene::load(&path, &Default::default()).expect("the room loads");
+        let accel = Accel::build(&scene);
+        let Some(occ) = &accel.occluders else {
+            panic!("the room's walls bound it");
+        };
+        let full = accel.flat.as_ref().expect("a small scene");
+        assert_eq!(
+            accel.hull.planes().len(),
+            5,
+            "floor, ceiling and three walls"
+        );
+        assert_eq!(occ.primitives(), full.primitives() - 10);
+        assert!(accel.bounds_contain(Vec3::new(0.0, 1.0, 0.0)));
+        assert!(!accel.bounds_contain(Vec3::new(0.0, 2.5, 0.0)));
+        let mut s = crate::sampling::Sampler::new(0, 0, 7);
+        let (mut blocked, mut n) = (0, 0);
+        for _ in 0..20_000 {
+            let o = Vec3::new(0.0, 1.0, 3.4);
+            let d = Vec3::new(s.next_f32() - 0.5, s.next_f32() - 0.5, -1.0).normalize();
+            let Some(hit) = accel.intersect(&Ray::new(o, d)) else {
+                continue;
+            };
+            // A point on a random primitive.
+            let slot = (s.next_f32() * accel.data.len() as f32) as usize % accel.data.len();
+            let v = accel.data[slot];
+            let q = if is_sphere(&v) {
+                let w = Vec3::new(s.next_f32() - 0.5, s.next_f32() - 0.5, s.next_f32() - 0.5);
+                v[0] + w.normalize_or(Vec3::Y) * v[1].x
+            } else {
+                let (b1, b2) = crate::sampling::uniform_triangle(s.next_2d());
+                v[0] + (v[1] - v[0]) * b1 + (v[2] - v[0]) * b2
+            };
+            let wi = (q - hit.p).normalize_or_zero();
+            let Some(ray) = hit.spawn_towards(q, wi, RayOffset::ErrorBounds) else {
+                continue;
+            };
+            let a = accel.occluded(&ray);
+            assert_eq!(a, accel.occluded_within(&ray), "ray {ray:?} to {q}");
+            blocked += a as u32;
+            n += 1;
+        }
+        assert!(
+            n > 5_000 && blocked > 1_000 && blocked < n - 1_000,
+            "{blocked} of {n}"
+        );
     }
 
     fn bvh_matches_brute_force_with(n: usize, split: bool) {

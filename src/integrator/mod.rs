@@ -12,7 +12,7 @@ use glam::Vec3;
 use crate::accel::{Accel, Hit, Ray, RayOffset};
 use crate::render::IntegratorKind;
 use crate::sampling::Sampler;
-use crate::scene::{Bsdf, Material, Scene};
+use crate::scene::{Bsdf, Light, Material, Scene};
 use bsdf::Frame;
 use lights::LightSet;
 
@@ -45,6 +45,9 @@ pub struct Context<'a> {
     pub lights: LightSet,
     /// Only area emitters (Whitted handles punctual lights deterministically).
     pub area_lights: LightSet,
+    /// Every light sample with a position lies within the triangles that bound the scene
+    /// (`Accel::bounds_contain`), so shadow rays to them may skip those triangles.
+    pub targets_within: bool,
 }
 
 impl<'a> Context<'a> {
@@ -60,6 +63,14 @@ impl<'a> Context<'a> {
             offset: RayOffset::ErrorBounds,
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
+            // Emitters' samples lie on the scene's geometry; point and spot lights are
+            // checked.
+            targets_within: scene.lights.iter().all(|l| match l {
+                Light::Point { position, .. } | Light::Spot { position, .. } => {
+                    accel.bounds_contain(*position)
+                }
+                Light::Directional { .. } => true,
+            }),
         }
     }
 
@@ -85,6 +96,11 @@ impl<'a> Context<'a> {
     pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         match target {
             Some(q) => match hit.spawn_towards(q, wi, self.offset) {
+                // The fixed offset is kept for the stability charts, whose shadow acne the
+                // bounding triangles would no longer show.
+                Some(ray) if self.targets_within && self.offset == RayOffset::ErrorBounds => {
+                    !self.accel.occluded_within(&ray)
+                }
                 Some(ray) => !self.accel.occluded(&ray),
                 None => false,
             },
