@@ -116,6 +116,9 @@ pub struct LanePrim {
 /// then spheres in slot order (the order in which `flat` tests them).
 pub struct LaneScene {
     tris: Vec<([Vec3; 3], Vec3, u32)>,
+    /// The triangles that shadow rays test: those that do not bound the scene (`hull`; the
+    /// lanes' shadow rays all end on an emitter).
+    occluders: Vec<([Vec3; 3], Vec3, u32)>,
     spheres: Vec<(Vec3, f32)>,
     /// Triangles then spheres: what each is.
     pub prims: Vec<LanePrim>,
@@ -175,8 +178,14 @@ impl Accel<'_> {
         for (k, lp) in tri_prims.iter().enumerate().skip(nt as usize) {
             sphere_prim[lp.prim.index as usize] = k as u32;
         }
+        let occluders = tris
+            .iter()
+            .filter(|t| !self.bounding.get(t.2 as usize).copied().unwrap_or(false))
+            .copied()
+            .collect();
         Some(LaneScene {
             tris,
+            occluders,
             spheres,
             prims: tri_prims,
             slot_prim,
@@ -433,7 +442,7 @@ impl LaneScene {
     /// [`LaneScene::occluded`] by the one-ray query per lane.
     #[inline(always)]
     pub fn occluded_each(&self, accel: &Accel, r: &Rays) -> [bool; N] {
-        std::array::from_fn(|i| r.active[i] && accel.occluded(&r.get(i)))
+        std::array::from_fn(|i| r.active[i] && accel.occluded_within(&r.get(i)))
     }
 
     /// The closest hits of the active lanes of `r` (as [`Accel::intersect`] per lane).
@@ -556,7 +565,7 @@ impl LaneScene {
             unsafe { avx2::occluded(self, r, &sh, &mut h) };
             return std::array::from_fn(|i| (h[i] != 0) & (active[i] != 0));
         }
-        for (v, _, slot) in &self.tris {
+        for (v, _, slot) in &self.occluders {
             if (0..N).fold(1, |a, i| a & (hit[i] | (active[i] ^ 1))) != 0 {
                 break;
             }
@@ -814,7 +823,7 @@ mod avx2 {
         let tmax = _mm256_loadu_ps(r.tmax.as_ptr());
         let one = _mm256_set1_ps(1.0);
         let zero_v = _mm256_setzero_ps();
-        for (v, _, slot) in &ls.tris {
+        for (v, _, slot) in &ls.occluders {
             // Done when every active lane is blocked.
             if _mm256_movemask_ps(_mm256_andnot_ps(h, g.active)) == 0 {
                 break;
@@ -860,8 +869,8 @@ mod tests {
     use super::*;
     use crate::scene::{Mesh, Scene, Sphere};
 
-    /// A closed box of 12 triangles with two spheres inside and a shared-edge diagonal on
-    /// every face: rays through edges and vertices exercise the zero-edge re-test.
+    /// A closed box of 12 triangles with a quad and two spheres inside and a shared-edge
+    /// diagonal on every face: rays through edges and vertices exercise the zero-edge re-test.
     fn box_scene() -> Scene {
         let mut m = Mesh::default();
         let c = [
@@ -886,6 +895,15 @@ mod tests {
             m.indices.push([f[0], f[1], f[2]]);
             m.indices.push([f[0], f[2], f[3]]);
         }
+        // A tilted quad inside, the triangles that shadow rays test (the walls bound the box).
+        m.positions.extend([
+            Vec3::new(-0.5, 0.6, 0.0),
+            Vec3::new(0.5, 0.6, 0.3),
+            Vec3::new(0.5, 1.6, 0.0),
+            Vec3::new(-0.5, 1.6, -0.3),
+        ]);
+        m.indices.push([8, 9, 10]);
+        m.indices.push([8, 10, 11]);
         Scene {
             meshes: vec![m],
             spheres: vec![
@@ -912,6 +930,7 @@ mod tests {
         let scene = box_scene();
         let accel = Accel::build(&scene);
         let ls = accel.lane_scene().expect("a small flat scene");
+        assert_eq!((ls.tris.len(), ls.occluders.len()), (14, 2));
         let mut rng = crate::sampling::Sampler::new(7, 0, 1);
         let mut checked = 0;
         for round in 0..4000 {
@@ -952,7 +971,9 @@ mod tests {
                     continue;
                 }
                 let ray = r.get(i);
-                assert_eq!(occ[i], accel.occluded(&ray), "occluded, lane {i} {ray:?}");
+                // The lanes' shadow rays end on the scene's emitters, so they test what
+                // `occluded_within` tests.
+                assert_eq!(occ[i], accel.occluded_within(&ray), "occluded, lane {i} {ray:?}");
                 match accel.intersect(&ray) {
                     None => assert_eq!(h.prim[i], Hits::NONE, "{ray:?}"),
                     Some(one) => {
