@@ -285,6 +285,11 @@ pub struct RenderOptions {
     /// for renders that write none of them (`--aov none`; the benchmark, since Mitsuba renders
     /// the beauty alone). Their fixed-point sums cost about 5 % of the emissive room's time.
     pub beauty_only: bool,
+    /// Run the one-path loop even where the eight-path loop (`integrator::lanes`) serves the
+    /// scene. Both give the same image bit for bit (`tests/lanes.rs` compares them); this is
+    /// for that comparison and for timing one against the other. The environment variable
+    /// `SNELL_LANES=off` sets it too.
+    pub one_path: bool,
 }
 
 /// What a render measured.
@@ -298,6 +303,8 @@ pub struct RenderStats {
     pub dropped_samples: u64,
     /// The render was stopped early; the film holds the samples taken.
     pub interrupted: bool,
+    /// The eight-path loop (`integrator::lanes`) rendered it.
+    pub lanes: bool,
 }
 
 /// Generates primary rays; the per-image constants are computed once.
@@ -370,10 +377,10 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     ctx.offset = opts.offset;
     let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
     // Small scenes that the eight-path loop serves run it: the same samples, bit for bit.
-    let lanes = if lanes_disabled() {
+    let lanes = if opts.one_path || lanes_disabled() {
         None
     } else {
-        crate::integrator::lanes::Lanes::new(&ctx)
+        Lanes::new(&ctx)
     };
 
     let mut tiles = Vec::new();
@@ -427,9 +434,8 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 .zip(acc.par_iter_mut())
                 .map(|(t, acc)| {
                     if let Some(lanes) = &lanes {
-                        let dropped = accumulate_tile_dispatch(
-                            lanes, &accel, setup, &raygen, *t, a, b, layers, acc,
-                        );
+                        let dropped =
+                            accumulate_tile_dispatch(lanes, setup, &raygen, *t, a, b, layers, acc);
                         bar.inc(acc.len() as u64 * (b - a) as u64);
                         return dropped;
                     }
@@ -494,6 +500,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             rays,
             dropped_samples,
             interrupted,
+            lanes: lanes.is_some(),
         },
     ))
 }
@@ -540,7 +547,6 @@ fn accumulate_dispatch(
 #[inline]
 fn accumulate_tile_dispatch(
     lanes: &Lanes,
-    accel: &Accel,
     setup: &Setup,
     raygen: &RayGen,
     tile: [u32; 4],
@@ -552,15 +558,11 @@ fn accumulate_tile_dispatch(
     #[cfg(target_arch = "x86_64")]
     match simd_level() {
         // SAFETY: the CPU supports every feature the copy is compiled with.
-        SimdLevel::V4 => {
-            return unsafe { tile_v4(lanes, accel, setup, raygen, tile, a, b, layers, acc) }
-        }
-        SimdLevel::V3 => {
-            return unsafe { tile_v3(lanes, accel, setup, raygen, tile, a, b, layers, acc) }
-        }
+        SimdLevel::V4 => return unsafe { tile_v4(lanes, setup, raygen, tile, a, b, layers, acc) },
+        SimdLevel::V3 => return unsafe { tile_v3(lanes, setup, raygen, tile, a, b, layers, acc) },
         SimdLevel::Baseline => {}
     }
-    lanes.accumulate_tile(accel, setup, raygen, tile, a, b, layers, acc)
+    lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
 }
 
 /// Whether the `SNELL_LANES=off` environment variable turns the eight-path loop off (to
@@ -577,7 +579,6 @@ macro_rules! tile_copy {
         #[target_feature(enable = $features)]
         unsafe fn $name(
             lanes: &Lanes,
-            accel: &Accel,
             setup: &Setup,
             raygen: &RayGen,
             tile: [u32; 4],
@@ -586,7 +587,7 @@ macro_rules! tile_copy {
             layers: bool,
             acc: &mut [PixelSums],
         ) -> u64 {
-            lanes.accumulate_tile(accel, setup, raygen, tile, a, b, layers, acc)
+            lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
         }
     };
 }

@@ -205,14 +205,12 @@ impl<const L: usize> SamplerLanes<L> {
         let mut out = [[0.0f32; L]; 6];
         // The independent lanes: six PCG32 steps on every lane, kept where they apply.
         let mut st = self.state;
-        for k in 0..6 {
-            let mut o = [0.0f32; L];
+        for o in out.iter_mut() {
             for i in 0..L {
                 let old = st[i];
                 st[i] = old.wrapping_mul(PCG_MUL).wrapping_add(self.inc[i]);
                 o[i] = unit(pcg_output(old));
             }
-            out[k] = o;
         }
         let mut sobol = false;
         for i in 0..L {

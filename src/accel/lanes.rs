@@ -122,9 +122,6 @@ pub struct LaneScene {
     spheres: Vec<(Vec3, f32)>,
     /// Triangles then spheres: what each is.
     pub prims: Vec<LanePrim>,
-    /// Per accelerator slot of a triangle, and per scene sphere: the index into `prims`.
-    slot_prim: Vec<u32>,
-    sphere_prim: Vec<u32>,
     /// Whether the triangle tests run the AVX2 kernel (`avx2`): the CPU has it and the render
     /// loop's AVX2 copy runs, into which the kernel's intrinsics are inlined.
     avx2: bool,
@@ -169,15 +166,6 @@ impl Accel<'_> {
             }
         }
         tri_prims.extend(sphere_prims);
-        let nt = tris.len() as u32;
-        let mut slot_prim = vec![0; self.data.len()];
-        for (k, (_, _, slot)) in tris.iter().enumerate() {
-            slot_prim[*slot as usize] = k as u32;
-        }
-        let mut sphere_prim = vec![0; self.scene.spheres.len()];
-        for (k, lp) in tri_prims.iter().enumerate().skip(nt as usize) {
-            sphere_prim[lp.prim.index as usize] = k as u32;
-        }
         let occluders = tris
             .iter()
             .filter(|t| !self.bounding.get(t.2 as usize).copied().unwrap_or(false))
@@ -188,8 +176,6 @@ impl Accel<'_> {
             occluders,
             spheres,
             prims: tri_prims,
-            slot_prim,
-            sphere_prim,
             avx2: avx2_in_use(),
         })
     }
@@ -404,45 +390,6 @@ impl LaneScene {
                 }
             }
         }
-    }
-
-    /// [`LaneScene::closest`] by the one-ray query per lane.
-    #[inline(always)]
-    pub fn closest_each(&self, accel: &Accel, r: &Rays) -> Hits {
-        let mut h = Hits {
-            prim: [Hits::NONE; N],
-            t: r.tmax,
-            p: V::default(),
-            p_err: V::default(),
-            ng: V::default(),
-            front: [false; N],
-            skip: [Ray::NO_SKIP; N],
-        };
-        for i in 0..N {
-            if !r.active[i] {
-                continue;
-            }
-            if let Some(hit) = accel.intersect(&r.get(i)) {
-                h.prim[i] = if hit.prim.mesh == PrimRef::SPHERE {
-                    self.sphere_prim[hit.prim.index as usize]
-                } else {
-                    self.slot_prim[hit.slot as usize]
-                };
-                h.t[i] = hit.t;
-                h.p.set(i, hit.p);
-                h.p_err.set(i, hit.p_err);
-                h.ng.set(i, hit.ng);
-                h.front[i] = hit.front;
-                h.skip[i] = hit.slot;
-            }
-        }
-        h
-    }
-
-    /// [`LaneScene::occluded`] by the one-ray query per lane.
-    #[inline(always)]
-    pub fn occluded_each(&self, accel: &Accel, r: &Rays) -> [bool; N] {
-        std::array::from_fn(|i| r.active[i] && accel.occluded_within(&r.get(i)))
     }
 
     /// The closest hits of the active lanes of `r` (as [`Accel::intersect`] per lane).
@@ -973,7 +920,11 @@ mod tests {
                 let ray = r.get(i);
                 // The lanes' shadow rays end on the scene's emitters, so they test what
                 // `occluded_within` tests.
-                assert_eq!(occ[i], accel.occluded_within(&ray), "occluded, lane {i} {ray:?}");
+                assert_eq!(
+                    occ[i],
+                    accel.occluded_within(&ray),
+                    "occluded, lane {i} {ray:?}"
+                );
                 match accel.intersect(&ray) {
                     None => assert_eq!(h.prim[i], Hits::NONE, "{ray:?}"),
                     Some(one) => {

@@ -1858,7 +1858,7 @@ fn write_outputs(
         );
         let _ = writeln!(
             md,
-            "The render loop is compiled three times (portable, x86-64-v3, x86-64-v4) and picked at run time (`render::accumulate_dispatch`); the small-scene index also tests sixteen triangles at a time on AVX-512 CPUs and eight on AVX2 ones (`accel::flat`). `SNELL_SIMD=baseline` forces the portable copy, the four-lane test and obvhs's own BVH node test (`accel::traverse`). Emissive room, medians of {} child processes each.\n\n| loop | emissive room M samples/s |\n|---|---:|\n| portable baseline | {:.3} |\n| dispatched ({:?}) | {:.3} |\n| dispatched / baseline | {:.2}× |\n",
+            "The render loop is compiled three times (portable, x86-64-v3, x86-64-v4) and picked at run time (`render::accumulate_dispatch`); the small-scene index also tests sixteen triangles at a time on AVX-512 CPUs and eight on AVX2 ones (`accel::flat`). The path tracer runs eight paths at once on the small scenes it serves, the emissive room among them (`integrator::lanes`, the same image bit for bit; `SNELL_LANES=off` runs one path at a time). `SNELL_SIMD=baseline` forces the portable copy, the four-lane test and obvhs's own BVH node test (`accel::traverse`). Emissive room, medians of {} child processes each.\n\n| loop | emissive room M samples/s |\n|---|---:|\n| portable baseline | {:.3} |\n| dispatched ({:?}) | {:.3} |\n| dispatched / baseline | {:.2}× |\n",
             cfg.runs,
             base.samples_per_second / 1e6,
             level,

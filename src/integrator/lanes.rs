@@ -4,7 +4,7 @@
 //!
 //! Each lane runs [`super::path::sample`]'s operations in the same order on its own sample,
 //! with its own sampler, so its radiance and first-hit layers are that function's bit for bit
-//! (`tests/render.rs` compares whole images): the lanes change how many instructions a bounce
+//! (`tests/lanes.rs` compares whole images): the lanes change how many instructions a bounce
 //! takes, not what it computes. A lane whose path ends takes the tile's next sample, so the
 //! lanes stay full while paths end at different depths; the film's fixed-point sums do not
 //! depend on the order in which samples finish.
@@ -18,7 +18,7 @@ use glam::{Vec2, Vec3};
 use super::lights::EmissiveTriangle;
 use super::Context;
 use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
-use crate::accel::{offset_origin, Accel, RayOffset};
+use crate::accel::{offset_origin, RayOffset};
 use crate::film::PixelSums;
 use crate::render::{IntegratorKind, RayGen, Setup};
 use crate::sampling::{uniform_triangle, Sampler, SamplerLanes};
@@ -53,7 +53,6 @@ pub struct Lanes {
     background: Vec3,
     max_depth: u32,
     rr_depth: u32,
-    each: bool,
 }
 
 impl Lanes {
@@ -102,7 +101,6 @@ impl Lanes {
             background: ctx.scene.background,
             max_depth: ctx.max_depth,
             rr_depth: ctx.rr_depth,
-            each: std::env::var("SNELL_LANES").is_ok_and(|v| v == "each"),
         })
     }
 }
@@ -304,7 +302,6 @@ impl Lanes {
     #[inline(always)]
     pub fn accumulate_tile(
         &self,
-        accel: &Accel,
         setup: &Setup,
         raygen: &RayGen,
         tile: [u32; 4],
@@ -369,7 +366,7 @@ impl Lanes {
             if !ps.ray.active.iter().any(|&a| a) {
                 break;
             }
-            let ended = self.bounce(accel, &mut ps);
+            let ended = self.bounce(&mut ps);
             // ---- paths that ended: their sample goes to the film ----
             for i in 0..N {
                 if !ended[i] {
@@ -401,7 +398,7 @@ impl Lanes {
     /// branches, so that the compiler vectorises them; what depends on a lane's primitive or
     /// emitter is gathered first by a scalar loop.
     #[inline(always)]
-    fn bounce(&self, accel: &Accel, ps: &mut Paths) -> [bool; N] {
+    fn bounce(&self, ps: &mut Paths) -> [bool; N] {
         let active = ps.ray.active;
         // ---- this bounce's random numbers, in `path::sample`'s order ----
         let mut u_light = [0.0; N];
@@ -416,11 +413,7 @@ impl Lanes {
         let cosine = cosine_lanes(&ucx, &ucy);
 
         // ---- intersect, and gather the hit primitives' materials ----
-        let h = if self.each {
-            self.scene.closest_each(accel, &ps.ray)
-        } else {
-            self.scene.closest(&ps.ray)
-        };
+        let h = self.scene.closest(&ps.ray);
         let mut kind = [0u32; N];
         let mut color = V::default();
         let mut ior = [1.0f32; N];
@@ -599,11 +592,7 @@ impl Lanes {
                 contrib.set(i, ps.throughput.get(i) * fc * lweight * w);
             }
             if shadow.active.iter().any(|&a| a) {
-                let occ = if self.each {
-                    self.scene.occluded_each(accel, shadow)
-                } else {
-                    self.scene.occluded(shadow)
-                };
+                let occ = self.scene.occluded(shadow);
                 let mut l_new = V::default();
                 for i in 0..N {
                     let add = shadow.active[i] && !occ[i];
