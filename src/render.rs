@@ -14,6 +14,7 @@ use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
 use crate::film::{Film, PixelSums, Provenance};
+use crate::integrator::lanes::Lanes;
 use crate::integrator::Context;
 use crate::sampling::{Pattern, Sampler};
 use crate::scene::{Camera, Light, Scene};
@@ -284,6 +285,11 @@ pub struct RenderOptions {
     /// for renders that write none of them (`--aov none`; the benchmark, since Mitsuba renders
     /// the beauty alone). Their fixed-point sums cost about 5 % of the emissive room's time.
     pub beauty_only: bool,
+    /// Run the one-path loop even where the eight-path loop (`integrator::lanes`) serves the
+    /// scene. Both give the same image bit for bit (`tests/lanes.rs` compares them); this is
+    /// for that comparison and for timing one against the other. The environment variable
+    /// `SNELL_LANES=off` sets it too.
+    pub one_path: bool,
 }
 
 /// What a render measured.
@@ -297,6 +303,8 @@ pub struct RenderStats {
     pub dropped_samples: u64,
     /// The render was stopped early; the film holds the samples taken.
     pub interrupted: bool,
+    /// The eight-path loop (`integrator::lanes`) rendered it.
+    pub lanes: bool,
 }
 
 /// Generates primary rays; the per-image constants are computed once.
@@ -368,6 +376,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut ctx = Context::new(&accel, setup.integrator, setup.max_depth);
     ctx.offset = opts.offset;
     let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
+    // Small scenes that the eight-path loop serves run it: the same samples, bit for bit.
+    let lanes = if opts.one_path || lanes_disabled() {
+        None
+    } else {
+        Lanes::new(&ctx)
+    };
 
     let mut tiles = Vec::new();
     for ty in (y0..y1).step_by(TILE as usize) {
@@ -419,6 +433,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 .par_iter()
                 .zip(acc.par_iter_mut())
                 .map(|(t, acc)| {
+                    if let Some(lanes) = &lanes {
+                        let dropped =
+                            accumulate_tile_dispatch(lanes, setup, &raygen, *t, a, b, layers, acc);
+                        bar.inc(acc.len() as u64 * (b - a) as u64);
+                        return dropped;
+                    }
                     let mut dropped = 0;
                     let mut k = 0;
                     for y in t[1]..t[3] {
@@ -480,6 +500,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             rays,
             dropped_samples,
             interrupted,
+            lanes: lanes.is_some(),
         },
     ))
 }
@@ -519,6 +540,63 @@ fn accumulate_dispatch(
     }
     accumulate(setup, ctx, raygen, x, y, a, b, layers, acc)
 }
+
+/// [`Lanes::accumulate_tile`] in the copy of the render loop that [`simd_level`] picks (see
+/// [`accumulate_dispatch`]).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn accumulate_tile_dispatch(
+    lanes: &Lanes,
+    setup: &Setup,
+    raygen: &RayGen,
+    tile: [u32; 4],
+    a: u32,
+    b: u32,
+    layers: bool,
+    acc: &mut [PixelSums],
+) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    match simd_level() {
+        // SAFETY: the CPU supports every feature the copy is compiled with.
+        SimdLevel::V4 => return unsafe { tile_v4(lanes, setup, raygen, tile, a, b, layers, acc) },
+        SimdLevel::V3 => return unsafe { tile_v3(lanes, setup, raygen, tile, a, b, layers, acc) },
+        SimdLevel::Baseline => {}
+    }
+    lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
+}
+
+/// Whether the `SNELL_LANES=off` environment variable turns the eight-path loop off (to
+/// compare it with the one-path loop, which must give the same image).
+pub fn lanes_disabled() -> bool {
+    std::env::var("SNELL_LANES").is_ok_and(|v| v == "off")
+}
+
+/// A copy of [`Lanes::accumulate_tile`] compiled with the target features `$features`.
+macro_rules! tile_copy {
+    ($name:ident, $features:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        #[allow(clippy::too_many_arguments)]
+        #[target_feature(enable = $features)]
+        unsafe fn $name(
+            lanes: &Lanes,
+            setup: &Setup,
+            raygen: &RayGen,
+            tile: [u32; 4],
+            a: u32,
+            b: u32,
+            layers: bool,
+            acc: &mut [PixelSums],
+        ) -> u64 {
+            lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
+        }
+    };
+}
+
+tile_copy!(tile_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
+tile_copy!(
+    tile_v4,
+    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
+);
 
 /// Which copy of the render loop runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]

@@ -22,6 +22,7 @@
 pub mod build;
 mod flat;
 mod hull;
+pub mod lanes;
 
 /// Whether `SNELL_SIMD=baseline` asks for the portable code everywhere: the render loop's
 /// copy (`render::simd_level`), the small-scene test's width and the BVH node test.
@@ -55,7 +56,12 @@ pub fn take_ray_count() -> u64 {
 
 #[inline]
 fn count_ray() {
-    RAYS.with(|c| c.set(c.get() + 1));
+    count_rays(1);
+}
+
+#[inline]
+fn count_rays(n: u64) {
+    RAYS.with(|c| c.set(c.get() + n));
 }
 
 /// The obvhs ray for `ray`, in obvhs distance units (world distance × `t_scale`).
@@ -206,6 +212,8 @@ pub struct Accel<'s> {
     occluders: Option<flat::Flat>,
     /// The planes of those triangles.
     hull: hull::Hull,
+    /// Per slot of a small scene: whether its triangle is one of them.
+    bounding: Vec<bool>,
     /// Per BVH slot of a small scene (the `flat` index): the primitive and, for a triangle, its
     /// unit geometric normal, so that its hit record needs no search through `mesh_first` and
     /// no normalisation (a square root and a division on each path's serial chain). Empty for
@@ -318,6 +326,7 @@ impl<'s> Accel<'s> {
             flat,
             occluders: None,
             hull: hull::Hull::default(),
+            bounding: Vec::new(),
             slot_prims: Vec::new(),
             flat_shaded,
             triangle_test: TriangleTest::Watertight,
@@ -340,6 +349,7 @@ impl<'s> Accel<'s> {
                 accel.occluders = Some(flat::Flat::new_where(&accel.data, |slot| !bounds[slot]));
             }
             accel.hull = hull;
+            accel.bounding = bounds;
         }
         accel.build_time = start.elapsed();
         accel
@@ -689,7 +699,7 @@ pub fn offset_origin(p: Vec3, err: Vec3, ng: Vec3, w: Vec3, mode: RayOffset) -> 
 /// for `dir == 0` and for non-finite `x`), on the bits: a third of the instructions of the
 /// std functions' general case, and this runs three times per spawned ray.
 #[inline(always)]
-fn ulp_step(x: f32, dir: f32) -> f32 {
+pub(crate) fn ulp_step(x: f32, dir: f32) -> f32 {
     // Selects rather than branches: the signs differ from ray to ray, and a mispredicted
     // branch costs more than computing every case.
     let bits = x.to_bits();
