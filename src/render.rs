@@ -350,6 +350,9 @@ pub fn camera_ray(cam: &Camera, width: u32, height: u32, pos: Vec2) -> Ray {
 
 const TILE: u32 = 16;
 
+/// Samples per pixel of a pass, at least, when the eight-path loop runs.
+const LANES_MIN_PASS: u32 = 8;
+
 /// Renders `setup`.
 pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)> {
     let window = opts.window.unwrap_or([0, 0, setup.width, setup.height]);
@@ -377,7 +380,10 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     ctx.offset = opts.offset;
     let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
     // Small scenes that the eight-path loop serves run it: the same samples, bit for bit.
-    let lanes = if opts.one_path || lanes_disabled() {
+    // Only in the AVX2 copies of the loop: without AVX2 its lane loops run on four-wide SSE
+    // and its triangle tests in scalar, and it took 2.8× the CPU time of the one-path loop's
+    // portable copy (`docs/performance.md`, session 13).
+    let lanes = if opts.one_path || lanes_disabled() || simd_level() < SimdLevel::V3 {
         None
     } else {
         Lanes::new(&ctx)
@@ -406,8 +412,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     };
 
     // ---- sample passes over the whole window: an interrupt stops between passes ----
-    // Fixed-point sums are associative, so the pass size changes nothing.
-    let pass = ((s1 - s0).div_ceil(16)).max(1);
+    // Fixed-point sums are associative, so the pass size changes nothing. The eight-path
+    // loop takes at least 8 samples per pixel a pass: it refills its lanes within a tile, and
+    // as a tile's last paths end its lanes run part-empty (at 512², 16 spp, one sample per
+    // pixel a pass took 1.03× the CPU time of eight; `docs/performance.md`, session 13).
+    let min_pass = if lanes.is_some() { LANES_MIN_PASS } else { 1 };
+    let pass = ((s1 - s0).div_ceil(16)).max(min_pass);
     let t_render = Instant::now();
     let mut acc: Vec<Vec<PixelSums>> = tiles
         .iter()

@@ -1,10 +1,12 @@
 //! The eight-path loop (`integrator::lanes`) against the one-path loop: on every scene it
-//! serves, the same image bit for bit in every layer; on the others, the one-path loop runs.
+//! serves, the same image bit for bit in every layer; on the others, and on CPUs without
+//! AVX2, the one-path loop runs. (`tests/render.rs` compares every copy of the render loop;
+//! the portable one runs one path at a time.)
 
 use std::path::{Path, PathBuf};
 
 use snell::film::Film;
-use snell::render::{self, IntegratorKind, RenderOptions, RenderStats, Setup};
+use snell::render::{self, IntegratorKind, RenderOptions, RenderStats, Setup, SimdLevel};
 use snell::scene::{LoadOptions, Scene};
 
 fn repo(rel: &str) -> PathBuf {
@@ -70,13 +72,24 @@ fn bits(f: &Film) -> Vec<u32> {
     v
 }
 
-/// Renders `s` both ways; asserts the lanes served it and the images are equal.
+/// Whether the eight-path loop runs on this CPU: only in the AVX2 copies of the render loop.
+fn lanes_here() -> bool {
+    let here = render::simd_level() >= SimdLevel::V3;
+    if !here {
+        eprintln!("note: no AVX2 here, so the one-path loop renders every scene; compared anyway");
+    }
+    here
+}
+
+/// Renders `s` both ways; asserts the lanes served it (on an AVX2 CPU) and the images are
+/// equal.
 fn same_both_ways(s: &Setup, what: &str) {
     let (one, st1) = render(s, true, 2);
     let (eight, st8) = render(s, false, 2);
     assert!(!st1.lanes, "{what}: the one-path loop was asked for");
-    assert!(
+    assert_eq!(
         st8.lanes,
+        lanes_here(),
         "{what}: the eight-path loop should serve this scene"
     );
     assert!(one.mean_rgb()[0] > 0.0, "{what}: black image");
@@ -122,7 +135,7 @@ fn the_eight_path_loop_is_the_same_for_any_thread_count_and_sample_range() {
     );
     let (a, sa) = render(&s, false, 1);
     let (b, _) = render(&s, false, 2);
-    assert!(sa.lanes);
+    assert_eq!(sa.lanes, lanes_here());
     assert!(bits(&a) == bits(&b), "one thread against two");
     // Samples 0..5 and 5..12 merged are samples 0..12.
     let part = |r: (u32, u32)| {
