@@ -18,6 +18,10 @@
 //!
 //! The traversal loops themselves are in `traverse`: obvhs's, inlined into each copy of the
 //! render loop, with an AVX2 node test where the CPU has it.
+//!
+//! Small scenes skip the BVH: `flat` tests every primitive, eight triangles at a time, and
+//! `lanes` eight rays at a time; `hull` finds the triangles that shadow rays between points of
+//! the scene need not test.
 
 pub mod build;
 mod flat;

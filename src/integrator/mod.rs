@@ -1,5 +1,6 @@
 //! Light transport: the Whitted and path integrators and what they share (scene queries,
-//! BSDFs, the emitter table, the specular helpers).
+//! BSDFs, the emitter table, the specular helpers). The path tracer also runs eight paths at
+//! once on the small scenes that `lanes` serves, with the same result bit for bit.
 
 pub mod bsdf;
 pub mod lanes;
