@@ -380,7 +380,10 @@ pub fn cosine_local(u: Vec2) -> Vec3 {
 #[inline]
 pub fn sin_cos_turn(t: f32) -> (f32, f32) {
     let q4 = t * 4.0;
-    let q = q4.round();
+    // `q4.round()` for q4 ≥ 0, exactly, as a truncation and a select: the eight-path loop's
+    // lane loop over this function vectorises only without the call that `round` can be.
+    let tr = q4.trunc();
+    let q = if q4 - tr >= 0.5 { tr + 1.0 } else { tr };
     let x = (q4 - q) * std::f32::consts::FRAC_PI_2;
     let x2 = x * x;
     let s = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));

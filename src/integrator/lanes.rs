@@ -21,7 +21,7 @@ use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
 use crate::accel::{offset_origin, RayOffset};
 use crate::film::PixelSums;
 use crate::render::{IntegratorKind, RayGen, Setup};
-use crate::sampling::{uniform_triangle, Sampler, SamplerLanes};
+use crate::sampling::{cosine_local, uniform_triangle, Sampler, SamplerLanes};
 use crate::scene::Bsdf;
 
 const DIFFUSE: u8 = 0;
@@ -262,28 +262,13 @@ fn sample_bsdf(
     (wi, weight, pdf, !diffuse, eta_out, valid)
 }
 
-/// `sampling::cosine_local` on every lane, in a loop the compiler vectorises (the scalar
-/// one's operations in the same order; its `round` is written as truncation and a select,
-/// exact for the non-negative arguments it gets).
+/// `sampling::cosine_local` on every lane, in a loop the compiler vectorises.
 #[inline(always)]
 fn cosine_lanes(ux: &F, uy: &F) -> V {
     let mut out = V::default();
     for i in 0..N {
-        let r = ux[i].sqrt();
-        let q4 = uy[i] * 4.0;
-        let tr = q4.trunc();
-        let q = if q4 - tr >= 0.5 { tr + 1.0 } else { tr };
-        let x = (q4 - q) * std::f32::consts::FRAC_PI_2;
-        let x2 = x * x;
-        let s = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
-        let c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0))));
-        let q = q as i32;
-        let (a, b) = if q & 1 != 0 { (c, s) } else { (s, c) };
-        let sin = if q & 2 != 0 { -a } else { a };
-        let cos = if (q + 1) & 2 != 0 { -b } else { b };
-        out.x[i] = r * cos;
-        out.y[i] = r * sin;
-        out.z[i] = (1.0 - ux[i]).sqrt();
+        let w = cosine_local(Vec2::new(ux[i], uy[i]));
+        (out.x[i], out.y[i], out.z[i]) = (w.x, w.y, w.z);
     }
     out
 }
