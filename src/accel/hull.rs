@@ -16,9 +16,10 @@ use super::is_sphere;
 /// The planes of the bounding triangles, oriented towards the scene.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Hull {
-    /// (unit normal into the scene, offset, tolerance): a point x is on the scene's side
-    /// when n·x − c ≥ −tolerance.
-    planes: Vec<(DVec3, f64, f64)>,
+    /// (unit normal into the scene, offset c): a point x is on the scene's side when
+    /// n·x − c ≥ −`tol`.
+    planes: Vec<(DVec3, f64)>,
+    tol: f64,
 }
 
 impl Hull {
@@ -41,7 +42,10 @@ impl Hull {
         // Far above the f32 rounding of the vertices (about 1e-7 of their magnitude), far
         // below any gap a ray could pass through.
         let tol = 1e-6 * ((hi - lo).length() + lo.abs().max(hi.abs()).max_element());
-        let mut hull = Hull::default();
+        let mut hull = Hull {
+            planes: Vec::new(),
+            tol,
+        };
         let mut bounds = vec![false; data.len()];
         if !tol.is_finite() {
             return (bounds, hull);
@@ -81,9 +85,9 @@ impl Hull {
             if !hull
                 .planes
                 .iter()
-                .any(|&(m, d, _)| m.dot(n) > 1.0 - 1e-12 && (d - c).abs() <= tol)
+                .any(|&(m, d)| m.dot(n) > 1.0 - 1e-12 && (d - c).abs() <= tol)
             {
-                hull.planes.push((n, c, tol));
+                hull.planes.push((n, c));
             }
         }
         (bounds, hull)
@@ -92,12 +96,12 @@ impl Hull {
     /// Whether `q` is on the scene's side of every bounding plane.
     pub fn contains(&self, q: Vec3) -> bool {
         let q = q.as_dvec3();
-        q.is_finite() && self.planes.iter().all(|&(n, c, tol)| n.dot(q) - c >= -tol)
+        q.is_finite() && self.planes.iter().all(|&(n, c)| n.dot(q) - c >= -self.tol)
     }
 
     /// The distinct planes.
     #[cfg(test)]
-    pub fn planes(&self) -> &[(DVec3, f64, f64)] {
+    pub fn planes(&self) -> &[(DVec3, f64)] {
         &self.planes
     }
 

@@ -15,13 +15,16 @@
 
 use glam::{Vec2, Vec3};
 
+use super::bsdf::keep_side;
 use super::lights::EmissiveTriangle;
+use super::mis;
+use super::specular::{fresnel_dielectric, reflect};
 use super::Context;
 use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
 use crate::accel::{offset_origin, RayOffset};
 use crate::film::PixelSums;
 use crate::render::{IntegratorKind, RayGen, Setup};
-use crate::sampling::{cosine_local, uniform_triangle, Sampler, SamplerLanes};
+use crate::sampling::{cosine_local, to_world, uniform_triangle, Sampler, SamplerLanes};
 use crate::scene::Bsdf;
 
 const DIFFUSE: u8 = 0;
@@ -127,55 +130,10 @@ struct Paths {
     pixel: [u32; N],
 }
 
-/// Power heuristic (`super::mis`).
-#[inline(always)]
-fn mis(a: f32, b: f32) -> f32 {
-    let (a2, b2) = (a * a, b * b);
-    if a2 + b2 > 0.0 {
-        a2 / (a2 + b2)
-    } else {
-        0.0
-    }
-}
-
 #[inline(always)]
 fn max_element(v: Vec3) -> f32 {
     let max = |a: f32, b: f32| if a > b { a } else { b };
     max(max(v.x, v.y), v.z)
-}
-
-/// `v.normalize()` (glam: times the reciprocal of the length).
-#[inline(always)]
-fn normalize(v: Vec3) -> Vec3 {
-    v * (1.0 / v.dot(v).sqrt())
-}
-
-/// `bsdf::keep_side`.
-#[inline(always)]
-fn keep_side(w: Vec3, ng: Vec3, above: bool) -> Vec3 {
-    let c = w.dot(ng);
-    if (c > 0.0) == above || c == 0.0 {
-        w
-    } else {
-        normalize(w - ng * (2.0 * c))
-    }
-}
-
-/// `specular::reflect`.
-#[inline(always)]
-fn reflect(i: Vec3, n: Vec3) -> Vec3 {
-    i - n * (2.0 * i.dot(n))
-}
-
-/// `sampling::to_world` with `sampling::basis`.
-#[inline(always)]
-fn to_world(n: Vec3, w: Vec3) -> Vec3 {
-    let sign = 1f32.copysign(n.z);
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    let t = Vec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
-    let bb = Vec3::new(b, sign + n.y * n.y * a, -n.y);
-    t * w.x + bb * w.y + n * w.z
 }
 
 /// `Frame::cos_above` for the flat-shaded frame (`ns` = `ng`, both on the incident side).
@@ -214,24 +172,11 @@ fn sample_bsdf(
     let eta = n1 / n2;
     let wo = -d;
     let cos_i = wo.dot(ns).max(0.0);
-    // `specular::fresnel_dielectric`.
-    let fr = {
-        let cos_i = cos_i.clamp(0.0, 1.0);
-        let sin2_t = eta * eta * (1.0 - cos_i * cos_i);
-        let cos_t = (1.0 - sin2_t).sqrt();
-        let rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-        let rp = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-        let f = (0.5 * (rs * rs + rp * rp)).clamp(0.0, 1.0);
-        if sin2_t >= 1.0 {
-            1.0
-        } else {
-            f
-        }
-    };
+    let fr = fresnel_dielectric(cos_i, eta);
     // `specular::refract`.
     let c = d.dot(ns);
     let k = 1.0 - eta * eta * (1.0 - c * c);
-    let t = keep_side(normalize(d * eta - ns * (eta * c + k.sqrt())), ng, false);
+    let t = keep_side((d * eta - ns * (eta * c + k.sqrt())).normalize(), ng, false);
     let index_one = eta == 1.0;
     let scale = if index_one { 1.0 } else { eta * eta };
     let fr = if index_one { 0.0 } else { fr };
@@ -456,7 +401,7 @@ impl Lanes {
             hit_depth[i] = if first { h.t[i] } else { ps.hit_depth[i] };
             // `LightSet::pdf_hit` for a triangle.
             let dv = p - ps.prev_p.get(i);
-            let cos_l = normalize(dv).dot(ng).abs();
+            let cos_l = dv.normalize().dot(ng).abs();
             let pdf = if sel[i] == 0.0 || cos_l <= 0.0 || area[i] <= 0.0 {
                 0.0
             } else {
