@@ -419,10 +419,14 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let min_pass = if lanes.is_some() { LANES_MIN_PASS } else { 1 };
     let pass = ((s1 - s0).div_ceil(16)).max(min_pass);
     let t_render = Instant::now();
-    let mut acc: Vec<Vec<PixelSums>> = tiles
-        .iter()
-        .map(|t| vec![PixelSums::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize])
-        .collect();
+    // Allocated and zeroed by the workers, not by this thread alone: 32 MB at 512². At 512²,
+    // 4 spp, the render took 0.97× the wall time (`docs/performance.md`, session 14).
+    let mut acc: Vec<Vec<PixelSums>> = pool.install(|| {
+        tiles
+            .par_iter()
+            .map(|t| vec![PixelSums::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize])
+            .collect()
+    });
     let mut done = s0;
     let mut dropped_samples = 0;
     let mut interrupted = false;

@@ -535,8 +535,11 @@ impl Lanes {
         ps.l = l_out;
 
         // ---- the next ray, Russian roulette ----
-        let draw: [bool; N] =
-            std::array::from_fn(|i| go[i] && valid[i] && ps.depth[i] + 1 >= self.rr_depth);
+        // A loop of `&`, not `array::from_fn` of `&&`: that was a call with a branch per lane.
+        let mut draw = [false; N];
+        for i in 0..N {
+            draw[i] = go[i] & valid[i] & (ps.depth[i] + 1 >= self.rr_depth);
+        }
         let u_rr = ps.sampler.next_f32_where(&draw);
         for i in 0..N {
             let cont = go[i] && valid[i];
