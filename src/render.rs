@@ -446,6 +446,11 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             tiles
                 .par_iter()
                 .zip(acc.par_iter_mut())
+                // One tile per job: rayon's default split leaves a thread runs of tiles that
+                // the other cannot steal, and one thread waited ~50 ms at the end of every
+                // pass (512², 64 spp: 1.92 of 2 CPUs busy; 1.99 with one tile per job;
+                // `docs/performance.md`, session 15).
+                .with_max_len(1)
                 .map(|(t, acc)| {
                     if let Some(lanes) = &lanes {
                         let dropped =
