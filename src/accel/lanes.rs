@@ -8,7 +8,8 @@
 //! other hits), an edge function that rounds to zero is decided by the scalar test in f64,
 //! and the hit records are built by the same formulas (`tests::lanes_match_the_one_ray_queries`).
 //! The lane loops are plain arrays that the compiler turns into vector instructions in each
-//! copy of the render loop.
+//! copy of the render loop. Shadow rays that end on the emitters' plane may leave out the
+//! triangles in it (`LaneScene::skip_occluders_in_plane`), which cannot change their answer.
 
 // Lane loops index several arrays by the lane number on purpose: that is the form the
 // compiler vectorises.
@@ -119,6 +120,10 @@ pub struct LaneScene {
     /// The triangles that shadow rays test: those that do not bound the scene (`hull`; the
     /// lanes' shadow rays all end on an emitter).
     occluders: Vec<([Vec3; 3], Vec3, u32)>,
+    /// The plane of `skip_occluders_in_plane` (a point and the unit normal), and the occluders
+    /// off it (all of them before a call).
+    plane: Option<(Vec3, Vec3)>,
+    off_plane: Vec<([Vec3; 3], Vec3, u32)>,
     spheres: Vec<(Vec3, f32)>,
     /// Triangles then spheres: what each is.
     pub prims: Vec<LanePrim>,
@@ -166,19 +171,28 @@ impl Accel<'_> {
             }
         }
         tri_prims.extend(sphere_prims);
-        let occluders = tris
+        let occluders: Vec<_> = tris
             .iter()
             .filter(|t| !self.bounding.get(t.2 as usize).copied().unwrap_or(false))
             .copied()
             .collect();
         Some(LaneScene {
             tris,
+            off_plane: occluders.clone(),
+            plane: None,
             occluders,
             spheres,
             prims: tri_prims,
             avx2: avx2_in_use(),
         })
     }
+}
+
+/// Whether `p` lies in the plane through `a` with unit normal `n`, to the rounding of the
+/// distance's computation.
+pub fn in_plane(p: Vec3, a: Vec3, n: Vec3) -> bool {
+    let d = n.dot(p - a).abs();
+    d <= 8.0 * f32::EPSILON * (p.abs().max_element() + a.abs().max_element())
 }
 
 /// Per-lane constants of the watertight test (`triangle::RayShear`).
@@ -315,6 +329,26 @@ fn test_sphere(r: &Rays, c: Vec3, radius: f32, tmax: &F) -> F {
 }
 
 impl LaneScene {
+    /// Whether the queries run their AVX2 kernels (the CPU has AVX2).
+    pub fn avx2(&self) -> bool {
+        self.avx2
+    }
+
+    /// Leaves out of [`LaneScene::occluded`]'s tests the triangles that lie in the plane
+    /// through `a` with unit normal `n`, for a caller whose shadow rays all end on that plane:
+    /// a ray meets the plane once, at its end, beyond its `tmax`. Where the origin's offset
+    /// brings that meeting forward (a ray that grazes the plane, or one that starts on it),
+    /// the query tests them after all, so that each lane's answer stays the one-ray query's.
+    pub fn skip_occluders_in_plane(&mut self, a: Vec3, n: Vec3) {
+        self.off_plane = self
+            .occluders
+            .iter()
+            .filter(|(v, _, _)| !v.iter().all(|&p| in_plane(p, a, n)))
+            .copied()
+            .collect();
+        self.plane = Some((a, n));
+    }
+
     /// The triangles' part of [`LaneScene::closest`], portable.
     #[inline(always)]
     fn closest_tris(
@@ -504,15 +538,34 @@ impl LaneScene {
                 hit[i] |= (t[i] < f32::INFINITY) as u32;
             }
         }
+        // A lane that meets the plane before its `tmax` (within half the 1e-4 by which
+        // `tmax` falls short of the emitter; `!(≥)` for a ray in the plane, whose t is NaN
+        // or infinite).
+        let mut near = false;
+        if let Some((a, n)) = self.plane {
+            for i in 0..N {
+                let (o, d) = (r.o.get(i), r.d.get(i));
+                let t = n.dot(a - o) / n.dot(d);
+                near |= r.active[i] & !(t >= r.tmax[i] * (1.0 + 5e-5));
+            }
+        }
+        let occluders = if self.plane.is_none() || near {
+            &self.occluders
+        } else {
+            &self.off_plane
+        };
+        if occluders.is_empty() {
+            return std::array::from_fn(|i| (hit[i] & active[i]) != 0);
+        }
         let sh = Shear::new(r);
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             let mut h = hit.map(|b| if b != 0 { u32::MAX } else { 0 });
             // SAFETY: `avx2` is set only when the CPU has AVX2.
-            unsafe { avx2::occluded(self, r, &sh, &mut h) };
+            unsafe { avx2::occluded(occluders, r, &sh, &mut h) };
             return std::array::from_fn(|i| (h[i] != 0) & (active[i] != 0));
         }
-        for (v, _, slot) in &self.occluders {
+        for (v, _, slot) in occluders {
             if (0..N).fold(1, |a, i| a & (hit[i] | (active[i] ^ 1))) != 0 {
                 break;
             }
@@ -764,13 +817,18 @@ mod avx2 {
     /// The CPU must have AVX2.
     #[inline]
     #[target_feature(enable = "avx,avx2")]
-    pub(super) unsafe fn occluded(ls: &LaneScene, r: &Rays, sh: &Shear, hit: &mut [u32; N]) {
+    pub(super) unsafe fn occluded(
+        occluders: &[([Vec3; 3], Vec3, u32)],
+        r: &Rays,
+        sh: &Shear,
+        hit: &mut [u32; N],
+    ) {
         let g = regs(r, sh);
         let mut h = _mm256_castsi256_ps(_mm256_loadu_si256(hit.as_ptr() as *const __m256i));
         let tmax = _mm256_loadu_ps(r.tmax.as_ptr());
         let one = _mm256_set1_ps(1.0);
         let zero_v = _mm256_setzero_ps();
-        for (v, _, slot) in &ls.occluders {
+        for (v, _, slot) in occluders {
             // Done when every active lane is blocked.
             if _mm256_movemask_ps(_mm256_andnot_ps(h, g.active)) == 0 {
                 break;

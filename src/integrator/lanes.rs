@@ -20,7 +20,7 @@ use super::lights::EmissiveTriangle;
 use super::mis;
 use super::specular::{fresnel_dielectric, reflect};
 use super::Context;
-use crate::accel::lanes::{Hits, LaneScene, Rays, F, N, V};
+use crate::accel::lanes::{in_plane, Hits, LaneScene, Rays, F, N, V};
 use crate::accel::{offset_origin, RayOffset};
 use crate::film::PixelSums;
 use crate::render::{IntegratorKind, RayGen, Setup};
@@ -65,8 +65,21 @@ impl Lanes {
         if ctx.kind != IntegratorKind::Path || ctx.offset != RayOffset::ErrorBounds {
             return None;
         }
-        let scene = ctx.accel.lane_scene()?;
+        let mut scene = ctx.accel.lane_scene()?;
         let (lights, cdf, pmf) = ctx.lights.triangles_only()?;
+        // Every shadow ray ends on an emitter: when the emitters share a plane, the triangles
+        // in it cannot block one (`LaneScene::skip_occluders_in_plane`). At 512², 64 spp, the
+        // emissive room took 0.94× the time (`docs/performance.md`, session 15).
+        if let Some(l0) = lights.first() {
+            let coplanar = lights.iter().all(|t| {
+                [t.a, t.a + t.e1, t.a + t.e2]
+                    .iter()
+                    .all(|&p| in_plane(p, l0.a, l0.n))
+            });
+            if coplanar {
+                scene.skip_occluders_in_plane(l0.a, l0.n);
+            }
+        }
         let mut shade = Vec::with_capacity(scene.prims.len());
         for lp in &scene.prims {
             let m = &ctx.scene.materials[lp.material as usize];
@@ -254,7 +267,7 @@ impl Lanes {
             prev_pdf: [1.0; N],
             prev_delta: [true; N],
             depth: [0; N],
-            sampler: SamplerLanes::default(),
+            sampler: SamplerLanes::new(self.scene.avx2()),
             alpha: [0.0; N],
             albedo: V::default(),
             normal: V::default(),
