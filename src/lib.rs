@@ -20,5 +20,6 @@ pub mod output;
 pub mod render;
 pub mod sampling;
 pub mod scene;
+pub mod simd;
 
 pub use error::{Error, Result};
