@@ -14,39 +14,11 @@ use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
 use crate::film::{Film, PixelSums, Provenance};
-use crate::integrator::lanes::Lanes;
 use crate::integrator::Context;
+pub use crate::integrator::IntegratorKind;
 use crate::sampling::{Pattern, Sampler};
 use crate::scene::{Camera, Light, Scene};
 use crate::{Error, Result};
-
-/// Which light-transport algorithm to run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum IntegratorKind {
-    /// Direct light at diffuse hits, delta BSDFs followed recursively (no indirect diffuse).
-    Whitted,
-    /// Unbiased path tracing with next-event estimation and MIS.
-    #[default]
-    Path,
-}
-
-impl IntegratorKind {
-    /// The name on the command line and in the EXR header.
-    pub fn name(self) -> &'static str {
-        match self {
-            IntegratorKind::Whitted => "whitted",
-            IntegratorKind::Path => "path",
-        }
-    }
-
-    /// The default `--max-depth` of this integrator.
-    pub fn default_max_depth(self) -> u32 {
-        match self {
-            IntegratorKind::Whitted => 8,
-            IntegratorKind::Path => 16,
-        }
-    }
-}
 
 /// A scene with everything needed to render it, resolved from files and flags.
 #[derive(Clone, Debug)]
@@ -285,11 +257,6 @@ pub struct RenderOptions {
     /// for renders that write none of them (`--aov none`; the benchmark, since Mitsuba renders
     /// the beauty alone). Their fixed-point sums cost about 5 % of the emissive room's time.
     pub beauty_only: bool,
-    /// Run the one-path loop even where the eight-path loop (`integrator::lanes`) serves the
-    /// scene. Both give the same image bit for bit (`tests/lanes.rs` compares them); this is
-    /// for that comparison and for timing one against the other. The environment variable
-    /// `SNELL_LANES=off` sets it too.
-    pub one_path: bool,
 }
 
 /// What a render measured.
@@ -303,8 +270,6 @@ pub struct RenderStats {
     pub dropped_samples: u64,
     /// The render was stopped early; the film holds the samples taken.
     pub interrupted: bool,
-    /// The eight-path loop (`integrator::lanes`) rendered it.
-    pub lanes: bool,
 }
 
 /// Generates primary rays; the per-image constants are computed once.
@@ -350,9 +315,6 @@ pub fn camera_ray(cam: &Camera, width: u32, height: u32, pos: Vec2) -> Ray {
 
 const TILE: u32 = 16;
 
-/// Samples per pixel of a pass, at least, when the eight-path loop runs.
-const LANES_MIN_PASS: u32 = 8;
-
 /// Renders `setup`.
 pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)> {
     let window = opts.window.unwrap_or([0, 0, setup.width, setup.height]);
@@ -379,15 +341,6 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut ctx = Context::new(&accel, setup.integrator, setup.max_depth);
     ctx.offset = opts.offset;
     let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
-    // Small scenes that the eight-path loop serves run it: the same samples, bit for bit.
-    // Only in the AVX2 copies of the loop: without AVX2 its lane loops run on four-wide SSE
-    // and its triangle tests in scalar, and it took 2.8× the CPU time of the one-path loop's
-    // portable copy (`docs/performance.md`, session 13).
-    let lanes = if opts.one_path || lanes_disabled() || simd_level() < SimdLevel::V3 {
-        None
-    } else {
-        Lanes::new(&ctx)
-    };
 
     let mut tiles = Vec::new();
     for ty in (y0..y1).step_by(TILE as usize) {
@@ -412,15 +365,11 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     };
 
     // ---- sample passes over the whole window: an interrupt stops between passes ----
-    // Fixed-point sums are associative, so the pass size changes nothing. The eight-path
-    // loop takes at least 8 samples per pixel a pass: it refills its lanes within a tile, and
-    // as a tile's last paths end its lanes run part-empty (at 512², 16 spp, one sample per
-    // pixel a pass took 1.03× the CPU time of eight; `docs/performance.md`, session 13).
-    let min_pass = if lanes.is_some() { LANES_MIN_PASS } else { 1 };
-    let pass = ((s1 - s0).div_ceil(16)).max(min_pass);
+    // Fixed-point sums are associative, so the pass size changes nothing.
+    let pass = (s1 - s0).div_ceil(16);
     let t_render = Instant::now();
     // Allocated and zeroed by the workers, not by this thread alone: 32 MB at 512². At 512²,
-    // 4 spp, the render took 0.97× the wall time (`docs/performance.md`, session 14).
+    // 4 spp, the render took 0.97× the wall time (`docs/design/render-loop.md`).
     let mut acc: Vec<Vec<PixelSums>> = pool.install(|| {
         tiles
             .par_iter()
@@ -449,34 +398,19 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 // One tile per job: rayon's default split leaves a thread runs of tiles that
                 // the other cannot steal, and one thread waited ~50 ms at the end of every
                 // pass (512², 64 spp: 1.92 of 2 CPUs busy; 1.99 with one tile per job;
-                // `docs/performance.md`, session 15).
+                // `docs/design/render-loop.md`).
                 .with_max_len(1)
                 .map(|(t, acc)| {
-                    if let Some(lanes) = &lanes {
-                        let dropped =
-                            accumulate_tile_dispatch(lanes, setup, &raygen, *t, a, b, layers, acc);
-                        bar.inc(acc.len() as u64 * (b - a) as u64);
-                        return dropped;
-                    }
-                    let mut dropped = 0;
-                    let mut k = 0;
-                    for y in t[1]..t[3] {
-                        for x in t[0]..t[2] {
-                            dropped += accumulate_dispatch(
-                                setup,
-                                &ctx,
-                                &raygen,
-                                x,
-                                y,
-                                a,
-                                b,
-                                layers,
-                                &mut acc[k],
-                            );
-                            k += 1;
-                        }
-                    }
-                    bar.inc(k as u64 * (b - a) as u64);
+                    let dropped = crate::simd::dispatch(Tile {
+                        setup,
+                        ctx: &ctx,
+                        raygen: &raygen,
+                        window: *t,
+                        samples: (a, b),
+                        layers,
+                        acc,
+                    });
+                    bar.inc(acc.len() as u64 * (b - a) as u64);
                     dropped
                 })
                 .sum::<u64>()
@@ -519,227 +453,57 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             rays,
             dropped_samples,
             interrupted,
-            lanes: lanes.is_some(),
         },
     ))
 }
 
-/// [`accumulate`] compiled for x86-64-v4 (AVX-512) or x86-64-v3 (AVX2, BMI, FMA) when the CPU
-/// has it, else for the portable baseline: the binary runs on any x86-64 and still gets most
-/// of what `target-cpu=native` measured (`docs/performance.md`). The v4 copy inlines the
-/// small-scene index's sixteen-lane test (`accel::flat`), the v3 copy its eight-lane one; a
-/// narrower copy capped on such a CPU calls them.
-///
-/// The image does not depend on the choice: Rust never contracts `a * b + c` into a fused
-/// multiply-add, and the wider instructions compute the same IEEE operations, so all copies
-/// round identically (checked by `tests/render.rs`, which renders with each).
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn accumulate_dispatch(
-    setup: &Setup,
-    ctx: &Context,
-    raygen: &RayGen,
-    x: u32,
-    y: u32,
-    a: u32,
-    b: u32,
+/// One tile's samples `a..b`, added to its sums: the work the dispatch point runs in the copy
+/// compiled for the CPU (`crate::simd`). Returns how many samples were dropped as non-finite.
+struct Tile<'a> {
+    setup: &'a Setup,
+    ctx: &'a Context<'a>,
+    raygen: &'a RayGen,
+    window: [u32; 4],
+    samples: (u32, u32),
+    /// Accumulate the first-hit layers too.
     layers: bool,
-    acc: &mut PixelSums,
-) -> u64 {
-    #[cfg(target_arch = "x86_64")]
-    match simd_level() {
-        // SAFETY: the CPU supports every feature the copy is compiled with.
-        SimdLevel::V4 => {
-            return unsafe { accumulate_v4(setup, ctx, raygen, x, y, a, b, layers, acc) }
-        }
-        SimdLevel::V3 => {
-            return unsafe { accumulate_v3(setup, ctx, raygen, x, y, a, b, layers, acc) }
-        }
-        SimdLevel::Baseline => {}
-    }
-    accumulate(setup, ctx, raygen, x, y, a, b, layers, acc)
+    acc: &'a mut [PixelSums],
 }
 
-/// [`Lanes::accumulate_tile`] in the copy of the render loop that [`simd_level`] picks (see
-/// [`accumulate_dispatch`]).
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn accumulate_tile_dispatch(
-    lanes: &Lanes,
-    setup: &Setup,
-    raygen: &RayGen,
-    tile: [u32; 4],
-    a: u32,
-    b: u32,
-    layers: bool,
-    acc: &mut [PixelSums],
-) -> u64 {
-    #[cfg(target_arch = "x86_64")]
-    match simd_level() {
-        // SAFETY: the CPU supports every feature the copy is compiled with.
-        SimdLevel::V4 => return unsafe { tile_v4(lanes, setup, raygen, tile, a, b, layers, acc) },
-        SimdLevel::V3 => return unsafe { tile_v3(lanes, setup, raygen, tile, a, b, layers, acc) },
-        SimdLevel::Baseline => {}
-    }
-    lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
-}
+impl crate::simd::Kernel for Tile<'_> {
+    type Output = u64;
 
-/// Whether the `SNELL_LANES=off` environment variable turns the eight-path loop off (to
-/// compare it with the one-path loop, which must give the same image).
-pub fn lanes_disabled() -> bool {
-    std::env::var("SNELL_LANES").is_ok_and(|v| v == "off")
-}
-
-/// A copy of [`Lanes::accumulate_tile`] compiled with the target features `$features`.
-macro_rules! tile_copy {
-    ($name:ident, $features:literal) => {
-        #[cfg(target_arch = "x86_64")]
-        #[allow(clippy::too_many_arguments)]
-        #[target_feature(enable = $features)]
-        unsafe fn $name(
-            lanes: &Lanes,
-            setup: &Setup,
-            raygen: &RayGen,
-            tile: [u32; 4],
-            a: u32,
-            b: u32,
-            layers: bool,
-            acc: &mut [PixelSums],
-        ) -> u64 {
-            lanes.accumulate_tile(setup, raygen, tile, a, b, layers, acc)
-        }
-    };
-}
-
-tile_copy!(tile_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
-tile_copy!(
-    tile_v4,
-    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
-);
-
-/// Which copy of the render loop runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum SimdLevel {
-    /// The portable x86-64 (or other architecture's) baseline.
-    Baseline,
-    /// x86-64-v3: AVX2, BMI1/2, FMA, LZCNT, MOVBE.
-    V3,
-    /// x86-64-v4: v3 and AVX-512 F, BW, CD, DQ, VL.
-    V4,
-}
-
-static SIMD_OVERRIDE: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
-
-/// Caps the render loop at `level` (for tests and the benchmark's comparison; a level the CPU
-/// lacks gives what it has) or restores detection (`None`).
-pub fn force_simd_level(level: Option<SimdLevel>) {
-    let v = match level {
-        None => 0,
-        Some(SimdLevel::Baseline) => 1,
-        Some(SimdLevel::V3) => 2,
-        Some(SimdLevel::V4) => 3,
-    };
-    SIMD_OVERRIDE.store(v, Ordering::Relaxed);
-}
-
-/// The render loop this process uses: the widest the CPU supports (unless capped by
-/// [`force_simd_level`], or forced to the baseline by the `SNELL_SIMD=baseline` environment
-/// variable).
-pub fn simd_level() -> SimdLevel {
-    static DETECTED: std::sync::OnceLock<SimdLevel> = std::sync::OnceLock::new();
-    let detected = *DETECTED.get_or_init(|| {
-        let off = crate::accel::simd_forced_baseline();
-        #[cfg(target_arch = "x86_64")]
-        if !off
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-            && std::arch::is_x86_feature_detected!("bmi1")
-            && std::arch::is_x86_feature_detected!("bmi2")
-            && std::arch::is_x86_feature_detected!("lzcnt")
-            && std::arch::is_x86_feature_detected!("movbe")
-        {
-            if std::arch::is_x86_feature_detected!("avx512f")
-                && std::arch::is_x86_feature_detected!("avx512bw")
-                && std::arch::is_x86_feature_detected!("avx512cd")
-                && std::arch::is_x86_feature_detected!("avx512dq")
-                && std::arch::is_x86_feature_detected!("avx512vl")
-            {
-                return SimdLevel::V4;
+    /// Always inlined, with the per-ray functions it calls, so that each copy of the dispatch
+    /// point holds a whole copy of the render loop.
+    #[inline(always)]
+    fn run(self) -> u64 {
+        let [x0, y0, x1, y1] = self.window;
+        let (a, b) = self.samples;
+        let width = self.setup.width as u64;
+        let mut dropped = 0;
+        let mut k = 0;
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let acc = &mut self.acc[k];
+                k += 1;
+                let pixel = y as u64 * width + x as u64;
+                for s in a..b {
+                    let mut sampler =
+                        Sampler::with_pattern(pixel, s as u64, self.setup.seed, self.setup.sampler);
+                    let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
+                    let r = self.ctx.sample(self.raygen.ray(pos), &mut sampler);
+                    if r.radiance.is_finite() {
+                        acc.add_radiance(r.radiance.to_array());
+                    } else {
+                        dropped += 1;
+                    }
+                    acc.add_alpha(r.alpha);
+                    if self.layers && r.alpha > 0.0 {
+                        acc.add_hit(r.albedo.to_array(), r.normal.to_array(), r.depth);
+                    }
+                }
             }
-            return SimdLevel::V3;
         }
-        let _ = off;
-        SimdLevel::Baseline
-    });
-    let cap = match SIMD_OVERRIDE.load(Ordering::Relaxed) {
-        1 => SimdLevel::Baseline,
-        2 => SimdLevel::V3,
-        _ => SimdLevel::V4,
-    };
-    detected.min(cap)
-}
-
-/// A copy of [`accumulate`] compiled with the target features `$features` (callers check that
-/// the CPU has them).
-macro_rules! loop_copy {
-    ($name:ident, $features:literal) => {
-        #[cfg(target_arch = "x86_64")]
-        #[allow(clippy::too_many_arguments)]
-        #[target_feature(enable = $features)]
-        unsafe fn $name(
-            setup: &Setup,
-            ctx: &Context,
-            raygen: &RayGen,
-            x: u32,
-            y: u32,
-            a: u32,
-            b: u32,
-            layers: bool,
-            acc: &mut PixelSums,
-        ) -> u64 {
-            accumulate(setup, ctx, raygen, x, y, a, b, layers, acc)
-        }
-    };
-}
-
-loop_copy!(accumulate_v3, "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt");
-loop_copy!(
-    accumulate_v4,
-    "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
-);
-
-/// Adds samples `a..b` of pixel (`x`, `y`) to `acc` (the first-hit layers too if `layers`);
-/// returns how many were dropped as non-finite. Always inlined, with the per-ray functions it
-/// calls, so that `accumulate_v3` and `accumulate_v4` are whole copies of the render loop in
-/// the wider instruction sets.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn accumulate(
-    setup: &Setup,
-    ctx: &Context,
-    raygen: &RayGen,
-    x: u32,
-    y: u32,
-    a: u32,
-    b: u32,
-    layers: bool,
-    acc: &mut PixelSums,
-) -> u64 {
-    let pixel = y as u64 * setup.width as u64 + x as u64;
-    let mut dropped = 0;
-    for s in a..b {
-        let mut sampler = Sampler::with_pattern(pixel, s as u64, setup.seed, setup.sampler);
-        let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
-        let r = ctx.sample(raygen.ray(pos), &mut sampler);
-        if r.radiance.is_finite() {
-            acc.add_radiance(r.radiance.to_array());
-        } else {
-            dropped += 1;
-        }
-        acc.add_alpha(r.alpha);
-        if layers && r.alpha > 0.0 {
-            acc.add_hit(r.albedo.to_array(), r.normal.to_array(), r.depth);
-        }
+        dropped
     }
-    dropped
 }

@@ -48,7 +48,7 @@ impl Pattern {
 /// position, then the path tracer's four at the first hit (light choice, point on the light,
 /// lobe choice, direction). Each costs a few dozen integer operations more than an independent
 /// one. On the bench scenes, the second bounce's four lowered the error at 64 spp by a further
-/// 1–4 % only, for about 3 % more time (`docs/performance.md`, session 8).
+/// 1–4 % only, for about 3 % more time (`docs/design/sampling.md`).
 pub const SOBOL_REQUESTS: u32 = 5;
 
 /// The random numbers of one camera sample: a xoshiro128+ stream, preceded under
@@ -56,8 +56,8 @@ pub const SOBOL_REQUESTS: u32 = 5;
 ///
 /// xoshiro128+ (Blackman and Vigna 2018) is the generator its authors give for floating-point
 /// numbers: its weak lowest bits are the ones [`unit`] drops. Its step is 32-bit shifts, xors
-/// and one add, which the eight-path loop runs on eight lanes in one vector register; PCG32's
-/// 64-bit multiply has no AVX2 instruction (`docs/performance.md`, session 15).
+/// and one add, which vectorise across lanes; PCG32's 64-bit multiply has no AVX2 instruction
+/// (`docs/design/sampling.md`).
 #[derive(Clone, Debug)]
 pub struct Sampler {
     s: [u32; 4],
@@ -156,185 +156,6 @@ fn xoshiro_step(s: &mut [u32; 4]) -> u32 {
     out
 }
 
-/// For each lane of `s` (by word) in `mask`, `K` xoshiro steps: the lane's `K` numbers as
-/// [`unit`] gives them, and its state advanced; other lanes get `fill` and keep their state.
-/// On AVX2 the eight lanes are one register: in portable form the compiler kept each lane in
-/// scalar registers, and the render took 1.13× the instructions it took with PCG32.
-#[inline(always)]
-fn xoshiro_where<const L: usize, const K: usize>(
-    s: &mut [[u32; L]; 4],
-    mask: &[bool; L],
-    fill: f32,
-    avx2: bool,
-) -> [[f32; L]; K] {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 && L == 8 {
-        // SAFETY: `avx2` is set only when the CPU has AVX2 (`SamplerLanes::new`), and with
-        // L = 8 the casts are between arrays of the same type and length.
-        unsafe {
-            let s8 = &mut *(s as *mut [[u32; L]; 4] as *mut [[u32; 8]; 4]);
-            let m8 = &*(mask as *const [bool; L] as *const [bool; 8]);
-            let out = avx2::xoshiro_where::<K>(s8, m8, fill);
-            return std::mem::transmute_copy(&out);
-        }
-    }
-    let _ = avx2;
-    let mut out = [[fill; L]; K];
-    for i in 0..L {
-        if !mask[i] {
-            continue;
-        }
-        let mut w = [s[0][i], s[1][i], s[2][i], s[3][i]];
-        for o in out.iter_mut() {
-            o[i] = unit(xoshiro_step(&mut w));
-        }
-        (s[0][i], s[1][i], s[2][i], s[3][i]) = (w[0], w[1], w[2], w[3]);
-    }
-    out
-}
-
-#[cfg(target_arch = "x86_64")]
-mod avx2 {
-    use std::arch::x86_64::*;
-
-    /// `super::xoshiro_where` for eight lanes, in AVX2 registers: the same integer steps and
-    /// the same exact conversion, so the same bits.
-    ///
-    /// # Safety
-    /// The CPU must have AVX2.
-    #[inline]
-    #[target_feature(enable = "avx,avx2")]
-    pub(super) unsafe fn xoshiro_where<const K: usize>(
-        s: &mut [[u32; 8]; 4],
-        mask: &[bool; 8],
-        fill: f32,
-    ) -> [[f32; 8]; K] {
-        let m32: [u32; 8] = mask.map(|m| if m { u32::MAX } else { 0 });
-        let keep = _mm256_loadu_si256(m32.as_ptr() as *const __m256i);
-        let [s0, s1, s2, s3] = s.map(|w| _mm256_loadu_si256(w.as_ptr() as *const __m256i));
-        let (mut s0, mut s1, mut s2, mut s3) = (s0, s1, s2, s3);
-        let scale = _mm256_set1_ps(1.0 / 16_777_216.0);
-        let fill = _mm256_set1_ps(fill);
-        let mut out = [[0.0f32; 8]; K];
-        for o in out.iter_mut() {
-            let r = _mm256_add_epi32(s0, s3);
-            let t = _mm256_slli_epi32::<9>(s1);
-            s2 = _mm256_xor_si256(s2, s0);
-            s3 = _mm256_xor_si256(s3, s1);
-            s1 = _mm256_xor_si256(s1, s2);
-            s0 = _mm256_xor_si256(s0, s3);
-            s2 = _mm256_xor_si256(s2, t);
-            s3 = _mm256_or_si256(_mm256_slli_epi32::<11>(s3), _mm256_srli_epi32::<21>(s3));
-            // The top 24 bits are below 2³¹: the signed conversion is exact.
-            let f = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32::<8>(r)), scale);
-            let f = _mm256_blendv_ps(fill, f, _mm256_castsi256_ps(keep));
-            _mm256_storeu_ps(o.as_mut_ptr(), f);
-        }
-        for (w, new) in s.iter_mut().zip([s0, s1, s2, s3]) {
-            let old = _mm256_loadu_si256(w.as_ptr() as *const __m256i);
-            let v = _mm256_blendv_epi8(old, new, keep);
-            _mm256_storeu_si256(w.as_mut_ptr() as *mut __m256i, v);
-        }
-        out
-    }
-}
-
-/// `L` samplers stored by field, for the eight-path integrator: lanes in the independent part
-/// of their stream take their steps together (in one AVX2 register for eight lanes), and each
-/// lane's numbers are its [`Sampler`]'s, in the same order.
-#[derive(Clone, Debug)]
-pub struct SamplerLanes<const L: usize> {
-    s: [[u32; L]; 4],
-    index_rev: [u32; L],
-    key: [u32; L],
-    sobol_left: [u32; L],
-    avx2: bool,
-}
-
-impl<const L: usize> SamplerLanes<L> {
-    /// `L` lanes without a stream yet (`set` gives each one). `avx2`: the CPU has AVX2, and the
-    /// lanes' steps may run in its registers; it must be false otherwise.
-    pub fn new(avx2: bool) -> Self {
-        SamplerLanes {
-            s: [[1; L]; 4],
-            index_rev: [0; L],
-            key: [0; L],
-            sobol_left: [0; L],
-            avx2,
-        }
-    }
-
-    /// Lane `i` continues `s`'s stream.
-    #[inline(always)]
-    pub fn set(&mut self, i: usize, s: &Sampler) {
-        for w in 0..4 {
-            self.s[w][i] = s.s[w];
-        }
-        self.index_rev[i] = s.index_rev;
-        self.key[i] = s.key;
-        self.sobol_left[i] = s.sobol_left;
-    }
-
-    #[inline(always)]
-    fn get(&self, i: usize) -> Sampler {
-        Sampler {
-            s: [self.s[0][i], self.s[1][i], self.s[2][i], self.s[3][i]],
-            index_rev: self.index_rev[i],
-            key: self.key[i],
-            sobol_left: self.sobol_left[i],
-        }
-    }
-
-    /// For each lane in `active`, the requests `next_f32`, `next_2d`, `next_f32`, `next_2d` of
-    /// its sampler: the six numbers in that order (lanes not active get zeros and keep their
-    /// state).
-    #[inline(always)]
-    pub fn draw_1_2_1_2(&mut self, active: &[bool; L]) -> [[f32; L]; 6] {
-        let indep: [bool; L] = std::array::from_fn(|i| active[i] & (self.sobol_left[i] == 0));
-        let sobol = (0..L).any(|i| active[i] & (self.sobol_left[i] != 0));
-        let mut out = xoshiro_where::<L, 6>(&mut self.s, &indep, 0.0, self.avx2);
-        // The lanes still in their Sobol' requests, one at a time.
-        if sobol {
-            for i in 0..L {
-                if active[i] && self.sobol_left[i] != 0 {
-                    let mut s = self.get(i);
-                    let a = s.next_f32();
-                    let b = s.next_2d();
-                    let c = s.next_f32();
-                    let d = s.next_2d();
-                    [
-                        out[0][i], out[1][i], out[2][i], out[3][i], out[4][i], out[5][i],
-                    ] = [a, b.x, b.y, c, d.x, d.y];
-                    self.set(i, &s);
-                }
-            }
-        }
-        out
-    }
-
-    /// `next_f32` of each lane in `mask` (others get 1 and keep their state).
-    #[inline(always)]
-    pub fn next_f32_where(&mut self, mask: &[bool; L]) -> [f32; L] {
-        let mut out = [1.0f32; L];
-        if !mask.iter().any(|&m| m) {
-            return out;
-        }
-        let indep_lanes: [bool; L] = std::array::from_fn(|i| mask[i] && self.sobol_left[i] == 0);
-        for i in 0..L {
-            if mask[i] && !indep_lanes[i] {
-                let mut s = self.get(i);
-                out[i] = s.next_f32();
-                self.set(i, &s);
-            }
-        }
-        let [x] = xoshiro_where::<L, 1>(&mut self.s, &indep_lanes, 1.0, self.avx2);
-        for i in 0..L {
-            out[i] = if indep_lanes[i] { x[i] } else { out[i] };
-        }
-        out
-    }
-}
-
 /// A 32-bit integer hash with low bias (Wellons' `lowbias32`): the seeds of the scrambles.
 #[inline(always)]
 fn hash32(mut x: u32) -> u32 {
@@ -426,7 +247,7 @@ pub fn cosine_hemisphere(n: Vec3, u: Vec2) -> Vec3 {
 /// It has the concentric map's distribution, but it needs no division and its parts do not
 /// depend on each other. (Stratified points keep their strata less distorted through the
 /// concentric map: with the first bounce's Sobol' points it lowered mesh-1m's error by 2–7 %
-/// at equal spp, docs/performance.md, session 8.) And it depends on `u` alone: the path
+/// at equal spp, `docs/design/sampling.md`.) And it depends on `u` alone: the path
 /// tracer computes it before the intersection that gives the normal, so that its square roots
 /// and sine and cosine overlap the intersection instead of lengthening the path's serial
 /// chain. The result is unit length to a few ulp (r² + z² = 1 by construction), so it is not
@@ -533,60 +354,6 @@ mod tests {
             .collect();
         assert_eq!(a, b);
         assert_ne!(a, c);
-    }
-
-    #[test]
-    fn sampler_lanes_draw_what_each_sampler_draws() {
-        #[cfg(target_arch = "x86_64")]
-        let avx2s = if std::arch::is_x86_feature_detected!("avx2") {
-            vec![false, true]
-        } else {
-            vec![false]
-        };
-        #[cfg(not(target_arch = "x86_64"))]
-        let avx2s = vec![false];
-        for avx2 in avx2s {
-            for pattern in [Pattern::Independent, Pattern::Sobol] {
-                let mut one: Vec<Sampler> = (0..8)
-                    .map(|i| Sampler::with_pattern(i, 3 * i, 5, pattern))
-                    .collect();
-                let mut lanes = SamplerLanes::<8>::new(avx2);
-                for (i, s) in one.iter().enumerate() {
-                    lanes.set(i, s);
-                }
-                for round in 0..6u32 {
-                    // Lanes drop in and out, as paths end and the refill starts new ones.
-                    let active: [bool; 8] =
-                        std::array::from_fn(|i| !(i as u32 + round).is_multiple_of(3));
-                    let got = lanes.draw_1_2_1_2(&active);
-                    let mask: [bool; 8] =
-                        std::array::from_fn(|i| active[i] && (i + 1).is_multiple_of(2));
-                    let rr = lanes.next_f32_where(&mask);
-                    for (i, s) in one.iter_mut().enumerate() {
-                        if active[i] {
-                            let (a, b, c, d) =
-                                (s.next_f32(), s.next_2d(), s.next_f32(), s.next_2d());
-                            let want = [a, b.x, b.y, c, d.x, d.y];
-                            for (k, w) in want.iter().enumerate() {
-                                assert_eq!(
-                                    got[k][i].to_bits(),
-                                    w.to_bits(),
-                                    "{pattern:?} {avx2} {round} {i} {k}"
-                                );
-                            }
-                        } else {
-                            assert!(got.iter().all(|g| g[i] == 0.0));
-                        }
-                        let want = if mask[i] { s.next_f32() } else { 1.0 };
-                        assert_eq!(
-                            rr[i].to_bits(),
-                            want.to_bits(),
-                            "{pattern:?} {avx2} {round} {i}"
-                        );
-                    }
-                }
-            }
-        }
     }
 
     #[test]

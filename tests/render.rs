@@ -3,6 +3,9 @@
 
 use std::sync::Arc;
 
+#[path = "support/scratch.rs"]
+mod scratch;
+
 use glam::{DMat4, DVec3, Vec2, Vec3};
 use snell::render::{self, IntegratorKind, RenderOptions, Setup};
 use snell::scene::builder::{LocalMesh, SphereHint};
@@ -407,43 +410,47 @@ fn renders_are_bit_identical_for_any_thread_count() {
     }
 }
 
-/// The render loop is compiled three times (portable, x86-64-v3 and x86-64-v4, chosen at run
-/// time): every copy must give the same bits, or tiles rendered on different farm machines
-/// would not merge exactly.
+/// The render loop is compiled once per instruction set (portable, x86-64-v3, x86-64-v4;
+/// `snell::simd`): the dispatched copy and the portable one must give the same bits, or tiles
+/// rendered on different farm machines would not merge exactly. The portable copy runs in a
+/// child process, where `SNELL_SIMD=baseline` selects it.
 #[test]
 fn renders_are_bit_identical_for_every_render_loop() {
-    use snell::render::SimdLevel;
-    let best = render::simd_level();
-    if best != SimdLevel::V4 {
-        eprintln!(
-            "note: this CPU runs the render loop up to {best:?}; the wider copies are not compared"
-        );
-    }
-    let levels: Vec<SimdLevel> = [SimdLevel::Baseline, SimdLevel::V3, SimdLevel::V4]
-        .into_iter()
-        .filter(|&l| l <= best)
-        .collect();
-    for tiles in [false, true] {
-        let (scene, cam) = glass_room(tiles);
-        for kind in [IntegratorKind::Whitted, IntegratorKind::Path] {
-            let s = setup(scene.clone(), cam.clone(), 40, 8, kind);
-            let bits: Vec<_> = levels
-                .iter()
-                .map(|&l| {
-                    render::force_simd_level(Some(l));
-                    let (f, _) = render::render(&s, &quiet()).unwrap();
-                    assert_eq!(render::simd_level(), l);
-                    assert!(f.mean_rgb()[0] > 0.0);
-                    film_bits(&f)
+    eprintln!("this CPU runs the {} copy", snell::simd::level().name());
+    let dir = scratch::fresh("simd-copies");
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/models");
+    for scene in ["room.gltf", "room-emissive.gltf"] {
+        for integrator in ["whitted", "path"] {
+            let bits: Vec<Vec<u32>> = [None, Some("baseline")]
+                .into_iter()
+                .map(|simd| {
+                    let out = dir.join(format!("{scene}-{integrator}-{simd:?}.exr"));
+                    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_snell"));
+                    c.args([
+                        "render",
+                        &format!("{models}/{scene}"),
+                        "--width",
+                        "48",
+                        "--spp",
+                        "8",
+                    ])
+                    .args(["--integrator", integrator, "--quiet", "--aov", "none", "-o"])
+                    .arg(&out);
+                    match simd {
+                        Some(v) => c.env("SNELL_SIMD", v),
+                        None => c.env_remove("SNELL_SIMD"),
+                    };
+                    let o = c.output().unwrap();
+                    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+                    let (_, _, px) = snell::compare::read_rgb_exr(&out).unwrap();
+                    assert!(px.iter().any(|p| p[0] > 0.0));
+                    px.iter().flat_map(|p| p.map(f32::to_bits)).collect()
                 })
                 .collect();
-            render::force_simd_level(None);
-            for (l, b) in levels.iter().zip(&bits).skip(1) {
-                assert!(
-                    *b == bits[0],
-                    "{l:?} differs from the baseline: {kind:?}, tiles {tiles}"
-                );
-            }
+            assert!(
+                bits[0] == bits[1],
+                "{scene} {integrator}: the portable copy differs"
+            );
         }
     }
 }

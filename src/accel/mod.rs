@@ -19,20 +19,11 @@
 //! The traversal loops themselves are in `traverse`: obvhs's, inlined into each copy of the
 //! render loop, with an AVX2 node test where the CPU has it.
 //!
-//! Small scenes skip the BVH: `flat` tests every primitive, eight triangles at a time, and
-//! `lanes` eight rays at a time; `hull` finds the triangles that shadow rays between points of
-//! the scene need not test.
+//! Small scenes skip the BVH: `flat` tests every primitive, eight triangles at a time
+//! (`docs/design/small-scenes.md`).
 
 pub mod build;
 mod flat;
-mod hull;
-pub mod lanes;
-
-/// Whether `SNELL_SIMD=baseline` asks for the portable code everywhere: the render loop's
-/// copy (`render::simd_level`), the small-scene test's width and the BVH node test.
-pub fn simd_forced_baseline() -> bool {
-    std::env::var("SNELL_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("baseline"))
-}
 pub mod sphere;
 mod traverse;
 pub mod triangle;
@@ -184,7 +175,7 @@ impl PrimRef {
 /// Name of the obvhs build preset [`Accel::build`] uses.
 ///
 /// `fast` rather than obvhs's `medium`: on the 1 M-triangle mesh `snell bench` measured
-/// 0.88 s against 1.07 s to build (`docs/performance.md`, presets table), with closest-hit
+/// 0.88 s against 1.07 s to build (`docs/design/bvh.md`), with closest-hit
 /// speed within the run's noise (1.62 against 1.33–1.55 M rays/s); `fastest` builds faster
 /// still but drops reinsertion and leaves one primitive per leaf.
 pub const DEFAULT_PRESET: &str = "fast";
@@ -211,13 +202,6 @@ pub struct Accel<'s> {
     triangles: u32,
     /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
     flat: Option<flat::Flat>,
-    /// The same without the triangles that bound the scene (`hull`), for shadow rays between
-    /// points of the scene; `None` when none bounds it (or the scene is not small).
-    occluders: Option<flat::Flat>,
-    /// The planes of those triangles.
-    hull: hull::Hull,
-    /// Per slot of a small scene: whether its triangle is one of them.
-    bounding: Vec<bool>,
     /// Per BVH slot of a small scene (the `flat` index): the primitive and, for a triangle, its
     /// unit geometric normal, so that its hit record needs no search through `mesh_first` and
     /// no normalisation (a square root and a division on each path's serial chain). Empty for
@@ -231,8 +215,7 @@ pub struct Accel<'s> {
     pub triangle_test: TriangleTest,
     /// Whether BVH traversals prefetch the hit children (`traverse::prefetch_hits`): only when
     /// the nodes and primitive data are larger than the last-level cache, where their loads
-    /// miss; on smaller trees the prefetches cost about 3.6 % (`docs/performance.md`,
-    /// session 11).
+    /// miss; on smaller trees the prefetches cost about 3.6 % (`docs/design/bvh.md`).
     pub prefetch: bool,
     /// obvhs distance per world distance, a power of two so that conversions are exact.
     /// obvhs's CWBVH node test clamps the entry distance to an absolute 1e-4
@@ -328,9 +311,6 @@ impl<'s> Accel<'s> {
             mesh_first,
             triangles: triangles as u32,
             flat,
-            occluders: None,
-            hull: hull::Hull::default(),
-            bounding: Vec::new(),
             slot_prims: Vec::new(),
             flat_shaded,
             triangle_test: TriangleTest::Watertight,
@@ -343,17 +323,6 @@ impl<'s> Accel<'s> {
             accel.slot_prims = (accel.ids.iter().zip(&accel.data))
                 .map(|(&id, v)| (accel.prim_ref(id), geometric_normal(v)))
                 .collect();
-            // Only triangles without a lifted shading point: a lift could start a shadow ray
-            // on the far side of a bounding plane.
-            let (bounds, hull) = hull::Hull::new(&accel.data, |slot| {
-                let mesh = accel.slot_prims[slot].0.mesh as usize;
-                accel.scene.meshes[mesh].normals.is_empty() || accel.flat_shaded[mesh]
-            });
-            if !hull.is_empty() {
-                accel.occluders = Some(flat::Flat::new_where(&accel.data, |slot| !bounds[slot]));
-            }
-            accel.hull = hull;
-            accel.bounding = bounds;
         }
         accel.build_time = start.elapsed();
         accel
@@ -428,7 +397,7 @@ impl<'s> Accel<'s> {
     }
 
     /// The closest hit along `ray`, if any. (Always inlined, as every per-ray function: the
-    /// render loop is compiled three times, see `render::accumulate_dispatch`.)
+    /// render loop is compiled once per instruction set, see `crate::simd`.)
     #[inline(always)]
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
@@ -445,32 +414,9 @@ impl<'s> Accel<'s> {
     /// Whether anything blocks `ray` before its `tmax`.
     #[inline(always)]
     pub fn occluded(&self, ray: &Ray) -> bool {
-        self.occluded_from(ray, false)
-    }
-
-    /// [`Accel::occluded`] for a ray between two points of the scene: from a surface point to
-    /// one on the scene's geometry or to one that [`Accel::bounds_contain`] (its `tmax`
-    /// ending there). Such a ray need not test the triangles that bound the scene (`hull`).
-    #[inline(always)]
-    pub fn occluded_within(&self, ray: &Ray) -> bool {
-        self.occluded_from(ray, true)
-    }
-
-    /// Whether `q` lies on the scene's side of every triangle that bounds a small scene (true
-    /// when none does): a shadow ray to it may then use [`Accel::occluded_within`].
-    pub fn bounds_contain(&self, q: Vec3) -> bool {
-        self.hull.contains(q) || self.hull.is_empty()
-    }
-
-    #[inline(always)]
-    fn occluded_from(&self, ray: &Ray, within: bool) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
         if let Some(f) = self.flat() {
-            let f = match (&self.occluders, within) {
-                (Some(o), true) => o,
-                _ => f,
-            };
             return f.any(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
         }
         let mut test = SlotTest::new(self, ray, &sh);

@@ -3,7 +3,7 @@
 //! obvhs's `CwBvh::ray_traverse` and `ray_traverse_miss` are ordinary functions: compiled once,
 //! for the portable baseline, and called from every copy of the render loop, so that neither
 //! their node tests nor snell's triangle test in their callback ever ran with the wider
-//! instruction sets of `render::accumulate_v3` and `accumulate_v4`. These are the same loops
+//! instruction sets of the wider copies of the render loop (`crate::simd::dispatch`). These are the same loops
 //! (obvhs's `traverse!` macro and node test, the same order of visits and tests), inlined, so
 //! that they become part of each loop copy. They return what obvhs's functions return.
 //!
@@ -27,18 +27,11 @@ use glam::UVec2;
 use obvhs::cwbvh::CwBvh;
 use obvhs::ray::Ray;
 
-/// Whether traversals run the AVX2 node test (AVX2 detected, and `SNELL_SIMD=baseline` not
-/// set).
+/// Whether traversals run the AVX2 node test: the dispatch point runs a copy with AVX2
+/// (`crate::simd`).
+#[inline(always)]
 pub(super) fn wide_nodes() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        static AVAILABLE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-        *AVAILABLE.get_or_init(|| {
-            !super::simd_forced_baseline() && std::arch::is_x86_feature_detected!("avx2")
-        })
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    false
+    crate::simd::level() >= crate::simd::Level::Avx2
 }
 
 /// The node test: the AVX2 one if `WIDE`, else obvhs's.
@@ -84,7 +77,7 @@ pub(super) trait PrimitiveTest {
 /// overlap with each other and with the tests in between. Measured on `snell bench`'s
 /// 1 M-triangle mesh, whose 48 MB of BVH and triangle data exceed the test machine's 32 MB L3:
 /// closest-hit rays 1.3–1.4× faster against obvhs's own traversal in the same runs, the
-/// 16 spp render 1.09× (`docs/performance.md`, session 11). Prefetching only the hit inner
+/// 16 spp render 1.09× (`docs/design/bvh.md`). Prefetching only the hit inner
 /// children, which needs a loop over the hit mask, gained nothing. On a tree that fits in the
 /// cache the prefetches only cost (3.6 % on the Stanford bunny), so `Accel` turns them on
 /// only for trees larger than the last-level cache.

@@ -9,6 +9,8 @@
 
 use glam::{DVec3, Vec3};
 
+use crate::simd::Lane;
+
 /// Per-ray constants of the watertight test (Woop et al.): the axis permutation that makes
 /// the direction's largest component z (with x, y swapped when it is negative, preserving the
 /// winding), and the shear that maps the ray onto the +z axis.
@@ -53,24 +55,108 @@ impl RayShear {
         }
     }
 
-    /// The axis permutation `[kx, ky, kz]` and the shear `[sx, sy, sz]`.
+    /// The ray's constants for [`shear`] in lanes of `L`: the permutation, the origin's
+    /// permuted components and the shear, splatted.
     #[inline(always)]
-    pub(crate) fn parts(&self) -> ([usize; 3], [f32; 3]) {
-        (self.k, self.s)
-    }
-
-    /// Ray-space (sheared, origin-relative) coordinates of `p - o`, from the permuted
-    /// components `p[k] - o[k]`.
-    #[inline(always)]
-    fn apply(&self, p: &[f32; 3], o: &[f32; 3]) -> (f32, f32, f32) {
+    pub(crate) fn lanes<L: Lane>(&self, o: Vec3) -> ([usize; 3], [L; 3], [L; 3]) {
+        // Written out, not `array::map`: that is an ordinary function, compiled without the
+        // dispatch copy's target features, and not always inlined.
+        let o = o.to_array();
         let [kx, ky, kz] = self.k;
-        let z = p[kz] - o[kz];
+        let s = self.s;
         (
-            (p[kx] - o[kx]) - self.s[0] * z,
-            (p[ky] - o[ky]) - self.s[1] * z,
-            self.s[2] * z,
+            self.k,
+            [L::splat(o[kx]), L::splat(o[ky]), L::splat(o[kz])],
+            [L::splat(s[0]), L::splat(s[1]), L::splat(s[2])],
         )
     }
+}
+
+/// Ray-space (sheared, origin-relative) coordinates of vertex `p` (`p[axis]`, one value or a
+/// lane per triangle), for the ray constants of [`RayShear::lanes`].
+#[inline(always)]
+pub(crate) fn shear<L: Lane>(k: [usize; 3], o: &[L; 3], s: &[L; 3], p: &[L; 3]) -> [L; 3] {
+    let [kx, ky, kz] = k;
+    let z = p[kz] - o[2];
+    [
+        (p[kx] - o[0]) - s[0] * z,
+        (p[ky] - o[1]) - s[1] * z,
+        s[2] * z,
+    ]
+}
+
+/// The watertight test up to its division, for the sheared vertices `a`, `b`, `c` of one
+/// triangle (`L = f32`) or of eight (`L = F8`): the edge functions, their sum and the distance
+/// scaled by it. Every caller takes these values from here, so a triangle tested alone and in
+/// a packet gives the same bits.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Edges<L: Lane> {
+    pub u: L,
+    pub v: L,
+    pub w: L,
+    pub det: L,
+    pub t_scaled: L,
+}
+
+impl<L: Lane> Edges<L> {
+    #[inline(always)]
+    pub fn new(a: [L; 3], b: [L; 3], c: [L; 3]) -> Self {
+        Self::from_uvw(
+            c[0] * b[1] - c[1] * b[0],
+            a[0] * c[1] - a[1] * c[0],
+            b[0] * a[1] - b[1] * a[0],
+            [a[2], b[2], c[2]],
+        )
+    }
+
+    /// The sum and scaled distance of edge functions `u`, `v`, `w` (`z`: the vertices'
+    /// sheared z).
+    #[inline(always)]
+    fn from_uvw(u: L, v: L, w: L, z: [L; 3]) -> Self {
+        Edges {
+            u,
+            v,
+            w,
+            det: u + v + w,
+            t_scaled: u * z[0] + v * z[1] + w * z[2],
+        }
+    }
+
+    /// Lanes where an edge function is exactly zero: their f32 result is not final, the edge
+    /// is decided in f64 ([`intersect_watertight`]).
+    #[inline(always)]
+    pub fn zero(&self) -> L::Mask {
+        let z = L::splat(0.0);
+        self.u.eq(z) | self.v.eq(z) | self.w.eq(z)
+    }
+
+    /// Lanes where the ray crosses the triangle in front of its origin: the edge functions do
+    /// not have opposite signs, and t = t_scaled/det > 0 (both of one sign and non-zero; NaN
+    /// compares false).
+    #[inline(always)]
+    pub fn crosses(&self) -> L::Mask {
+        let z = L::splat(0.0);
+        let neg = self.u.lt(z) | self.v.lt(z) | self.w.lt(z);
+        let pos = self.u.gt(z) | self.v.gt(z) | self.w.gt(z);
+        let same_sign =
+            (self.det.gt(z) & self.t_scaled.gt(z)) | (self.det.lt(z) & self.t_scaled.lt(z));
+        !(neg & pos) & same_sign
+    }
+}
+
+/// The test's last step, on one triangle's values: the hit if its distance is in
+/// (`tmin`, `tmax`).
+#[inline(always)]
+pub(crate) fn finish(e: Edges<f32>, tmin: f32, tmax: f32) -> Option<TriHit> {
+    let inv = 1.0 / e.det;
+    let t = e.t_scaled * inv;
+    if !(t > tmin && t < tmax) {
+        return None;
+    }
+    Some(TriHit {
+        t,
+        b: [e.u * inv, e.v * inv, e.w * inv],
+    })
 }
 
 /// A hit on a triangle: distance and barycentrics of v0, v1, v2.
@@ -93,38 +179,26 @@ pub fn intersect_watertight(
     tmin: f32,
     tmax: f32,
 ) -> Option<TriHit> {
-    let o = o.as_ref();
-    let (ax, ay, az) = sh.apply(v[0].as_ref(), o);
-    let (bx, by, bz) = sh.apply(v[1].as_ref(), o);
-    let (cx, cy, cz) = sh.apply(v[2].as_ref(), o);
-    let mut u = cx * by - cy * bx;
-    let mut vv = ax * cy - ay * cx;
-    let mut w = bx * ay - by * ax;
-    if u == 0.0 || vv == 0.0 || w == 0.0 {
+    let (k, o, s) = sh.lanes::<f32>(o);
+    let a = shear(k, &o, &s, &v[0].to_array());
+    let b = shear(k, &o, &s, &v[1].to_array());
+    let c = shear(k, &o, &s, &v[2].to_array());
+    let mut e = Edges::new(a, b, c);
+    if e.zero() {
         // An edge function is exactly zero in f32: decide the edge in f64, where the products
         // of f32 values are exact, so both triangles sharing the edge agree.
         let f = |p: f32, q: f32, r: f32, s: f32| (p as f64 * q as f64 - r as f64 * s as f64) as f32;
-        u = f(cx, by, cy, bx);
-        vv = f(ax, cy, ay, cx);
-        w = f(bx, ay, by, ax);
+        e = Edges::from_uvw(
+            f(c[0], b[1], c[1], b[0]),
+            f(a[0], c[1], a[1], c[0]),
+            f(b[0], a[1], b[1], a[0]),
+            [a[2], b[2], c[2]],
+        );
     }
-    if (u < 0.0 || vv < 0.0 || w < 0.0) && (u > 0.0 || vv > 0.0 || w > 0.0) {
+    if !e.crosses() {
         return None;
     }
-    let det = u + vv + w;
-    if det == 0.0 {
-        return None;
-    }
-    let t_scaled = u * az + vv * bz + w * cz;
-    let inv = 1.0 / det;
-    let t = t_scaled * inv;
-    if !(t > tmin && t < tmax) {
-        return None;
-    }
-    Some(TriHit {
-        t,
-        b: [u * inv, vv * inv, w * inv],
-    })
+    finish(e, tmin, tmax)
 }
 
 /// Möller–Trumbore (the textbook test). Not watertight; kept for the stability charts.

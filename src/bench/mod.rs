@@ -264,7 +264,7 @@ struct Results {
     native: Option<(SpeedProbe, SpeedProbe)>,
     /// This build's render loop forced to the portable baseline, and as dispatched at run
     /// time (x86-64-v3 or v4 where the CPU has it), with the level that was dispatched.
-    simd: Option<(SpeedProbe, SpeedProbe, render::SimdLevel)>,
+    simd: Option<(SpeedProbe, SpeedProbe, crate::simd::Level)>,
     notes: Vec<String>,
 }
 
@@ -521,9 +521,9 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
             a.samples_per_second / 1e6,
             b.samples_per_second / 1e6,
             b.samples_per_second / a.samples_per_second,
-            render::simd_level()
+            crate::simd::level()
         );
-        res.simd = Some((a, b, render::simd_level()));
+        res.simd = Some((a, b, crate::simd::level()));
     }
 
     if let Some(native) = &opts.native_exe {

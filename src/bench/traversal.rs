@@ -201,32 +201,17 @@ fn count(a: &Accel, rays: &[Ray], closest: bool) -> usize {
     n
 }
 
-/// [`count`] compiled for x86-64-v3.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
-unsafe fn count_v3(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    count(a, rays, closest)
-}
-
-/// [`count`] compiled for x86-64-v4.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(
-    enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
-)]
-unsafe fn count_v4(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    count(a, rays, closest)
-}
-
 /// [`count`] in the copy the render loop would use.
 fn count_dispatch(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: the CPU supports every feature the copy is compiled with.
-    match crate::render::simd_level() {
-        crate::render::SimdLevel::V4 => return unsafe { count_v4(a, rays, closest) },
-        crate::render::SimdLevel::V3 => return unsafe { count_v3(a, rays, closest) },
-        crate::render::SimdLevel::Baseline => {}
+    struct Count<'a>(&'a Accel<'a>, &'a [Ray], bool);
+    impl crate::simd::Kernel for Count<'_> {
+        type Output = usize;
+        #[inline(always)]
+        fn run(self) -> usize {
+            count(self.0, self.1, self.2)
+        }
     }
-    count(a, rays, closest)
+    crate::simd::dispatch(Count(a, rays, closest))
 }
 
 /// Closest hit through snell's Accel (full hit record, as the integrators get it).

@@ -1,9 +1,7 @@
 //! Light transport: the Whitted and path integrators and what they share (scene queries,
-//! BSDFs, the emitter table, the specular helpers). The path tracer also runs eight paths at
-//! once on the small scenes that `lanes` serves, with the same result bit for bit.
+//! BSDFs, the emitter table, the specular helpers).
 
 pub mod bsdf;
-pub mod lanes;
 pub mod lights;
 pub mod path;
 pub mod specular;
@@ -12,11 +10,38 @@ pub mod whitted;
 use glam::Vec3;
 
 use crate::accel::{Accel, Hit, Ray, RayOffset};
-use crate::render::IntegratorKind;
 use crate::sampling::Sampler;
-use crate::scene::{Bsdf, Light, Material, Scene};
+use crate::scene::{Bsdf, Material, Scene};
 use bsdf::Frame;
 use lights::LightSet;
+
+/// Which light-transport algorithm to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum IntegratorKind {
+    /// Direct light at diffuse hits, delta BSDFs followed recursively (no indirect diffuse).
+    Whitted,
+    /// Unbiased path tracing with next-event estimation and MIS.
+    #[default]
+    Path,
+}
+
+impl IntegratorKind {
+    /// The name on the command line and in the EXR header.
+    pub fn name(self) -> &'static str {
+        match self {
+            IntegratorKind::Whitted => "whitted",
+            IntegratorKind::Path => "path",
+        }
+    }
+
+    /// The default `--max-depth` of this integrator.
+    pub fn default_max_depth(self) -> u32 {
+        match self {
+            IntegratorKind::Whitted => 8,
+            IntegratorKind::Path => 16,
+        }
+    }
+}
 
 /// What one camera sample returns: radiance plus the first-hit data compositors want.
 #[derive(Clone, Copy, Debug, Default)]
@@ -47,9 +72,6 @@ pub struct Context<'a> {
     pub lights: LightSet,
     /// Only area emitters (Whitted handles punctual lights deterministically).
     pub area_lights: LightSet,
-    /// Every light sample with a position lies within the triangles that bound the scene
-    /// (`Accel::bounds_contain`), so shadow rays to them may skip those triangles.
-    pub targets_within: bool,
 }
 
 impl<'a> Context<'a> {
@@ -65,14 +87,6 @@ impl<'a> Context<'a> {
             offset: RayOffset::ErrorBounds,
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
-            // Emitters' samples lie on the scene's geometry; point and spot lights are
-            // checked.
-            targets_within: scene.lights.iter().all(|l| match l {
-                Light::Point { position, .. } | Light::Spot { position, .. } => {
-                    accel.bounds_contain(*position)
-                }
-                Light::Directional { .. } => true,
-            }),
         }
     }
 
@@ -92,17 +106,11 @@ impl<'a> Context<'a> {
 
     /// Whether a shadow ray from `hit` towards the light sample (point `target`, or direction
     /// `wi` alone for a distant light; `wi` is the unit direction from `hit.p`) reaches it.
-    /// (Always inlined,
-    /// so that it is part of each copy of the render loop, see `render::accumulate_dispatch`.)
+    /// (Always inlined, so that it is part of each copy of the render loop, see `crate::simd`.)
     #[inline(always)]
     pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         match target {
             Some(q) => match hit.spawn_towards(q, wi, self.offset) {
-                // The fixed offset is kept for the stability charts, whose shadow acne the
-                // bounding triangles would no longer show.
-                Some(ray) if self.targets_within && self.offset == RayOffset::ErrorBounds => {
-                    !self.accel.occluded_within(&ray)
-                }
                 Some(ray) => !self.accel.occluded(&ray),
                 None => false,
             },

@@ -16,96 +16,105 @@ use crate::scene::Bsdf;
 /// two at each interface, so the tree would otherwise grow as 2^depth.
 const MIN_BRANCH_WEIGHT: f32 = 1e-5;
 
-/// One camera sample.
+/// One camera sample. (Always inlined, with the whole branch tree: the tree is walked with an
+/// explicit stack rather than by recursion, so that it is compiled into each copy of the
+/// render loop, see `crate::simd`.)
 #[inline(always)]
 pub fn sample(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
     };
-    res.radiance = trace_dispatch(ctx, ray, sampler, &mut res);
+    let mut stack = Stack::default();
+    stack.push(Branch {
+        ray,
+        depth: 0,
+        weight: 1.0,
+        throughput: Vec3::ONE,
+    });
+    let mut l = Vec3::ZERO;
+    let mut first = true;
+    // Last in, first out, with the reflected branch pushed last: depth first, reflection
+    // before transmission, as a recursion would visit them.
+    while let Some(b) = stack.pop() {
+        l += b.throughput * shade(ctx, b, sampler, first.then_some(&mut res), &mut stack);
+        first = false;
+    }
+    res.radiance = l;
     res
 }
 
-/// The radiance along a camera ray, from the copy of [`trace`] compiled for the render loop's
-/// instruction set (`render::simd_level`).
-///
-/// `trace` recurses, so unlike the path tracer it cannot be inlined into the render loop's
-/// copies. Compiled once for the portable baseline, it would call the small-scene index's
-/// eight- and sixteen-lane tests one intrinsic at a time (`accel::flat`): that made Whitted 7×
-/// slower on an AVX2 CPU. So it is compiled once per instruction set, as the loop is.
-#[inline(always)]
-fn trace_dispatch(
-    ctx: &Context,
-    ray: Ray,
-    sampler: &mut Sampler,
-    first: &mut SampleResult,
-) -> Vec3 {
-    #[cfg(target_arch = "x86_64")]
-    match crate::render::simd_level() {
-        // SAFETY: the CPU supports every feature the copy is compiled with.
-        crate::render::SimdLevel::V4 => {
-            return unsafe { trace_v4(ctx, ray, 0, 1.0, sampler, Some(first)) }
-        }
-        crate::render::SimdLevel::V3 => {
-            return unsafe { trace_v3(ctx, ray, 0, 1.0, sampler, Some(first)) }
-        }
-        crate::render::SimdLevel::Baseline => {}
-    }
-    // SAFETY: the portable copy has no requirement.
-    unsafe { trace(ctx, ray, 0, 1.0, sampler, Some(first)) }
-}
-
-/// A copy of the recursion, with the attributes given (target features for the wider copies;
-/// their callers check that the CPU has them), recursing into itself.
-macro_rules! trace_copy {
-    ($(#[$attr:meta])* $name:ident) => {
-        $(#[$attr])*
-        unsafe fn $name(
-            ctx: &Context,
-            ray: Ray,
-            depth: u32,
-            weight: f32,
-            sampler: &mut Sampler,
-            first: Option<&mut SampleResult>,
-        ) -> Vec3 {
-            trace_body(ctx, ray, depth, weight, sampler, first, |ray, depth, weight, s| {
-                // SAFETY: as for this copy.
-                unsafe { $name(ctx, ray, depth, weight, s, None) }
-            })
-        }
-    };
-}
-
-trace_copy!(
-    /// The portable copy. (Unsafe only to share the macro: it has no requirement.)
-    trace
-);
-trace_copy!(
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
-    trace_v3
-);
-trace_copy!(
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(
-        enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
-    )]
-    trace_v4
-);
-
-/// The radiance along `ray`, at recursion depth `depth` with path weight `weight`; branches
-/// are traced with `recurse(ray, depth, weight, sampler)`.
-#[inline(always)]
-fn trace_body(
-    ctx: &Context,
+/// A branch of the tree to trace: its ray, recursion depth, path weight (for the cut-off) and
+/// the colour its radiance is multiplied by.
+#[derive(Clone, Copy, Debug)]
+struct Branch {
     ray: Ray,
     depth: u32,
     weight: f32,
+    throughput: Vec3,
+}
+
+/// Branches waiting to be traced: a few inline (the tree of a glass ball at the default depth
+/// needs at most depth + 1), the rest on the heap, which only deep mirror or total-internal-
+/// reflection chains reach.
+struct Stack {
+    inline: [Option<Branch>; 12],
+    len: usize,
+    spill: Vec<Branch>,
+}
+
+impl Default for Stack {
+    #[inline(always)]
+    fn default() -> Self {
+        Stack {
+            inline: [None; 12],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+}
+
+impl Stack {
+    #[inline(always)]
+    fn push(&mut self, b: Branch) {
+        if self.len < self.inline.len() {
+            self.inline[self.len] = Some(b);
+            self.len += 1;
+        } else {
+            self.spill.push(b);
+        }
+    }
+
+    /// The last pushed branch: the spill holds the newest ones once the inline part is full.
+    #[inline(always)]
+    fn pop(&mut self) -> Option<Branch> {
+        if let Some(b) = self.spill.pop() {
+            return Some(b);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        self.inline[self.len].take()
+    }
+}
+
+/// The radiance leaving the first surface along the branch's ray, without what its child
+/// branches bring (they are pushed on `stack`, weighted by the branch's throughput).
+#[inline(always)]
+fn shade(
+    ctx: &Context,
+    br: Branch,
     sampler: &mut Sampler,
     first: Option<&mut SampleResult>,
-    recurse: impl Fn(Ray, u32, f32, &mut Sampler) -> Vec3,
+    stack: &mut Stack,
 ) -> Vec3 {
+    let Branch {
+        ray,
+        depth,
+        weight,
+        throughput,
+    } = br;
     let Some(hit) = ctx.accel.intersect(&ray) else {
         return ctx.scene.background;
     };
@@ -153,8 +162,12 @@ fn trace_body(
         Bsdf::Mirror { color } => {
             if depth < ctx.max_depth && weight * color.max_element() > MIN_BRANCH_WEIGHT {
                 if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec3::Z) {
-                    let w = weight * color.max_element();
-                    l += color * recurse(hit.spawn(s.wi, ctx.offset), depth + 1, w, sampler);
+                    stack.push(Branch {
+                        ray: hit.spawn(s.wi, ctx.offset),
+                        depth: depth + 1,
+                        weight: weight * color.max_element(),
+                        throughput: throughput * color,
+                    });
                 }
             }
         }
@@ -162,16 +175,24 @@ fn trace_body(
             if depth < ctx.max_depth {
                 // Real glass reflects and refracts: trace both branches, weighted by Fresnel.
                 let ((r, fr), t) = bsdf::dielectric_branches(&f, ior);
-                if weight * fr > MIN_BRANCH_WEIGHT {
-                    l += fr * recurse(hit.spawn(r, ctx.offset), depth + 1, weight * fr, sampler);
-                }
                 if let Some((t, ft, scale)) = t {
                     let w = weight * ft * tint.max_element();
                     if w > MIN_BRANCH_WEIGHT {
-                        l += tint
-                            * (ft * scale)
-                            * recurse(hit.spawn(t, ctx.offset), depth + 1, w, sampler);
+                        stack.push(Branch {
+                            ray: hit.spawn(t, ctx.offset),
+                            depth: depth + 1,
+                            weight: w,
+                            throughput: throughput * tint * (ft * scale),
+                        });
                     }
+                }
+                if weight * fr > MIN_BRANCH_WEIGHT {
+                    stack.push(Branch {
+                        ray: hit.spawn(r, ctx.offset),
+                        depth: depth + 1,
+                        weight: weight * fr,
+                        throughput: throughput * fr,
+                    });
                 }
             }
         }
