@@ -478,3 +478,33 @@ fn tinted_and_index_one_dielectrics() {
     assert_eq!(fu.transmitted, 1.0, "{fu}");
     assert!(fu.energy.agrees(DVec3::ONE, 0.0, 1e-6), "{fu}");
 }
+
+#[test]
+fn delta_lobes_are_counted_apart_by_the_chi2_test() {
+    // A delta lobe has no density: all its samples are set aside, nothing is histogrammed,
+    // and the pdf that eval reports integrates to nothing.
+    let wo = dir(40.0, WO_PHI);
+    for b in [
+        Bsdf::Mirror { color: Vec3::ONE },
+        Bsdf::Dielectric {
+            ior: 1.5,
+            tint: Vec3::ONE,
+        },
+    ] {
+        for front in [true, false] {
+            let f = frame(wo, front);
+            let c = Chi2Config {
+                samples: 50_000,
+                ..cfg(1300)
+            };
+            let r = chi2_test(
+                |u2, u1| bsdf::sample(&b, &f, u1, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta)),
+                |w| bsdf::eval(&b, &f, w).1,
+                &c,
+            );
+            assert!(r.passed && r.dof == 0, "{b:?}:\n{r}");
+            assert_eq!((r.delta, r.failed), (c.samples, 0), "{b:?}:\n{r}");
+            assert_eq!(r.pdf_integral, 0.0, "{b:?}:\n{r}");
+        }
+    }
+}
