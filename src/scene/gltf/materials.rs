@@ -1,0 +1,290 @@
+//! glTF PBR materials onto snell's [`Material`]: the BSDF a material maps to, what the mapping
+//! loses (notes and warnings), and its base-colour and emissive textures.
+
+use glam::Vec3;
+
+use super::images::texture_ref;
+use super::{Ctx, State};
+use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures};
+use crate::Result;
+
+/// The builder index of a glTF material, converting it on first use.
+pub(super) fn material_index(ctx: &Ctx, st: &mut State, index: Option<usize>) -> Result<u32> {
+    if let Some(&m) = st.materials.get(&index) {
+        return Ok(m);
+    }
+    let mat = match index {
+        None => Material::default_grey(),
+        Some(i) => {
+            let gm = ctx
+                .doc
+                .materials()
+                .nth(i)
+                .ok_or_else(|| ctx.bad(format!("materials[{i}]"), "material does not exist"))?;
+            let (mut mat, warnings) = convert_material(ctx, &gm)?;
+            for w in warnings {
+                st.builder.warn(w);
+            }
+            bind_textures(ctx, st, &gm, &mut mat)?;
+            mat
+        }
+    };
+    let m = st.builder.add_material(mat);
+    st.materials.insert(index, m);
+    Ok(m)
+}
+
+/// Maps a glTF PBR material onto [`Bsdf`] plus emission; returns warnings to record.
+fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<String>)> {
+    let i = gm.index().unwrap_or(0);
+    let at = format!("materials[{i}]");
+    let name = gm
+        .name()
+        .map(str::to_owned)
+        .unwrap_or_else(|| format!("material {i}"));
+    let pbr = gm.pbr_metallic_roughness();
+    let finite = |path: &str, v: &[f32]| -> Result<()> {
+        if v.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(ctx.bad(format!("{at}.{path}"), "value is not finite"))
+        }
+    };
+    let bc = pbr.base_color_factor();
+    finite("pbrMetallicRoughness.baseColorFactor", &bc)?;
+    let metallic = pbr.metallic_factor();
+    finite("pbrMetallicRoughness.metallicFactor", &[metallic])?;
+    let roughness = pbr.roughness_factor();
+    finite("pbrMetallicRoughness.roughnessFactor", &[roughness])?;
+    let transmission = gm.transmission().map_or(0.0, |t| t.transmission_factor());
+    finite(
+        "extensions.KHR_materials_transmission.transmissionFactor",
+        &[transmission],
+    )?;
+    let ior = gm.ior().unwrap_or(1.5);
+    finite("extensions.KHR_materials_ior.ior", &[ior])?;
+    let emissive = gm.emissive_factor();
+    finite("emissiveFactor", &emissive)?;
+    let strength = gm.emissive_strength().unwrap_or(1.0);
+    finite(
+        "extensions.KHR_materials_emissive_strength.emissiveStrength",
+        &[strength],
+    )?;
+    if strength < 0.0 || emissive.iter().any(|&e| e < 0.0) {
+        return Err(ctx.bad(
+            format!("{at}.emissiveFactor"),
+            "emission must not be negative",
+        ));
+    }
+
+    let mut notes = Vec::new();
+    let raw = Vec3::new(bc[0], bc[1], bc[2]);
+    let color = raw.clamp(Vec3::ZERO, Vec3::ONE);
+    if color != raw {
+        notes.push(format!(
+            "baseColorFactor {:?} clamped to [0, 1]",
+            [bc[0], bc[1], bc[2]]
+        ));
+    }
+    let specular = gm.specular();
+    let mut coat = 0.0;
+    let bsdf = if transmission >= 0.5 {
+        if transmission < 1.0 {
+            notes.push(format!(
+                "transmission {transmission:.2} rendered as fully transmissive glass"
+            ));
+        }
+        if metallic > 0.0 {
+            notes.push(format!(
+                "metallic {metallic:.2} ignored: transmission {transmission:.2} makes it glass"
+            ));
+        }
+        if roughness > 0.0 {
+            notes.push(format!("roughness {roughness:.2} rendered as smooth glass"));
+        }
+        let ior = if ior < 1.0 {
+            notes.push(format!("ior {ior:.3} below 1: rendered with ior 1"));
+            1.0
+        } else {
+            ior
+        };
+        if let Some(s) = &specular {
+            if s.specular_factor() != 1.0 || s.specular_color_factor() != [1.0; 3] {
+                notes.push(format!(
+                    "KHR_materials_specular (factor {:.2}) ignored: exact dielectric Fresnel",
+                    s.specular_factor()
+                ));
+            }
+        }
+        if let Some(v) = gm.volume() {
+            let d = v.attenuation_distance();
+            if d.is_finite() && v.attenuation_color() != [1.0; 3] {
+                notes.push(format!(
+                    "volume attenuation (colour {:?}, distance {d}) not rendered",
+                    v.attenuation_color()
+                ));
+            }
+        }
+        Bsdf::Dielectric { ior, tint: color }
+    } else if metallic >= 0.5 {
+        if metallic < 1.0 {
+            notes.push(format!("metallic {metallic:.2} rendered as a full mirror"));
+        }
+        if roughness > 0.0 {
+            notes.push(format!(
+                "roughness {roughness:.2} rendered as a smooth mirror"
+            ));
+        }
+        if transmission > 0.0 {
+            notes.push(format!(
+                "transmission {transmission:.2} below 0.5: rendered opaque"
+            ));
+        }
+        Bsdf::Mirror { color }
+    } else {
+        if metallic > 0.0 {
+            notes.push(format!(
+                "metallic {metallic:.2} below 0.5: rendered diffuse"
+            ));
+        }
+        if transmission > 0.0 {
+            notes.push(format!(
+                "transmission {transmission:.2} below 0.5: rendered opaque"
+            ));
+        }
+        let factor = specular.as_ref().map_or(1.0, |s| s.specular_factor());
+        // With a base colour texture the layer's reflectance is added after it multiplies.
+        let albedo = if factor <= 0.0 {
+            notes.push("specularFactor 0: pure diffuse, as rendered".to_owned());
+            color
+        } else {
+            let f0 = (((ior - 1.0) / (ior + 1.0)).powi(2) * factor).clamp(0.0, 1.0);
+            let e = coat_albedo(f0, roughness);
+            notes.push(format!(
+                "dielectric specular layer (F0 {f0:.3}, roughness {roughness:.2}) folded into \
+                 the albedo as its mean reflectance {e:.3}: albedo E + (1 − E)·base"
+            ));
+            if pbr.base_color_texture().is_some() {
+                coat = e;
+                (1.0 - e) * color
+            } else {
+                Vec3::splat(e) + (1.0 - e) * color
+            }
+        };
+        Bsdf::Diffuse { albedo }
+    };
+
+    let mut warnings = Vec::new();
+    let alpha = match gm.alpha_mode() {
+        gltf::material::AlphaMode::Opaque => None,
+        gltf::material::AlphaMode::Mask => Some("MASK"),
+        gltf::material::AlphaMode::Blend => Some("BLEND"),
+    };
+    if let Some(mode) = alpha {
+        let note = format!(
+            "alphaMode {mode} not supported: rendered opaque (alpha {:.2})",
+            bc[3]
+        );
+        warnings.push(format!("material '{name}': {note}"));
+        notes.push(note);
+    }
+    let mut textures = Vec::new();
+    if pbr.metallic_roughness_texture().is_some() {
+        textures.push("metallicRoughnessTexture not supported: using the factors");
+    }
+    if gm.normal_texture().is_some() {
+        textures.push("normalTexture not supported: ignored");
+    }
+    if gm.occlusion_texture().is_some() {
+        textures.push("occlusionTexture ignored (occlusion comes from light transport)");
+    }
+    if gm
+        .transmission()
+        .is_some_and(|t| t.transmission_texture().is_some())
+    {
+        textures.push("transmissionTexture not supported: using transmissionFactor");
+    }
+    if specular
+        .as_ref()
+        .is_some_and(|s| s.specular_texture().is_some() || s.specular_color_texture().is_some())
+    {
+        textures.push("specular textures not supported: ignored");
+    }
+    if gm.volume().is_some_and(|v| v.thickness_texture().is_some()) {
+        textures.push("thicknessTexture not supported: ignored");
+    }
+    for t in textures {
+        warnings.push(format!("material '{name}': {t}"));
+        notes.push(t.to_owned());
+    }
+
+    Ok((
+        Material {
+            name,
+            bsdf,
+            emission: Vec3::from(emissive) * strength,
+            double_sided: gm.double_sided(),
+            notes,
+            textures: MaterialTextures {
+                coat,
+                ..Default::default()
+            },
+        },
+        warnings,
+    ))
+}
+
+/// The texture-coordinate set a material's textures read (`KHR_texture_transform` may override
+/// `texCoord`). A mesh carries one set, so the base-colour texture's wins; the emissive
+/// texture's is used when there is no base-colour texture.
+pub(super) fn uv_set(m: &gltf::Material) -> u32 {
+    let set = |info: &gltf::texture::Info| {
+        info.texture_transform()
+            .and_then(|t| t.tex_coord())
+            .unwrap_or_else(|| info.tex_coord())
+    };
+    m.pbr_metallic_roughness()
+        .base_color_texture()
+        .map(|i| set(&i))
+        .or_else(|| m.emissive_texture().map(|i| set(&i)))
+        .unwrap_or(0)
+}
+
+/// Decodes and binds the base-colour and emissive textures of `gm` onto `mat`.
+fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Material) -> Result<()> {
+    let i = gm.index().unwrap_or(0);
+    let base_set = uv_set(gm);
+    let slots = [
+        (
+            gm.pbr_metallic_roughness().base_color_texture(),
+            format!("materials[{i}].pbrMetallicRoughness.baseColorTexture"),
+        ),
+        (
+            gm.emissive_texture(),
+            format!("materials[{i}].emissiveTexture"),
+        ),
+    ];
+    for (k, (info, at)) in slots.into_iter().enumerate() {
+        let Some(info) = info else { continue };
+        let Some(r) = texture_ref(ctx, st, &info, &at)? else {
+            continue;
+        };
+        let set = info
+            .texture_transform()
+            .and_then(|t| t.tex_coord())
+            .unwrap_or_else(|| info.tex_coord());
+        if set != base_set {
+            st.builder.warn(format!(
+                "material '{}': {at} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
+                 (the base colour's): sampled with TEXCOORD_{base_set}",
+                mat.name
+            ));
+        }
+        if k == 0 {
+            mat.textures.base_color = Some(r);
+        } else {
+            mat.textures.emission = Some(r);
+        }
+    }
+    Ok(())
+}
