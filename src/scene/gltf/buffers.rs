@@ -109,46 +109,48 @@ fn percent_decode(s: &str) -> Vec<u8> {
     out
 }
 
-/// Standard (and URL-safe) base64, padding optional, ASCII whitespace skipped.
+/// Standard (and URL-safe) base64, padding optional, ASCII whitespace skipped: writers in the
+/// wild drop the padding, wrap long lines and use either alphabet.
 fn base64_decode(s: &str) -> std::result::Result<Vec<u8>, String> {
-    let mut out = Vec::with_capacity(s.len() / 4 * 3 + 3);
-    let mut acc = 0u32;
-    let mut bits = 0u32;
-    let mut padded = false;
-    for (i, c) in s.bytes().enumerate() {
-        let v = match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' | b'-' => 62,
-            b'/' | b'_' => 63,
-            b'=' => {
-                padded = true;
-                continue;
-            }
-            c if c.is_ascii_whitespace() => continue,
-            _ => {
-                return Err(format!(
-                    "invalid base64 character {:?} at offset {i}",
-                    c as char
-                ))
-            }
+    use base64::engine::{DecodePaddingMode, GeneralPurpose, GeneralPurposeConfig};
+    use base64::Engine as _;
+    const TOLERANT: GeneralPurpose = GeneralPurpose::new(
+        &base64::alphabet::STANDARD,
+        GeneralPurposeConfig::new()
+            .with_decode_padding_mode(DecodePaddingMode::Indifferent)
+            .with_decode_allow_trailing_bits(true),
+    );
+    let symbols: Vec<u8> = s
+        .bytes()
+        .filter(|c| !c.is_ascii_whitespace())
+        .map(|c| match c {
+            b'-' => b'+',
+            b'_' => b'/',
+            c => c,
+        })
+        .collect();
+    TOLERANT.decode(&symbols).map_err(|e| {
+        use base64::DecodeError as D;
+        // The decoder counts symbols; the message counts characters of the URI as written.
+        let at = |k: usize| {
+            s.char_indices()
+                .filter(|(_, c)| !c.is_ascii_whitespace())
+                .nth(k)
+                .map_or(s.len(), |(i, _)| i)
         };
-        if padded {
-            return Err(format!("base64 data continues after '=' at offset {i}"));
+        match e {
+            D::InvalidByte(k, b'=') => {
+                format!("base64 data continues after '=' at offset {}", at(k))
+            }
+            D::InvalidByte(k, _) | D::InvalidLastSymbol { offset: k, .. } => {
+                let c = s[at(k)..].chars().next().unwrap_or('?');
+                format!("invalid base64 character {c:?} at offset {}", at(k))
+            }
+            D::InvalidLength(_) | D::InvalidPadding => {
+                "truncated base64 data (one character too many or too few)".to_owned()
+            }
         }
-        acc = (acc << 6) | u32::from(v);
-        bits += 6;
-        if bits >= 8 {
-            bits -= 8;
-            out.push((acc >> bits) as u8);
-            acc &= (1 << bits) - 1;
-        }
-    }
-    if bits == 6 {
-        return Err("truncated base64 data (one character too many or too few)".into());
-    }
-    Ok(out)
+    })
 }
 
 #[cfg(test)]
@@ -166,6 +168,11 @@ mod tests {
         assert!(base64_decode("Zm9vY").is_err());
         assert!(base64_decode("Zm*v").is_err());
         assert!(base64_decode("Zg==Zg").is_err());
+        assert_eq!(base64_decode("Zm9v\r\n YmFy").unwrap(), b"foobar");
+        assert_eq!(base64_decode("-_8").unwrap(), [0xfb, 0xff]);
+        assert_eq!(base64_decode("+/8=").unwrap(), [0xfb, 0xff]);
+        let e = base64_decode("Zm\n*v").unwrap_err();
+        assert!(e.contains("'*' at offset 3"), "{e}");
     }
 
     #[test]
