@@ -481,16 +481,17 @@ fn legal_forms_tobj_dislikes_are_accepted() {
 }
 
 #[test]
-fn normals_are_used_and_mixed_normals_are_reported() {
+fn normals_are_used_and_faces_without_vn_are_flat() {
     let obj = "\
 v 0 0 0
 v 1 0 0
 v 0 1 0
 vn 0 0 2
+vn 1 0 0
 o smooth
 f 1//1 2//1 3//1
 o mixed
-f 1//1 2//1 3
+f 1//2 2//2 3
 o flat
 f 3 2 1
 ";
@@ -499,26 +500,64 @@ f 3 2 1
     let smooth = mesh("smooth");
     assert_eq!(smooth.normals.len(), 3);
     assert!(close(smooth.normals[0], Vec3::Z), "normals are unit length");
-    assert!(mesh("mixed").normals.is_empty());
-    assert!(mesh("flat").normals.is_empty());
+    // The corner without vn takes the face's normal; the others keep theirs.
+    let mixed = mesh("mixed");
+    let [a, b, c] = mixed.indices[0].map(|i| mixed.normals[i as usize]);
     assert!(
-        has_warning(
-            &s,
-            "mesh 'mixed': some faces have vn normals and others do not"
-        ),
+        close(a, Vec3::X) && close(b, Vec3::X),
         "{:?}",
-        s.warnings
+        mixed.normals
     );
+    assert!(close(c, Vec3::Z), "{:?}", mixed.normals);
+    assert!(mesh("flat").normals.is_empty());
     assert!(
         has_warning(&s, "1 object(s) without vn normals"),
         "{:?}",
         s.warnings
     );
-    assert_eq!(s.warnings.len(), 2, "{:?}", s.warnings);
+    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
 }
 
-/// Writes a smooth UV sphere as OBJ text (positions, radial normals, 1-based faces).
-fn sphere_obj(c: DVec3, r: f64) -> String {
+/// One face of a smooth sphere without `vn` is flat, and every other face keeps the
+/// interpolated normals the file gives (radial ones), instead of the whole mesh going flat.
+#[test]
+fn one_face_without_vn_leaves_the_rest_of_a_smooth_sphere_smooth() {
+    // A face of the middle band (the poles' triangles are thin).
+    let text = sphere_obj(DVec3::ZERO, 1.0, Some(32 * 8));
+    let opts = LoadOptions {
+        auto_spheres: false,
+        ..Default::default()
+    };
+    let s = obj::load(&write("onevn", &text, None), &opts).unwrap();
+    assert_eq!(s.meshes.len(), 1);
+    let m = &s.meshes[0];
+    assert_eq!(m.normals.len(), m.positions.len());
+    let centre = (-s.world_offset).as_vec3();
+    let mut flat_faces = 0;
+    for tri in &m.indices {
+        let [pa, pb, pc] = tri.map(|i| m.positions[i as usize]);
+        let radial = tri.iter().all(|&i| {
+            close(
+                m.normals[i as usize],
+                (m.positions[i as usize] - centre).normalize(),
+            )
+        });
+        if radial {
+            continue;
+        }
+        let face = (pb - pa).cross(pc - pa).normalize();
+        for &i in tri {
+            assert!(close(m.normals[i as usize], face), "flat face, corner {i}");
+        }
+        flat_faces += 1;
+    }
+    assert_eq!(flat_faces, 1, "only the face without vn is flat");
+    assert!(!has_warning(&s, "others do not"), "{:?}", s.warnings);
+}
+
+/// Writes a smooth UV sphere as OBJ text (positions, radial normals, 1-based faces); the face
+/// `without_vn`, if any, names no normals.
+fn sphere_obj(c: DVec3, r: f64, without_vn: Option<usize>) -> String {
     let (p, n, t) = spheres::uv_sphere(c, r, 32, 16);
     let mut s = String::from("o ball\n");
     for q in &p {
@@ -527,9 +566,13 @@ fn sphere_obj(c: DVec3, r: f64) -> String {
     for q in &n {
         s += &format!("vn {} {} {}\n", q.x, q.y, q.z);
     }
-    for f in &t {
+    for (k, f) in t.iter().enumerate() {
         let [a, b, c] = f.map(|i| i + 1);
-        s += &format!("f {a}//{a} {b}//{b} {c}//{c}\n");
+        if Some(k) == without_vn {
+            s += &format!("f {a} {b} {c}\n");
+        } else {
+            s += &format!("f {a}//{a} {b}//{b} {c}//{c}\n");
+        }
     }
     s
 }
@@ -537,7 +580,7 @@ fn sphere_obj(c: DVec3, r: f64) -> String {
 #[test]
 fn a_smooth_closed_sphere_mesh_becomes_an_analytic_sphere() {
     let c = DVec3::new(0.5, -1.0, 2.0);
-    let p = write("sphere", &sphere_obj(c, 0.75), None);
+    let p = write("sphere", &sphere_obj(c, 0.75, None), None);
     let s = load(&p);
     assert_eq!(s.spheres.len(), 1, "{:?}", s.warnings);
     assert!(s.meshes.is_empty());

@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use glam::DMat4;
 
-use geometry::convert_mesh;
+use geometry::{convert_mesh, has_vn};
 use libraries::MtlLibs;
 use materials::map_material;
 use parse::scan_obj;
@@ -154,7 +154,7 @@ fn load_with(
                 .get_or_insert_with(|| builder.add_material(Material::default_grey())),
         };
         if let Some(mesh) = convert_mesh(&model.mesh, &name, material, &mut warnings) {
-            if model.mesh.normals.is_empty() {
+            if !has_vn(&model.mesh) {
                 no_normals += 1;
             }
             // Positions are stored relative to the mesh centre and placed by a translation, so

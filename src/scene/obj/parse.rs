@@ -73,6 +73,15 @@ pub(super) fn scan_obj(file: &Path, text: &str) -> Result<ObjScan> {
     let (mut nv, mut nvt, mut nvn) = (0usize, 0usize, 0usize);
     let mut coloured = 0usize;
     let mut first_coloured = 0usize;
+    // tobj gives corners without `vn` no normal at all, so one such face would misalign an
+    // object's normals with its vertices. When the file has normals, those corners are pointed
+    // at a placeholder normal instead, which `geometry` replaces by the face's own.
+    let placeholder = text
+        .lines()
+        .any(|l| l.split_whitespace().next() == Some("vn"));
+    if placeholder {
+        let _ = writeln!(out, "vn {NO_NORMAL} {NO_NORMAL} {NO_NORMAL}");
+    }
 
     for (i, raw) in text.lines().enumerate() {
         let n = i + 1;
@@ -168,6 +177,9 @@ pub(super) fn scan_obj(file: &Path, text: &str) -> Result<ObjScan> {
                 if t.len() < 3 {
                     skipped.add("faces with fewer than 3 vertices", n);
                     out.push('\n');
+                } else if placeholder {
+                    let corners: Vec<String> = t.iter().map(|c| placeholder_corner(c)).collect();
+                    let _ = writeln!(out, "f {}", corners.join(" "));
                 } else {
                     let _ = writeln!(out, "f {}", t.join(" "));
                 }
@@ -234,6 +246,26 @@ pub(super) fn scan_obj(file: &Path, text: &str) -> Result<ObjScan> {
         usemtl,
         warnings,
     })
+}
+
+/// The components tobj reads for a corner without `vn` when the file has normals: not a
+/// number, which no checked `vn` is, so `geometry` can tell the two apart.
+pub(super) const NO_NORMAL: f32 = f32::NAN;
+
+/// A checked face corner rewritten for a text that starts with the [`NO_NORMAL`] placeholder:
+/// positive `vn` indices move up by one, a corner without `vn` points at the placeholder.
+/// (Negative indices count back from the current normal and stay as they are.)
+fn placeholder_corner(corner: &str) -> String {
+    let mut parts = corner.split('/');
+    let v = parts.next().unwrap_or("");
+    let vt = parts.next().unwrap_or("");
+    match parts.next().filter(|vn| !vn.is_empty()) {
+        Some(vn) => match vn.parse::<i64>() {
+            Ok(k) if k > 0 => format!("{v}/{vt}/{}", k + 1),
+            _ => corner.to_owned(),
+        },
+        None => format!("{v}/{vt}/1"),
+    }
 }
 
 /// Checks one `v/vt/vn` corner of a face against the counts of each kind defined so far.
