@@ -68,6 +68,18 @@ enum UnitsArg {
     Radiometric,
 }
 
+/// Which messages go to stderr besides errors; `--quiet` is separate (the progress bar and the
+/// summary line).
+#[derive(Copy, Clone, Debug, ValueEnum, PartialEq, Eq, PartialOrd, Ord)]
+enum LogLevel {
+    /// Errors only.
+    Error,
+    /// Also warnings: what a loader dropped, replaced or could not honour.
+    Warn,
+    /// Also what was loaded, and how long it took.
+    Info,
+}
+
 /// What to load and how to see it: shared by `render`, `info` and `export-mitsuba`.
 #[derive(Args, Clone)]
 struct SceneArgs {
@@ -82,6 +94,10 @@ struct SceneArgs {
     /// Keep sphere-shaped meshes as meshes.
     #[arg(long)]
     no_auto_spheres: bool,
+    /// Messages on stderr: error (errors only), warn (also warnings, such as a missing .mtl or
+    /// dropped faces), info (also a line saying what was loaded). Independent of --quiet.
+    #[arg(long, value_enum, default_value = "warn")]
+    log_level: LogLevel,
 }
 
 #[derive(Args, Clone)]
@@ -163,7 +179,7 @@ struct RenderArgs {
     /// machines). The EXR then also holds the exact sample sums, which `snell merge` adds.
     #[arg(long, value_parser = parse_range)]
     sample_range: Option<(u32, u32)>,
-    /// No progress bar and no summary line.
+    /// No progress bar and no summary line. Warnings still print (see --log-level).
     #[arg(long, short)]
     quiet: bool,
 }
@@ -359,7 +375,35 @@ fn parse_point_light(s: &str) -> Result<(DVec3, Vec3), String> {
     Ok((p, i))
 }
 
-fn load_scene(a: &SceneArgs) -> snell::Result<Scene> {
+/// Loads the scene and says on stderr what `--log-level` asks for: its warnings (`warn`, unless
+/// `warnings` is false because the caller shows them otherwise) and a line on what was loaded
+/// (`info`).
+fn load_scene(a: &SceneArgs, warnings: bool) -> snell::Result<Scene> {
+    let start = std::time::Instant::now();
+    let scene = read_scene(a)?;
+    if warnings && a.log_level >= LogLevel::Warn {
+        for w in &scene.warnings {
+            eprintln!("warning: {}: {w}", scene.source);
+        }
+    }
+    if a.log_level >= LogLevel::Info {
+        eprintln!(
+            "info: {}: {} meshes ({} triangles), {} spheres, {} materials, {} lights, {} cameras \
+             in {:.3} s",
+            scene.source,
+            scene.meshes.len(),
+            scene.triangle_count(),
+            scene.spheres.len(),
+            scene.materials.len(),
+            scene.lights.len(),
+            scene.cameras.len(),
+            start.elapsed().as_secs_f64()
+        );
+    }
+    Ok(scene)
+}
+
+fn read_scene(a: &SceneArgs) -> snell::Result<Scene> {
     let opts = LoadOptions {
         scene_index: a.scene_index,
         light_units: match a.light_units {
@@ -408,17 +452,8 @@ fn setup_options(v: &ViewArgs) -> SetupOptions {
     }
 }
 
-fn print_warnings(scene: &Scene) {
-    for w in &scene.warnings {
-        eprintln!("warning: {}: {w}", scene.source);
-    }
-}
-
 fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
-    let scene = load_scene(&a.scene)?;
-    if !a.quiet {
-        print_warnings(&scene);
-    }
+    let scene = load_scene(&a.scene, true)?;
     let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
     let window = match (a.crop, a.tile) {
         (Some(c), _) => Some(c),
@@ -442,7 +477,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         keep_sums: a.sample_range.is_some(),
         // A sample batch keeps every layer's sums, whatever this part writes, for the merge.
         beauty_only: !(a.aov.albedo || a.aov.normal || a.aov.depth) && a.sample_range.is_none(),
-        interrupt: Some(interrupt_flag()),
+        interrupt: Some(interrupt_flag(a.scene.log_level)),
         ..Default::default()
     };
     let (film, stats) = snell::render::render(&setup, &opts)?;
@@ -457,7 +492,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
     if let Some(png) = &a.png {
         snell::output::png::write_png(png, &film)?;
     }
-    if stats.dropped_samples > 0 {
+    if stats.dropped_samples > 0 && a.scene.log_level >= LogLevel::Warn {
         eprintln!(
             "warning: {} samples with non-finite radiance were dropped",
             stats.dropped_samples
@@ -486,7 +521,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
 /// some seconds before SIGKILL: a farm part then leaves a valid, shorter batch instead of
 /// nothing. The handler (ctrlc's `termination` feature) cannot tell the signals apart, so the
 /// exit codes are the same for all three.
-fn interrupt_flag() -> Arc<AtomicBool> {
+fn interrupt_flag(log_level: LogLevel) -> Arc<AtomicBool> {
     let flag = Arc::new(AtomicBool::new(false));
     let f = flag.clone();
     let handler = ctrlc::set_handler(move || {
@@ -498,7 +533,7 @@ fn interrupt_flag() -> Arc<AtomicBool> {
             "\ninterrupt: finishing the current sample pass (Ctrl-C or SIGTERM again to quit now)"
         );
     });
-    if let Err(e) = handler {
+    if let (Err(e), LogLevel::Warn | LogLevel::Info) = (handler, log_level) {
         eprintln!(
             "warning: cannot catch Ctrl-C or SIGTERM ({e}); an interrupt will lose the render"
         );
@@ -533,17 +568,22 @@ fn cmd_merge(a: &MergeArgs) -> anyhow::Result<()> {
 }
 
 fn cmd_info(a: &InfoArgs) -> anyhow::Result<()> {
-    let scene = load_scene(&a.scene)?;
+    // The report lists the warnings itself (stdout): they are not repeated on stderr.
+    let mut scene = load_scene(&a.scene, false)?;
+    if a.scene.log_level < LogLevel::Warn {
+        scene.warnings.clear();
+    }
     print!("{}", snell::scene::info::describe(&scene));
     Ok(())
 }
 
 fn cmd_export(a: &ExportArgs) -> anyhow::Result<()> {
-    let scene = load_scene(&a.scene)?;
-    print_warnings(&scene);
+    let scene = load_scene(&a.scene, true)?;
     let setup = snell::render::resolve(scene, &setup_options(&a.view))?;
-    for w in snell::export::mitsuba::export_limits(&setup) {
-        eprintln!("warning: {w}");
+    if a.scene.log_level >= LogLevel::Warn {
+        for w in snell::export::mitsuba::export_limits(&setup) {
+            eprintln!("warning: {w}");
+        }
     }
     snell::export::mitsuba::export(&setup, &a.output)?;
     eprintln!("wrote {}", a.output.join("scene.xml").display());
@@ -619,6 +659,7 @@ fn main() -> ExitCode {
                     scene_index: None,
                     light_units: UnitsArg::Photometric,
                     no_auto_spheres: false,
+                    log_level: LogLevel::Warn,
                 },
                 view: ViewArgs {
                     width: None,

@@ -742,3 +742,64 @@ fn recoverable_oddities_render_with_counted_warnings() {
     assert!(has(&["2 point/line primitive(s) skipped"]), "{err}");
     assert!(has(&["1 primitive(s) without NORMAL"]), "{err}");
 }
+
+/// `--quiet` hides the progress bar and the summary line, not the loader's warnings;
+/// `--log-level error` hides those too, and `info` adds a line on what was loaded.
+#[test]
+fn warnings_survive_quiet_and_log_level_error_silences_them() {
+    let d = dir("log-level");
+    let scene = d.join("w.obj");
+    std::fs::write(
+        &scene,
+        "mtllib gone.mtl\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nf 1 2 3\n",
+    )
+    .unwrap();
+    let out = d.join("w.exr");
+    let render = |extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            scene.to_str().unwrap(),
+            "--width",
+            "8",
+            "--spp",
+            "1",
+            "--look-from",
+            "0,2,2",
+            "--look-at",
+            "0,0,0",
+            "--point-light",
+            "0,1,0,1",
+            "--quiet",
+            "-o",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = snell(&args, None);
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(o.status.success(), "{err}");
+        err
+    };
+    let missing_mtl = |err: &str| {
+        err.lines()
+            .any(|l| l.starts_with("warning: ") && l.contains("gone.mtl"))
+    };
+    let quiet = render(&[]);
+    assert!(missing_mtl(&quiet), "{quiet}");
+    assert!(!quiet.contains("rays/s"), "no summary line: {quiet}");
+    let silent = render(&["--log-level", "error"]);
+    assert!(silent.trim().is_empty(), "{silent}");
+    let info = render(&["--log-level", "info"]);
+    assert!(missing_mtl(&info), "{info}");
+    assert!(info.lines().any(|l| l.starts_with("info: ")), "{info}");
+
+    // `info` lists the warnings in its report, unless told errors only.
+    let report = |extra: &[&str]| {
+        let mut args = vec!["info", scene.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let o = snell(&args, None);
+        assert!(o.status.success());
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    assert!(report(&[]).contains("gone.mtl"));
+    assert!(!report(&["--log-level", "error"]).contains("gone.mtl"));
+}
