@@ -667,6 +667,29 @@ fn absurd_sizes_and_sample_counts_are_refused_before_allocating() {
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
 }
 
+/// Renders an OBJ (which has no camera or light) tiny and fast, from above, lit by a point
+/// light, with `extra` flags.
+fn render_lit_obj(scene: &std::path::Path, out: &std::path::Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--look-from",
+        "0,2,2",
+        "--look-at",
+        "0,0,0",
+        "--point-light",
+        "0,1,0,1",
+        "--spp",
+        "1",
+        "--width",
+        "16",
+    ];
+    args.extend_from_slice(extra);
+    snell(&args, None)
+}
+
 /// Recoverable oddities render, each with one warning that counts what was done.
 #[test]
 fn recoverable_oddities_render_with_counted_warnings() {
@@ -677,25 +700,7 @@ fn recoverable_oddities_render_with_counted_warnings() {
     let scene = d.join("odd.obj");
     std::fs::write(&scene, obj).unwrap();
     let out = d.join("odd.exr");
-    let o = snell(
-        &[
-            "render",
-            scene.to_str().unwrap(),
-            "--width",
-            "16",
-            "--spp",
-            "1",
-            "--look-from",
-            "0,2,2",
-            "--look-at",
-            "0,0,0",
-            "--point-light",
-            "0,1,0,1",
-            "-o",
-            out.to_str().unwrap(),
-        ],
-        None,
-    );
+    let o = render_lit_obj(&scene, &out, &[]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(out.exists());
@@ -756,25 +761,7 @@ fn warnings_survive_quiet_and_log_level_error_silences_them() {
     .unwrap();
     let out = d.join("w.exr");
     let render = |extra: &[&str]| {
-        let mut args = vec![
-            "render",
-            scene.to_str().unwrap(),
-            "--width",
-            "8",
-            "--spp",
-            "1",
-            "--look-from",
-            "0,2,2",
-            "--look-at",
-            "0,0,0",
-            "--point-light",
-            "0,1,0,1",
-            "--quiet",
-            "-o",
-            out.to_str().unwrap(),
-        ];
-        args.extend_from_slice(extra);
-        let o = snell(&args, None);
+        let o = render_lit_obj(&scene, &out, &[&["--quiet"], extra].concat());
         let err = String::from_utf8_lossy(&o.stderr).into_owned();
         assert!(o.status.success(), "{err}");
         err

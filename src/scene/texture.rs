@@ -149,6 +149,28 @@ pub fn load_texture(
     })
 }
 
+/// [`load_texture`] for an image a material samples (`sampled`), [`check_image`] for one that
+/// only has to be readable: both loaders read every image they name once, one way or the other.
+pub fn load_or_check(
+    name: &str,
+    file: &str,
+    mime: Option<&str>,
+    bytes: &[u8],
+    sampled: bool,
+) -> Result<ImageCheck<Option<Texture>>, String> {
+    Ok(if sampled {
+        match load_texture(name, file, mime, bytes)? {
+            ImageCheck::Readable(t) => ImageCheck::Readable(Some(t)),
+            ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+        }
+    } else {
+        match check_image(file, mime, bytes)? {
+            ImageCheck::Readable(()) => ImageCheck::Readable(None),
+            ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
+        }
+    })
+}
+
 /// Decodes an image that no material samples (a glTF image no material uses, an MTL `bump`
 /// map) and drops it: a file that is there must still be readable. The checks and messages
 /// of [`load_texture`], without its size bound ([`MAX_SIDE`]), since nothing is kept.

@@ -8,7 +8,7 @@ use glam::Vec2;
 
 use super::buffers::read_uri;
 use super::{Ctx, State, UriReader};
-use crate::scene::texture::{check_image, load_texture, Filter, ImageCheck, Wrap};
+use crate::scene::texture::{load_or_check, Filter, ImageCheck, Wrap};
 use crate::scene::{SceneBuilder, Texture, TextureRef};
 use crate::{Error, Result};
 
@@ -82,18 +82,8 @@ pub(super) fn decode_images(
                 ))
             }
         };
-        let checked = if sampled.contains(&i) {
-            let texture_name = img.name.clone().unwrap_or_else(|| element.clone());
-            load_texture(&texture_name, file, mime, &bytes).map(|c| match c {
-                ImageCheck::Readable(t) => ImageCheck::Readable(Some(t)),
-                ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
-            })
-        } else {
-            check_image(file, mime, &bytes).map(|c| match c {
-                ImageCheck::Readable(()) => ImageCheck::Readable(None),
-                ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
-            })
-        };
+        let texture_name = img.name.clone().unwrap_or_else(|| element.clone());
+        let checked = load_or_check(&texture_name, file, mime, &bytes, sampled.contains(&i));
         match checked {
             Ok(ImageCheck::Readable(t)) => out.push(t),
             Ok(ImageCheck::Unsupported(f)) => {

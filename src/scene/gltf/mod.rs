@@ -150,71 +150,54 @@ struct State {
 impl State {
     fn report_counts(&mut self, ctx: &Ctx) {
         let c = &self.counts;
-        let mut w = Vec::new();
-        if c.no_normals > 0 {
-            w.push(format!(
-                "{} primitive(s) without NORMAL: shaded with flat geometric normals",
-                c.no_normals
-            ));
-        }
-        if c.bad_normals > 0 {
-            w.push(format!(
-                "{} primitive(s) with zero-length normals: shaded with flat geometric normals",
-                c.bad_normals
-            ));
-        }
-        if c.bad_uvs > 0 {
-            w.push(format!(
-                "{} primitive(s) with non-finite texture coordinates: dropped",
-                c.bad_uvs
-            ));
-        }
-        if c.missing_uv_sets > 0 {
-            w.push(format!(
-                "{} primitive(s) lack the TEXCOORD set their material's texture uses: \
-                 textured with the colour at uv (0, 0)",
-                c.missing_uv_sets
-            ));
-        }
-        if c.non_triangles > 0 {
-            w.push(format!(
-                "{} point/line primitive(s) skipped (snell renders triangles only)",
-                c.non_triangles
-            ));
-        }
-        if c.leftover_indices > 0 {
-            w.push(format!(
-                "{} primitive(s) with an index count that is not a multiple of 3: \
-                 trailing indices ignored",
-                c.leftover_indices
-            ));
-        }
-        if c.skinned > 0 {
-            w.push(format!(
-                "{} skinned node(s): skins are not supported, rendered with the node transform",
-                c.skinned
-            ));
-        }
-        if c.morphed > 0 {
-            w.push(format!(
-                "{} mesh(es) with morph targets: rendered as the base shape",
-                c.morphed
-            ));
-        }
-        if c.ranged_lights > 0 {
-            w.push(format!(
-                "{} light(s) with a range: ignored (lights fall off with the inverse square)",
-                c.ranged_lights
-            ));
-        }
-        let animations = ctx.doc.as_json().animations.len();
-        if animations > 0 {
-            w.push(format!(
-                "{animations} animation(s) ignored: the scene is rendered in its rest pose"
-            ));
-        }
-        for msg in w {
-            self.builder.warn(msg);
+        let findings = [
+            (
+                c.no_normals,
+                "primitive(s) without NORMAL: shaded with flat geometric normals",
+            ),
+            (
+                c.bad_normals,
+                "primitive(s) with zero-length normals: shaded with flat geometric normals",
+            ),
+            (
+                c.bad_uvs,
+                "primitive(s) with non-finite texture coordinates: dropped",
+            ),
+            (
+                c.missing_uv_sets,
+                "primitive(s) lack the TEXCOORD set their material's texture uses: textured \
+                 with the colour at uv (0, 0)",
+            ),
+            (
+                c.non_triangles,
+                "point/line primitive(s) skipped (snell renders triangles only)",
+            ),
+            (
+                c.leftover_indices,
+                "primitive(s) with an index count that is not a multiple of 3: trailing \
+                 indices ignored",
+            ),
+            (
+                c.skinned,
+                "skinned node(s): skins are not supported, rendered with the node transform",
+            ),
+            (
+                c.morphed,
+                "mesh(es) with morph targets: rendered as the base shape",
+            ),
+            (
+                c.ranged_lights,
+                "light(s) with a range: ignored (lights fall off with the inverse square)",
+            ),
+            (
+                ctx.doc.as_json().animations.len(),
+                "animation(s) ignored: the scene is rendered in its rest pose",
+            ),
+        ];
+        for (count, what) in findings {
+            if count > 0 {
+                self.builder.warn(format!("{count} {what}"));
+            }
         }
     }
 }

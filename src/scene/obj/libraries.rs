@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::lossy_text;
 use super::parse::{scan_mtl, MtlTexture};
-use crate::scene::texture::{check_image, load_texture, ImageCheck};
+use crate::scene::texture::{load_or_check, ImageCheck};
 use crate::scene::Texture;
 use crate::{Error, Result};
 
@@ -132,17 +132,7 @@ impl MtlLibs<'_> {
                     ))
                 }
             };
-            let checked = if sampled.contains(name.as_str()) {
-                load_texture(name, name, None, &bytes).map(|c| match c {
-                    ImageCheck::Readable(t) => ImageCheck::Readable(Some(t)),
-                    ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
-                })
-            } else {
-                check_image(name, None, &bytes).map(|c| match c {
-                    ImageCheck::Readable(()) => ImageCheck::Readable(None),
-                    ImageCheck::Unsupported(f) => ImageCheck::Unsupported(f),
-                })
-            };
+            let checked = load_or_check(name, name, None, &bytes, sampled.contains(name.as_str()));
             match checked {
                 Ok(ImageCheck::Readable(Some(t))) => {
                     self.textures.insert(path, Some(t));
