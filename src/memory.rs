@@ -12,17 +12,11 @@
 /// Fixes glibc's mmap threshold at 256 KiB (a no-op with other C libraries). Call it once,
 /// before the first large allocation; the `snell` binary does so at start-up.
 pub fn return_large_frees_to_the_system() {
+    // Setting M_MMAP_THRESHOLD also turns off its dynamic rise (glibc's mallopt(3)).
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    {
-        extern "C" {
-            fn mallopt(param: i32, value: i32) -> i32;
-        }
-        // glibc's malloc.h: M_MMAP_THRESHOLD. Setting it also turns off the dynamic rise.
-        const M_MMAP_THRESHOLD: i32 = -3;
-        // SAFETY: mallopt only changes allocator parameters; it takes no pointers.
-        unsafe {
-            mallopt(M_MMAP_THRESHOLD, 256 * 1024);
-        }
+    // SAFETY: mallopt only changes allocator parameters; it takes no pointers.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 256 * 1024);
     }
 }
 
@@ -38,17 +32,13 @@ pub struct LargePages;
 #[cfg(target_os = "linux")]
 fn advise_huge(p: *mut u8, size: usize) {
     const HUGE: usize = 2 << 20;
-    const MADV_HUGEPAGE: i32 = 14;
-    extern "C" {
-        fn madvise(addr: *mut std::ffi::c_void, len: usize, advice: i32) -> i32;
-    }
     let start = (p as usize).next_multiple_of(HUGE);
     let end = (p as usize + size) & !(HUGE - 1);
     if end > start {
         // SAFETY: the range lies inside the block just allocated; MADV_HUGEPAGE changes only
         // how the kernel backs it, never its contents (failure is harmless and ignored).
         unsafe {
-            madvise(start as *mut std::ffi::c_void, end - start, MADV_HUGEPAGE);
+            libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
         }
     }
 }
