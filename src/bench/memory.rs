@@ -2,8 +2,7 @@
 //! `SNELL_BENCH_PROBE` set) builds the displaced-sphere scene and its BVH and reports its
 //! resident set from `/proc/self/status` before, at the peak of, and after each phase.
 
-use std::path::PathBuf;
-use std::process::Command;
+use std::path::Path;
 use std::time::Instant;
 
 use crate::accel::Accel;
@@ -44,6 +43,10 @@ impl MemoryProbe {
     pub fn trimmed_per_tri(&self) -> f64 {
         self.rss_trimmed.saturating_sub(self.rss_base) as f64 / self.triangles.max(1) as f64
     }
+    /// Bytes per triangle of the scene's arrays and the Accel.
+    pub fn accounted_per_tri(&self) -> f64 {
+        (self.accounted_scene + self.accounted_accel) as f64 / self.triangles.max(1) as f64
+    }
     /// Peak resident bytes per triangle over load and build.
     pub fn peak_per_tri(&self) -> f64 {
         self.hwm_load
@@ -53,7 +56,9 @@ impl MemoryProbe {
     }
 }
 
-/// `VmRSS` and `VmHWM` of this process in bytes.
+/// `VmRSS` and `VmHWM` of this process in bytes (`/proc/self/status`). Not `getrusage`: it has
+/// no current resident set, and Linux starts a child's `ru_maxrss` at its parent's peak, which
+/// the `clear_refs` reset cannot lower (a 1000-triangle probe under a 600 MB parent: 643 MB).
 pub fn rss_hwm() -> (u64, u64) {
     let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
     let field = |name: &str| {
@@ -70,14 +75,9 @@ pub fn rss_hwm() -> (u64, u64) {
 /// Asks glibc to return freed heap pages to the system (no-op elsewhere).
 fn trim() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    {
-        extern "C" {
-            fn malloc_trim(pad: usize) -> i32;
-        }
-        // SAFETY: glibc's malloc_trim only releases free memory; it takes no pointers.
-        unsafe {
-            malloc_trim(0);
-        }
+    // SAFETY: glibc's malloc_trim only releases free memory; it takes no pointers.
+    unsafe {
+        libc::malloc_trim(0);
     }
 }
 
@@ -148,39 +148,15 @@ pub fn probe_main(spec: &str) -> Result<()> {
 
 /// The parent side: runs `exe args…` with the probe variable set and parses its line.
 pub fn measure(
-    exe: &PathBuf,
+    exe: &Path,
     args: &[String],
     n: usize,
     threads: Option<usize>,
 ) -> Result<MemoryProbe> {
-    let mut cmd = Command::new(exe);
-    cmd.args(args).env(PROBE_ENV, n.to_string());
-    if let Some(t) = threads {
-        cmd.env("RAYON_NUM_THREADS", t.to_string());
-    }
-    let out = cmd
-        .output()
-        .map_err(|e| Error::Other(format!("memory probe: cannot start {}: {e}", exe.display())))?;
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let line = stdout
-        .lines()
-        .find(|l| l.starts_with("probe "))
-        .ok_or_else(|| {
-            Error::Other(format!(
-                "memory probe ({} {}) printed no result (status {}): {}",
-                exe.display(),
-                args.join(" "),
-                out.status,
-                String::from_utf8_lossy(&out.stderr).trim()
-            ))
-        })?;
     let mut p = MemoryProbe::default();
-    for kv in line.split_whitespace().skip(1) {
-        let Some((k, v)) = kv.split_once('=') else {
-            continue;
-        };
+    for (k, v) in super::probe::run_child(exe, args, &n.to_string(), threads, None, "probe")? {
         let u = || v.parse::<u64>().unwrap_or(0);
-        match k {
+        match k.as_str() {
             "triangles" => p.triangles = u() as usize,
             "rss_base" => p.rss_base = u(),
             "hwm_load" => p.hwm_load = u(),

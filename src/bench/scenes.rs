@@ -5,6 +5,8 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Vec3};
 
+use crate::render::{self, IntegratorKind, Setup, SetupOptions};
+use crate::sampling::Pattern;
 use crate::scene::builder::{LocalMesh, SphereHint};
 use crate::scene::{self, Bsdf, Light, LoadOptions, Material, Scene, SceneBuilder};
 use crate::Result;
@@ -16,21 +18,46 @@ const EMISSIVE_BIN: &[u8] = include_bytes!("../../models/room-emissive.bin");
 
 /// The default room (models/room.gltf): point light, mirror and glass spheres.
 pub fn room() -> Result<Scene> {
-    scene::gltf::load_from_memory(
-        "built-in room.gltf",
-        ROOM_GLTF,
-        &|uri| (uri == "room.bin").then(|| ROOM_BIN.to_vec()),
-        &LoadOptions::default(),
-    )
+    builtin("room", ROOM_GLTF, ROOM_BIN)
 }
 
 /// The room lit only by an emissive ceiling quad (models/room-emissive.gltf).
 pub fn room_emissive() -> Result<Scene> {
+    builtin("room-emissive", EMISSIVE_GLTF, EMISSIVE_BIN)
+}
+
+/// The embedded `NAME.gltf` with its buffer `NAME.bin`.
+fn builtin(name: &str, gltf: &[u8], bin: &'static [u8]) -> Result<Scene> {
+    let bin_uri = format!("{name}.bin");
     scene::gltf::load_from_memory(
-        "built-in room-emissive.gltf",
-        EMISSIVE_GLTF,
-        &|uri| (uri == "room-emissive.bin").then(|| EMISSIVE_BIN.to_vec()),
+        &format!("built-in {name}.gltf"),
+        gltf,
+        &|uri| (uri == bin_uri).then(|| bin.to_vec()),
         &LoadOptions::default(),
+    )
+}
+
+/// A bench render of `scene`: a square image of `size` pixels at `spp`, with `integrator` to
+/// `max_depth` bounces, sample stream `seed` and sample pattern `sampler`.
+pub fn square_setup(
+    scene: Scene,
+    (size, spp): (u32, u32),
+    (integrator, max_depth): (IntegratorKind, u32),
+    seed: u64,
+    sampler: Pattern,
+) -> Result<Setup> {
+    render::resolve(
+        scene,
+        &SetupOptions {
+            width: Some(size),
+            height: Some(size),
+            spp: Some(spp),
+            integrator,
+            max_depth: Some(max_depth),
+            seed,
+            sampler,
+            ..Default::default()
+        },
     )
 }
 

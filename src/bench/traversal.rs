@@ -1,7 +1,7 @@
 //! The traversal micro-benchmark: closest-hit and shadow rays per second on the heavy mesh,
 //! through snell's [`Accel`] and through raw obvhs (its `Triangle::intersect`, Möller–Trumbore)
 //! on the same rays and a BVH built from the same boxes with the same preset; and BVH build
-//! time against traversal speed for every obvhs preset.
+//! time against traversal speed for every obvhs preset ([`bench_traversal`]).
 
 use std::time::{Duration, Instant};
 
@@ -12,10 +12,45 @@ use obvhs::triangle::Triangle;
 use obvhs::BvhBuildParams;
 use rayon::prelude::*;
 
+use super::stats::median;
+use super::Config;
 use crate::accel::{Accel, Ray, RayOffset};
 use crate::render::camera_ray;
 use crate::sampling::{cosine_hemisphere, Sampler};
 use crate::scene::{Light, Scene};
+use crate::{simd, Result};
+
+/// The traversal benchmark's figures on the heavy mesh (medians over `runs`; rays per second).
+#[derive(Clone, Debug)]
+pub struct TraversalResult {
+    pub triangles: usize,
+    pub threads: usize,
+    pub primary: usize,
+    pub bounce: usize,
+    pub shadow: usize,
+    pub snell_closest: f64,
+    pub raw_closest: f64,
+    pub snell_shadow: f64,
+    pub raw_shadow: f64,
+    pub snell_closest_hits: usize,
+    pub raw_closest_hits: usize,
+    pub snell_shadow_hits: usize,
+    pub raw_shadow_hits: usize,
+    pub snell_build: f64,
+    pub raw_build: f64,
+    pub snell_bytes: usize,
+    pub raw_bytes: usize,
+}
+
+/// One obvhs preset: build seconds and closest-hit rays per second, snell and raw obvhs.
+#[derive(Clone, Debug)]
+pub struct PresetResult {
+    pub name: &'static str,
+    pub snell_build: f64,
+    pub snell_closest: f64,
+    pub raw_build: f64,
+    pub raw_closest: f64,
+}
 
 /// The named obvhs presets the bench compares.
 pub fn presets() -> Vec<(&'static str, BvhBuildParams)> {
@@ -185,48 +220,41 @@ fn timed_chunks(
 }
 
 /// How many of `rays` hit something (`closest`: closest-hit queries with the full hit record)
-/// or are blocked (shadow queries). Loops rather than iterator closures, and always inlined,
-/// so that the queries become part of each copy below: like the render loop
-/// (`render::accumulate_dispatch`), snell's queries run in the widest copy the CPU supports.
-#[inline(always)]
-fn count(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    let mut n = 0;
-    for r in rays {
-        n += if closest {
-            a.intersect(r).is_some()
-        } else {
-            a.occluded(r)
-        } as usize;
+/// or are blocked (shadow queries), as a [`simd::Kernel`]: like a render tile, snell's queries
+/// run in the widest copy the CPU supports (`docs/design/cpu-dispatch.md`), so these figures
+/// are the renderer's.
+struct Count<'a> {
+    accel: &'a Accel<'a>,
+    rays: &'a [Ray],
+    closest: bool,
+}
+
+impl simd::Kernel for Count<'_> {
+    type Output = usize;
+
+    // A loop rather than iterator closures, and always inlined, so that the queries become
+    // part of each copy of `simd::dispatch`.
+    #[inline(always)]
+    fn run(self) -> usize {
+        let mut n = 0;
+        for r in self.rays {
+            n += if self.closest {
+                self.accel.intersect(r).is_some()
+            } else {
+                self.accel.occluded(r)
+            } as usize;
+        }
+        n
     }
-    n
 }
 
-/// [`count`] compiled for x86-64-v3.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt")]
-unsafe fn count_v3(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    count(a, rays, closest)
-}
-
-/// [`count`] compiled for x86-64-v4.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(
-    enable = "avx,avx2,bmi1,bmi2,fma,lzcnt,movbe,popcnt,avx512f,avx512bw,avx512cd,avx512dq,avx512vl"
-)]
-unsafe fn count_v4(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    count(a, rays, closest)
-}
-
-/// [`count`] in the copy the render loop would use.
-fn count_dispatch(a: &Accel, rays: &[Ray], closest: bool) -> usize {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: the CPU supports every feature the copy is compiled with.
-    match crate::render::simd_level() {
-        crate::render::SimdLevel::V4 => return unsafe { count_v4(a, rays, closest) },
-        crate::render::SimdLevel::V3 => return unsafe { count_v3(a, rays, closest) },
-        crate::render::SimdLevel::Baseline => {}
-    }
-    count(a, rays, closest)
+/// [`Count`] in the copy `simd::dispatch` picks.
+fn count_dispatch(accel: &Accel, rays: &[Ray], closest: bool) -> usize {
+    simd::dispatch(Count {
+        accel,
+        rays,
+        closest,
+    })
 }
 
 /// Closest hit through snell's Accel (full hit record, as the integrators get it).
@@ -251,4 +279,112 @@ pub fn raw_closest(pool: &rayon::ThreadPool, b: &RawBvh, rays: &[Ray]) -> Pass {
 /// Occlusion through raw obvhs.
 pub fn raw_shadow(pool: &rayon::ThreadPool, b: &RawBvh, rays: &[Ray]) -> Pass {
     timed(pool, rays, &|r| b.occluded(r))
+}
+
+/// Times closest-hit and shadow rays on `heavy` through snell and raw obvhs with the default
+/// preset, then build time and closest-hit speed for every preset.
+pub(crate) fn bench_traversal(
+    heavy: &Scene,
+    cfg: &Config,
+    pool: &rayon::ThreadPool,
+) -> Result<(TraversalResult, Vec<PresetResult>)> {
+    eprintln!(
+        "traversal: {} triangles, {} camera rays",
+        heavy.triangle_count(),
+        cfg.traversal_rays
+    );
+    // The preset Accel::build uses, so that these figures are the renderer's.
+    let preset = crate::accel::default_build_params();
+    let accel = Accel::build_with(heavy, preset);
+    let rays = make_rays(&accel, heavy, cfg.traversal_rays);
+    let closest = rays.closest();
+    let tris = obvhs_triangles(heavy);
+    let raw = RawBvh::build(&tris, preset, false);
+
+    let mut sc = Vec::new();
+    let mut rc = Vec::new();
+    let mut ss = Vec::new();
+    let mut rs = Vec::new();
+    let mut hits = (0, 0, 0, 0);
+    for _ in 0..cfg.runs {
+        let a = snell_closest(pool, &accel, &closest);
+        let b = raw_closest(pool, &raw, &closest);
+        let c = snell_shadow(pool, &accel, &rays.shadow);
+        let d = raw_shadow(pool, &raw, &rays.shadow);
+        sc.push(a.rays_per_second);
+        rc.push(b.rays_per_second);
+        ss.push(c.rays_per_second);
+        rs.push(d.rays_per_second);
+        hits = (a.hits, b.hits, c.hits, d.hits);
+    }
+    let mut sb = Vec::new();
+    let mut rb = Vec::new();
+    for _ in 0..cfg.runs {
+        sb.push(Accel::build_with(heavy, preset).build_time.as_secs_f64());
+        rb.push(RawBvh::build(&tris, preset, false).build_seconds);
+    }
+    let tr = TraversalResult {
+        triangles: heavy.triangle_count(),
+        threads: pool.current_num_threads(),
+        primary: rays.primary.len(),
+        bounce: rays.bounce.len(),
+        shadow: rays.shadow.len(),
+        snell_closest: median(&sc),
+        raw_closest: median(&rc),
+        snell_shadow: median(&ss),
+        raw_shadow: median(&rs),
+        snell_closest_hits: hits.0,
+        raw_closest_hits: hits.1,
+        snell_shadow_hits: hits.2,
+        raw_shadow_hits: hits.3,
+        snell_build: median(&sb),
+        raw_build: median(&rb),
+        snell_bytes: accel.memory_bytes(),
+        raw_bytes: raw.memory_bytes(),
+    };
+    eprintln!(
+        "  closest hit: snell {:.2} M rays/s, raw obvhs {:.2} M rays/s (×{:.2}); shadow: snell {:.2}, raw {:.2} (×{:.2})",
+        tr.snell_closest / 1e6,
+        tr.raw_closest / 1e6,
+        tr.raw_closest / tr.snell_closest,
+        tr.snell_shadow / 1e6,
+        tr.raw_shadow / 1e6,
+        tr.raw_shadow / tr.snell_shadow
+    );
+    drop(raw);
+    drop(accel);
+
+    let mut presets_out = Vec::new();
+    let preset_runs = if cfg.quick { 1 } else { cfg.runs };
+    for (name, p) in presets() {
+        let mut sbt = Vec::new();
+        let mut sct = Vec::new();
+        let mut rbt = Vec::new();
+        let mut rct = Vec::new();
+        for _ in 0..preset_runs {
+            let a = Accel::build_with(heavy, p);
+            sbt.push(a.build_time.as_secs_f64());
+            sct.push(snell_closest(pool, &a, &closest).rays_per_second);
+            drop(a);
+            let r = RawBvh::build(&tris, p, true);
+            rbt.push(r.build_seconds);
+            rct.push(raw_closest(pool, &r, &closest).rays_per_second);
+        }
+        let pr = PresetResult {
+            name,
+            snell_build: median(&sbt),
+            snell_closest: median(&sct),
+            raw_build: median(&rbt),
+            raw_closest: median(&rct),
+        };
+        eprintln!(
+            "  preset {name:<10} snell build {:.3} s, {:.2} M rays/s; raw obvhs build {:.3} s, {:.2} M rays/s",
+            pr.snell_build,
+            pr.snell_closest / 1e6,
+            pr.raw_build,
+            pr.raw_closest / 1e6
+        );
+        presets_out.push(pr);
+    }
+    Ok((tr, presets_out))
 }

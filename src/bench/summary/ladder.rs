@@ -1,0 +1,239 @@
+//! The render ladder's part of the summary: the table of every row, an error–time chart per
+//! scene, speed ratios against Mitsuba at equal spp, and the targets: speed against Mitsuba,
+//! snell's error–time line below Mitsuba's.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use super::{save, short_by, Summary};
+use crate::bench::csv::write_bench_csv;
+use crate::bench::ladder::Row;
+use crate::bench::plot::{Chart, Series};
+use crate::bench::stats::interp_loglog;
+use crate::bench::{Config, Results};
+use crate::Result;
+
+pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) -> Result<()> {
+    if res.rows.is_empty() {
+        return Ok(());
+    }
+    write_bench_csv(&out.join("bench.csv"), &res.rows)?;
+    table(&mut s.md, &res.rows);
+    let scenes = distinct(res.rows.iter().map(|r| &r.scene));
+    for scene in &scenes {
+        chart(&mut s.md, out, &res.rows, scene)?;
+    }
+    ratios(&mut s.md, &res.rows);
+    mitsuba_speed_targets(s, &res.rows, cfg);
+    for scene in &scenes {
+        mitsuba_error_target(s, &res.rows, scene);
+    }
+    // Statistical agreement, for the record.
+    let _ = writeln!(
+        s.md,
+        "Brightness of each image relative to the reference is in the table above; \
+         Mitsuba's relMSE at equal spp next to snell's shows whether the images are \
+         statistically equal (same noise, no bias).\n"
+    );
+    Ok(())
+}
+
+/// The values of `it` without repeats, in first-seen order.
+fn distinct<'a>(it: impl Iterator<Item = &'a String>) -> Vec<String> {
+    let mut v: Vec<String> = Vec::new();
+    for x in it {
+        if !v.contains(x) {
+            v.push(x.clone());
+        }
+    }
+    v
+}
+
+/// The rows of `renderer` on `scene`, in ladder order.
+fn rows_of<'a>(rows: &'a [Row], scene: &str, renderer: &str) -> Vec<&'a Row> {
+    rows.iter()
+        .filter(|r| r.scene == scene && r.renderer == renderer)
+        .collect()
+}
+
+/// snell's (seconds, relMSE) line on `scene`, sorted by time.
+fn snell_line(rows: &[Row], scene: &str) -> Vec<(f64, f64)> {
+    let mut v: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r.scene == scene && r.is_snell())
+        .map(|r| (r.seconds, r.rel_mse))
+        .collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+fn table(md: &mut String, rows: &[Row]) {
+    let _ = writeln!(md, "## Renders against the reference\n");
+    let _ = writeln!(
+        md,
+        "Seconds = the render alone (median); load = scene load + BVH build (snell) or \
+         `load_file` (Mitsuba). Error against a high-spp snell reference of the same scene \
+         (other seed, default sampler).\n"
+    );
+    let _ = writeln!(
+        md,
+        "| scene | renderer | spp | size | seconds | CPU s | M samples/s | M rays/s | relMSE | block error | brightness | load s |"
+    );
+    let _ = writeln!(
+        md,
+        "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    for r in rows {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {}×{} | {:.3} | {:.3} | {:.3} | {} | {:.3e} | {:.4} | {:.4} | {:.3} |",
+            r.scene,
+            r.renderer,
+            r.spp,
+            r.width,
+            r.height,
+            r.seconds,
+            r.cpu_seconds,
+            r.samples_per_second / 1e6,
+            r.rays_per_second
+                .map(|v| format!("{:.2}", v / 1e6))
+                .unwrap_or_else(|| "–".into()),
+            r.rel_mse,
+            r.block_error,
+            r.brightness,
+            r.load_seconds
+        );
+    }
+    md.push('\n');
+}
+
+/// Error against time on `scene`, one curve per renderer.
+fn chart(md: &mut String, out: &Path, rows: &[Row], scene: &str) -> Result<()> {
+    let renderers = distinct(
+        rows.iter()
+            .filter(|r| r.scene == scene)
+            .map(|r| &r.renderer),
+    );
+    let Some(first) = rows.iter().find(|r| r.scene == scene) else {
+        return Ok(());
+    };
+    let chart = Chart {
+        title: format!(
+            "{scene}, {}x{}: error against render time",
+            first.width, first.height
+        ),
+        x_label: "render seconds (median)".into(),
+        y_label: "relMSE vs reference".into(),
+        x_log: true,
+        y_log: true,
+        series: renderers
+            .iter()
+            .map(|name| {
+                let pts = rows_of(rows, scene, name);
+                Series {
+                    name: name.clone(),
+                    points: pts.iter().map(|r| (r.seconds, r.rel_mse)).collect(),
+                    labels: pts.iter().map(|r| format!("{}", r.spp)).collect(),
+                    markers_only: false,
+                }
+            })
+            .collect(),
+        ..Default::default()
+    };
+    let file = format!("error-time-{scene}.png");
+    save(out, &file, &chart)?;
+    let _ = writeln!(md, "![{scene}]({file})\n");
+    Ok(())
+}
+
+/// Samples per second against Mitsuba at equal spp.
+fn ratios(md: &mut String, rows: &[Row]) {
+    let _ = writeln!(md, "## Ratios (same run)\n");
+    let _ = writeln!(
+        md,
+        "| scene | spp | snell M samples/s | Mitsuba variant | Mitsuba M samples/s | snell / Mitsuba | same, per CPU-second |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---|---:|---:|---:|");
+    for r in rows.iter().filter(|r| r.renderer.starts_with("mitsuba")) {
+        let Some(sn) = rows
+            .iter()
+            .find(|q| q.scene == r.scene && q.spp == r.spp && q.is_snell())
+        else {
+            continue;
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.3} | {} | {:.3} | {:.2}× | {:.2}× |",
+            r.scene,
+            r.spp,
+            sn.samples_per_second / 1e6,
+            r.renderer.trim_start_matches("mitsuba "),
+            r.samples_per_second / 1e6,
+            sn.samples_per_second / r.samples_per_second,
+            r.cpu_seconds / sn.cpu_seconds
+        );
+    }
+    md.push('\n');
+}
+
+/// Speed on the emissive room at its highest spp rendered by both.
+fn mitsuba_speed_targets(s: &mut Summary, rows: &[Row], cfg: &Config) {
+    for (variant, factor) in [("scalar_rgb", 4.0), ("llvm_ad_rgb", 2.0)] {
+        let name = format!(
+            "emissive room path, {}², depth 8: snell samples/s ≥ {factor}× Mitsuba {variant}",
+            cfg.room_size
+        );
+        let best = rows_of(rows, "room-emissive", &format!("mitsuba {variant}"))
+            .into_iter()
+            .max_by_key(|r| r.spp);
+        let sn = best.and_then(|b| {
+            rows.iter().find(|q| {
+                q.scene == "room-emissive" && q.spp == b.spp && q.renderer == "snell path"
+            })
+        });
+        let (Some(m), Some(sn)) = (best, sn) else {
+            s.target(
+                name,
+                None,
+                format!(
+                    "not measured (room-emissive not rendered in this run, or Mitsuba {variant} unavailable)"
+                ),
+            );
+            continue;
+        };
+        let ratio = sn.samples_per_second / m.samples_per_second;
+        let pass = ratio >= factor;
+        s.target(
+            name,
+            Some(pass),
+            format!(
+                "{ratio:.2}× at {} spp ({:.2} vs {:.2} M samples/s; per CPU-second {:.2}×){}",
+                m.spp,
+                sn.samples_per_second / 1e6,
+                m.samples_per_second / 1e6,
+                m.cpu_seconds / sn.cpu_seconds,
+                short_by(pass, 1.0 - ratio / factor)
+            ),
+        );
+    }
+}
+
+/// snell's error–time line below every Mitsuba point of `scene` (when Mitsuba rendered it).
+fn mitsuba_error_target(s: &mut Summary, rows: &[Row], scene: &str) {
+    let line = snell_line(rows, scene);
+    let worst = rows
+        .iter()
+        .filter(|r| r.scene == scene && r.renderer.starts_with("mitsuba"))
+        .map(|r| (interp_loglog(&line, r.seconds) / r.rel_mse, r))
+        .max_by(|a, b| a.0.total_cmp(&b.0));
+    if let Some((q, r)) = worst {
+        s.target(
+            format!("{scene}: snell's error–time line below Mitsuba's at every point"),
+            Some(q < 1.0),
+            format!(
+                "worst point: {} at {} spp, snell's error at the same time is {q:.2}× Mitsuba's",
+                r.renderer, r.spp
+            ),
+        );
+    }
+}
