@@ -226,6 +226,10 @@ struct BenchArgs {
     /// snell's sample pattern on the ladder (the references use the default, sobol).
     #[arg(long, value_enum, default_value = "sobol")]
     sampler: SamplerArg,
+    /// Another snell executable (e.g. the previous release) to render the same ladder,
+    /// interleaved, and compare at equal error.
+    #[arg(long, value_name = "EXE")]
+    baseline: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -668,6 +672,7 @@ fn main() -> ExitCode {
                 ladder: a.ladder.clone(),
                 ref_spp: a.ref_spp,
                 sampler: pattern(a.sampler),
+                baseline: a.baseline.clone(),
                 ..Default::default()
             };
             snell::bench::run(&opts)

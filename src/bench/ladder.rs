@@ -1,10 +1,12 @@
-//! The render ladder: every benchmark scene rendered by snell and by Mitsuba at a ladder of spp, `runs` times with the renderers interleaved (load drift on a
+//! The render ladder: every benchmark scene rendered by snell, by the `--baseline` snell and by
+//! Mitsuba at a ladder of spp, `runs` times with the renderers interleaved (load drift on a
 //! shared machine hits every renderer alike), each image measured against one cached high-spp
 //! snell reference with [`crate::compare`].
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use super::baseline::Baseline;
 use super::csv::write_bench_csv;
 use super::host::process_cpu_seconds;
 use super::stats::{median, min_max};
@@ -48,7 +50,8 @@ impl BenchScene {
         )
     }
 
-    /// The reference's file name under `refs/`.
+    /// The reference's file name under `refs/`. The `--baseline` executable looks its
+    /// reference up by this name, so it must not change.
     pub fn reference_name(&self) -> String {
         format!(
             "{}-{}x{}-{}-d{}-{}spp.exr",
@@ -86,7 +89,7 @@ pub struct Row {
 }
 
 impl Row {
-    /// Whether this row is snell's (not Mitsuba's).
+    /// Whether this row is the snell under test (not the `--baseline` one, nor Mitsuba).
     pub fn is_snell(&self) -> bool {
         self.renderer.starts_with("snell ")
     }
@@ -174,14 +177,22 @@ pub fn run_ladder(
     cfg: &Config,
     opts: &BenchOptions,
     heavy: (&Scene, f64),
+    baseline: Option<&Baseline>,
     out: &Path,
     res: &mut Results,
 ) -> Result<()> {
     let mi = detect_mitsuba(opts, out, &mut res.notes)?;
+    if let Some(b) = baseline {
+        res.notes.push(format!(
+            "Baseline: `{}` (rows `snell-baseline …`: its own render seconds, its images \
+             measured against this run's references).",
+            b.exe.display()
+        ));
+    }
     let list = scene_list(cfg, opts, heavy, &mut res.notes)?;
     for bs in &list {
         let t = Instant::now();
-        let rows = bench_scene(bs, cfg, opts, mi.as_ref(), out)?;
+        let rows = bench_scene(bs, cfg, opts, mi.as_ref(), baseline, out)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
         res.rows.extend(rows);
         write_bench_csv(&out.join("bench.csv"), &res.rows)?;
@@ -371,6 +382,7 @@ fn bench_scene(
     cfg: &Config,
     opts: &BenchOptions,
     mi: Option<&mitsuba::Mitsuba>,
+    baseline: Option<&Baseline>,
     out: &Path,
 ) -> Result<Vec<Row>> {
     eprintln!(
@@ -383,10 +395,14 @@ fn bench_scene(
         integrator_name(bs.integrator),
         bs.max_depth
     );
-    let (_, reference) = reference(bs, opts, out)?;
+    let (ref_path, reference) = reference(bs, opts, out)?;
     let n = bs.size;
     let img_dir = out.join("images");
     mkdir(&img_dir)?;
+    let baseline = match baseline {
+        Some(b) => Some(b.for_scene(bs, &ref_path)?),
+        None => None,
+    };
 
     // Mitsuba: export once, warm up every variant (fills Dr.Jit's kernel cache; untimed).
     let mut variants: Vec<String> = Vec::new();
@@ -417,6 +433,7 @@ fn bench_scene(
     for &spp in &bs.ladder {
         let setup = bs.setup(spp, 0, opts.sampler)?;
         let mut snell = Runs::new(snell_name.clone());
+        let mut base = baseline.as_ref().map(|b| Runs::new(b.renderer.clone()));
         let mut mis: Vec<Runs> = variants
             .iter()
             .map(|v| Runs::new(format!("mitsuba {v}")))
@@ -447,6 +464,13 @@ fn bench_scene(
                     false,
                 )?;
             }
+            if let (Some(b), Some(r)) = (&baseline, &mut base) {
+                let o = b.render(bs, spp, opts)?;
+                r.push(o.seconds, o.cpu_seconds, o.load_seconds, o.rays_per_second);
+                if run == 0 {
+                    r.metrics = Some(measure_file(&o.image, n, &reference)?);
+                }
+            }
             if let Some(m) = mi {
                 for (v, r) in variants.iter().zip(&mut mis) {
                     let img_path = mi_dir.join(format!("{v}-{spp}spp.exr"));
@@ -459,6 +483,7 @@ fn bench_scene(
             }
         }
         rows.push(snell.row(bs, spp, cfg.runs));
+        rows.extend(base.map(|r| r.row(bs, spp, cfg.runs)));
         rows.extend(mis.iter().map(|r| r.row(bs, spp, cfg.runs)));
     }
     Ok(rows)

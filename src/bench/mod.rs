@@ -2,10 +2,11 @@
 //!
 //! One call of [`run`]:
 //! 1. renders (or reuses from `OUT/refs/`) a high-spp snell reference of every benchmark scene;
-//! 2. renders each scene with snell (Whitted where it applies, path) and with Mitsuba 3
-//!    (`scalar_rgb`, and `llvm_ad_rgb` when Dr.Jit finds `libLLVM-19.so`) at a ladder of spp,
-//!    every rung `runs` times with the renderers interleaved, and measures each image against
-//!    the reference with [`crate::compare`] (relMSE, 8×8 block error) (`ladder`, `mitsuba`);
+//! 2. renders each scene with snell (Whitted where it applies, path), with the `--baseline`
+//!    snell executable if given, and with Mitsuba 3 (`scalar_rgb`, and `llvm_ad_rgb` when
+//!    Dr.Jit finds `libLLVM-19.so`) at a ladder of spp, every rung `runs` times with the
+//!    renderers interleaved, and measures each image against the reference with
+//!    [`crate::compare`] (relMSE, 8×8 block error) (`ladder`, `baseline`, `mitsuba`);
 //! 3. times closest-hit and shadow rays on the ≈1 M triangle mesh through snell's `Accel` and
 //!    raw obvhs on the same rays and tree, and BVH build time against traversal speed per
 //!    preset (`traversal`);
@@ -19,6 +20,7 @@
 //! Timings are medians of `runs` repetitions; comparisons are ratios of medians taken in the
 //! same run. Mitsuba is optional: without it the bench says so and charts snell alone.
 
+mod baseline;
 mod csv;
 pub mod font;
 mod host;
@@ -78,6 +80,9 @@ pub struct BenchOptions {
     pub ref_spp: Option<u32>,
     /// snell's sample pattern on the ladder (the references always use the default).
     pub sampler: Pattern,
+    /// Another snell executable (e.g. the previous release) to render the same ladder in the
+    /// same run, interleaved with this one; compared at equal error (see `bench/baseline.rs`).
+    pub baseline: Option<PathBuf>,
 }
 
 impl Default for BenchOptions {
@@ -97,6 +102,7 @@ impl Default for BenchOptions {
             ladder: None,
             ref_spp: None,
             sampler: Pattern::default(),
+            baseline: None,
         }
     }
 }
@@ -212,6 +218,11 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
     }
     let wants = |s: &str| sections.iter().any(|t| t == s);
     let out = opts.out.clone();
+    // Checked before the heavy mesh is made, so that a wrong path fails at once.
+    let baseline = match &opts.baseline {
+        Some(exe) => Some(baseline::Baseline::new(exe, &out.join("baseline"))?),
+        None => None,
+    };
     mkdir(&out)?;
     let t_all = Instant::now();
     let load_start = host::loadavg();
@@ -236,7 +247,14 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
     let heavy_load = t.elapsed().as_secs_f64();
 
     if wants("render") {
-        ladder::run_ladder(&cfg, opts, (&heavy, heavy_load), &out, &mut res)?;
+        ladder::run_ladder(
+            &cfg,
+            opts,
+            (&heavy, heavy_load),
+            baseline.as_ref(),
+            &out,
+            &mut res,
+        )?;
     }
 
     if wants("traversal") {

@@ -56,6 +56,14 @@ pub fn interp_loglog(line: &[(f64, f64)], x: f64) -> f64 {
     (a.1 + s * (x - a.0)).exp()
 }
 
+/// The time at which the error–time `line` (seconds, relMSE) reaches `error`: the same log–log
+/// line as [`interp_loglog`], read the other way.
+pub fn time_at_error(line: &[(f64, f64)], error: f64) -> f64 {
+    let mut inv: Vec<(f64, f64)> = line.iter().map(|&(t, e)| (e, t)).collect();
+    inv.sort_by(|a, b| a.0.total_cmp(&b.0));
+    interp_loglog(&inv, error)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -67,5 +75,16 @@ mod tests {
         let line = [(1.0, 1.0), (10.0, 0.1)];
         assert!((interp_loglog(&line, 100.0) - 0.01).abs() < 1e-9);
         assert!((interp_loglog(&line, 3.0) - 1.0 / 3.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn time_at_error_inverts_the_line() {
+        let line = [(1.0, 1.0), (10.0, 0.1), (100.0, 0.02)];
+        for t in [0.5, 2.0, 10.0, 40.0, 300.0] {
+            let e = interp_loglog(&line, t);
+            assert!((time_at_error(&line, e) / t - 1.0).abs() < 1e-9, "{t}");
+        }
+        // One point: error ∝ 1/time both ways.
+        assert!((time_at_error(&[(2.0, 0.5)], 0.25) - 4.0).abs() < 1e-9);
     }
 }

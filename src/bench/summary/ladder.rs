@@ -1,6 +1,7 @@
 //! The render ladder's part of the summary: the table of every row, an error–time chart per
 //! scene, speed ratios against Mitsuba at equal spp, and the targets: speed against Mitsuba,
-//! snell's error–time line below Mitsuba's.
+//! snell's error–time line below Mitsuba's, and the new snell against `--baseline` at equal
+//! error.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -9,9 +10,12 @@ use super::{save, short_by, Summary};
 use crate::bench::csv::write_bench_csv;
 use crate::bench::ladder::Row;
 use crate::bench::plot::{Chart, Series};
-use crate::bench::stats::interp_loglog;
+use crate::bench::stats::{interp_loglog, time_at_error};
 use crate::bench::{Config, Results};
 use crate::Result;
+
+/// The slowest the new snell may be against the baseline at equal error.
+const BASELINE_TIME_RATIO: f64 = 1.05;
 
 pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) -> Result<()> {
     if res.rows.is_empty() {
@@ -27,6 +31,7 @@ pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) 
     mitsuba_speed_targets(s, &res.rows, cfg);
     for scene in &scenes {
         mitsuba_error_target(s, &res.rows, scene);
+        baseline_target(s, &res.rows, scene);
     }
     // Statistical agreement, for the record.
     let _ = writeln!(
@@ -56,7 +61,7 @@ fn rows_of<'a>(rows: &'a [Row], scene: &str, renderer: &str) -> Vec<&'a Row> {
         .collect()
 }
 
-/// snell's (seconds, relMSE) line on `scene`, sorted by time.
+/// The snell under test's (seconds, relMSE) line on `scene`, sorted by time.
 fn snell_line(rows: &[Row], scene: &str) -> Vec<(f64, f64)> {
     let mut v: Vec<(f64, f64)> = rows
         .iter()
@@ -107,7 +112,7 @@ fn table(md: &mut String, rows: &[Row]) {
     md.push('\n');
 }
 
-/// Error against time on `scene`, one curve per renderer.
+/// Error against time on `scene`, one curve per renderer (the baseline's among them).
 fn chart(md: &mut String, out: &Path, rows: &[Row], scene: &str) -> Result<()> {
     let renderers = distinct(
         rows.iter()
@@ -236,4 +241,37 @@ fn mitsuba_error_target(s: &mut Summary, rows: &[Row], scene: &str) {
             ),
         );
     }
+}
+
+/// The new snell against `--baseline` at equal error: at each of the baseline's rungs, the time
+/// the new snell needs for the baseline's relMSE (read off its log–log error–time line, as
+/// [`mitsuba_error_target`] reads error at equal time) over the baseline's time.
+fn baseline_target(s: &mut Summary, rows: &[Row], scene: &str) {
+    let line = snell_line(rows, scene);
+    let ratios: Vec<(f64, &Row)> = rows
+        .iter()
+        .filter(|r| r.scene == scene && r.renderer.starts_with("snell-baseline"))
+        .map(|r| (time_at_error(&line, r.rel_mse) / r.seconds, r))
+        .collect();
+    let Some(&(q, worst)) = ratios.iter().max_by(|a, b| a.0.total_cmp(&b.0)) else {
+        return;
+    };
+    let pass = q <= BASELINE_TIME_RATIO;
+    let all = ratios
+        .iter()
+        .map(|(q, r)| format!("{} spp {q:.2}×", r.spp))
+        .collect::<Vec<_>>()
+        .join(", ");
+    s.target(
+        format!("{scene}: new vs baseline at equal error: time ratio ≤ {BASELINE_TIME_RATIO}"),
+        Some(pass),
+        format!(
+            "worst rung {} spp: the new snell needs {:.2}× the baseline's {:.3} s for its relMSE {:.3e} (all rungs: {all}){}",
+            worst.spp,
+            q,
+            worst.seconds,
+            worst.rel_mse,
+            short_by(pass, q / BASELINE_TIME_RATIO - 1.0)
+        ),
+    );
 }
