@@ -1,16 +1,26 @@
-//! A small PNG line-chart plotter for the benchmark: linear or log axes, one line (with
-//! markers) per series, optional per-point labels, horizontal reference lines, a legend and
-//! tick labels drawn with the built-in bitmap font ([`super::font`]).
+//! PNG line charts drawn with `plotters` on its bitmap backend: linear or log axes, one line
+//! with markers per series (or markers alone), optional per-point labels, dashed horizontal
+//! reference lines, a legend right of the plot, tick labels and a colour-blind palette.
+//!
+//! [`Chart::save`] draws what the benchmark needs. [`Chart::save_with`] adds, through a
+//! [`Layout`], what `examples/stability_charts.rs` needs on top: named categories along x,
+//! fixed axis ranges, a "0" line under a log y axis, dashed series.
+//!
+//! Text is DejaVu Sans, bundled in `assets/` (licence in `assets/README.md`) and compiled in,
+//! so that a chart renders the same on a machine without system fonts, CI included.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
-use super::font;
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
 use crate::{Error, Result};
 
 type Rgb = [u8; 3];
 
-const WHITE: Rgb = [255, 255, 255];
-const BLACK: Rgb = [20, 20, 20];
+const BLACK_INK: Rgb = [20, 20, 20];
 const GRID: Rgb = [225, 225, 225];
 const GRID_MINOR: Rgb = [243, 243, 243];
 const AXIS: Rgb = [90, 90, 90];
@@ -27,12 +37,38 @@ const PALETTE: [Rgb; 8] = [
     [0, 0, 0],
 ];
 
-/// Text is drawn at this many screen pixels per font pixel.
-const SCALE: u32 = 2;
-const ADVANCE: u32 = (font::GLYPH_W + 1) * SCALE;
-/// Left edge of the rotated y-axis title.
-const Y_TITLE_X: i64 = 12;
-const LINE_H: u32 = (font::GLYPH_H + 1) * SCALE;
+/// Font sizes in pixels: title, axis titles, tick and legend text, per-point labels.
+const TITLE_PX: u32 = 20;
+const DESC_PX: u32 = 16;
+const TEXT_PX: u32 = 14;
+const LABEL_PX: u32 = 12;
+/// Dash and gap lengths of reference lines and dashed series, in pixels.
+const DASH: (u32, u32) = (8, 6);
+
+/// The family name the bundled font is registered under.
+const FONT: &str = "snell-dejavu-sans";
+static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+/// Registers the bundled font with `plotters` (once per process) and returns its family name,
+/// for any code that draws text with `plotters` (the heat map of [`crate::compare`] too).
+pub fn font_family() -> Result<&'static str> {
+    static OK: OnceLock<bool> = OnceLock::new();
+    let ok = *OK.get_or_init(|| {
+        plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES).is_ok()
+    });
+    if ok {
+        Ok(FONT)
+    } else {
+        Err(Error::Other(
+            "the bundled chart font assets/DejaVuSans.ttf does not parse".into(),
+        ))
+    }
+}
+
+/// A `plotters` error as the crate's error.
+pub(crate) fn draw_error(e: impl std::fmt::Display) -> Error {
+    Error::Other(format!("drawing a chart: {e}"))
+}
 
 /// One line of a chart.
 #[derive(Clone, Debug, Default)]
@@ -67,129 +103,22 @@ pub struct Chart {
     pub y_from_zero: bool,
 }
 
-/// An RGB raster with anti-aliased drawing primitives.
-struct Canvas {
-    w: u32,
-    h: u32,
-    px: Vec<Rgb>,
-}
-
-impl Canvas {
-    fn new(w: u32, h: u32) -> Self {
-        Canvas {
-            w,
-            h,
-            px: vec![WHITE; (w * h) as usize],
-        }
-    }
-
-    fn blend(&mut self, x: i64, y: i64, c: Rgb, a: f64) {
-        if x < 0 || y < 0 || x >= self.w as i64 || y >= self.h as i64 || a <= 0.0 {
-            return;
-        }
-        let a = a.min(1.0);
-        let p = &mut self.px[(y as u32 * self.w + x as u32) as usize];
-        for k in 0..3 {
-            p[k] = (p[k] as f64 * (1.0 - a) + c[k] as f64 * a).round() as u8;
-        }
-    }
-
-    fn rect(&mut self, x0: i64, y0: i64, x1: i64, y1: i64, c: Rgb) {
-        for y in y0.max(0)..y1.min(self.h as i64) {
-            for x in x0.max(0)..x1.min(self.w as i64) {
-                self.blend(x, y, c, 1.0);
-            }
-        }
-    }
-
-    /// A line of width `width` from `a` to `b` (pixel centres at integer + 0.5), optionally
-    /// dashed with the given on/off lengths.
-    fn line(&mut self, a: (f64, f64), b: (f64, f64), width: f64, c: Rgb, dash: Option<(f64, f64)>) {
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        let len2 = dx * dx + dy * dy;
-        let r = width * 0.5;
-        let x0 = (a.0.min(b.0) - r - 1.0).floor() as i64;
-        let x1 = (a.0.max(b.0) + r + 1.0).ceil() as i64;
-        let y0 = (a.1.min(b.1) - r - 1.0).floor() as i64;
-        let y1 = (a.1.max(b.1) + r + 1.0).ceil() as i64;
-        for y in y0.max(0)..y1.min(self.h as i64) {
-            for x in x0.max(0)..x1.min(self.w as i64) {
-                let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
-                let t = if len2 > 0.0 {
-                    (((px - a.0) * dx + (py - a.1) * dy) / len2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                if let Some((on, off)) = dash {
-                    let s = t * len2.sqrt();
-                    if s % (on + off) > on {
-                        continue;
-                    }
-                }
-                let (qx, qy) = (a.0 + t * dx, a.1 + t * dy);
-                let d = ((px - qx).powi(2) + (py - qy).powi(2)).sqrt();
-                self.blend(x, y, c, r + 0.5 - d);
-            }
-        }
-    }
-
-    /// A filled marker of one of four shapes centred at `p`.
-    fn marker(&mut self, p: (f64, f64), shape: usize, c: Rgb) {
-        let r = 4.5;
-        for y in (p.1 - r - 2.0) as i64..=(p.1 + r + 2.0) as i64 {
-            for x in (p.0 - r - 2.0) as i64..=(p.0 + r + 2.0) as i64 {
-                let (dx, dy) = (x as f64 + 0.5 - p.0, y as f64 + 0.5 - p.1);
-                // Signed distance-like measure per shape: ≤ 0 inside.
-                let d = match shape % 4 {
-                    0 => (dx * dx + dy * dy).sqrt() - r,
-                    1 => dx.abs().max(dy.abs()) - r * 0.85,
-                    2 => (dx.abs() + dy.abs()) / std::f64::consts::SQRT_2 - r * 0.8,
-                    _ => {
-                        // Upward triangle.
-                        let k = 0.866;
-                        (dy - r * 0.6).max(-dy * 0.5 + dx.abs() * k - r * 0.55)
-                    }
-                };
-                self.blend(x, y, c, 0.5 - d);
-            }
-        }
-    }
-
-    fn text(&mut self, x: i64, y: i64, s: &str, c: Rgb) {
-        for (i, ch) in s.chars().enumerate() {
-            let ox = x + (i as u32 * ADVANCE) as i64;
-            for gy in 0..font::GLYPH_H {
-                for gx in 0..font::GLYPH_W {
-                    if font::ink(ch, gx, gy) {
-                        let (sx, sy) = (ox + (gx * SCALE) as i64, y + (gy * SCALE) as i64);
-                        self.rect(sx, sy, sx + SCALE as i64, sy + SCALE as i64, c);
-                    }
-                }
-            }
-        }
-    }
-
-    /// Text rotated 90° counter-clockwise (reads bottom to top), its first character at the
-    /// bottom, the text's top edge at `x`.
-    fn text_vertical(&mut self, x: i64, y_bottom: i64, s: &str, c: Rgb) {
-        for (i, ch) in s.chars().enumerate() {
-            let oy = y_bottom - ((i as u32 + 1) * ADVANCE) as i64;
-            for gy in 0..font::GLYPH_H {
-                for gx in 0..font::GLYPH_W {
-                    if font::ink(ch, gx, gy) {
-                        // (gx, gy) → screen (gy, W-1-gx) rotated CCW.
-                        let sx = x + (gy * SCALE) as i64;
-                        let sy = oy + ((font::GLYPH_W - 1 - gx) * SCALE) as i64 + SCALE as i64;
-                        self.rect(sx, sy, sx + SCALE as i64, sy + SCALE as i64, c);
-                    }
-                }
-            }
-        }
-    }
-}
-
-fn text_width(s: &str) -> i64 {
-    (s.chars().count() as u32 * ADVANCE) as i64
+/// Layout beyond [`Chart`]'s own fields; the default draws exactly what [`Chart::save`] draws.
+#[derive(Clone, Debug, Default)]
+pub struct Layout {
+    /// Names of the categories at x = 0, 1, 2, …: they replace the numeric x tick labels (and
+    /// `x_log` is ignored). Points may sit between categories, to keep series apart.
+    pub x_categories: Vec<String>,
+    /// The x range in data units instead of the data's extent (numeric axes only).
+    pub x_range: Option<(f64, f64)>,
+    /// The y range in data units instead of the data's extent.
+    pub y_range: Option<(f64, f64)>,
+    /// On a log y axis: values at or below the bottom of the range, 0 included, are drawn on
+    /// the bottom line, which is labelled "0" (a count of failures that drops to none stays
+    /// visible). Without `y_range` the bottom is the decade below the smallest positive value.
+    pub y_zero_floor: bool,
+    /// Indices into [`Chart::series`] of the series drawn with dashed lines.
+    pub dashed: Vec<usize>,
 }
 
 /// A compact tick label: plain decimals between 1e-3 and 1e5, else `2e-5` style.
@@ -217,12 +146,14 @@ pub fn fmt_tick(v: f64) -> String {
     }
 }
 
-/// An axis mapping data values onto a pixel span.
+/// An axis in plotting units: log10 of the data on a log axis, the data itself otherwise.
 #[derive(Clone, Copy, Debug)]
 struct Axis {
     log: bool,
     lo: f64,
     hi: f64,
+    /// Zero floor: values below `lo` (and 0) are drawn at `lo`, labelled "0".
+    floor: bool,
 }
 
 impl Axis {
@@ -259,16 +190,65 @@ impl Axis {
             log,
             lo: lo_padded,
             hi: hi + pad,
+            floor: false,
         }
     }
 
-    /// Position in [0, 1] of data value `v`, or `None` when `v` cannot be shown.
-    fn frac(&self, v: f64) -> Option<f64> {
-        if !v.is_finite() || (self.log && v <= 0.0) {
+    /// The axis of `values` under a layout's fixed range and zero floor.
+    fn with_layout(
+        values: impl Iterator<Item = f64> + Clone,
+        log: bool,
+        from_zero: bool,
+        range: Option<(f64, f64)>,
+        zero_floor: bool,
+    ) -> Axis {
+        let floor = log && zero_floor;
+        let mut a = match range {
+            Some((lo, hi)) if !log || (lo > 0.0 && hi > lo) => Axis {
+                log,
+                lo: if log { lo.log10() } else { lo },
+                hi: if log { hi.log10() } else { hi },
+                floor,
+            },
+            _ => Axis::from_values(values.clone(), log, from_zero),
+        };
+        if floor && range.is_none() {
+            // One decade below the smallest positive value, on a decade, so that the "0" line
+            // is a tick of its own.
+            let min = values
+                .filter(|v| v.is_finite() && *v > 0.0)
+                .fold(f64::INFINITY, f64::min);
+            a.lo = if min.is_finite() {
+                min.log10().floor() - 1.0
+            } else {
+                a.lo
+            };
+            a.floor = true;
+        }
+        a
+    }
+
+    /// The plotting coordinate of data value `v`, or `None` when `v` cannot be shown.
+    fn coord(&self, v: f64) -> Option<f64> {
+        if !v.is_finite() || v.is_nan() {
             return None;
         }
-        let t = if self.log { v.log10() } else { v };
-        Some((t - self.lo) / (self.hi - self.lo))
+        if !self.log {
+            return Some(v);
+        }
+        if v <= 0.0 {
+            return self.floor.then_some(self.lo);
+        }
+        let t = v.log10();
+        Some(if self.floor { t.max(self.lo) } else { t })
+    }
+
+    /// The label of the tick at plotting coordinate `t`.
+    fn label(&self, t: f64) -> String {
+        if self.floor && (t - self.lo).abs() < 1e-9 {
+            return "0".into();
+        }
+        fmt_tick(if self.log { 10f64.powf(t) } else { t })
     }
 
     /// Ticks: (value, labelled?) inside the range.
@@ -319,186 +299,377 @@ impl Axis {
         }
         out
     }
+
+    /// Major and minor ticks in plotting coordinates.
+    fn key_points(&self) -> (Vec<f64>, Vec<f64>) {
+        let (mut major, mut minor) = (vec![], vec![]);
+        for (v, m) in self.ticks() {
+            let t = if self.log { v.log10() } else { v };
+            if m {
+                major.push(t);
+            } else {
+                minor.push(t);
+            }
+        }
+        if self.floor && major.first().is_none_or(|t| (t - self.lo).abs() > 1e-9) {
+            major.insert(0, self.lo);
+        }
+        (major, minor)
+    }
+}
+
+fn rgb(c: Rgb) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
+}
+
+fn colour(i: usize) -> RGBColor {
+    rgb(PALETTE[i % PALETTE.len()])
+}
+
+/// A filled marker of one of four shapes (circle, square, diamond, triangle) centred on the
+/// pixel `at`.
+fn marker(at: (i32, i32), shape: usize, c: RGBColor) -> Polygon<(i32, i32)> {
+    let pts: Vec<(i32, i32)> = match shape % 4 {
+        0 => (0..16)
+            .map(|k| {
+                let a = k as f64 * std::f64::consts::TAU / 16.0;
+                (
+                    (4.5 * a.cos()).round() as i32,
+                    (4.5 * a.sin()).round() as i32,
+                )
+            })
+            .collect(),
+        1 => vec![(-4, -4), (4, -4), (4, 4), (-4, 4)],
+        2 => vec![(0, -5), (5, 0), (0, 5), (-5, 0)],
+        _ => vec![(0, -5), (5, 4), (-5, 4)],
+    };
+    Polygon::new(
+        pts.into_iter()
+            .map(|(x, y)| (at.0 + x, at.1 + y))
+            .collect::<Vec<_>>(),
+        c.filled(),
+    )
+}
+
+/// A dashed polyline in pixels.
+fn dashed<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    pts: Vec<(i32, i32)>,
+    style: ShapeStyle,
+) -> Result<()> {
+    for e in DashedLineSeries::new(pts, DASH.0, DASH.1, style) {
+        area.draw(&e).map_err(draw_error)?;
+    }
+    Ok(())
+}
+
+/// A linear axis in plotting units whose grid lines and ticks are exactly the given ones
+/// (`plotters`' own key points would pick other values on a log axis).
+struct Ticked {
+    lo: f64,
+    hi: f64,
+    major: Vec<f64>,
+    minor: Vec<f64>,
+}
+
+impl Ranged for Ticked {
+    type FormatOption = NoDefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, v: &f64, limit: (i32, i32)) -> i32 {
+        let f = (v - self.lo) / (self.hi - self.lo);
+        limit.0 + (f * (limit.1 - limit.0) as f64).round() as i32
+    }
+
+    fn key_points<H: KeyPointHint>(&self, hint: H) -> Vec<f64> {
+        if hint.weight().allow_light_points() {
+            self.minor.clone()
+        } else {
+            self.major.clone()
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.lo..self.hi
+    }
+}
+
+impl ValueFormatter<f64> for Ticked {
+    fn format(v: &f64) -> String {
+        fmt_tick(*v)
+    }
 }
 
 impl Chart {
-    /// Renders the chart to an RGB raster of `w`×`h` pixels (row-major).
-    fn draw(&self, w: u32, h: u32) -> Canvas {
-        let mut c = Canvas::new(w, h);
-        let entries: Vec<&str> = self
-            .series
+    fn legend_entries(&self) -> impl Iterator<Item = &str> {
+        self.series
             .iter()
             .map(|s| s.name.as_str())
             .chain(self.hlines.iter().map(|l| l.name.as_str()))
-            .collect();
-        let legend_w = entries.iter().map(|s| text_width(s)).max().unwrap_or(0) + 50;
-        let xs = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.0));
-        let ys = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.1))
-            .chain(self.hlines.iter().map(|l| l.y));
-        let ax = Axis::from_values(xs, self.x_log, false);
-        let ay = Axis::from_values(ys, self.y_log, self.y_from_zero);
-        // Room left of the plot for the widest y tick label and, left of it, the rotated axis
-        // title (one glyph high), so that the two never overlap.
-        let widest_tick = ay
-            .ticks()
-            .into_iter()
-            .filter(|&(_, major)| major)
-            .map(|(v, _)| text_width(&fmt_tick(v)))
-            .max()
-            .unwrap_or(0);
-        let title_w = (font::GLYPH_H * SCALE) as i64;
-        let left = (Y_TITLE_X + title_w + 8 + widest_tick + 10).max(96);
-        let (right, top, bottom) = (w as i64 - legend_w - 20, 48i64, h as i64 - 64);
-        let to_px = |x: f64, y: f64| -> Option<(f64, f64)> {
-            let fx = ax.frac(x)?;
-            let fy = ay.frac(y)?;
-            Some((
-                left as f64 + fx * (right - left) as f64,
-                bottom as f64 - fy * (bottom - top) as f64,
-            ))
-        };
+    }
 
-        // Grid and ticks.
-        for (v, major) in ax.ticks() {
-            let Some(f) = ax.frac(v) else { continue };
-            let x = left as f64 + f * (right - left) as f64;
-            let col = if major { GRID } else { GRID_MINOR };
-            c.line((x, top as f64), (x, bottom as f64), 1.0, col, None);
-            c.line(
-                (x, bottom as f64),
-                (x, bottom as f64 + if major { 6.0 } else { 3.0 }),
-                1.0,
-                AXIS,
-                None,
-            );
-            if major {
-                let s = fmt_tick(v);
-                c.text(x as i64 - text_width(&s) / 2, bottom + 10, &s, BLACK);
-            }
-        }
-        for (v, major) in ay.ticks() {
-            let Some(f) = ay.frac(v) else { continue };
-            let y = bottom as f64 - f * (bottom - top) as f64;
-            let col = if major { GRID } else { GRID_MINOR };
-            c.line((left as f64, y), (right as f64, y), 1.0, col, None);
-            c.line(
-                (left as f64 - if major { 6.0 } else { 3.0 }, y),
-                (left as f64, y),
-                1.0,
-                AXIS,
-                None,
-            );
-            if major {
-                let s = fmt_tick(v);
-                c.text(left - 10 - text_width(&s), y as i64 - 7, &s, BLACK);
-            }
-        }
-        // Frame.
-        let (l, r, t, b) = (left as f64, right as f64, top as f64, bottom as f64);
-        c.line((l, b), (r, b), 1.5, AXIS, None);
-        c.line((l, t), (l, b), 1.5, AXIS, None);
-        c.line((l, t), (r, t), 1.0, AXIS, None);
-        c.line((r, t), (r, b), 1.0, AXIS, None);
+    /// Draws the chart into an RGB buffer of `w`×`h` pixels (row-major).
+    fn draw(&self, layout: &Layout, w: u32, h: u32) -> Result<Vec<u8>> {
+        let family = font_family()?;
+        let font = |px: u32| (family, px).into_font().color(&rgb(BLACK_INK));
+        let mut buf = vec![255u8; (w as usize) * (h as usize) * 3];
+        {
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            let width = |s: &str, px: u32| -> Result<i32> {
+                Ok(root.estimate_text_size(s, &font(px)).map_err(draw_error)?.0 as i32)
+            };
 
-        // Reference lines.
-        for (i, hl) in self.hlines.iter().enumerate() {
-            if let Some(f) = ay.frac(hl.y) {
-                let y = b - f * (b - t);
-                let col = PALETTE[(self.series.len() + i) % PALETTE.len()];
-                c.line((l, y), (r, y), 1.5, col, Some((8.0, 6.0)));
+            let categories = !layout.x_categories.is_empty();
+            let xs = self
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.0));
+            let ys = self
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.1))
+                .chain(self.hlines.iter().map(|l| l.y));
+            let ax = if categories {
+                let n = layout.x_categories.len() as f64;
+                Axis {
+                    log: false,
+                    lo: -0.5,
+                    hi: n - 0.5,
+                    floor: false,
+                }
+            } else {
+                Axis::with_layout(xs, self.x_log, false, layout.x_range, false)
+            };
+            let ay = Axis::with_layout(
+                ys,
+                self.y_log,
+                self.y_from_zero,
+                layout.y_range,
+                layout.y_zero_floor,
+            );
+            let (x_major, x_minor) = if categories {
+                (
+                    (0..layout.x_categories.len()).map(|i| i as f64).collect(),
+                    vec![],
+                )
+            } else {
+                ax.key_points()
+            };
+            let (y_major, y_minor) = ay.key_points();
+
+            // Room for the legend right of the plot, for the widest y tick label left of it
+            // and, for category names, for up to three wrapped lines below it.
+            let mut legend_w = 0;
+            for s in self.legend_entries() {
+                legend_w = legend_w.max(width(s, TEXT_PX)?);
             }
-        }
-        // Series: lines, then markers, then labels.
-        for (i, s) in self.series.iter().enumerate() {
-            let col = PALETTE[i % PALETTE.len()];
-            let pts: Vec<(f64, f64)> = s.points.iter().filter_map(|p| to_px(p.0, p.1)).collect();
-            if !s.markers_only {
-                for w2 in pts.windows(2) {
-                    c.line(w2[0], w2[1], 2.5, col, None);
+            let legend_w = legend_w + 64;
+            let mut widest_tick = 0;
+            for &t in &y_major {
+                widest_tick = widest_tick.max(width(&ay.label(t), TEXT_PX)?);
+            }
+            let slot =
+                (w as i32 - legend_w - widest_tick - 60) / layout.x_categories.len().max(1) as i32;
+            let wrapped: Vec<Vec<String>> = layout
+                .x_categories
+                .iter()
+                .map(|c| wrap(c, |s| width(s, TEXT_PX).unwrap_or(0), slot - 6))
+                .collect();
+            let x_rows = wrapped.iter().map(Vec::len).max().unwrap_or(1) as u32;
+            let (plot_area, _) = root.split_horizontally(w as i32 - legend_w);
+
+            let mut chart = ChartBuilder::on(&plot_area)
+                .caption(&self.title, font(TITLE_PX))
+                .margin(12)
+                .x_label_area_size(24 + x_rows * (TEXT_PX + 4) + DESC_PX)
+                .y_label_area_size(widest_tick as u32 + 18 + DESC_PX + 8)
+                .build_cartesian_2d(
+                    Ticked {
+                        lo: ax.lo,
+                        hi: ax.hi,
+                        major: x_major,
+                        minor: x_minor,
+                    },
+                    Ticked {
+                        lo: ay.lo,
+                        hi: ay.hi,
+                        major: y_major.clone(),
+                        minor: y_minor,
+                    },
+                )
+                .map_err(draw_error)?;
+            let x_fmt = |t: &f64| {
+                if categories {
+                    String::new()
+                } else {
+                    ax.label(*t)
+                }
+            };
+            let y_fmt = |t: &f64| ay.label(*t);
+            chart
+                .configure_mesh()
+                .x_desc(&self.x_label)
+                .y_desc(&self.y_label)
+                .x_label_formatter(&x_fmt)
+                .y_label_formatter(&y_fmt)
+                .label_style(font(TEXT_PX))
+                .axis_desc_style(font(DESC_PX))
+                .bold_line_style(rgb(GRID))
+                .light_line_style(rgb(GRID_MINOR))
+                .axis_style(rgb(AXIS).stroke_width(2))
+                .draw()
+                .map_err(draw_error)?;
+
+            // Category names, centred under their ticks and wrapped to their slot.
+            for (i, lines) in wrapped.iter().enumerate() {
+                let (px, py) = chart.backend_coord(&(i as f64, ay.lo));
+                for (k, line) in lines.iter().enumerate() {
+                    let y = py + 10 + k as i32 * (TEXT_PX as i32 + 4);
+                    let x = px - width(line, TEXT_PX)? / 2;
+                    root.draw(&Text::new(line.clone(), (x, y), font(TEXT_PX)))
+                        .map_err(draw_error)?;
                 }
             }
-            for p in &pts {
-                c.marker(*p, i, col);
+
+            let x_ends = (ax.lo, ax.hi);
+            for (i, hl) in self.hlines.iter().enumerate() {
+                let Some(y) = ay.coord(hl.y) else { continue };
+                let style = colour(self.series.len() + i).stroke_width(2);
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        [(x_ends.0, y), (x_ends.1, y)],
+                        DASH.0,
+                        DASH.1,
+                        style,
+                    ))
+                    .map_err(draw_error)?;
             }
-        }
-        for (i, s) in self.series.iter().enumerate() {
-            let col = PALETTE[i % PALETTE.len()];
-            for (p, label) in s.points.iter().zip(&s.labels) {
-                if let Some(q) = to_px(p.0, p.1) {
-                    let tx = (q.0 as i64 + 8).min(right - text_width(label) - 2);
-                    // Even series label above their points, odd ones below.
-                    let ty = if i % 2 == 0 {
-                        q.1 as i64 - 20
+            let plotted: Vec<Vec<(f64, f64)>> = self
+                .series
+                .iter()
+                .map(|s| {
+                    s.points
+                        .iter()
+                        .filter_map(|&(x, y)| {
+                            let x = if categories { Some(x) } else { ax.coord(x) };
+                            Some((x?, ay.coord(y)?))
+                        })
+                        .collect()
+                })
+                .collect();
+            for (i, (s, pts)) in self.series.iter().zip(&plotted).enumerate() {
+                let style = colour(i).stroke_width(3);
+                if !s.markers_only {
+                    if layout.dashed.contains(&i) {
+                        chart
+                            .draw_series(DashedLineSeries::new(
+                                pts.iter().copied(),
+                                DASH.0,
+                                DASH.1,
+                                style,
+                            ))
+                            .map_err(draw_error)?;
                     } else {
-                        q.1 as i64 + 6
-                    };
-                    c.text(tx, ty, label, col);
+                        chart
+                            .draw_series(LineSeries::new(pts.iter().copied(), style))
+                            .map_err(draw_error)?;
+                    }
+                }
+                for p in pts {
+                    root.draw(&marker(chart.backend_coord(p), i, colour(i)))
+                        .map_err(draw_error)?;
                 }
             }
-        }
-
-        // Title and axis labels.
-        c.text(left, 14, &self.title, BLACK);
-        c.text(
-            (left + right) / 2 - text_width(&self.x_label) / 2,
-            h as i64 - 28,
-            &self.x_label,
-            BLACK,
-        );
-        c.text_vertical(
-            Y_TITLE_X,
-            (top + bottom) / 2 + text_width(&self.y_label) / 2,
-            &self.y_label,
-            BLACK,
-        );
-
-        // Legend, right of the plot.
-        let lx = right + 20;
-        let mut ly = top + 4;
-        for (i, s) in self.series.iter().enumerate() {
-            let col = PALETTE[i % PALETTE.len()];
-            let yc = ly as f64 + 7.0;
-            if !s.markers_only {
-                c.line((lx as f64, yc), (lx as f64 + 30.0, yc), 2.5, col, None);
+            // Labels last, over every line; even series above their points, odd ones below.
+            let right = chart.backend_coord(&(ax.hi, ay.lo)).0;
+            for (i, s) in self.series.iter().enumerate() {
+                let style = (family, LABEL_PX).into_font().color(&colour(i));
+                for (&(x, y), label) in s.points.iter().zip(&s.labels) {
+                    let x = if categories { Some(x) } else { ax.coord(x) };
+                    let (Some(x), Some(y)) = (x, ay.coord(y)) else {
+                        continue;
+                    };
+                    let (px, py) = chart.backend_coord(&(x, y));
+                    let tx = (px + 8).min(right - width(label, LABEL_PX)? - 2);
+                    let ty = if i % 2 == 0 { py - 18 } else { py + 6 };
+                    root.draw(&Text::new(label.clone(), (tx, ty), style.clone()))
+                        .map_err(draw_error)?;
+                }
             }
-            c.marker((lx as f64 + 15.0, yc), i, col);
-            c.text(lx + 40, ly, &s.name, BLACK);
-            ly += LINE_H as i64 + 4;
+
+            // Legend, right of the plot, from the top of the plotting area down.
+            let top = chart.backend_coord(&(ax.lo, ay.hi)).1;
+            let row = TEXT_PX as i32 + 10;
+            let legend_x = w as i32 - legend_w + 8;
+            for (k, name) in self.legend_entries().enumerate() {
+                let y = top + 4 + k as i32 * row;
+                let yc = y + TEXT_PX as i32 / 2;
+                let line = vec![(legend_x, yc), (legend_x + 30, yc)];
+                if let Some(s) = self.series.get(k) {
+                    let style = colour(k).stroke_width(3);
+                    if layout.dashed.contains(&k) && !s.markers_only {
+                        dashed(&root, line, style)?;
+                    } else if !s.markers_only {
+                        root.draw(&PathElement::new(line, style))
+                            .map_err(draw_error)?;
+                    }
+                    root.draw(&marker((legend_x + 15, yc), k, colour(k)))
+                        .map_err(draw_error)?;
+                } else {
+                    dashed(&root, line, colour(k).stroke_width(2))?;
+                }
+                root.draw(&Text::new(
+                    name.to_string(),
+                    (legend_x + 40, y - 1),
+                    font(TEXT_PX),
+                ))
+                .map_err(draw_error)?;
+            }
+            root.present().map_err(draw_error)?;
         }
-        for (i, hl) in self.hlines.iter().enumerate() {
-            let col = PALETTE[(self.series.len() + i) % PALETTE.len()];
-            let yc = ly as f64 + 7.0;
-            c.line(
-                (lx as f64, yc),
-                (lx as f64 + 30.0, yc),
-                1.5,
-                col,
-                Some((8.0, 6.0)),
-            );
-            c.text(lx + 40, ly, &hl.name, BLACK);
-            ly += LINE_H as i64 + 4;
-        }
-        c
+        Ok(buf)
     }
 
     /// Writes the chart as a PNG of `w`×`h` pixels (atomically).
     pub fn save(&self, path: &Path, w: u32, h: u32) -> Result<()> {
-        let c = self.draw(w, h);
-        let mut img = image::RgbImage::new(w, h);
-        for (i, p) in c.px.iter().enumerate() {
-            img.put_pixel(i as u32 % w, i as u32 / w, image::Rgb(*p));
-        }
-        crate::output::atomic_write(path, |tmp| {
-            img.save_with_format(tmp, image::ImageFormat::Png)
-                .map_err(|e| Error::Other(format!("{}: cannot write PNG: {e}", path.display())))
-        })
+        self.save_with(&Layout::default(), path, w, h)
     }
+
+    /// [`Chart::save`] with the extras of `layout`.
+    pub fn save_with(&self, layout: &Layout, path: &Path, w: u32, h: u32) -> Result<()> {
+        let buf = self.draw(layout, w, h)?;
+        write_png(path, buf, w, h)
+    }
+}
+
+/// Writes an RGB8 buffer of `w`×`h` pixels as a PNG, atomically.
+pub(crate) fn write_png(path: &Path, buf: Vec<u8>, w: u32, h: u32) -> Result<()> {
+    let img = image::RgbImage::from_raw(w, h, buf).ok_or_else(|| {
+        Error::Other(format!(
+            "{}: pixel buffer of the wrong size",
+            path.display()
+        ))
+    })?;
+    crate::output::atomic_write(path, |tmp| {
+        img.save_with_format(tmp, image::ImageFormat::Png)
+            .map_err(|e| Error::Other(format!("{}: cannot write PNG: {e}", path.display())))
+    })
+}
+
+/// `text` broken at spaces into lines no wider than `max` pixels (a word wider than that gets
+/// a line of its own).
+fn wrap(text: &str, width: impl Fn(&str) -> i32, max: i32) -> Vec<String> {
+    let mut lines: Vec<String> = vec![];
+    for word in text.split(' ') {
+        match lines.last_mut() {
+            Some(l) if width(&format!("{l} {word}")) <= max => {
+                l.push(' ');
+                l.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
 }
 
 #[cfg(test)]
@@ -523,51 +694,81 @@ mod tests {
             majors.iter().any(|v| (v - 1e-3).abs() < 1e-12),
             "{majors:?}"
         );
-        assert!(a.frac(1e-4).unwrap() > 0.0 && a.frac(1e-1).unwrap() < 1.0);
+        assert!(a.lo < -4.0 && a.hi > -1.0);
     }
 
     #[test]
-    fn a_chart_draws_its_series() {
-        let ch = Chart {
-            title: "t".into(),
-            x_label: "x".into(),
-            y_label: "y".into(),
-            x_log: true,
-            y_log: true,
-            series: vec![Series {
-                name: "a".into(),
-                points: vec![(1.0, 1.0), (10.0, 0.1)],
-                ..Default::default()
-            }],
-            ..Default::default()
-        };
-        let c = ch.draw(400, 300);
-        let coloured = c.px.iter().filter(|p| **p == PALETTE[0]).count();
-        assert!(coloured > 50);
+    fn a_zero_floor_puts_zero_on_the_bottom_line() {
+        let a = Axis::with_layout([0.0, 1e-3, 0.5].into_iter(), true, false, None, true);
+        assert_eq!(a.lo, -4.0);
+        assert_eq!(a.coord(0.0), Some(-4.0));
+        assert_eq!(a.coord(1e-6), Some(-4.0));
+        assert_eq!(a.label(a.lo), "0");
+        assert_eq!(a.key_points().0[0], -4.0);
+        let fixed = Axis::with_layout([0.0].into_iter(), true, false, Some((1e-4, 1.0)), true);
+        assert_eq!((fixed.lo, fixed.hi), (-4.0, 0.0));
     }
 
-    /// Long y tick labels (`0.002`, `5e-4`) stay clear of the rotated y-axis title's column.
     #[test]
-    fn y_ticks_leave_room_for_the_axis_title() {
-        let ch = Chart {
-            title: "t".into(),
-            x_label: "x".into(),
-            y_label: String::new(),
+    fn labels_wrap_at_spaces() {
+        let w = |s: &str| s.len() as i32;
+        assert_eq!(wrap("bunny x100 at 1e5", w, 10), ["bunny x100", "at 1e5"]);
+        assert_eq!(wrap("icosphere", w, 3), ["icosphere"]);
+    }
+
+    fn sample_chart() -> Chart {
+        Chart {
+            title: "Error against time".into(),
+            x_label: "seconds".into(),
+            y_label: "relative MSE".into(),
             x_log: true,
             y_log: true,
-            series: vec![Series {
-                name: "a".into(),
-                points: vec![(0.2, 0.012), (5.0, 2e-4)],
-                ..Default::default()
+            series: vec![
+                Series {
+                    name: "snell".into(),
+                    points: vec![(0.2, 0.012), (1.0, 2e-3), (5.0, 2e-4)],
+                    labels: vec!["4 spp".into(), "16 spp".into(), "64 spp".into()],
+                    ..Default::default()
+                },
+                Series {
+                    name: "Mitsuba".into(),
+                    points: vec![(0.3, 0.01), (1.5, 1.8e-3), (7.0, 2.2e-4)],
+                    markers_only: true,
+                    ..Default::default()
+                },
+            ],
+            hlines: vec![HLine {
+                y: 1e-3,
+                name: "target".into(),
             }],
             ..Default::default()
-        };
-        let c = ch.draw(1000, 620);
-        let column = Y_TITLE_X + (font::GLYPH_H * SCALE) as i64;
-        for y in 0..c.h as usize {
-            for x in 0..column as usize {
-                assert_ne!(c.px[y * c.w as usize + x], BLACK, "ink at ({x}, {y})");
-            }
+        }
+    }
+
+    #[test]
+    fn a_chart_draws_its_series_and_text() {
+        let buf = sample_chart().draw(&Layout::default(), 800, 500).unwrap();
+        let px: Vec<Rgb> = buf.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
+        let count = |c: Rgb| px.iter().filter(|p| **p == c).count();
+        assert!(count(PALETTE[0]) > 300, "first series");
+        assert!(count(PALETTE[1]) > 100, "second series' markers");
+        assert!(count(PALETTE[2]) > 100, "reference line");
+        assert!(count(BLACK_INK) > 200, "text");
+    }
+
+    /// Writes the sample chart (`SNELL_PLOT_SAMPLE=/tmp/chart.png` to keep it and look at it).
+    #[test]
+    fn a_chart_is_written_as_png() {
+        let path = std::env::var_os("SNELL_PLOT_SAMPLE")
+            .map(std::path::PathBuf::from)
+            .unwrap_or_else(|| {
+                std::env::temp_dir().join(format!("snell-plot-{}.png", std::process::id()))
+            });
+        sample_chart().save(&path, 1000, 620).unwrap();
+        let img = image::open(&path).unwrap();
+        assert_eq!((img.width(), img.height()), (1000, 620));
+        if std::env::var_os("SNELL_PLOT_SAMPLE").is_none() {
+            let _ = std::fs::remove_file(&path);
         }
     }
 }
