@@ -8,6 +8,8 @@
 use std::fmt;
 use std::path::Path;
 
+use plotters::prelude::*;
+
 use crate::{Error, Result};
 
 /// Side length of the square blocks of [`Metrics::block_rel_error`].
@@ -292,7 +294,8 @@ const MIN_CANVAS_W: usize = 200;
 const MARGIN: usize = 8;
 const BAR_H: usize = 10;
 const TICK_H: usize = 4;
-const FONT_SCALE: usize = 2;
+/// Pixel size of the legend's tick labels.
+const LABEL_PX: usize = 12;
 
 /// Stops of the false-colour ramp (dark violet → blue → teal → green → yellow), evenly spaced.
 const RAMP: [[f64; 3]; 5] = [
@@ -331,83 +334,6 @@ fn pixel_rel_error(a: &[f32; 3], b: &[f32; 3]) -> f64 {
         / 3.0
 }
 
-/// 3×5 glyphs, one row per `u8` (bits 2..0 = columns left to right).
-fn glyph(ch: char) -> Option<[u8; 5]> {
-    Some(match ch {
-        '0' => [0b111, 0b101, 0b101, 0b101, 0b111],
-        '1' => [0b010, 0b110, 0b010, 0b010, 0b111],
-        '2' => [0b111, 0b001, 0b111, 0b100, 0b111],
-        '3' => [0b111, 0b001, 0b111, 0b001, 0b111],
-        '4' => [0b101, 0b101, 0b111, 0b001, 0b001],
-        '5' => [0b111, 0b100, 0b111, 0b001, 0b111],
-        '6' => [0b111, 0b100, 0b111, 0b101, 0b111],
-        '7' => [0b111, 0b001, 0b010, 0b010, 0b010],
-        '8' => [0b111, 0b101, 0b111, 0b101, 0b111],
-        '9' => [0b111, 0b101, 0b111, 0b001, 0b111],
-        '.' => [0b000, 0b000, 0b000, 0b000, 0b010],
-        '<' => [0b001, 0b010, 0b100, 0b010, 0b001],
-        '>' => [0b100, 0b010, 0b001, 0b010, 0b100],
-        _ => return None,
-    })
-}
-
-/// An RGB8 canvas with the few drawing operations the legend needs; clips silently.
-struct Canvas {
-    w: usize,
-    h: usize,
-    px: Vec<u8>,
-}
-
-impl Canvas {
-    fn new(w: usize, h: usize, bg: [u8; 3]) -> Self {
-        Canvas {
-            w,
-            h,
-            px: bg.repeat(w * h),
-        }
-    }
-
-    fn set(&mut self, x: usize, y: usize, c: [u8; 3]) {
-        if x < self.w && y < self.h {
-            let i = (y * self.w + x) * 3;
-            self.px[i..i + 3].copy_from_slice(&c);
-        }
-    }
-
-    fn fill(&mut self, x0: usize, y0: usize, w: usize, h: usize, c: [u8; 3]) {
-        for y in y0..y0 + h {
-            for x in x0..x0 + w {
-                self.set(x, y, c);
-            }
-        }
-    }
-
-    /// Width in pixels of `text` drawn by [`Canvas::text`].
-    fn text_width(text: &str) -> usize {
-        let n = text.chars().count();
-        (n * 4).saturating_sub(1) * FONT_SCALE
-    }
-
-    fn text(&mut self, x0: usize, y0: usize, text: &str, c: [u8; 3]) {
-        for (k, ch) in text.chars().enumerate() {
-            let Some(rows) = glyph(ch) else { continue };
-            for (ry, bits) in rows.iter().enumerate() {
-                for rx in 0..3 {
-                    if bits & (0b100 >> rx) != 0 {
-                        self.fill(
-                            x0 + (k * 4 + rx) * FONT_SCALE,
-                            y0 + ry * FONT_SCALE,
-                            FONT_SCALE,
-                            FONT_SCALE,
-                            c,
-                        );
-                    }
-                }
-            }
-        }
-    }
-}
-
 /// Writes a false-colour PNG of the per-pixel relative error of `test` against `reference`.
 ///
 /// The error of a pixel is the mean over channels of |a−b| / (|b| + 0.01), drawn on a
@@ -435,14 +361,12 @@ pub fn write_heatmap(
         return Err(Error::Usage("heat map of an empty image".into()));
     }
 
-    let label_h = 5 * FONT_SCALE;
-    let legend_h = MARGIN + BAR_H + TICK_H + 2 + label_h + MARGIN;
+    let legend_h = MARGIN + BAR_H + TICK_H + 2 + LABEL_PX + MARGIN;
     let cw = wu.max(MIN_CANVAS_W);
     let ch = hu + legend_h;
     let bg = [24u8, 24, 24];
-    let fg = [230u8, 230, 230];
-    let mut canvas = Canvas::new(cw, ch, bg);
-
+    let fg = RGBColor(230, 230, 230);
+    let mut px = bg.repeat(cw * ch);
     for y in 0..hu {
         for x in 0..wu {
             let i = y * wu + x;
@@ -452,23 +376,37 @@ pub fn write_heatmap(
             } else {
                 NONFINITE_RGB
             };
-            canvas.set(x, y, c);
+            let o = (y * cw + x) * 3;
+            px[o..o + 3].copy_from_slice(&c);
         }
     }
+    draw_legend(&mut px, cw, ch, hu, fg)?;
+    crate::bench::plot::write_png(out, px, cw as u32, ch as u32)
+}
 
-    // Legend: the colour bar, one tick per decade, labels centred under the ticks but kept
-    // inside the canvas.
+/// The legend under a heat map whose image is `image_h` rows high: the colour bar, one tick per
+/// decade, labels centred under the ticks but kept inside the canvas.
+fn draw_legend(px: &mut [u8], cw: usize, ch: usize, image_h: usize, fg: RGBColor) -> Result<()> {
+    use crate::bench::plot::draw_error;
+    let family = crate::bench::plot::font_family()?;
+    let font = (family, LABEL_PX as u32).into_font().color(&fg);
+    let root = BitMapBackend::with_buffer(px, (cw as u32, ch as u32)).into_drawing_area();
+    let at = |x: usize, y: usize| (x as i32, y as i32);
     let bar_x = MARGIN;
     let bar_w = cw - 2 * MARGIN;
-    let bar_y = hu + MARGIN;
+    let bar_y = image_h + MARGIN;
     for x in 0..bar_w {
-        let c = ramp(x as f64 / (bar_w - 1).max(1) as f64);
-        canvas.fill(bar_x + x, bar_y, 1, BAR_H, c);
+        let [r, g, b] = ramp(x as f64 / (bar_w - 1).max(1) as f64);
+        let column = [at(bar_x + x, bar_y), at(bar_x + x, bar_y + BAR_H - 1)];
+        root.draw(&Rectangle::new(column, RGBColor(r, g, b).filled()))
+            .map_err(draw_error)?;
     }
     let decades = (HEAT_MAX / HEAT_MIN).log10().round() as usize;
     for d in 0..=decades {
         let tx = bar_x + (d * (bar_w - 1)) / decades.max(1);
-        canvas.fill(tx, bar_y + BAR_H, 1, TICK_H, fg);
+        let tick = [at(tx, bar_y + BAR_H), at(tx, bar_y + BAR_H + TICK_H - 1)];
+        root.draw(&Rectangle::new(tick, fg.filled()))
+            .map_err(draw_error)?;
         let value = HEAT_MIN * 10f64.powi(d as i32);
         let mut label = format!("{value}");
         if d == 0 {
@@ -476,26 +414,19 @@ pub fn write_heatmap(
         } else if d == decades {
             label.insert(0, '>');
         }
-        let lw = Canvas::text_width(&label);
+        let lw = root
+            .estimate_text_size(&label, &font)
+            .map_err(draw_error)?
+            .0 as usize;
         let lx = tx.saturating_sub(lw / 2).min(cw.saturating_sub(lw + 1));
-        canvas.text(lx, bar_y + BAR_H + TICK_H + 2, &label, fg);
+        root.draw(&Text::new(
+            label,
+            at(lx, bar_y + BAR_H + TICK_H + 2),
+            font.clone(),
+        ))
+        .map_err(draw_error)?;
     }
-
-    let mut png = Vec::new();
-    {
-        use image::ImageEncoder;
-        image::codecs::png::PngEncoder::new(&mut png)
-            .write_image(
-                &canvas.px,
-                cw as u32,
-                ch as u32,
-                image::ExtendedColorType::Rgb8,
-            )
-            .map_err(|e| Error::Other(format!("{}: PNG encoding: {e}", out.display())))?;
-    }
-    crate::output::atomic_write(out, |tmp| {
-        std::fs::write(tmp, &png).map_err(|e| Error::io(out, e))
-    })
+    root.present().map_err(draw_error)
 }
 
 #[cfg(test)]
@@ -519,10 +450,26 @@ mod tests {
     }
 
     #[test]
-    fn every_label_character_has_a_glyph() {
-        for s in ["<0.001", "0.01", "0.1", ">1", "23456789"] {
-            assert!(s.chars().all(|c| glyph(c).is_some()), "{s}");
-        }
+    fn a_heat_map_has_its_legend() {
+        let dir = std::env::temp_dir().join(format!("snell-heatmap-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("heat.png");
+        let r = vec![[1.0f32; 3]; 64 * 16];
+        let mut t = r.clone();
+        t[5] = [f32::NAN; 3];
+        t[6] = [2.0; 3];
+        write_heatmap(&t, &r, 64, 16, &path).unwrap();
+        let img = image::open(&path).unwrap().to_rgb8();
+        let _ = std::fs::remove_dir_all(&dir);
+        assert_eq!(img.width(), MIN_CANVAS_W as u32);
+        assert_eq!(img.get_pixel(5, 0).0, NONFINITE_RGB);
+        assert_eq!(img.get_pixel(0, 0).0, ramp(0.0));
+        // The labels are drawn in the legend's foreground colour, anti-aliased.
+        let ink = (16..img.height())
+            .flat_map(|y| (0..img.width()).map(move |x| (x, y)))
+            .filter(|&(x, y)| img.get_pixel(x, y).0[0] > 150 && img.get_pixel(x, y).0[2] > 150)
+            .count();
+        assert!(ink > 40, "{ink} label pixels");
     }
 
     #[test]
