@@ -854,14 +854,11 @@ fn case3_shading_normals(out: &Path, sum: &mut String) -> Result<()> {
             black_pts.push((k as f64, black));
             wrong_pts.push((k as f64, wrong));
         }
-        series.push(line(
-            format!("{mname}, snell (folded to the geometric side): black"),
-            black_pts,
-        ));
+        series.push(line(format!("{mname}, snell (folded): black"), black_pts));
         let what = if mname == "mirror" {
-            "mirror, textbook (shading normal as is): black, its reflection crosses the facet"
+            "mirror, textbook (raw normal): black"
         } else {
-            "glass, textbook (shading normal as is): its direction crosses the facet"
+            "glass, textbook: ray crosses the facet"
         };
         series.push(line(what, wrong_pts));
     }
