@@ -22,7 +22,6 @@
 
 mod baseline;
 mod csv;
-pub mod font;
 mod host;
 mod ladder;
 pub mod memory;
