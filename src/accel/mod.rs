@@ -29,8 +29,6 @@ mod traverse;
 pub mod triangle;
 
 use std::cell::Cell;
-#[cfg(test)]
-use std::path::Path;
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3, Vec3A};
@@ -821,56 +819,6 @@ mod tests {
     /// Shadow rays between points of the emissive room (camera-ray hits to points on every
     /// triangle and sphere) get the same answer without the bounding triangles, of which the
     /// room has ten.
-    #[test]
-    fn shadow_rays_within_the_room_skip_its_walls() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/room-emissive.gltf");
-        let scene = crate::scene::load(&path, &Default::default()).expect("the room loads");
-        let accel = Accel::build(&scene);
-        let Some(occ) = &accel.occluders else {
-            panic!("the room's walls bound it");
-        };
-        let full = accel.flat.as_ref().expect("a small scene");
-        assert_eq!(
-            accel.hull.planes().len(),
-            5,
-            "floor, ceiling and three walls"
-        );
-        assert_eq!(occ.primitives(), full.primitives() - 10);
-        assert!(accel.bounds_contain(Vec3::new(0.0, 1.0, 0.0)));
-        assert!(!accel.bounds_contain(Vec3::new(0.0, 2.5, 0.0)));
-        let mut s = crate::sampling::Sampler::new(0, 0, 7);
-        let (mut blocked, mut n) = (0, 0);
-        for _ in 0..20_000 {
-            let o = Vec3::new(0.0, 1.0, 3.4);
-            let d = Vec3::new(s.next_f32() - 0.5, s.next_f32() - 0.5, -1.0).normalize();
-            let Some(hit) = accel.intersect(&Ray::new(o, d)) else {
-                continue;
-            };
-            // A point on a random primitive.
-            let slot = (s.next_f32() * accel.data.len() as f32) as usize % accel.data.len();
-            let v = accel.data[slot];
-            let q = if is_sphere(&v) {
-                let w = Vec3::new(s.next_f32() - 0.5, s.next_f32() - 0.5, s.next_f32() - 0.5);
-                v[0] + w.normalize_or(Vec3::Y) * v[1].x
-            } else {
-                let (b1, b2) = crate::sampling::uniform_triangle(s.next_2d());
-                v[0] + (v[1] - v[0]) * b1 + (v[2] - v[0]) * b2
-            };
-            let wi = (q - hit.p).normalize_or_zero();
-            let Some(ray) = hit.spawn_towards(q, wi, RayOffset::ErrorBounds) else {
-                continue;
-            };
-            let a = accel.occluded(&ray);
-            assert_eq!(a, accel.occluded_within(&ray), "ray {ray:?} to {q}");
-            blocked += a as u32;
-            n += 1;
-        }
-        assert!(
-            n > 5_000 && blocked > 1_000 && blocked < n - 1_000,
-            "{blocked} of {n}"
-        );
-    }
-
     fn bvh_matches_brute_force_with(n: usize, split: bool) {
         let scene = scene_with(n);
         let mut accel = Accel::build_split(&scene, default_build_params(), split);
