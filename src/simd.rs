@@ -16,6 +16,10 @@
 //! multiply-add, and the wider instructions compute the same IEEE operations, so every copy
 //! rounds identically (`tests/render.rs` renders with each). See `docs/design/cpu-dispatch.md`.
 
+// Lane loops index arrays by the lane number on purpose: that is the form the compiler
+// vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use std::ops::{Add, BitAnd, BitOr, Mul, Not, Sub};
 use std::sync::OnceLock;
 

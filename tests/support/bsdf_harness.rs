@@ -344,7 +344,7 @@ fn integrate_cells(
     phi_res: usize,
     quad: usize,
 ) -> Vec<f64> {
-    assert!(quad >= 2 && quad % 2 == 0, "quad must be even");
+    assert!(quad >= 2 && quad.is_multiple_of(2), "quad must be even");
     let (dt, dp) = (PI / theta_res as f64, 2.0 * PI / phi_res as f64);
     let (ht, hp) = (dt / quad as f64, dp / quad as f64);
     let simpson = |k: usize| match k {
@@ -402,7 +402,7 @@ pub fn chi2_test(
             None => failed += 1,
             Some((_, _, true)) => delta += 1,
             Some((wi, p, false)) => {
-                if !wi.is_finite() || !(p > 0.0) {
+                if !wi.is_finite() || p.is_nan() || p <= 0.0 {
                     // A sample without a positive density cannot be weighted: as a failure.
                     failed += 1;
                     continue;
