@@ -476,7 +476,7 @@ impl crate::simd::Kernel for Tile<'_> {
     /// Always inlined, with the per-ray functions it calls, so that each copy of the dispatch
     /// point holds a whole copy of the render loop.
     #[inline(always)]
-    fn run(self) -> u64 {
+    fn run<I: crate::simd::Isa>(self) -> u64 {
         let [x0, y0, x1, y1] = self.window;
         let (a, b) = self.samples;
         let width = self.setup.width as u64;
@@ -491,7 +491,7 @@ impl crate::simd::Kernel for Tile<'_> {
                     let mut sampler =
                         Sampler::with_pattern(pixel, s as u64, self.setup.seed, self.setup.sampler);
                     let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
-                    let r = self.ctx.sample(self.raygen.ray(pos), &mut sampler);
+                    let r = self.ctx.sample::<I>(self.raygen.ray(pos), &mut sampler);
                     if r.radiance.is_finite() {
                         acc.add_radiance(r.radiance.to_array());
                     } else {

@@ -4,16 +4,16 @@
 //! primitive) that dominates when the tree is two or three nodes deep. Below
 //! [`FLAT_MAX_PRIMITIVES`] the scene's triangles are instead stored eight to a packet in
 //! structure-of-arrays form and tested with the watertight test of `triangle`, run on the
-//! eight-lane type [`F8`] (`docs/design/small-scenes.md`). It is the same generic code as the
-//! one-triangle test, so a lane's distance and barycentrics are that test's bit for bit; a lane
-//! whose edge function rounds to exactly zero is re-tested by the one-triangle test, which
-//! decides it in f64.
+//! eight-lane type of the dispatch copy ([`Wide`], `docs/design/small-scenes.md`). It is the
+//! same generic code as the one-triangle test, so a lane's distance and barycentrics are that
+//! test's bit for bit; a lane whose edge function rounds to exactly zero is re-tested by the
+//! one-triangle test, which decides it in f64.
 
 use glam::Vec3;
 
 use super::triangle::{self, shear, Edges, RayShear};
 use super::{is_sphere, sphere};
-use crate::simd::F8;
+use crate::simd::{Bits, Wide, F8};
 
 /// Scenes with at most this many primitives are queried exhaustively instead of through
 /// the BVH (`docs/design/small-scenes.md`).
@@ -42,33 +42,47 @@ impl Packet {
         }
     }
 
-    /// The test up to its division on every lane: the values, the lanes the ray may cross
-    /// and the lanes to re-test, both among those holding a triangle other than `skip`.
+    /// The test on every lane: the edge values, the lanes the ray crosses at a distance in
+    /// (0, `tmax`), and the lanes to re-test, both among those holding a triangle other than
+    /// `skip`. The distance is `finish`'s, t_scaled · (1/det), computed in lanes.
     #[inline(always)]
-    fn test(&self, r: &([usize; 3], [F8; 3], [F8; 3]), skip: u32) -> (Edges<F8>, u32, u32) {
+    fn test<W: Wide>(
+        &self,
+        r: &([usize; 3], [W; 3], [W; 3]),
+        skip: u32,
+        tmax: f32,
+    ) -> (Edges<W>, u32, u32) {
         let (k, o, s) = r;
-        let a = shear(*k, o, s, &self.p[0]);
-        let b = shear(*k, o, s, &self.p[1]);
-        let c = shear(*k, o, s, &self.p[2]);
+        // Written out, not `array::map`: see `RayShear::lanes`.
+        let load = |v: usize| {
+            let p = &self.p[v];
+            [W::load(&p[0]), W::load(&p[1]), W::load(&p[2])]
+        };
+        let a = shear(*k, o, s, &load(0));
+        let b = shear(*k, o, s, &load(1));
+        let c = shear(*k, o, s, &load(2));
         let e = Edges::new(a, b, c);
         let mut used = self.valid;
         for i in 0..8 {
             used &= !(((self.slot[i] == skip) as u32) << i);
         }
         let zero = e.zero().bits() & used;
-        (e, e.crosses().bits() & used & !zero, zero)
+        let t = e.t_scaled * (W::splat(1.0) / e.det);
+        let in_range = t.gt(W::splat(0.0)) & t.lt(W::splat(tmax));
+        let live = (e.crosses() & in_range).bits() & used & !zero;
+        (e, live, zero)
     }
 }
 
 /// Lane `i` of eight-lane edge values, for the one-triangle finish.
 #[inline(always)]
-fn lane(e: &Edges<F8>, i: usize) -> Edges<f32> {
+fn lane<W: Wide>(e: &Edges<W>, i: usize) -> Edges<f32> {
     Edges {
-        u: e.u.0[i],
-        v: e.v.0[i],
-        w: e.w.0[i],
-        det: e.det.0[i],
-        t_scaled: e.t_scaled.0[i],
+        u: e.u.to_array()[i],
+        v: e.v.to_array()[i],
+        w: e.w.to_array()[i],
+        det: e.det.to_array()[i],
+        t_scaled: e.t_scaled.to_array()[i],
     }
 }
 
@@ -115,9 +129,9 @@ impl Flat {
             + self.spheres.len()
     }
 
-    /// The closest hit in (0, `tmax`), skipping slot `skip`.
+    /// The closest hit in (0, `tmax`), skipping slot `skip`, in lanes of `W`.
     #[inline(always)]
-    pub fn closest(
+    pub fn closest<W: Wide>(
         &self,
         o: Vec3,
         d: Vec3,
@@ -126,10 +140,10 @@ impl Flat {
         data: &[[Vec3; 3]],
         mut tmax: f32,
     ) -> Option<FlatHit> {
-        let r = sh.lanes::<F8>(o);
+        let r = sh.lanes::<W>(o);
         let mut best = None;
         for pk in &self.packets {
-            let (e, live, zero) = pk.test(&r, skip);
+            let (e, live, zero) = pk.test(&r, skip, tmax);
             // Lane by lane in slot order, with a strict comparison: of two triangles at
             // exactly the same distance the first wins, as in a scan of the slots.
             let mut todo = live | zero;
@@ -164,9 +178,9 @@ impl Flat {
         best
     }
 
-    /// Whether anything lies in (0, `tmax`), skipping slot `skip`.
+    /// Whether anything lies in (0, `tmax`), skipping slot `skip`, in lanes of `W`.
     #[inline(always)]
-    pub fn any(
+    pub fn any<W: Wide>(
         &self,
         o: Vec3,
         d: Vec3,
@@ -183,15 +197,11 @@ impl Flat {
         {
             return true;
         }
-        let r = sh.lanes::<F8>(o);
+        let r = sh.lanes::<W>(o);
         for pk in &self.packets {
-            let (e, mut live, mut zero) = pk.test(&r, skip);
-            while live != 0 {
-                let i = live.trailing_zeros() as usize;
-                live &= live - 1;
-                if triangle::finish(lane(&e, i), 0.0, tmax).is_some() {
-                    return true;
-                }
+            let (_, live, mut zero) = pk.test(&r, skip, tmax);
+            if live != 0 {
+                return true;
             }
             while zero != 0 {
                 let i = zero.trailing_zeros() as usize;
@@ -267,7 +277,7 @@ mod tests {
                 u32::MAX
             };
             for tmax in [f32::INFINITY, (target - o).length()] {
-                let got = flat.closest(o, d, &sh, skip, &data, tmax);
+                let got = flat.closest::<F8>(o, d, &sh, skip, &data, tmax);
                 let mut want: Option<FlatHit> = None;
                 let mut best = tmax;
                 for (slot, v) in data.iter().enumerate() {
@@ -287,7 +297,7 @@ mod tests {
                         .map(|h| (h.t.to_bits(), h.b.map(|b| b.map(f32::to_bits))))
                 };
                 assert_eq!(key(&got), key(&want), "ray {i} from {o} along {d}");
-                assert_eq!(flat.any(o, d, &sh, skip, &data, tmax), want.is_some());
+                assert_eq!(flat.any::<F8>(o, d, &sh, skip, &data, tmax), want.is_some());
                 hits += got.is_some() as u32;
             }
         }

@@ -36,6 +36,7 @@ use obvhs::{aabb::Aabb, cwbvh::CwBvh, BvhBuildParams};
 use rayon::prelude::*;
 
 use crate::scene::Scene;
+use crate::simd::{Isa, Portable};
 use triangle::RayShear;
 
 thread_local! {
@@ -394,14 +395,25 @@ impl<'s> Accel<'s> {
         }
     }
 
-    /// The closest hit along `ray`, if any. (Always inlined, as every per-ray function: the
-    /// render loop is compiled once per instruction set, see `crate::simd`.)
-    #[inline(always)]
+    /// The closest hit along `ray`, if any (outside a dispatch kernel).
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        self.intersect_in::<Portable>(ray)
+    }
+
+    /// Whether anything blocks `ray` before its `tmax` (outside a dispatch kernel).
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        self.occluded_in::<Portable>(ray)
+    }
+
+    /// The closest hit along `ray`, if any, computing in the lanes of `I`. (Always inlined, as
+    /// every per-ray function: the render loop is compiled once per instruction set, see
+    /// `crate::simd`.)
+    #[inline(always)]
+    pub fn intersect_in<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
         count_ray();
         let sh = RayShear::new(ray.d);
         if let Some(f) = self.flat() {
-            let h = f.closest(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax)?;
+            let h = f.closest::<I::W>(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax)?;
             return Some(self.hit_record(ray, h.slot as usize, h.t, h.b));
         }
         let mut test = SlotTest::new(self, ray, &sh);
@@ -409,13 +421,13 @@ impl<'s> Accel<'s> {
         Some(self.hit_record(ray, slot as usize, t / self.t_scale, test.closest_b))
     }
 
-    /// Whether anything blocks `ray` before its `tmax`.
+    /// Whether anything blocks `ray` before its `tmax`, computing in the lanes of `I`.
     #[inline(always)]
-    pub fn occluded(&self, ray: &Ray) -> bool {
+    pub fn occluded_in<I: Isa>(&self, ray: &Ray) -> bool {
         count_ray();
         let sh = RayShear::new(ray.d);
         if let Some(f) = self.flat() {
-            return f.any(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
+            return f.any::<I::W>(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
         }
         let mut test = SlotTest::new(self, ray, &sh);
         traverse::any(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)

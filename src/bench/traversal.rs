@@ -235,13 +235,13 @@ impl simd::Kernel for Count<'_> {
     // A loop rather than iterator closures, and always inlined, so that the queries become
     // part of each copy of `simd::dispatch`.
     #[inline(always)]
-    fn run(self) -> usize {
+    fn run<I: simd::Isa>(self) -> usize {
         let mut n = 0;
         for r in self.rays {
             n += if self.closest {
-                self.accel.intersect(r).is_some()
+                self.accel.intersect_in::<I>(r).is_some()
             } else {
-                self.accel.occluded(r)
+                self.accel.occluded_in::<I>(r)
             } as usize;
         }
         n

@@ -12,6 +12,7 @@ use glam::Vec3;
 use crate::accel::{Accel, Hit, Ray, RayOffset};
 use crate::sampling::Sampler;
 use crate::scene::{Bsdf, Material, Scene};
+use crate::simd::Isa;
 use bsdf::Frame;
 use lights::LightSet;
 
@@ -90,13 +91,19 @@ impl<'a> Context<'a> {
         }
     }
 
-    /// Radiance along the camera ray.
+    /// Radiance along the camera ray, computing in the lanes of `I` (the dispatch copy's).
     #[inline(always)]
-    pub fn sample(&self, ray: Ray, sampler: &mut Sampler) -> SampleResult {
+    pub fn sample<I: Isa>(&self, ray: Ray, sampler: &mut Sampler) -> SampleResult {
         match self.kind {
-            IntegratorKind::Whitted => whitted::sample(self, ray, sampler),
-            IntegratorKind::Path => path::sample(self, ray, sampler),
+            IntegratorKind::Whitted => whitted::sample::<I>(self, ray, sampler),
+            IntegratorKind::Path => path::sample::<I>(self, ray, sampler),
         }
+    }
+
+    /// The closest hit along `ray`.
+    #[inline(always)]
+    pub(crate) fn intersect<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
+        self.accel.intersect_in::<I>(ray)
     }
 
     #[inline]
@@ -108,13 +115,13 @@ impl<'a> Context<'a> {
     /// `wi` alone for a distant light; `wi` is the unit direction from `hit.p`) reaches it.
     /// (Always inlined, so that it is part of each copy of the render loop, see `crate::simd`.)
     #[inline(always)]
-    pub(crate) fn visible(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
+    pub(crate) fn visible<I: Isa>(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         match target {
             Some(q) => match hit.spawn_towards(q, wi, self.offset) {
-                Some(ray) => !self.accel.occluded(&ray),
+                Some(ray) => !self.accel.occluded_in::<I>(&ray),
                 None => false,
             },
-            None => !self.accel.occluded(&hit.spawn(wi, self.offset)),
+            None => !self.accel.occluded_in::<I>(&hit.spawn(wi, self.offset)),
         }
     }
 }

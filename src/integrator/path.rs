@@ -8,10 +8,11 @@ use glam::Vec3;
 use super::{bsdf, first_hit, frame, mis, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
 use crate::sampling::{cosine_local, Sampler};
+use crate::simd::Isa;
 
 /// One camera sample. (Always inlined: see `render::accumulate`.)
 #[inline(always)]
-pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResult {
+pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
@@ -37,7 +38,7 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
         let cosine = cosine_local(sampler.next_2d());
 
         // ---- intersect; escaped rays see the environment ----
-        let Some(hit) = ctx.accel.intersect(&ray) else {
+        let Some(hit) = ctx.intersect::<I>(&ray) else {
             l += throughput * ctx.scene.background;
             break;
         };
@@ -71,7 +72,7 @@ pub fn sample(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResul
         if !is_delta && !ctx.lights.is_empty() {
             if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u_light, u2_light) {
                 let (fc, pdf_b) = bsdf::eval(&b, &f, ls.wi);
-                if fc.max_element() > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
+                if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
                     let w = if ls.pdf == 0.0 {
                         1.0
                     } else {

@@ -11,6 +11,7 @@ use super::{bsdf, first_hit, frame, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
 use crate::sampling::Sampler;
 use crate::scene::Bsdf;
+use crate::simd::Isa;
 
 /// Branches whose weight falls below this are not traced: a glass ball splits every ray in
 /// two at each interface, so the tree would otherwise grow as 2^depth.
@@ -20,7 +21,7 @@ const MIN_BRANCH_WEIGHT: f32 = 1e-5;
 /// explicit stack rather than by recursion, so that it is compiled into each copy of the
 /// render loop, see `crate::simd`.)
 #[inline(always)]
-pub fn sample(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
+pub fn sample<I: Isa>(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
@@ -37,7 +38,7 @@ pub fn sample(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
     // Last in, first out, with the reflected branch pushed last: depth first, reflection
     // before transmission, as a recursion would visit them.
     while let Some(b) = stack.pop() {
-        l += b.throughput * shade(ctx, b, sampler, first.then_some(&mut res), &mut stack);
+        l += b.throughput * shade::<I>(ctx, b, sampler, first.then_some(&mut res), &mut stack);
         first = false;
     }
     res.radiance = l;
@@ -102,7 +103,7 @@ impl Stack {
 /// The radiance leaving the first surface along the branch's ray, without what its child
 /// branches bring (they are pushed on `stack`, weighted by the branch's throughput).
 #[inline(always)]
-fn shade(
+fn shade<I: Isa>(
     ctx: &Context,
     br: Branch,
     sampler: &mut Sampler,
@@ -115,7 +116,7 @@ fn shade(
         weight,
         throughput,
     } = br;
-    let Some(hit) = ctx.accel.intersect(&ray) else {
+    let Some(hit) = ctx.intersect::<I>(&ray) else {
         return ctx.scene.background;
     };
     let m = ctx.material(&hit);
@@ -142,7 +143,7 @@ fn shade(
                     continue;
                 };
                 let c = f.cos_above(ls.wi);
-                if c > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
+                if c > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
                     l += albedo * std::f32::consts::FRAC_1_PI * c * ls.weight;
                 }
             }
@@ -153,7 +154,7 @@ fn shade(
                     .sample(ctx.scene, hit.p, u, sampler.next_2d())
                 {
                     let c = f.cos_above(ls.wi);
-                    if c > 0.0 && ctx.visible(&hit, ls.target, ls.wi) {
+                    if c > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
                         l += albedo * std::f32::consts::FRAC_1_PI * c * ls.weight;
                     }
                 }
