@@ -8,6 +8,7 @@
 
 pub mod accel;
 pub mod bench;
+pub mod bsdf;
 pub mod compare;
 pub mod error;
 pub mod export;

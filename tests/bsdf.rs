@@ -5,7 +5,7 @@
 //! delta), and negative controls that a wrong sampler or pdf fails.
 
 use glam::{DVec3, Vec2, Vec3};
-use snell::integrator::bsdf::{self, BsdfSample, Frame};
+use snell::bsdf::{self, BsdfSample, Frame};
 use snell::sampling::{cosine_local, to_world, uniform_sphere};
 use snell::scene::Bsdf;
 

@@ -1,18 +1,17 @@
 //! Light transport: the Whitted and path integrators and what they share (scene queries,
-//! BSDFs, the emitter table, the specular helpers).
+//! the emitter table, the BSDF frame at a hit, the MIS weight). The BSDFs they sample are in
+//! [`crate::bsdf`].
 
-pub mod bsdf;
 pub mod lights;
 pub mod path;
-pub mod specular;
 pub mod whitted;
 
 use glam::Vec3;
 
 use crate::accel::{Accel, Hit, Ray, RayOffset};
+use crate::bsdf::Frame;
 use crate::sampling::Sampler;
 use crate::scene::{Bsdf, Material, Scene};
-use bsdf::Frame;
 use lights::LightSet;
 
 /// Which light-transport algorithm to run.

@@ -5,8 +5,9 @@
 
 use glam::Vec3;
 
-use super::{bsdf, first_hit, frame, mis, scatters_from, Context, SampleResult};
+use super::{first_hit, frame, mis, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
+use crate::bsdf;
 use crate::sampling::{cosine_local, Sampler};
 
 /// One camera sample. (Always inlined: see `render::accumulate`.)

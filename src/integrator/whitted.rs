@@ -7,8 +7,9 @@
 
 use glam::Vec3;
 
-use super::{bsdf, first_hit, frame, scatters_from, Context, SampleResult};
+use super::{first_hit, frame, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
+use crate::bsdf;
 use crate::sampling::Sampler;
 use crate::scene::Bsdf;
 

@@ -5,7 +5,7 @@
 //! # Conventions
 //!
 //! Everything is in the shading frame of the hit: the normal (shading and geometric alike) is
-//! +Z and `wo` is above it (`wo.z > 0`), which is what `snell::integrator::bsdf::Frame` states
+//! +Z and `wo` is above it (`wo.z > 0`), which is what `snell::bsdf::Frame` states
 //! (normals turned to the side the ray came from). Whether the ray arrived from outside or
 //! inside is the BSDF's `Frame::front`, so a test runs the inside of a dielectric by flipping
 //! `front`, not the geometry. Reflected directions then have `wi.z > 0`, transmitted ones
@@ -41,7 +41,7 @@ use std::f64::consts::PI;
 use std::fmt;
 
 use glam::{DVec3, Vec2, Vec3};
-use snell::integrator::bsdf::BsdfSample;
+use snell::bsdf::BsdfSample;
 use snell::sampling::{uniform_sphere, Sampler};
 
 /// A deterministic stream of uniforms for a test, from the renderer's own generator.

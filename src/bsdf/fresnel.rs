@@ -1,4 +1,5 @@
-//! Reflection, refraction and exact dielectric Fresnel, shared by both integrators.
+//! The optics of a smooth interface: mirror reflection, Snell–Descartes refraction and the
+//! exact dielectric Fresnel reflectance.
 
 use glam::Vec3;
 
