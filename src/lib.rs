@@ -1,7 +1,8 @@
 //! snell: a CPU raytracer for glTF and OBJ scenes that writes linear HDR EXR.
 //!
 //! Data flows one way: [`scene`] loaders → the plain-data scene IR → [`accel`] (one obvhs BVH
-//! over triangles and spheres) → [`integrator`] (Whitted, path) → [`film`] → [`output`].
+//! over triangles and spheres) → [`integrator`] (Whitted, path; sampling the [`bsdf`]s and
+//! the [`light`]s) → [`film`] → [`output`].
 
 // `!(x > 0.0)` is deliberate throughout: it is also true for NaN, which must be rejected too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -15,6 +16,7 @@ pub mod export;
 pub mod film;
 pub mod fingerprint;
 pub mod integrator;
+pub mod light;
 pub mod memory;
 pub mod merge;
 pub mod output;

@@ -1,8 +1,7 @@
-//! Light transport: the Whitted and path integrators and what they share (scene queries,
-//! the emitter table, the BSDF frame at a hit, the MIS weight). The BSDFs they sample are in
-//! [`crate::bsdf`].
+//! Light transport: the Whitted and path integrators and what they share (scene queries, the
+//! BSDF frame at a hit, the MIS weight). The BSDFs they sample are in [`crate::bsdf`], the
+//! emitters in [`crate::light`].
 
-pub mod lights;
 pub mod path;
 pub mod whitted;
 
@@ -10,9 +9,9 @@ use glam::Vec3;
 
 use crate::accel::{Accel, Hit, Ray, RayOffset};
 use crate::bsdf::Frame;
+use crate::light::LightSet;
 use crate::sampling::Sampler;
 use crate::scene::{Bsdf, Material, Scene};
-use lights::LightSet;
 
 /// Which light-transport algorithm to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

@@ -139,7 +139,7 @@ fn shade(
         Bsdf::Diffuse { albedo } => {
             // ---- direct light: every punctual light exactly, one sample of the area lights ----
             for light in &ctx.scene.lights {
-                let Some((ls, _)) = super::lights::sample_punctual(light, hit.p, 0.0) else {
+                let Some((ls, _)) = crate::light::sample_punctual(light, hit.p, 0.0) else {
                     continue;
                 };
                 let c = f.cos_above(ls.wi);

@@ -1,11 +1,24 @@
 //! Every emitter of the scene in one table, for next-event estimation: punctual lights,
 //! emissive triangles and emissive spheres, chosen in proportion to their power.
+//!
+//! This file holds the table: what it lists, how it picks, and the emissive triangle's
+//! sampling. Below it stand the punctual lights (`punctual`, which the Whitted integrator also
+//! samples one by one), the emissive sphere's cone sampling (`sphere`) and what every sampler
+//! returns (`sample`).
+
+mod punctual;
+mod sample;
+mod sphere;
+
+pub use punctual::{sample_punctual, spot_falloff};
+pub use sample::LightSample;
 
 use glam::{Vec2, Vec3};
 
 use crate::accel::{Hit, PrimRef};
-use crate::sampling::{uniform_cone, uniform_sphere, uniform_triangle};
+use crate::sampling::uniform_triangle;
 use crate::scene::{Light, Scene};
+use sphere::{sample_sphere, sphere_pdf};
 
 /// One emitter.
 #[derive(Clone, Copy, Debug)]
@@ -36,20 +49,6 @@ pub struct EmissiveTriangle {
     pub two_sided: bool,
     /// Mesh and triangle index, for the emission texture's lookup; `None` when untextured.
     pub textured: Option<(u32, u32)>,
-}
-
-/// A light sample seen from a shading point.
-#[derive(Clone, Copy, Debug)]
-pub struct LightSample {
-    /// Unit direction from the shading point towards the light.
-    pub wi: Vec3,
-    /// Point on the light (for a shadow ray), or `None` for a directional light.
-    pub target: Option<Vec3>,
-    /// Incident radiance (area lights) or irradiance-at-normal-incidence (punctual lights),
-    /// already divided by the pdf (including the selection probability).
-    pub weight: Vec3,
-    /// Solid-angle pdf including selection; 0 for delta lights (no MIS).
-    pub pdf: f32,
 }
 
 /// The emitter table with its selection distribution.
@@ -343,156 +342,5 @@ impl LightSet {
     pub fn sample(&self, scene: &Scene, p: Vec3, u_pick: f32, u: Vec2) -> Option<LightSample> {
         let (i, sel) = self.pick(u_pick)?;
         self.sample_one(scene, i, sel, p, u)
-    }
-}
-
-/// Samples a punctual light from `p`: the sample and the distance to the light.
-/// `weight` is the irradiance at normal incidence (I/d² for point and spot, E for directional).
-/// Always inlined: it runs at every shading point of a scene with punctual lights, and as a
-/// call it made the render loop spill its vector registers.
-#[inline(always)]
-pub fn sample_punctual(light: &Light, p: Vec3, _scene_radius: f32) -> Option<(LightSample, f32)> {
-    match *light {
-        Light::Point {
-            position,
-            intensity,
-        } => {
-            let d = position - p;
-            let dist2 = d.length_squared();
-            if !(dist2 > 0.0) {
-                return None;
-            }
-            let dist = dist2.sqrt();
-            Some((
-                LightSample {
-                    wi: d / dist,
-                    target: Some(position),
-                    weight: intensity / dist2,
-                    pdf: 0.0,
-                },
-                dist,
-            ))
-        }
-        Light::Spot {
-            position,
-            direction,
-            intensity,
-            inner,
-            outer,
-        } => {
-            let d = position - p;
-            let dist2 = d.length_squared();
-            if !(dist2 > 0.0) {
-                return None;
-            }
-            let dist = dist2.sqrt();
-            let wi = d / dist;
-            let f = spot_falloff(-wi.dot(direction), inner, outer);
-            if f <= 0.0 {
-                return None;
-            }
-            Some((
-                LightSample {
-                    wi,
-                    target: Some(position),
-                    weight: intensity * (f / dist2),
-                    pdf: 0.0,
-                },
-                dist,
-            ))
-        }
-        Light::Directional {
-            direction,
-            irradiance,
-        } => Some((
-            LightSample {
-                wi: -direction,
-                target: None,
-                weight: irradiance,
-                pdf: 0.0,
-            },
-            f32::INFINITY,
-        )),
-    }
-}
-
-/// Mitsuba's spot profile: 1 inside `inner`, linear in angle to 0 at `outer`.
-#[inline]
-pub fn spot_falloff(cos_theta: f32, inner: f32, outer: f32) -> f32 {
-    let cos_outer = outer.cos();
-    if cos_theta <= cos_outer {
-        return 0.0;
-    }
-    if cos_theta >= inner.cos() || outer <= inner {
-        return 1.0;
-    }
-    ((outer - cos_theta.clamp(-1.0, 1.0).acos()) / (outer - inner)).clamp(0.0, 1.0)
-}
-
-/// A point on the sphere visible from `p` (uniform in the cone it subtends; uniform on the
-/// surface when `p` is inside) and its outward normal.
-fn sample_sphere(p: Vec3, c: Vec3, r: f32, u: Vec2) -> (Vec3, Vec3) {
-    let dc2 = (c - p).length_squared();
-    if dc2 <= r * r * 1.0001 {
-        let n = uniform_sphere(u);
-        return (c + n * r, n);
-    }
-    let dc = dc2.sqrt();
-    let axis = (c - p) / dc;
-    let sin_max = r / dc;
-    let cos_max = (1.0 - sin_max * sin_max).max(0.0).sqrt();
-    let w = uniform_cone(axis, cos_max, u);
-    // Nearest intersection of the sampled direction with the sphere.
-    let t = crate::accel::sphere::intersect(p, w, c, r, 0.0, f32::INFINITY).unwrap_or(dc - r);
-    let q = p + w * t;
-    let n = (q - c).normalize_or(-axis);
-    (c + n * r, n)
-}
-
-/// The solid-angle pdf of [`sample_sphere`] for the point `q` (normal `n`) seen from `p`.
-fn sphere_pdf(p: Vec3, c: Vec3, r: f32, q: Vec3, n: Vec3) -> f32 {
-    let dc2 = (c - p).length_squared();
-    if dc2 <= r * r * 1.0001 {
-        let d = q - p;
-        let cos_l = d.normalize_or_zero().dot(n).abs();
-        if cos_l <= 0.0 {
-            return 0.0;
-        }
-        return d.length_squared() / (cos_l * 4.0 * std::f32::consts::PI * r * r);
-    }
-    let sin2 = r * r / dc2;
-    let cos_max = (1.0 - sin2).max(0.0).sqrt();
-    // 1 − cos_max loses digits for far spheres: use sin²/(1 + cos) instead.
-    let one_minus = sin2 / (1.0 + cos_max);
-    1.0 / (2.0 * std::f32::consts::PI * one_minus)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn spot_profile_is_linear_in_angle() {
-        let inner = 10f32.to_radians();
-        let outer = 30f32.to_radians();
-        assert_eq!(spot_falloff(1.0, inner, outer), 1.0);
-        assert_eq!(spot_falloff(40f32.to_radians().cos(), inner, outer), 0.0);
-        assert!((spot_falloff(20f32.to_radians().cos(), inner, outer) - 0.5).abs() < 1e-4);
-    }
-
-    #[test]
-    fn sphere_sampling_pdf_integrates_to_one_over_the_cone() {
-        // Monte Carlo estimate of the subtended solid angle = E[1/pdf].
-        let (p, c, r) = (Vec3::ZERO, Vec3::new(0.0, 0.0, -4.0), 1.0);
-        let mut s = crate::sampling::Sampler::new(0, 0, 9);
-        let mut acc = 0.0;
-        let n = 20_000;
-        for _ in 0..n {
-            let (q, nn) = sample_sphere(p, c, r, s.next_2d());
-            assert!(((q - c).length() - r).abs() < 1e-5);
-            acc += 1.0 / sphere_pdf(p, c, r, q, nn) as f64;
-        }
-        let expect = 2.0 * std::f64::consts::PI * (1.0 - (1.0f64 - 1.0 / 16.0).sqrt());
-        assert!((acc / n as f64 - expect).abs() < 1e-3 * expect);
     }
 }
