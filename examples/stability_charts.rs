@@ -30,7 +30,7 @@ use snell::film::Film;
 use snell::render::{self, IntegratorKind, RenderOptions, Setup};
 use snell::scene::builder::{LocalMesh, SphereHint};
 use snell::scene::spheres::uv_sphere;
-use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Scene, SceneBuilder};
+use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Scene, SceneBuilder, SpotLight};
 use snell::{Error, Result};
 
 #[path = "../tests/support/geometry.rs"]
@@ -262,7 +262,7 @@ fn decentre(scene: &Scene, cam: &Camera) -> (Scene, Camera) {
     }
     for l in &mut s.lights {
         match l {
-            Light::Point { position, .. } | Light::Spot { position, .. } => {
+            Light::Point { position, .. } | Light::Spot(SpotLight { position, .. }) => {
                 *position = w(*position)
             }
             Light::Directional { .. } => {}

@@ -164,19 +164,13 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.vec3(position);
                 h.vec3(intensity);
             }
-            Light::Spot {
-                position,
-                direction,
-                intensity,
-                inner,
-                outer,
-            } => {
+            Light::Spot(s) => {
                 h.u32(1);
-                h.vec3(position);
-                h.vec3(direction);
-                h.vec3(intensity);
-                h.f32(inner);
-                h.f32(outer);
+                h.vec3(s.position);
+                h.vec3(s.direction);
+                h.vec3(s.intensity);
+                h.f32(s.inner);
+                h.f32(s.outer);
             }
             Light::Directional {
                 direction,

@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use glam::{DVec3, Vec3};
 use serde_json::{json, Value};
 use snell::scene::gltf::{load, load_from_memory};
-use snell::scene::{spheres, Bsdf, Light, LightUnits, LoadOptions, Material, Mesh, Scene};
+use snell::scene::{
+    spheres, Bsdf, Light, LightUnits, LoadOptions, Material, Mesh, Scene, SpotLight,
+};
 
 #[path = "support/scratch.rs"]
 mod scratch;
@@ -600,13 +602,13 @@ fn punctual_lights_in_photometric_units() {
         ref l => panic!("expected a point light, got {l:?}"),
     }
     match scene.lights[1] {
-        Light::Spot {
+        Light::Spot(SpotLight {
             position,
             direction,
             intensity,
             inner,
             outer,
-        } => {
+        }) => {
             assert_near(world(&scene, position), DVec3::new(0.0, 5.0, 0.0), "spot");
             assert!((direction - Vec3::NEG_Y).length() < 1e-5, "{direction}");
             assert!(vclose(intensity, Vec3::splat(2.0)), "{intensity}");
@@ -615,12 +617,12 @@ fn punctual_lights_in_photometric_units() {
         ref l => panic!("expected a spot light, got {l:?}"),
     }
     match scene.lights[2] {
-        Light::Spot {
+        Light::Spot(SpotLight {
             direction,
             inner,
             outer,
             ..
-        } => {
+        }) => {
             assert!((direction - Vec3::NEG_Z).length() < 1e-6);
             assert_eq!(inner, 0.0);
             assert!((outer - std::f32::consts::FRAC_PI_4).abs() < 1e-6);

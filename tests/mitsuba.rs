@@ -24,7 +24,7 @@ use std::time::Instant;
 use glam::{Vec2, Vec3};
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
 use snell::render::{IntegratorKind, RenderOptions, Setup};
-use snell::scene::{Bsdf, Camera, Light, Material, Mesh, Scene, Sphere};
+use snell::scene::{Bsdf, Camera, Light, Material, Mesh, Scene, Sphere, SpotLight};
 
 #[path = "support/scratch.rs"]
 mod scratch;
@@ -612,13 +612,13 @@ fn every_feature_setup(integrator: IntegratorKind, width: u32, height: u32, spp:
                 position: Vec3::new(0.5, 2.0, 1.0),
                 intensity: Vec3::new(1.5, 1.5, 1.2),
             },
-            Light::Spot {
+            Light::Spot(SpotLight {
                 position: Vec3::new(0.3, 2.2, -0.6),
                 direction: Vec3::new(0.0, -1.0, 0.2).normalize(),
                 intensity: Vec3::new(4.0, 3.0, 2.0),
                 inner: 0.25,
                 outer: 0.45,
-            },
+            }),
             Light::Directional {
                 direction: Vec3::new(0.4, -1.0, -0.3).normalize(),
                 irradiance: Vec3::new(0.3, 0.35, 0.4),

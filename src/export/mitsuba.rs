@@ -416,26 +416,20 @@ fn punctual(x: &mut Xml, light: &Light) {
             x.line(&rgb("intensity", intensity));
             x.close("</emitter>");
         }
-        Light::Spot {
-            position,
-            direction,
-            intensity,
-            inner,
-            outer,
-        } => {
-            let outer_deg = outer.to_degrees();
+        Light::Spot(s) => {
+            let outer_deg = s.outer.to_degrees();
             // Mitsuba needs beam_width ≤ cutoff_angle; equal means a hard edge, in both.
-            let inner_deg = inner.to_degrees().min(outer_deg);
-            let up = if direction.y.abs() < 0.9 {
+            let inner_deg = s.inner.to_degrees().min(outer_deg);
+            let up = if s.direction.y.abs() < 0.9 {
                 Vec3::Y
             } else {
                 Vec3::X
             };
             x.open("<emitter type=\"spot\">");
             x.open("<transform name=\"to_world\">");
-            x.line(&lookat(position, position + direction, up));
+            x.line(&lookat(s.position, s.position + s.direction, up));
             x.close("</transform>");
-            x.line(&rgb("intensity", intensity));
+            x.line(&rgb("intensity", s.intensity));
             x.line(&format!(
                 "<float name=\"cutoff_angle\" value=\"{outer_deg}\"/>"
             ));
@@ -580,7 +574,7 @@ pub fn ply_bytes(mesh: &Mesh) -> Result<Vec<u8>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{Camera, Scene, Sphere};
+    use crate::scene::{Camera, Scene, Sphere, SpotLight};
 
     fn setup(kind: IntegratorKind) -> Setup {
         let mut scene = Scene {
@@ -674,13 +668,13 @@ mod tests {
                 position: Vec3::new(0.0, 0.9, 0.0),
                 intensity: Vec3::splat(2.0),
             },
-            Light::Spot {
+            Light::Spot(SpotLight {
                 position: Vec3::new(0.0, 0.9, 0.5),
                 direction: Vec3::NEG_Y,
                 intensity: Vec3::ONE,
                 inner: 0.3,
                 outer: 0.5,
-            },
+            }),
             Light::Directional {
                 direction: Vec3::new(0.0, -1.0, 0.0),
                 irradiance: Vec3::splat(0.5),

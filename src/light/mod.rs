@@ -81,15 +81,10 @@ impl LightSet {
                     Light::Point { intensity, .. } => {
                         4.0 * std::f32::consts::PI * luminance(intensity)
                     }
-                    Light::Spot {
-                        intensity,
-                        inner,
-                        outer,
-                        ..
-                    } => {
+                    Light::Spot(s) => {
                         2.0 * std::f32::consts::PI
-                            * (1.0 - (0.5 * (inner + outer)).cos())
-                            * luminance(intensity)
+                            * (1.0 - (0.5 * (s.inner + s.outer)).cos())
+                            * luminance(s.intensity)
                     }
                     Light::Directional { irradiance, .. } => {
                         std::f32::consts::PI * scene_radius * scene_radius * luminance(irradiance)

@@ -16,18 +16,12 @@ pub fn sample_punctual(light: &Light, p: Vec3, _scene_radius: f32) -> Option<(Li
             position,
             intensity,
         } => towards(position, p, |_, dist2| Some(intensity / dist2)),
-        Light::Spot {
-            position,
-            direction,
-            intensity,
-            inner,
-            outer,
-        } => towards(position, p, |wi, dist2| {
-            let f = spot_falloff(-wi.dot(direction), inner, outer);
+        Light::Spot(s) => towards(s.position, p, |wi, dist2| {
+            let f = spot_falloff(-wi.dot(s.direction), s.inner, s.outer);
             if f <= 0.0 {
                 return None;
             }
-            Some(intensity * (f / dist2))
+            Some(s.intensity * (f / dist2))
         }),
         Light::Directional {
             direction,

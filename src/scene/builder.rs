@@ -4,7 +4,9 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Vec2, Vec3};
 
-use super::{spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere, Texture};
+use super::{
+    spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere, SpotLight, Texture,
+};
 use crate::{Error, Result};
 
 /// A mesh in its own (object) space, shared by every node that instances it.
@@ -325,19 +327,11 @@ impl SceneBuilder {
                     position: pt(position),
                     intensity,
                 },
-                Light::Spot {
-                    position,
-                    direction,
-                    intensity,
-                    inner,
-                    outer,
-                } => Light::Spot {
-                    position: pt(position),
-                    direction: dir(direction),
-                    intensity,
-                    inner,
-                    outer,
-                },
+                Light::Spot(s) => Light::Spot(SpotLight {
+                    position: pt(s.position),
+                    direction: dir(s.direction),
+                    ..s
+                }),
                 Light::Directional {
                     direction,
                     irradiance,

@@ -60,21 +60,15 @@ pub fn describe(s: &Scene) -> String {
                 w(position),
                 intensity.to_array()
             ),
-            Light::Spot {
-                position,
-                direction,
-                intensity,
-                inner,
-                outer,
-            } => format!(
+            Light::Spot(s) => format!(
                 "spot at {} towards ({:.3}, {:.3}, {:.3}) intensity {:?} W/sr, cone {:.1}°..{:.1}°",
-                w(position),
-                direction.x,
-                direction.y,
-                direction.z,
-                intensity.to_array(),
-                inner.to_degrees(),
-                outer.to_degrees()
+                w(s.position),
+                s.direction.x,
+                s.direction.y,
+                s.direction.z,
+                s.intensity.to_array(),
+                s.inner.to_degrees(),
+                s.outer.to_degrees()
             ),
             Light::Directional {
                 direction,

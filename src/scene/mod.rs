@@ -124,19 +124,28 @@ impl Material {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Light {
     /// Isotropic point light; `intensity` is radiant intensity [W/sr].
-    Point { position: Vec3, intensity: Vec3 },
-    /// Spot light along `direction` (unit); full intensity inside `inner` (radians from the
-    /// axis), falling off linearly in angle to zero at `outer` (Mitsuba's `spot`).
-    Spot {
+    Point {
         position: Vec3,
-        direction: Vec3,
         intensity: Vec3,
-        inner: f32,
-        outer: f32,
     },
+    Spot(SpotLight),
     /// Directional light; `direction` is where the light travels (unit), `irradiance` [W/m²]
     /// on a surface facing it.
-    Directional { direction: Vec3, irradiance: Vec3 },
+    Directional {
+        direction: Vec3,
+        irradiance: Vec3,
+    },
+}
+
+/// A spot light along `direction` (unit): radiant intensity `intensity` [W/sr] inside `inner`
+/// (radians from the axis), falling off linearly in angle to zero at `outer` (Mitsuba's `spot`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpotLight {
+    pub position: Vec3,
+    pub direction: Vec3,
+    pub intensity: Vec3,
+    pub inner: f32,
+    pub outer: f32,
 }
 
 /// A perspective pinhole camera.

@@ -5,7 +5,7 @@ use gltf::json;
 use gltf::json::validation::Checked;
 
 use super::{Ctx, State};
-use crate::scene::{Light, LightUnits};
+use crate::scene::{Light, LightUnits, SpotLight};
 use crate::Result;
 
 /// Luminous efficacy used to turn candela / lux into W/sr / W/m² (the inverse of Blender's
@@ -73,13 +73,13 @@ pub(super) fn add_light(ctx: &Ctx, st: &mut State, li: usize, world: DMat4) -> R
                      0 ≤ inner < outer ≤ π/2: clamped to {inner} / {outer}"
                 ));
             }
-            Light::Spot {
+            Light::Spot(SpotLight {
                 position: Vec3::ZERO,
                 direction: Vec3::NEG_Z,
                 intensity: power,
                 inner,
                 outer,
-            }
+            })
         }
         Checked::Invalid => return Err(ctx.bad(format!("{at}.type"), "invalid light type")),
     };
