@@ -164,7 +164,7 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
         x.comment(&format!("sphere {i}: {}", s.name));
         x.open("<shape type=\"sphere\">");
         x.line(&format!("<point name=\"center\" {}/>", xyz(s.center)));
-        x.line(&format!("<float name=\"radius\" value=\"{}\"/>", s.radius));
+        x.param("float", "radius", s.radius);
         x.line(&format!("<ref id=\"mat_{}\"/>", s.material));
         area_emitter(&mut x, m);
         x.close("</shape>");
@@ -176,7 +176,7 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
     }
     if scene.background.max_element() > 0.0 {
         x.open("<emitter type=\"constant\">");
-        x.line(&rgb("radiance", scene.background));
+        x.rgb("radiance", scene.background);
         x.close("</emitter>");
     }
 
@@ -234,10 +234,8 @@ fn integrator(x: &mut Xml, setup: &Setup) {
                  (max_depth = path segments from the camera) and Russian roulette rule.",
             );
             x.open("<integrator type=\"path\">");
-            x.line(&format!("<integer name=\"max_depth\" value=\"{depth}\"/>"));
-            x.line(&format!(
-                "<integer name=\"rr_depth\" value=\"{RR_DEPTH}\"/>"
-            ));
+            x.param("integer", "max_depth", depth);
+            x.param("integer", "rr_depth", RR_DEPTH);
             x.close("</integrator>");
         }
         IntegratorKind::Whitted => {
@@ -250,7 +248,7 @@ fn integrator(x: &mut Xml, setup: &Setup) {
                  refraction with the Fresnel probability, in expectation snell's split).",
             );
             x.open("<integrator type=\"snell_whitted\">");
-            x.line(&format!("<integer name=\"max_depth\" value=\"{depth}\"/>"));
+            x.param("integer", "max_depth", depth);
             x.close("</integrator>");
         }
     }
@@ -272,41 +270,26 @@ fn sensor(x: &mut Xml, setup: &Setup) {
     let far = (reach * 10.0).max(near * 1e4);
 
     x.open("<sensor type=\"perspective\">");
-    x.line("<string name=\"fov_axis\" value=\"y\"/>");
-    x.line(&format!(
-        "<float name=\"fov\" value=\"{}\"/>",
-        c.yfov.to_degrees()
-    ));
-    x.line(&format!("<float name=\"near_clip\" value=\"{near}\"/>"));
-    x.line(&format!("<float name=\"far_clip\" value=\"{far}\"/>"));
+    x.param("string", "fov_axis", "y");
+    x.param("float", "fov", c.yfov.to_degrees());
+    x.param("float", "near_clip", near);
+    x.param("float", "far_clip", far);
     x.open("<transform name=\"to_world\">");
     x.line(&lookat(c.position, c.position + c.forward, c.up));
     x.close("</transform>");
     // Mitsuba's default whatever `--sampler` says: none of its samplers is snell's Sobol'
     // pattern, and the tests and the bench compare against Mitsuba as users run it.
     x.open("<sampler type=\"independent\">");
-    x.line(&format!(
-        "<integer name=\"sample_count\" value=\"{}\"/>",
-        setup.spp
-    ));
+    x.param("integer", "sample_count", setup.spp);
     // Mitsuba's seed is a 32-bit integer; the streams differ from snell's anyway.
-    x.line(&format!(
-        "<integer name=\"seed\" value=\"{}\"/>",
-        setup.seed & 0x7fff_ffff
-    ));
+    x.param("integer", "seed", setup.seed & 0x7fff_ffff);
     x.close("</sampler>");
     x.open("<film type=\"hdrfilm\">");
-    x.line(&format!(
-        "<integer name=\"width\" value=\"{}\"/>",
-        setup.width
-    ));
-    x.line(&format!(
-        "<integer name=\"height\" value=\"{}\"/>",
-        setup.height
-    ));
+    x.param("integer", "width", setup.width);
+    x.param("integer", "height", setup.height);
     x.line("<rfilter type=\"box\"/>");
-    x.line("<string name=\"pixel_format\" value=\"rgb\"/>");
-    x.line("<string name=\"component_format\" value=\"float32\"/>");
+    x.param("string", "pixel_format", "rgb");
+    x.param("string", "component_format", "float32");
     x.close("</film>");
     x.close("</sensor>");
 }
@@ -321,66 +304,51 @@ fn reflectance(x: &mut Xml, name: &str, v: Vec3) {
             v.x, v.y, v.z
         ));
     }
-    x.line(&rgb(name, c));
+    x.rgb(name, c);
 }
 
 fn material(x: &mut Xml, i: usize, m: &Material) {
     x.comment(&format!("material {i}: {}", m.name));
     let id = format!("mat_{i}");
+    // Mitsuba's diffuse and conductor are black from the back: a double-sided material wraps
+    // them in `twosided`, which then carries the id. The dielectric is two-sided by nature.
+    let twosided = m.double_sided && !matches!(m.bsdf, Bsdf::Dielectric { .. });
+    if twosided {
+        x.open(&open_bsdf("twosided", Some(&id)));
+    }
+    let bsdf_id = (!twosided).then_some(id.as_str());
     match m.bsdf {
         Bsdf::Diffuse { albedo } => {
-            let inner = |x: &mut Xml, id: Option<&str>| {
-                x.open(&open_bsdf("diffuse", id));
-                reflectance(x, "reflectance", albedo);
-                x.close("</bsdf>");
-            };
-            if m.double_sided {
-                x.open(&open_bsdf("twosided", Some(&id)));
-                inner(x, None);
-                x.close("</bsdf>");
-            } else {
-                inner(x, Some(&id));
-            }
+            x.open(&open_bsdf("diffuse", bsdf_id));
+            reflectance(x, "reflectance", albedo);
         }
         Bsdf::Mirror { color } => {
-            let inner = |x: &mut Xml, id: Option<&str>| {
-                x.open(&open_bsdf("conductor", id));
-                x.line("<string name=\"material\" value=\"none\"/>");
-                reflectance(x, "specular_reflectance", color);
-                x.close("</bsdf>");
-            };
-            if m.double_sided {
-                x.open(&open_bsdf("twosided", Some(&id)));
-                inner(x, None);
-                x.close("</bsdf>");
-            } else {
-                inner(x, Some(&id));
-            }
+            x.open(&open_bsdf("conductor", bsdf_id));
+            x.param("string", "material", "none");
+            reflectance(x, "specular_reflectance", color);
         }
         Bsdf::Dielectric { ior, tint } => {
             // Mitsuba applies specular_transmittance at every refraction (entering and
             // leaving), and scales transmitted radiance by η² as snell does.
-            x.open(&open_bsdf("dielectric", Some(&id)));
-            x.line(&format!("<float name=\"int_ior\" value=\"{ior}\"/>"));
-            x.line("<float name=\"ext_ior\" value=\"1.0\"/>");
+            x.open(&open_bsdf("dielectric", bsdf_id));
+            x.param("float", "int_ior", ior);
+            x.param("float", "ext_ior", "1.0");
             reflectance(x, "specular_transmittance", tint);
-            x.close("</bsdf>");
         }
+    }
+    x.close("</bsdf>");
+    if twosided {
+        x.close("</bsdf>");
     }
 }
 
 /// A `ply` shape reading `meshes/FILE` with `mesh`'s material and, if it emits, its emitter.
 fn ply_shape(x: &mut Xml, file: &str, mesh: &Mesh, m: &Material) {
     x.open("<shape type=\"ply\">");
-    x.line(&format!(
-        "<string name=\"filename\" value=\"meshes/{file}\"/>"
-    ));
+    x.param("string", "filename", format!("meshes/{file}"));
     // With vertex normals Mitsuba interpolates them, as snell does; without, both shade
     // with the triangle's own normal.
-    x.line(&format!(
-        "<boolean name=\"face_normals\" value=\"{}\"/>",
-        mesh.normals.is_empty()
-    ));
+    x.param("boolean", "face_normals", mesh.normals.is_empty());
     x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
     area_emitter(x, m);
     x.close("</shape>");
@@ -401,7 +369,7 @@ fn area_emitter(x: &mut Xml, m: &Material) {
     // the sphere's outward normal faces) only, as snell's one-sided emitters; a double-sided
     // mesh gets a second, reversed shape just behind it (`back_copy`).
     x.open("<emitter type=\"area\">");
-    x.line(&rgb("radiance", m.emission.max(Vec3::ZERO)));
+    x.rgb("radiance", m.emission.max(Vec3::ZERO));
     x.close("</emitter>");
 }
 
@@ -413,7 +381,7 @@ fn punctual(x: &mut Xml, light: &Light) {
         } => {
             x.open("<emitter type=\"point\">");
             x.line(&format!("<point name=\"position\" {}/>", xyz(position)));
-            x.line(&rgb("intensity", intensity));
+            x.rgb("intensity", intensity);
             x.close("</emitter>");
         }
         Light::Spot(s) => {
@@ -429,13 +397,9 @@ fn punctual(x: &mut Xml, light: &Light) {
             x.open("<transform name=\"to_world\">");
             x.line(&lookat(s.position, s.position + s.direction, up));
             x.close("</transform>");
-            x.line(&rgb("intensity", s.intensity));
-            x.line(&format!(
-                "<float name=\"cutoff_angle\" value=\"{outer_deg}\"/>"
-            ));
-            x.line(&format!(
-                "<float name=\"beam_width\" value=\"{inner_deg}\"/>"
-            ));
+            x.rgb("intensity", s.intensity);
+            x.param("float", "cutoff_angle", outer_deg);
+            x.param("float", "beam_width", inner_deg);
             x.close("</emitter>");
         }
         Light::Directional {
@@ -444,7 +408,7 @@ fn punctual(x: &mut Xml, light: &Light) {
         } => {
             x.open("<emitter type=\"directional\">");
             x.line(&format!("<vector name=\"direction\" {}/>", xyz(direction)));
-            x.line(&rgb("irradiance", irradiance));
+            x.rgb("irradiance", irradiance);
             x.close("</emitter>");
         }
     }
@@ -456,10 +420,6 @@ fn xyz(v: Vec3) -> String {
 
 fn triple(v: Vec3) -> String {
     format!("{}, {}, {}", v.x, v.y, v.z)
-}
-
-fn rgb(name: &str, v: Vec3) -> String {
-    format!("<rgb name=\"{name}\" value=\"{}\"/>", triple(v))
 }
 
 fn lookat(origin: Vec3, target: Vec3, up: Vec3) -> String {
@@ -489,6 +449,14 @@ impl Xml {
     fn close(&mut self, s: &str) {
         self.indent = self.indent.saturating_sub(1);
         self.line(s);
+    }
+    /// A parameter: `<KIND name="NAME" value="VALUE"/>`.
+    fn param(&mut self, kind: &str, name: &str, value: impl std::fmt::Display) {
+        self.line(&format!("<{kind} name=\"{name}\" value=\"{value}\"/>"));
+    }
+    /// An RGB parameter.
+    fn rgb(&mut self, name: &str, v: Vec3) {
+        self.param("rgb", name, triple(v));
     }
     /// A comment; `--` may not appear inside one, and names come from user files.
     fn comment(&mut self, text: &str) {
