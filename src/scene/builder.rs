@@ -2,24 +2,16 @@
 
 use std::sync::Arc;
 
-use glam::{DMat4, DVec3, Vec2, Vec3};
+use glam::{DMat4, DVec3, Vec3};
 
 use super::{
     spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere, SpotLight, Texture,
 };
 use crate::{Error, Result};
 
-/// A mesh in its own (object) space, shared by every node that instances it.
-#[derive(Clone, Debug, Default)]
-pub struct LocalMesh {
-    pub name: String,
-    pub positions: Vec<Vec3>,
-    /// Per-vertex normals or empty (then flat shading from the triangles).
-    pub normals: Vec<Vec3>,
-    pub uvs: Vec<Vec2>,
-    pub indices: Vec<[u32; 3]>,
-    pub material: u32,
-}
+/// A [`Mesh`] in its own (object) space, as a loader reads it, shared by every node that
+/// instances it; the builder places each instance in world space.
+pub type LocalMesh = Mesh;
 
 /// Why a mesh instance is (or may be) a sphere.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

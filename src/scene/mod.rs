@@ -43,13 +43,15 @@ pub struct Scene {
     pub warnings: Vec<String>,
 }
 
-/// A triangle mesh in world space. One material per mesh.
+/// A triangle mesh with one material: in world space in a [`Scene`], in object space as the
+/// [`builder::LocalMesh`] a loader hands the builder.
 #[derive(Clone, Debug, Default)]
 pub struct Mesh {
     /// Name for `snell info` and messages (node name, or OBJ object name).
     pub name: String,
     pub positions: Vec<Vec3>,
-    /// Per-vertex shading normals (unit length), or empty: then the geometric normal shades.
+    /// Per-vertex shading normals (unit length once the builder has placed the mesh), or empty:
+    /// then the geometric normal shades.
     pub normals: Vec<Vec3>,
     /// Per-vertex texture coordinates, or empty; v runs down the image (glTF's convention; the
     /// OBJ loader flips OBJ's v).
