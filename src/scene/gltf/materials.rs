@@ -86,6 +86,11 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             [bc[0], bc[1], bc[2]]
         ));
     }
+    if transmission > 0.0 && transmission < 0.5 {
+        notes.push(format!(
+            "transmission {transmission:.2} below 0.5: rendered opaque"
+        ));
+    }
     let specular = gm.specular();
     let mut coat = 0.0;
     let bsdf = if transmission >= 0.5 {
@@ -135,21 +140,11 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 "roughness {roughness:.2} rendered as a smooth mirror"
             ));
         }
-        if transmission > 0.0 {
-            notes.push(format!(
-                "transmission {transmission:.2} below 0.5: rendered opaque"
-            ));
-        }
         Bsdf::Mirror { color }
     } else {
         if metallic > 0.0 {
             notes.push(format!(
                 "metallic {metallic:.2} below 0.5: rendered diffuse"
-            ));
-        }
-        if transmission > 0.0 {
-            notes.push(format!(
-                "transmission {transmission:.2} below 0.5: rendered opaque"
             ));
         }
         let factor = specular.as_ref().map_or(1.0, |s| s.specular_factor());
