@@ -25,12 +25,12 @@ use glam::{DMat4, DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 use snell::accel::{sphere, triangle, Accel, Hit, Ray, RayOffset, TriangleTest};
 use snell::bench::plot::{Chart, HLine, Layout, Series};
+use snell::bsdf::{fresnel_dielectric, reflect, refract};
 use snell::film::Film;
-use snell::integrator::specular::{fresnel_dielectric, reflect, refract};
 use snell::render::{self, IntegratorKind, RenderOptions, Setup};
 use snell::scene::builder::{LocalMesh, SphereHint};
 use snell::scene::spheres::uv_sphere;
-use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Scene, SceneBuilder};
+use snell::scene::{Bsdf, Camera, Light, LoadOptions, Material, Scene, SceneBuilder, SpotLight};
 use snell::{Error, Result};
 
 #[path = "../tests/support/geometry.rs"]
@@ -262,7 +262,7 @@ fn decentre(scene: &Scene, cam: &Camera) -> (Scene, Camera) {
     }
     for l in &mut s.lights {
         match l {
-            Light::Point { position, .. } | Light::Spot { position, .. } => {
+            Light::Point { position, .. } | Light::Spot(SpotLight { position, .. }) => {
                 *position = w(*position)
             }
             Light::Directional { .. } => {}

@@ -1,20 +1,18 @@
-//! Light transport: the Whitted and path integrators and what they share (scene queries,
-//! BSDFs, the emitter table, the specular helpers).
+//! Light transport: the Whitted and path integrators and what they share (scene queries, the
+//! BSDF frame at a hit, the MIS weight). The BSDFs they sample are in [`crate::bsdf`], the
+//! emitters in [`crate::light`].
 
-pub mod bsdf;
-pub mod lights;
 pub mod path;
-pub mod specular;
 pub mod whitted;
 
 use glam::Vec3;
 
 use crate::accel::{Accel, Hit, Ray, RayOffset};
+use crate::bsdf::Frame;
+use crate::light::LightSet;
 use crate::sampling::Sampler;
 use crate::scene::{Bsdf, Material, Scene};
 use crate::simd::Isa;
-use bsdf::Frame;
-use lights::LightSet;
 
 /// Which light-transport algorithm to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

@@ -7,8 +7,9 @@
 
 use glam::Vec3;
 
-use super::{bsdf, first_hit, frame, scatters_from, Context, SampleResult};
+use super::{first_hit, frame, scatters_from, Context, SampleResult};
 use crate::accel::Ray;
+use crate::bsdf;
 use crate::sampling::Sampler;
 use crate::scene::Bsdf;
 use crate::simd::Isa;
@@ -139,7 +140,7 @@ fn shade<I: Isa>(
         Bsdf::Diffuse { albedo } => {
             // ---- direct light: every punctual light exactly, one sample of the area lights ----
             for light in &ctx.scene.lights {
-                let Some((ls, _)) = super::lights::sample_punctual(light, hit.p, 0.0) else {
+                let Some((ls, _)) = crate::light::sample_punctual(light, hit.p, 0.0) else {
                     continue;
                 };
                 let c = f.cos_above(ls.wi);

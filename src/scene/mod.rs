@@ -43,13 +43,15 @@ pub struct Scene {
     pub warnings: Vec<String>,
 }
 
-/// A triangle mesh in world space. One material per mesh.
+/// A triangle mesh with one material: in world space in a [`Scene`], in object space as the
+/// [`builder::LocalMesh`] a loader hands the builder.
 #[derive(Clone, Debug, Default)]
 pub struct Mesh {
     /// Name for `snell info` and messages (node name, or OBJ object name).
     pub name: String,
     pub positions: Vec<Vec3>,
-    /// Per-vertex shading normals (unit length), or empty: then the geometric normal shades.
+    /// Per-vertex shading normals (unit length once the builder has placed the mesh), or empty:
+    /// then the geometric normal shades.
     pub normals: Vec<Vec3>,
     /// Per-vertex texture coordinates, or empty; v runs down the image (glTF's convention; the
     /// OBJ loader flips OBJ's v).
@@ -124,19 +126,28 @@ impl Material {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Light {
     /// Isotropic point light; `intensity` is radiant intensity [W/sr].
-    Point { position: Vec3, intensity: Vec3 },
-    /// Spot light along `direction` (unit); full intensity inside `inner` (radians from the
-    /// axis), falling off linearly in angle to zero at `outer` (Mitsuba's `spot`).
-    Spot {
+    Point {
         position: Vec3,
-        direction: Vec3,
         intensity: Vec3,
-        inner: f32,
-        outer: f32,
     },
+    Spot(SpotLight),
     /// Directional light; `direction` is where the light travels (unit), `irradiance` [W/m²]
     /// on a surface facing it.
-    Directional { direction: Vec3, irradiance: Vec3 },
+    Directional {
+        direction: Vec3,
+        irradiance: Vec3,
+    },
+}
+
+/// A spot light along `direction` (unit): radiant intensity `intensity` [W/sr] inside `inner`
+/// (radians from the axis), falling off linearly in angle to zero at `outer` (Mitsuba's `spot`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpotLight {
+    pub position: Vec3,
+    pub direction: Vec3,
+    pub intensity: Vec3,
+    pub inner: f32,
+    pub outer: f32,
 }
 
 /// A perspective pinhole camera.
