@@ -12,7 +12,7 @@
 //! `accel::sphere::intersect_naive` — plus f32 world coordinates (the scene's re-centring
 //! undone before the render) and, for the shading-normal cases, the direction a raw shading
 //! normal gives at each first hit, measured with snell's own hit records and BSDF helpers.
-//! The charts are drawn by `snell::bench::plot`; `docs/stability.md` explains each one and
+//! The charts are drawn by `snell::plot`; `docs/stability.md` explains each one and
 //! quotes the numbers printed here.
 
 use std::collections::HashMap;
@@ -24,9 +24,9 @@ use std::time::Instant;
 use glam::{DMat4, DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 use snell::accel::{sphere, triangle, Accel, Hit, Ray, RayOffset, TriangleTest};
-use snell::bench::plot::{Chart, HLine, Layout, Series};
 use snell::bsdf::{fresnel_dielectric, reflect, refract};
 use snell::film::Film;
+use snell::plot::{Chart, HLine, Layout, Series};
 use snell::render::{self, IntegratorKind, RenderOptions, Setup};
 use snell::scene::builder::{LocalMesh, SphereHint};
 use snell::scene::spheres::uv_sphere;
@@ -114,9 +114,7 @@ fn dots(series: Vec<(String, Vec<(f64, f64)>)>, labelled: bool) -> Vec<Series> {
             Series {
                 name,
                 labels: if labelled {
-                    pts.iter()
-                        .map(|p| snell::bench::plot::fmt_tick(p.1))
-                        .collect()
+                    pts.iter().map(|p| snell::plot::fmt_tick(p.1)).collect()
                 } else {
                     vec![]
                 },

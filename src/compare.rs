@@ -381,14 +381,14 @@ pub fn write_heatmap(
         }
     }
     draw_legend(&mut px, cw, ch, hu, fg)?;
-    crate::bench::plot::write_png(out, px, cw as u32, ch as u32)
+    crate::plot::write_png(out, px, cw as u32, ch as u32)
 }
 
 /// The legend under a heat map whose image is `image_h` rows high: the colour bar, one tick per
 /// decade, labels centred under the ticks but kept inside the canvas.
 fn draw_legend(px: &mut [u8], cw: usize, ch: usize, image_h: usize, fg: RGBColor) -> Result<()> {
-    use crate::bench::plot::draw_error;
-    let family = crate::bench::plot::font_family()?;
+    use crate::plot::draw_error;
+    let family = crate::plot::font_family()?;
     let font = (family, LABEL_PX as u32).into_font().color(&fg);
     let root = BitMapBackend::with_buffer(px, (cw as u32, ch as u32)).into_drawing_area();
     let at = |x: usize, y: usize| (x as i32, y as i32);

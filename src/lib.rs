@@ -20,6 +20,7 @@ pub mod light;
 pub mod memory;
 pub mod merge;
 pub mod output;
+pub mod plot;
 pub mod render;
 pub mod sampling;
 pub mod scene;

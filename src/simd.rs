@@ -40,6 +40,8 @@ pub trait Kernel {
 pub trait Isa: Copy + 'static {
     /// Eight `f32` lanes.
     type W: Wide;
+    /// Whether the copy runs on AVX2 (code for it, e.g. the BVH node test, may run).
+    const AVX2: bool;
 }
 
 /// The portable instruction set: eight lanes as loops ([`F8`]).
@@ -48,6 +50,7 @@ pub enum Portable {}
 
 impl Isa for Portable {
     type W = F8;
+    const AVX2: bool = false;
 }
 
 /// A number type the per-ray math is generic over: one `f32`, or eight in [`F8`]. The
@@ -218,6 +221,7 @@ mod avx {
 
     impl Isa for Avx {
         type W = A8;
+        const AVX2: bool = true;
     }
 
     /// Eight `f32` lanes.

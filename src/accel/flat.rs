@@ -11,8 +11,9 @@
 
 use glam::Vec3;
 
+use super::ray::Ray;
+use super::sphere::{self, is_sphere};
 use super::triangle::{self, shear, Edges, RayShear};
-use super::{is_sphere, sphere};
 use crate::simd::{Bits, Wide, F8};
 
 /// Scenes with at most this many primitives are queried exhaustively instead of through
@@ -133,13 +134,11 @@ impl Flat {
     #[inline(always)]
     pub fn closest<W: Wide>(
         &self,
-        o: Vec3,
-        d: Vec3,
+        ray: &Ray,
         sh: &RayShear,
-        skip: u32,
         data: &[[Vec3; 3]],
-        mut tmax: f32,
     ) -> Option<FlatHit> {
+        let (o, d, skip, mut tmax) = (ray.o, ray.d, ray.skip, ray.tmax);
         let r = sh.lanes::<W>(o);
         let mut best = None;
         for pk in &self.packets {
@@ -180,15 +179,8 @@ impl Flat {
 
     /// Whether anything lies in (0, `tmax`), skipping slot `skip`, in lanes of `W`.
     #[inline(always)]
-    pub fn any<W: Wide>(
-        &self,
-        o: Vec3,
-        d: Vec3,
-        sh: &RayShear,
-        skip: u32,
-        data: &[[Vec3; 3]],
-        tmax: f32,
-    ) -> bool {
+    pub fn any<W: Wide>(&self, ray: &Ray, sh: &RayShear, data: &[[Vec3; 3]]) -> bool {
+        let (o, d, skip, tmax) = (ray.o, ray.d, ray.skip, ray.tmax);
         // Spheres first: in a room they are what blocks most shadow rays.
         if self
             .spheres
@@ -277,7 +269,8 @@ mod tests {
                 u32::MAX
             };
             for tmax in [f32::INFINITY, (target - o).length()] {
-                let got = flat.closest::<F8>(o, d, &sh, skip, &data, tmax);
+                let ray = Ray { o, d, tmax, skip };
+                let got = flat.closest::<F8>(&ray, &sh, &data);
                 let mut want: Option<FlatHit> = None;
                 let mut best = tmax;
                 for (slot, v) in data.iter().enumerate() {
@@ -297,7 +290,7 @@ mod tests {
                         .map(|h| (h.t.to_bits(), h.b.map(|b| b.map(f32::to_bits))))
                 };
                 assert_eq!(key(&got), key(&want), "ray {i} from {o} along {d}");
-                assert_eq!(flat.any::<F8>(o, d, &sh, skip, &data, tmax), want.is_some());
+                assert_eq!(flat.any::<F8>(&ray, &sh, &data), want.is_some());
                 hits += got.is_some() as u32;
             }
         }

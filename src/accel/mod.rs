@@ -47,6 +47,7 @@ use rayon::prelude::*;
 use crate::scene::Scene;
 use crate::simd::{Isa, Portable};
 use cache::last_level_cache_bytes;
+use sphere::is_sphere;
 use stats::count_ray;
 use triangle::RayShear;
 
@@ -334,11 +335,11 @@ impl<'s> Accel<'s> {
         count_ray();
         let sh = RayShear::new(ray.d);
         if let Some(f) = self.flat() {
-            let h = f.closest::<I::W>(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax)?;
+            let h = f.closest::<I::W>(ray, &sh, &self.data)?;
             return Some(self.hit_record(ray, h.slot as usize, h.t, h.b));
         }
         let mut test = SlotTest::new(self, ray, &sh);
-        let (slot, t) = traverse::closest(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)?;
+        let (slot, t) = traverse::closest::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)?;
         Some(self.hit_record(ray, slot as usize, t / self.t_scale, test.closest_b))
     }
 
@@ -348,10 +349,10 @@ impl<'s> Accel<'s> {
         count_ray();
         let sh = RayShear::new(ray.d);
         if let Some(f) = self.flat() {
-            return f.any::<I::W>(ray.o, ray.d, &sh, ray.skip, &self.data, ray.tmax);
+            return f.any::<I::W>(ray, &sh, &self.data);
         }
         let mut test = SlotTest::new(self, ray, &sh);
-        traverse::any(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
+        traverse::any::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
     }
 
     /// Reconstructs the full hit record of the closest hit (done once per ray, not per test)
@@ -501,13 +502,6 @@ fn is_flat_shaded(m: &crate::scene::Mesh) -> bool {
             };
             n[0] == n[1] && n[1] == n[2] && n[0].dot(ng).abs() > 1.0 - 1e-6
         })
-}
-
-/// Whether slot data holds a sphere (marked by NaN where a triangle has its third vertex;
-/// `build_with` never stores a non-finite triangle).
-#[inline(always)]
-fn is_sphere(v: &[Vec3; 3]) -> bool {
-    v[2].x.is_nan()
 }
 
 #[cfg(test)]

@@ -68,6 +68,13 @@ pub fn hit_point(o: Vec3, d: Vec3, t: f32, center: Vec3, radius: f32) -> (Vec3, 
     (p, n, err)
 }
 
+/// Whether slot data holds a sphere (marked by NaN where a triangle has its third vertex;
+/// `Accel::build_with` never stores a non-finite triangle).
+#[inline(always)]
+pub(crate) fn is_sphere(v: &[Vec3; 3]) -> bool {
+    v[2].x.is_nan()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

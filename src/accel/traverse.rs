@@ -27,26 +27,34 @@ use glam::UVec2;
 use obvhs::cwbvh::CwBvh;
 use obvhs::ray::Ray;
 
-/// Whether traversals run the AVX2 node test: the dispatch point runs a copy with AVX2
-/// (`crate::simd`).
-#[inline(always)]
-pub(super) fn wide_nodes() -> bool {
-    crate::simd::level() >= crate::simd::Level::Avx2
-}
+use crate::simd::Isa;
 
-/// The node test: the AVX2 one if `WIDE`, else obvhs's.
+/// The node test: the AVX2 one in the dispatch copies compiled with AVX2 (`I::AVX2`), else
+/// obvhs's.
 #[inline(always)]
-fn node_hits<const WIDE: bool>(
-    node: &obvhs::cwbvh::node::CwBvhNode,
-    ray: &Ray,
-    oct_inv4: u32,
-) -> u32 {
+fn node_hits<I: Isa>(node: &obvhs::cwbvh::node::CwBvhNode, ray: &Ray, oct_inv4: u32) -> u32 {
     #[cfg(target_arch = "x86_64")]
-    if WIDE {
-        // SAFETY: WIDE is only set when `wide_nodes()` found AVX2.
+    if I::AVX2 {
+        // SAFETY: `I::AVX2` holds only in the copies of `simd::dispatch` that run on AVX2.
         return unsafe { wide::node_hits(node, ray, oct_inv4) };
     }
     node.intersect_ray(ray, oct_inv4)
+}
+
+/// The node test and, if `prefetch`, the prefetch of what it hit: the hit mask.
+#[inline(always)]
+fn visit<I: Isa>(
+    bvh: &CwBvh,
+    node: &obvhs::cwbvh::node::CwBvhNode,
+    ray: &Ray,
+    oct_inv4: u32,
+    (prefetch, test): (bool, &impl PrimitiveTest),
+) -> u32 {
+    let h = node_hits::<I>(node, ray, oct_inv4);
+    if prefetch {
+        prefetch_hits(bvh, node, h, test);
+    }
+    h
 }
 
 /// A primitive test for the traversal: obvhs's callback, as a type whose method is always
@@ -130,16 +138,7 @@ pub(super) fn prefetch_lines<T>(items: &[T]) {
 /// The closest hit: as `CwBvh::ray_traverse`, the slot and distance of the primitive whose
 /// `test` returned the smallest t below `ray.tmax` (the first found among equals), or `None`.
 #[inline(always)]
-pub(super) fn closest(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTest) -> Option<(u32, f32)> {
-    if wide_nodes() {
-        closest_with::<true>(bvh, ray, test)
-    } else {
-        closest_with::<false>(bvh, ray, test)
-    }
-}
-
-#[inline(always)]
-fn closest_with<const WIDE: bool>(
+pub(super) fn closest<I: Isa>(
     bvh: &CwBvh,
     ray: Ray,
     test: &mut impl PrimitiveTest,
@@ -153,13 +152,7 @@ fn closest_with<const WIDE: bool>(
         bvh,
         node,
         state,
-        {
-            let h = node_hits::<WIDE>(node, &r, state.oct_inv4);
-            if prefetch {
-                prefetch_hits(bvh, node, h, test);
-            }
-            h
-        },
+        visit::<I>(bvh, node, &r, state.oct_inv4, (prefetch, test)),
         {
             let t = test.test(&r, state.primitive_id as usize);
             if t < r.tmax {
@@ -173,16 +166,7 @@ fn closest_with<const WIDE: bool>(
 
 /// Whether some primitive's `test` returns a t below `ray.tmax` (as `!ray_traverse_miss`).
 #[inline(always)]
-pub(super) fn any(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTest) -> bool {
-    if wide_nodes() {
-        any_with::<true>(bvh, ray, test)
-    } else {
-        any_with::<false>(bvh, ray, test)
-    }
-}
-
-#[inline(always)]
-fn any_with<const WIDE: bool>(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTest) -> bool {
+pub(super) fn any<I: Isa>(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTest) -> bool {
     let prefetch = test.prefetching();
     let mut state = bvh.new_traversal(ray.direction);
     let mut node;
@@ -192,13 +176,7 @@ fn any_with<const WIDE: bool>(bvh: &CwBvh, ray: Ray, test: &mut impl PrimitiveTe
             bvh,
             node,
             state,
-            {
-                let h = node_hits::<WIDE>(node, &ray, state.oct_inv4);
-                if prefetch {
-                    prefetch_hits(bvh, node, h, test);
-                }
-                h
-            },
+            visit::<I>(bvh, node, &ray, state.oct_inv4, (prefetch, test)),
             {
                 if test.test(&ray, state.primitive_id as usize) < ray.tmax {
                     hit = true;

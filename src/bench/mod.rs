@@ -26,7 +26,6 @@ mod host;
 mod ladder;
 pub mod memory;
 pub mod mitsuba;
-pub mod plot;
 mod probe;
 mod scaling;
 pub mod scenes;

@@ -166,32 +166,6 @@ impl LightSet {
         }
     }
 
-    /// The emitters as the eight-path integrator samples them (`integrator::lanes`): every
-    /// emitter an untextured triangle, with the selection cdf and pmf; `None` otherwise.
-    pub fn triangles_only(&self) -> Option<(Vec<EmissiveTriangle>, &[f32], &[f32])> {
-        let tris = self
-            .emitters
-            .iter()
-            .map(|e| match e {
-                Emitter::Triangle(t) if t.textured.is_none() => Some(*t),
-                _ => None,
-            })
-            .collect::<Option<Vec<_>>>()?;
-        Some((tris, &self.cdf, &self.pmf))
-    }
-
-    /// The area of the emissive triangle `prim` is, if it is one.
-    pub fn triangle_area(&self, prim: PrimRef) -> Option<f32> {
-        if prim.mesh == PrimRef::SPHERE {
-            return None;
-        }
-        let i = self.mesh_first.get(prim.mesh as usize).copied().flatten()? + prim.index;
-        match self.emitters.get(i as usize) {
-            Some(Emitter::Triangle(t)) => Some(t.area),
-            _ => None,
-        }
-    }
-
     /// Whether there is nothing to sample.
     pub fn is_empty(&self) -> bool {
         self.emitters.is_empty()

@@ -9,9 +9,9 @@ use std::path::Path;
 use super::{save, short_by, Summary};
 use crate::bench::csv::write_bench_csv;
 use crate::bench::ladder::Row;
-use crate::bench::plot::{Chart, Series};
 use crate::bench::stats::{interp_loglog, time_at_error};
 use crate::bench::{Config, Results};
+use crate::plot::{Chart, Series};
 use crate::Result;
 
 /// The slowest the new snell may be against the baseline at equal error.

@@ -9,8 +9,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::host::{machine, utc_now};
-use super::plot::Chart;
 use super::{write_text, BenchOptions, Config, Results};
+use crate::plot::Chart;
 use crate::Result;
 
 /// The summary being written: its Markdown and the targets its sections found.

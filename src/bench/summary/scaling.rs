@@ -8,9 +8,9 @@ use std::path::Path;
 use super::{save, Summary};
 use crate::bench::csv::write_scaling_csv;
 use crate::bench::memory::MemoryProbe;
-use crate::bench::plot::{Chart, HLine, Series};
 use crate::bench::scaling::ScalingResult;
 use crate::bench::{Config, Results};
+use crate::plot::{Chart, HLine, Series};
 use crate::Result;
 
 pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) -> Result<()> {

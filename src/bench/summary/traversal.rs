@@ -6,9 +6,9 @@ use std::path::Path;
 
 use super::{save, short_by, Summary};
 use crate::bench::csv::{write_presets_csv, write_traversal_csv};
-use crate::bench::plot::{Chart, Series};
 use crate::bench::traversal::{PresetResult, TraversalResult};
 use crate::bench::{Config, Results};
+use crate::plot::{Chart, Series};
 use crate::Result;
 
 pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) -> Result<()> {

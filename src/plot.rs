@@ -47,7 +47,7 @@ const DASH: (u32, u32) = (8, 6);
 
 /// The family name the bundled font is registered under.
 const FONT: &str = "snell-dejavu-sans";
-static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+static FONT_BYTES: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 /// Registers the bundled font with `plotters` (once per process) and returns its family name,
 /// for any code that draws text with `plotters` (the heat map of [`crate::compare`] too).
