@@ -13,7 +13,7 @@ use glam::Vec3;
 
 use super::ray::Ray;
 use super::sphere::{self, is_sphere};
-use super::triangle::{self, shear, Edges, RayShear};
+use super::triangle::{self, shear, Edges, RayShear, TriHit};
 use crate::simd::{Bits, Wide, F8};
 
 /// Scenes with at most this many primitives are queried exhaustively instead of through
@@ -43,16 +43,16 @@ impl Packet {
         }
     }
 
-    /// The test on every lane: the edge values, the lanes the ray crosses at a distance in
-    /// (0, `tmax`), and the lanes to re-test, both among those holding a triangle other than
-    /// `skip`. The distance is `finish`'s, t_scaled · (1/det), computed in lanes.
+    /// The test on every lane: the hits' distances and barycentrics, the lanes hit at a
+    /// distance in (0, `tmax`), and the lanes to re-test, both among those holding a triangle
+    /// other than `skip`.
     #[inline(always)]
     fn test<W: Wide>(
         &self,
         r: &([usize; 3], [W; 3], [W; 3]),
         skip: u32,
         tmax: f32,
-    ) -> (Edges<W>, u32, u32) {
+    ) -> (W, [W; 3], u32, u32) {
         let (k, o, s) = r;
         // Written out, not `array::map`: see `RayShear::lanes`.
         let load = |v: usize| {
@@ -68,22 +68,9 @@ impl Packet {
             used &= !(((self.slot[i] == skip) as u32) << i);
         }
         let zero = e.zero().bits() & used;
-        let t = e.t_scaled * (W::splat(1.0) / e.det);
-        let in_range = t.gt(W::splat(0.0)) & t.lt(W::splat(tmax));
-        let live = (e.crosses() & in_range).bits() & used & !zero;
-        (e, live, zero)
-    }
-}
-
-/// Lane `i` of eight-lane edge values, for the one-triangle finish.
-#[inline(always)]
-fn lane<W: Wide>(e: &Edges<W>, i: usize) -> Edges<f32> {
-    Edges {
-        u: e.u.to_array()[i],
-        v: e.v.to_array()[i],
-        w: e.w.to_array()[i],
-        det: e.det.to_array()[i],
-        t_scaled: e.t_scaled.to_array()[i],
+        let (t, bary, in_range) = triangle::finish_lanes(&e, W::splat(0.0), W::splat(tmax));
+        let hit = (e.crosses() & in_range).bits() & used & !zero;
+        (t, bary, hit, zero)
     }
 }
 
@@ -142,15 +129,25 @@ impl Flat {
         let r = sh.lanes::<W>(o);
         let mut best = None;
         for pk in &self.packets {
-            let (e, live, zero) = pk.test(&r, skip, tmax);
+            let (t, bary, hit, zero) = pk.test(&r, skip, tmax);
+            let mut todo = hit | zero;
+            if todo == 0 {
+                continue;
+            }
+            // Written out, not `array::map`: see `RayShear::lanes`.
+            let [b0, b1, b2] = bary;
+            let (t, bary) = (t.to_array(), [b0.to_array(), b1.to_array(), b2.to_array()]);
             // Lane by lane in slot order, with a strict comparison: of two triangles at
-            // exactly the same distance the first wins, as in a scan of the slots.
-            let mut todo = live | zero;
+            // exactly the same distance the first wins, as in a scan of the slots. (Every
+            // lane of `hit` lies below the packet's starting `tmax`; `tmax` only falls.)
             while todo != 0 {
                 let i = todo.trailing_zeros() as usize;
                 todo &= todo - 1;
-                let h = if live & (1 << i) != 0 {
-                    triangle::finish(lane(&e, i), 0.0, tmax)
+                let h = if hit & (1 << i) != 0 {
+                    (t[i] < tmax).then(|| TriHit {
+                        t: t[i],
+                        b: [bary[0][i], bary[1][i], bary[2][i]],
+                    })
                 } else {
                     triangle::intersect_watertight(o, sh, &data[pk.slot[i] as usize], 0.0, tmax)
                 };
@@ -191,8 +188,8 @@ impl Flat {
         }
         let r = sh.lanes::<W>(o);
         for pk in &self.packets {
-            let (_, live, mut zero) = pk.test(&r, skip, tmax);
-            if live != 0 {
+            let (_, _, hit, mut zero) = pk.test(&r, skip, tmax);
+            if hit != 0 {
                 return true;
             }
             while zero != 0 {
@@ -212,6 +209,7 @@ impl Flat {
 mod tests {
     use super::*;
     use crate::sampling::Sampler;
+    use crate::simd::{self, Isa, Kernel, Portable};
 
     /// Twelve triangles of a closed box (two per face, sharing diagonals and corners) and two
     /// crossing planes, as slot data.
@@ -231,10 +229,20 @@ mod tests {
                 c(0., 0.5, 1.),
             ],
         ];
-        quads
+        let mut data: Vec<[Vec3; 3]> = quads
             .iter()
             .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-            .collect()
+            .collect();
+        // Three spheres (slot markers as `Accel` writes them), one of them cut by the middle
+        // plane and one touching the wall x = 1.
+        for (centre, r) in [
+            (c(0.3, 0.3, 0.3), 0.2),
+            (c(0.6, 0.5, 0.6), 0.25),
+            (c(0.85, 0.8, 0.2), 0.15),
+        ] {
+            data.push([centre, c(r, f32::NAN, f32::NAN), Vec3::NAN]);
+        }
+        data
     }
 
     /// The packets return the scalar test's slot, distance and barycentrics bit for bit (the
@@ -248,6 +256,7 @@ mod tests {
         assert_eq!(flat.primitives(), data.len());
         let mut s = Sampler::new(0, 0, 7);
         let mut hits = 0;
+        let mut rays = Vec::new();
         for i in 0..20_000 {
             let pick = |s: &mut Sampler| {
                 // Every third point on an edge or diagonal of the box's grid.
@@ -274,7 +283,16 @@ mod tests {
                 let mut want: Option<FlatHit> = None;
                 let mut best = tmax;
                 for (slot, v) in data.iter().enumerate() {
-                    if slot as u32 != skip {
+                    if is_sphere(v) {
+                        if let Some(t) = sphere::intersect(o, d, v[0], v[1].x, 0.0, best) {
+                            best = t;
+                            want = Some(FlatHit {
+                                slot: slot as u32,
+                                t,
+                                b: None,
+                            });
+                        }
+                    } else if slot as u32 != skip {
                         if let Some(h) = triangle::intersect_watertight(o, &sh, v, 0.0, best) {
                             best = h.t;
                             want = Some(FlatHit {
@@ -292,8 +310,41 @@ mod tests {
                 assert_eq!(key(&got), key(&want), "ray {i} from {o} along {d}");
                 assert_eq!(flat.any::<F8>(&ray, &sh, &data), want.is_some());
                 hits += got.is_some() as u32;
+                rays.push((ray, sh));
             }
         }
         assert!(hits > 10_000, "{hits}");
+        // The dispatched copy's lanes (AVX on this CPU, if it has it) answer as the portable
+        // ones, bit for bit.
+        let q = Queries {
+            flat: &flat,
+            data: &data,
+            rays: &rays,
+        };
+        assert!(simd::dispatch(q) == q.run::<Portable>());
+    }
+
+    /// Every query of `rays`, as (slot, distance bits, barycentric bits) and occlusion.
+    #[derive(Clone, Copy)]
+    struct Queries<'a> {
+        flat: &'a Flat,
+        data: &'a [[Vec3; 3]],
+        rays: &'a [(Ray, RayShear)],
+    }
+
+    type Answer = (Option<(u32, u32, Option<[u32; 3]>)>, bool);
+
+    impl simd::Kernel for Queries<'_> {
+        type Output = Vec<Answer>;
+        #[inline(always)]
+        fn run<I: Isa>(self) -> Vec<Answer> {
+            let mut out = Vec::with_capacity(self.rays.len());
+            for (ray, sh) in self.rays {
+                let h = self.flat.closest::<I::W>(ray, sh, self.data);
+                let h = h.map(|h| (h.slot, h.t.to_bits(), h.b.map(|b| b.map(f32::to_bits))));
+                out.push((h, self.flat.any::<I::W>(ray, sh, self.data)));
+            }
+            out
+        }
     }
 }

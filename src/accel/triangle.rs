@@ -144,19 +144,24 @@ impl<L: Lane> Edges<L> {
     }
 }
 
-/// The test's last step, on one triangle's values: the hit if its distance is in
-/// (`tmin`, `tmax`).
+/// The test's last step, on one triangle's values or on eight: the distance, the
+/// barycentrics, and whether the distance is in (`tmin`, `tmax`).
+#[inline(always)]
+pub(crate) fn finish_lanes<L: Lane>(e: &Edges<L>, tmin: L, tmax: L) -> (L, [L; 3], L::Mask) {
+    let inv = L::splat(1.0) / e.det;
+    let t = e.t_scaled * inv;
+    (
+        t,
+        [e.u * inv, e.v * inv, e.w * inv],
+        t.gt(tmin) & t.lt(tmax),
+    )
+}
+
+/// [`finish_lanes`] on one triangle: the hit if its distance is in (`tmin`, `tmax`).
 #[inline(always)]
 pub(crate) fn finish(e: Edges<f32>, tmin: f32, tmax: f32) -> Option<TriHit> {
-    let inv = 1.0 / e.det;
-    let t = e.t_scaled * inv;
-    if !(t > tmin && t < tmax) {
-        return None;
-    }
-    Some(TriHit {
-        t,
-        b: [e.u * inv, e.v * inv, e.w * inv],
-    })
+    let (t, b, hit) = finish_lanes(&e, tmin, tmax);
+    hit.then_some(TriHit { t, b })
 }
 
 /// A hit on a triangle: distance and barycentrics of v0, v1, v2.

@@ -253,7 +253,7 @@ impl LightSet {
                 if dist2 <= 0.0 || t.area <= 0.0 {
                     return None;
                 }
-                let wi = d / dist2.sqrt();
+                let wi = d * (1.0 / dist2.sqrt());
                 // The front side only (Mitsuba's area emitter), both for double-sided materials.
                 let cos_l = if t.two_sided {
                     wi.dot(t.n).abs()
@@ -274,7 +274,7 @@ impl LightSet {
                 Some(LightSample {
                     wi,
                     target: Some(q),
-                    weight: le / pdf,
+                    weight: le * (1.0 / pdf),
                     pdf,
                 })
             }
@@ -288,7 +288,7 @@ impl LightSet {
                 if dist2 <= 0.0 {
                     return None;
                 }
-                let wi = d / dist2.sqrt();
+                let wi = d * (1.0 / dist2.sqrt());
                 if -wi.dot(n) <= 0.0 {
                     return None;
                 }
@@ -299,7 +299,7 @@ impl LightSet {
                 Some(LightSample {
                     wi,
                     target: Some(q),
-                    weight: le / pdf,
+                    weight: le * (1.0 / pdf),
                     pdf,
                 })
             }
