@@ -4,7 +4,7 @@
 //! [`dispatch`] is multiversioned (the `multiversion` crate): it is compiled for x86-64-v4
 //! (AVX-512), x86-64-v3 (AVX2, FMA, BMI) and the portable baseline, and everything a kernel's
 //! `#[inline(always)]` `run` inlines (the per-ray functions are) is compiled into each copy,
-//! where the compiler vectorises the lane loops at that width.
+//! with that copy's instruction set.
 //!
 //! The lane type [`Lane`] lets one formula run on one value (`f32`) or on eight ([`Wide`]):
 //! the ray–triangle test is written once, generic over it, and tests one triangle in the BVH's
@@ -37,16 +37,24 @@ pub trait Kernel {
 
 /// The lane types of one copy of [`dispatch`]. Only this module names the implementations:
 /// [`Portable`] for callers outside a kernel, the AVX one only in the copies compiled for it.
-pub trait Isa: Copy + 'static {
+/// Sealed: an implementation claiming `AVX2` elsewhere would run AVX2 code on any CPU.
+pub trait Isa: sealed::Sealed + Copy + 'static {
     /// Eight `f32` lanes.
     type W: Wide;
     /// Whether the copy runs on AVX2 (code for it, e.g. the BVH node test, may run).
     const AVX2: bool;
 }
 
+mod sealed {
+    /// Implemented by this module's instruction sets only.
+    pub trait Sealed {}
+}
+
 /// The portable instruction set: eight lanes as loops ([`F8`]).
 #[derive(Clone, Copy, Debug)]
 pub enum Portable {}
+
+impl sealed::Sealed for Portable {}
 
 impl Isa for Portable {
     type W = F8;
@@ -218,6 +226,8 @@ mod avx {
 
     #[derive(Clone, Copy, Debug)]
     pub enum Avx {}
+
+    impl super::sealed::Sealed for Avx {}
 
     impl Isa for Avx {
         type W = A8;
