@@ -5,12 +5,14 @@
 //! shading normal turned to the side the ray came from.
 //!
 //! This file dispatches over the models; below it stand the smooth dielectric's two branches
-//! (`dielectric`), the local frame at a hit (`frame`) and the optics of a smooth interface
-//! (`fresnel`: reflection, refraction, Fresnel reflectance).
+//! (`dielectric`), the local frame at a hit (`frame`), the optics of a smooth interface
+//! (`fresnel`: reflection, refraction, Fresnel reflectance) and the GGX microfacet distribution
+//! that the rough models are built on (`microfacet`: D, G, visible-normal sampling).
 
 mod dielectric;
 mod frame;
 mod fresnel;
+pub mod microfacet;
 
 pub use dielectric::{dielectric_branches, Branch, Transmission};
 pub use frame::{keep_side, Frame};
