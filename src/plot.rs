@@ -326,6 +326,12 @@ fn colour(i: usize) -> RGBColor {
     rgb(PALETTE[i % PALETTE.len()])
 }
 
+/// The marker shape of series `i`: it changes when the palette wraps, so that no two of the
+/// first 32 series look alike.
+fn shape(i: usize) -> usize {
+    i + i / PALETTE.len()
+}
+
 /// A filled marker of one of four shapes (circle, square, diamond, triangle) centred on the
 /// pixel `at`.
 fn marker(at: (i32, i32), shape: usize, c: RGBColor) -> Polygon<(i32, i32)> {
@@ -576,7 +582,7 @@ impl Chart {
                     }
                 }
                 for p in pts {
-                    root.draw(&marker(chart.backend_coord(p), i, colour(i)))
+                    root.draw(&marker(chart.backend_coord(p), shape(i), colour(i)))
                         .map_err(draw_error)?;
                 }
             }
@@ -613,7 +619,7 @@ impl Chart {
                         root.draw(&PathElement::new(line, style))
                             .map_err(draw_error)?;
                     }
-                    root.draw(&marker((legend_x + 15, yc), k, colour(k)))
+                    root.draw(&marker((legend_x + 15, yc), shape(k), colour(k)))
                         .map_err(draw_error)?;
                 } else {
                     dashed(&root, line, colour(k).stroke_width(2))?;

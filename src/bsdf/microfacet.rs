@@ -111,7 +111,10 @@ mod tests {
 
     /// ∫ f dω over the sphere by the midpoint rule on an (θ, φ) grid, in f64.
     fn integrate(f: impl Fn(Vec3) -> f32, nt: usize, np: usize) -> f64 {
-        let (dt, dp) = (std::f64::consts::PI / nt as f64, 2.0 * std::f64::consts::PI / np as f64);
+        let (dt, dp) = (
+            std::f64::consts::PI / nt as f64,
+            2.0 * std::f64::consts::PI / np as f64,
+        );
         let mut sum = 0.0;
         for i in 0..nt {
             let t = (i as f64 + 0.5) * dt;
@@ -151,7 +154,10 @@ mod tests {
             for theta_o in [0.0f64, 30.0, 60.0, 85.0] {
                 let wo = dir(theta_o.to_radians(), 0.3);
                 let total = integrate(|m| g.pdf_visible(wo, m), 1500, 600);
-                assert!((total - 1.0).abs() < 5e-3, "α {alpha}, θo {theta_o}: {total}");
+                assert!(
+                    (total - 1.0).abs() < 5e-3,
+                    "α {alpha}, θo {theta_o}: {total}"
+                );
             }
         }
     }
@@ -181,7 +187,9 @@ mod tests {
                 let m = g.sample_visible(wo, s.next_2d());
                 assert!(m.z >= 0.0 && (m.length() - 1.0).abs() < 1e-4);
                 let i = ((m.z as f64 * nt as f64) as usize).min(nt - 1);
-                let phi = (m.y as f64).atan2(m.x as f64).rem_euclid(2.0 * std::f64::consts::PI);
+                let phi = (m.y as f64)
+                    .atan2(m.x as f64)
+                    .rem_euclid(2.0 * std::f64::consts::PI);
                 let j = ((phi / (2.0 * std::f64::consts::PI) * np as f64) as usize).min(np - 1);
                 counts[i * np + j] += 1.0;
             }
@@ -219,7 +227,10 @@ mod tests {
             }
             let dof = (cells - 1) as f64;
             let bound = dof + 5.0 * (2.0 * dof).sqrt();
-            assert!(chi2 < bound, "α {alpha}, θo {theta_o}: χ² {chi2:.1} over {dof} dof");
+            assert!(
+                chi2 < bound,
+                "α {alpha}, θo {theta_o}: χ² {chi2:.1} over {dof} dof"
+            );
         }
     }
 }
