@@ -5,6 +5,8 @@
 //! delta), and negative controls that a wrong sampler or pdf fails.
 
 use glam::{DVec3, Vec2, Vec3};
+use snell::bsdf::conductor::RoughConductor;
+use snell::bsdf::microfacet::Ggx;
 use snell::bsdf::{self, BsdfSample, Frame};
 use snell::sampling::{cosine_local, to_world, uniform_sphere};
 use snell::scene::Bsdf;
@@ -16,9 +18,12 @@ use bsdf_harness::*;
 
 use std::f32::consts::PI;
 
-/// χ² tests in this file that are expected to pass (the diffuse fits and the harness's own),
-/// sharing the family-wise α = 0.01 by Šidák's correction.
-const CHI2_TESTS: usize = 7;
+/// χ² tests in this file that are expected to pass (the diffuse and rough-conductor fits and
+/// the harness's own), sharing the family-wise α = 0.01 by Šidák's correction.
+const CHI2_TESTS: usize = 7 + CONDUCTOR_ALPHAS.len() * WO_THETAS.len() - 1;
+
+/// GGX widths of the rough-conductor tests, from nearly smooth to rough.
+const CONDUCTOR_ALPHAS: [f32; 3] = [0.05, 0.3, 0.8];
 
 /// Outgoing polar angles tried, up to nearly grazing.
 const WO_THETAS: [f32; 4] = [0.0, 30.0, 60.0, 89.0];
@@ -506,5 +511,92 @@ fn delta_lobes_are_counted_apart_by_the_chi2_test() {
             assert_eq!((r.delta, r.failed), (c.samples, 0), "{b:?}:\n{r}");
             assert_eq!(r.pdf_integral, 0.0, "{b:?}:\n{r}");
         }
+    }
+}
+
+fn conductor(alpha: f32, f0: Vec3) -> RoughConductor {
+    RoughConductor {
+        f0,
+        ggx: Ggx { alpha },
+    }
+}
+
+#[test]
+fn rough_conductor_sampling_fits_its_pdf() {
+    for (a, &alpha) in CONDUCTOR_ALPHAS.iter().enumerate() {
+        for (k, &theta) in WO_THETAS.iter().enumerate() {
+            if alpha < 0.1 && theta > 80.0 {
+                // A 3°-wide lobe pressed against the horizon: the grid's Simpson rule cannot
+                // integrate its pdf to better than a few per cent in that cell (the furnace
+                // and eval-integral test below covers the case).
+                continue;
+            }
+            let c = conductor(alpha, Vec3::new(0.9, 0.6, 0.3));
+            let wo = dir(theta, WO_PHI);
+            // A narrow lobe needs a finer integration of the pdf over each cell.
+            let quad = if alpha < 0.1 { 64 } else { 12 };
+            let r = chi2_test(
+                |u2, _| c.sample(wo, u2).map(|s| (s.wi, s.pdf, s.delta)),
+                |w| c.eval(wo, w).1,
+                &Chi2Config {
+                    quad,
+                    ..cfg(600 + 10 * a as u64 + k as u64)
+                },
+            );
+            let ctx = format!("GGX α {alpha}, θo = {theta}°:\n{r}");
+            println!("{ctx}");
+            assert!(r.passed, "{ctx}");
+            assert_eq!(r.delta, 0, "{ctx}");
+            // Samples reflected below the horizon are dropped: the pdf integrates to the rest.
+            assert!(r.pdf_integral <= 1.0 + 2e-3, "{ctx}");
+        }
+    }
+}
+
+#[test]
+fn rough_conductor_furnace_sample_and_eval_agree() {
+    for (a, &alpha) in CONDUCTOR_ALPHAS.iter().enumerate() {
+        for (k, &theta) in WO_THETAS.iter().enumerate() {
+            let seed = 700 + 10 * a as u64 + k as u64;
+            // A white metal: single scattering loses the inter-reflected energy and never
+            // gains any.
+            let c = conductor(alpha, Vec3::ONE);
+            let wo = dir(theta, WO_PHI);
+            let fu = furnace(|u2, _| c.sample(wo, u2), 100_000, seed);
+            let ctx = format!("GGX α {alpha}, θo = {theta}°:\n{fu}");
+            let e = fu.energy.mean();
+            assert!(
+                e.max_element() <= 1.0 + 4.0 * fu.energy.stderr().max_element(),
+                "{ctx}"
+            );
+            assert!(
+                fu.malformed == 0 && fu.delta == 0.0 && fu.transmitted == 0.0,
+                "{ctx}"
+            );
+            if alpha <= 0.05 && theta <= 60.0 {
+                assert!(
+                    e.min_element() > 0.98,
+                    "a nearly smooth metal keeps its energy: {ctx}"
+                );
+            }
+            let ei = eval_integral(|w| c.eval(wo, w).0, 400, seed + 50);
+            assert!(
+                ei.agrees(fu.weight_non_delta.mean(), 4.0, 2e-3),
+                "∫eval = {ei}; {ctx}"
+            );
+            let m = sample_matches_eval(|u2, _| c.sample(wo, u2), |w| c.eval(wo, w), 20_000, seed);
+            assert!(m.checked > 10_000, "{m:?}");
+            assert!(m.weight_rel < 1e-4 && m.pdf_rel < 1e-4, "{m:?}; {ctx}");
+        }
+    }
+}
+
+#[test]
+fn rough_conductor_is_reciprocal() {
+    for alpha in CONDUCTOR_ALPHAS {
+        let c = conductor(alpha, Vec3::new(0.9, 0.6, 0.3));
+        let r = reciprocity(|wo, wi| c.eval(wo, wi).0, |_, _| 1.0, 50_000, 800);
+        assert!(r.nonzero > 10_000, "{r:?}");
+        assert!(r.worst_rel < 1e-4, "α {alpha}: {r:?}");
     }
 }

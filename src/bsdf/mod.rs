@@ -7,8 +7,10 @@
 //! This file dispatches over the models; below it stand the smooth dielectric's two branches
 //! (`dielectric`), the local frame at a hit (`frame`), the optics of a smooth interface
 //! (`fresnel`: reflection, refraction, Fresnel reflectance) and the GGX microfacet distribution
-//! that the rough models are built on (`microfacet`: D, G, visible-normal sampling).
+//! that the rough models are built on (`microfacet`: D, G, visible-normal sampling), with the
+//! first of them, the rough metal (`conductor`).
 
+pub mod conductor;
 mod dielectric;
 mod frame;
 mod fresnel;
