@@ -47,6 +47,20 @@ if ! parallel --version 2>/dev/null | grep -q "GNU parallel"; then
     }
 fi
 
+# Slurm (slurmctld, slurmd, the clients) and munge run the Slurm recipe (scripts/farm-slurm.sh)
+# on a local cluster (scripts/slurm-local.sh) in tests/slurm.rs, which fails without them.
+if ! { command -v slurmctld && command -v slurmd && command -v sbatch && command -v munged; } >/dev/null 2>&1; then
+    echo "test.sh: installing Slurm and munge (apt-get install slurmctld slurmd slurm-client munge)" >&2
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo -n"
+    SLURM_PKGS="slurmctld slurmd slurm-client munge"
+    { $SUDO apt-get install -y -q --no-install-recommends $SLURM_PKGS >/dev/null 2>&1 ||
+        { $SUDO apt-get update -q >/dev/null 2>&1 && $SUDO apt-get install -y -q --no-install-recommends $SLURM_PKGS >/dev/null 2>&1; }; } || {
+        echo "test.sh: cannot install Slurm; install it (Debian: apt-get install $SLURM_PKGS) and run again" >&2
+        exit 1
+    }
+fi
+
 # The Mitsuba tests find the interpreter here and fail (never skip) without it.
 SNELL_MITSUBA_PYTHON="$PWD/$PY"
 export SNELL_MITSUBA_PYTHON

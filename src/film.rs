@@ -161,6 +161,10 @@ pub struct Film {
     pub spp: u32,
     /// Index of the first sample of the stream this film holds (sample ranges for farms).
     pub first_sample: u32,
+    /// The samples per pixel the render was asked for, when it stopped short of them
+    /// (interrupted, e.g. a pre-empted farm job); `None` for a complete film. Lets the merge
+    /// name a partial part instead of only finding a gap in the sample ranges.
+    pub requested_spp: Option<u32>,
     /// Linear RGB + coverage alpha.
     pub beauty: Vec<[f32; 4]>,
     pub albedo: Vec<[f32; 3]>,
@@ -185,6 +189,7 @@ impl Film {
             window,
             spp: 0,
             first_sample: 0,
+            requested_spp: None,
             beauty: vec![[0.0; 4]; n],
             albedo: vec![[0.0; 3]; n],
             normal: vec![[0.0; 3]; n],

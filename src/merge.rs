@@ -77,31 +77,55 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
             }
         }
     }
-    let mut spp_total = None;
-    for (w, batch) in &mut windows {
-        batch.sort_by_key(|f| f.first_sample);
+    let mut spp_total: Option<((u32, u32), &Path)> = None;
+    for ((w, batch), (_, paths)) in windows.iter_mut().zip(&mut names) {
+        let mut order: Vec<usize> = (0..batch.len()).collect();
+        order.sort_by_key(|&i| batch[i].first_sample);
+        *batch = order.iter().map(|&i| batch[i]).collect();
+        *paths = order.iter().map(|&i| paths[i]).collect();
         let mut next = batch[0].first_sample;
-        for f in batch.iter() {
+        for (i, f) in batch.iter().enumerate() {
             if f.first_sample != next {
-                return Err(Error::Usage(format!(
-                    "window {w:?}: sample ranges do not join (a batch starts at sample {}, expected {next})",
-                    f.first_sample
-                )));
+                let prev = paths[i - 1];
+                return Err(partial(prev, batch[i - 1]).unwrap_or_else(|| {
+                    Error::Usage(format!(
+                        "window {w:?}: samples {next}..{} are in no part: {} ends at {next}, {} starts at {}",
+                        f.first_sample,
+                        prev.display(),
+                        paths[i].display(),
+                        f.first_sample
+                    ))
+                }));
             }
             next = f.first_sample + f.spp;
         }
+        // A partial part is refused unless other parts hold the samples it lacks (rendered
+        // as one more batch, docs/farm.md).
+        for (f, p) in batch.iter().zip(paths.iter()) {
+            if f.requested_spp.is_some_and(|r| f.first_sample + r > next) {
+                if let Some(e) = partial(p, f) {
+                    return Err(e);
+                }
+            }
+        }
         let range = (batch[0].first_sample, next);
         match spp_total {
-            None => spp_total = Some(range),
-            Some(r) if r == range => {}
-            Some(r) => {
-                return Err(Error::Usage(format!(
-                    "window {w:?} has samples {}..{} but another window has {}..{}",
-                    range.0, range.1, r.0, r.1
-                )))
+            None => spp_total = Some((range, paths[0])),
+            Some((r, _)) if r == range => {}
+            Some((r, other)) => {
+                return Err(mismatch(
+                    paths[0],
+                    other,
+                    format!(
+                        "its window {w:?} has samples {}..{} in all, the other's {}..{} \
+                         (a sample batch is missing)",
+                        range.0, range.1, r.0, r.1
+                    ),
+                ))
             }
         }
     }
+    let spp_total = spp_total.map(|(r, _)| r);
     let (s0, s1) = spp_total.unwrap_or((0, 1));
 
     // ---- the union of the windows must be a rectangle covered exactly once ----
@@ -114,9 +138,7 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
         .map(|(w, _)| (w[2] - w[0]) as u64 * (w[3] - w[1]) as u64)
         .sum();
     if area != (x1 - x0) as u64 * (y1 - y0) as u64 {
-        return Err(Error::Usage(format!(
-            "the parts' windows overlap or leave holes in {x0},{y0},{x1},{y1}"
-        )));
+        return Err(hole_or_overlap(&windows, &names, [x0, y0, x1, y1]));
     }
     let mut out = Film::new(fw, fh, [x0, y0, x1, y1]);
     out.spp = s1 - s0;
@@ -325,10 +347,168 @@ fn check_provenance(
     Ok(common)
 }
 
+/// Names what is wrong with windows that do not tile `bounds` exactly: two parts that overlap,
+/// or the first pixel no part covers (a missing part).
+fn hole_or_overlap(
+    windows: &[([u32; 4], Vec<&Film>)],
+    names: &[([u32; 4], Vec<&Path>)],
+    bounds: [u32; 4],
+) -> Error {
+    for (i, (a, _)) in windows.iter().enumerate() {
+        for (j, (b, _)) in windows.iter().enumerate().skip(i + 1) {
+            if a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3] {
+                return mismatch(
+                    names[j].1[0],
+                    names[i].1[0],
+                    format!("its window {b:?} overlaps the other's {a:?}"),
+                );
+            }
+        }
+    }
+    let [x0, y0, x1, y1] = bounds;
+    for y in y0..y1 {
+        let mut spans: Vec<(u32, u32)> = windows
+            .iter()
+            .filter(|(w, _)| w[1] <= y && y < w[3])
+            .map(|(w, _)| (w[0], w[2]))
+            .collect();
+        spans.sort_unstable();
+        let mut x = x0;
+        for (a, b) in spans {
+            if a > x {
+                break;
+            }
+            x = x.max(b);
+        }
+        if x < x1 {
+            return Error::Usage(format!(
+                "pixel ({x}, {y}) is in no part's window (the parts span {x0},{y0},{x1},{y1}): \
+                 a part is missing"
+            ));
+        }
+    }
+    Error::Usage(format!(
+        "the parts' windows overlap or leave holes in {x0},{y0},{x1},{y1}"
+    ))
+}
+
+/// The error for a part interrupted before it took all its samples, or `None` if it is whole.
+fn partial(p: &Path, f: &Film) -> Option<Error> {
+    let want = f.requested_spp.filter(|&r| r > f.spp)?;
+    let (a, n) = (f.first_sample, f.spp);
+    Some(Error::Usage(format!(
+        "{} is a partial part: samples {a}..{} of the {a}..{} it was to render (interrupted, \
+         e.g. a pre-empted job); render it again, or samples {}..{} as one more batch",
+        p.display(),
+        a + n,
+        a + want,
+        a + n,
+        a + want
+    )))
+}
+
 fn mismatch(p: &Path, first: &Path, what: String) -> Error {
     Error::Usage(format!(
         "{} does not fit {}: {what}",
         p.display(),
         first.display()
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::output::exr::write_exr;
+
+    /// A complete part of a 4×4 image: `window`, samples `first..first + spp`, with sums.
+    fn part(dir: &Path, name: &str, window: [u32; 4], first: u32, spp: u32) -> (PathBuf, Film) {
+        let mut f = Film::new(4, 4, window);
+        f.first_sample = first;
+        f.spp = spp;
+        f.sums = vec![Default::default(); f.beauty.len()];
+        (dir.join(name), f)
+    }
+
+    fn write(parts: &[(PathBuf, Film)]) -> Vec<PathBuf> {
+        for (p, f) in parts {
+            write_exr(p, f, Aovs::default(), false).unwrap();
+        }
+        parts.iter().map(|(p, _)| p.clone()).collect()
+    }
+
+    fn refused(parts: &[(PathBuf, Film)]) -> String {
+        match merge(&write(parts)) {
+            Err(e @ Error::Usage(_)) => e.to_string(),
+            other => panic!("expected a refusal, got {:?}", other.map(|m| m.film.window)),
+        }
+    }
+
+    #[test]
+    fn a_partial_or_missing_part_is_refused_by_name() {
+        let dir = std::env::temp_dir().join(format!("snell-merge-partial-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (top, bottom) = ([0, 0, 4, 2], [0, 2, 4, 4]);
+        let whole = || {
+            vec![
+                part(&dir, "t0.exr", top, 0, 4),
+                part(&dir, "t1.exr", top, 4, 4),
+                part(&dir, "b0.exr", bottom, 0, 4),
+                part(&dir, "b1.exr", bottom, 4, 4),
+            ]
+        };
+        assert!(merge(&write(&whole())).is_ok());
+
+        // Batch 4..8 of the bottom tile stopped after 2 samples: named as partial, whether it
+        // is the last batch of its window or followed by a gap.
+        let mut parts = whole();
+        parts[3].1.spp = 2;
+        parts[3].1.requested_spp = Some(4);
+        let err = refused(&parts);
+        let name = dir.join("b1.exr").display().to_string();
+        assert!(
+            err.contains(&format!(
+                "{name} is a partial part: samples 4..6 of the 4..8"
+            )),
+            "{err}"
+        );
+        let mut parts = whole();
+        parts[2].1.spp = 1;
+        parts[2].1.requested_spp = Some(4);
+        let err = refused(&parts);
+        assert!(
+            err.contains("b0.exr is a partial part: samples 0..1"),
+            "{err}"
+        );
+        // ... and is accepted with the samples it lacks as one more batch.
+        let mut parts = whole();
+        parts[3].1.spp = 2;
+        parts[3].1.requested_spp = Some(4);
+        parts.push(part(&dir, "b1b.exr", bottom, 6, 2));
+        assert_eq!(merge(&write(&parts)).unwrap().film.spp, 8);
+
+        // A missing batch, and a missing tile between two others, name a part or the pixel.
+        let mut parts = whole();
+        parts.remove(3);
+        let err = refused(&parts);
+        assert!(
+            err.contains("b0.exr does not fit") && err.contains("a sample batch is missing"),
+            "{err}"
+        );
+        let parts = vec![
+            part(&dir, "r0.exr", [0, 0, 4, 1], 0, 4),
+            part(&dir, "r2.exr", [0, 2, 4, 4], 0, 4),
+        ];
+        let err = refused(&parts);
+        assert!(err.contains("pixel (0, 1) is in no part's window"), "{err}");
+        let parts = vec![
+            part(&dir, "o0.exr", [0, 0, 4, 3], 0, 4),
+            part(&dir, "o1.exr", [0, 2, 4, 4], 0, 4),
+        ];
+        let err = refused(&parts);
+        assert!(
+            err.contains("o1.exr does not fit") && err.contains("overlaps"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

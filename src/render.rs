@@ -427,6 +427,9 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let mut film = Film::new(setup.width, setup.height, window);
     film.spp = done - s0;
     film.first_sample = s0;
+    if interrupted {
+        film.requested_spp = Some(s1 - s0);
+    }
     film.provenance = setup.provenance();
     if opts.keep_sums {
         film.sums = vec![PixelSums::default(); film.beauty.len()];

@@ -36,6 +36,9 @@ impl Default for Aovs {
 pub const ATTR_SPP: &str = "snell.spp";
 /// Header attribute holding the first sample index of the file's sample range.
 pub const ATTR_FIRST_SAMPLE: &str = "snell.firstSample";
+/// Header attribute, only on an interrupted render: the samples per pixel it was asked for
+/// (`snell.spp` has those taken).
+pub const ATTR_REQUESTED_SPP: &str = "snell.requestedSpp";
 /// Header attribute holding the full image size and the window: `W H X0 Y0 X1 Y1`.
 pub const ATTR_WINDOW: &str = "snell.window";
 
@@ -144,6 +147,12 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
         Text::from(ATTR_FIRST_SAMPLE),
         AttributeValue::I32(film.first_sample as i32),
     );
+    if let Some(n) = film.requested_spp {
+        attrs.other.insert(
+            Text::from(ATTR_REQUESTED_SPP),
+            AttributeValue::I32(n as i32),
+        );
+    }
     let [x0, y0, x1, y1] = film.window;
     attrs.other.insert(
         Text::from(ATTR_WINDOW),
@@ -240,6 +249,17 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
         Some(AttributeValue::I32(v)) if *v >= 0 => *v as u32,
         _ => 0,
     };
+    let requested_spp = match attr(ATTR_REQUESTED_SPP) {
+        None => None,
+        Some(AttributeValue::I32(v)) if *v > 0 => Some(*v as u32),
+        Some(_) => {
+            return Err(Error::bad(
+                path,
+                ATTR_REQUESTED_SPP,
+                "not a positive integer attribute",
+            ))
+        }
+    };
     let window_text = match attr(ATTR_WINDOW) {
         Some(AttributeValue::Text(t)) => t.to_string(),
         _ => format!("{w} {h} 0 0 {w} {h}"),
@@ -272,6 +292,7 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
     let mut film = Film::new(fw, fh, [x0, y0, x1, y1]);
     film.spp = spp;
     film.first_sample = first_sample;
+    film.requested_spp = requested_spp;
     film.provenance = provenance;
     for i in 0..n {
         film.beauty[i] = [r[i], g[i], b[i], a[i]];
