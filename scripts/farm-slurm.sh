@@ -104,15 +104,18 @@ if [[ $snell = */* ]]; then snell=$(abs "$snell"); fi
 export SNELL_FARM_TILES=$tiles SNELL_FARM_BATCHES=$batches SNELL_FARM_SPP=$spp
 export SNELL_FARM_WORKDIR=$workdir SNELL_FARM_SNELL=$snell
 export SNELL_FARM_SCENE=$(abs "$scene") SNELL_FARM_OUT=$(abs "$out")
-export SNELL_FARM_EXTRA=$(printf '%q ' "$@")
+SNELL_FARM_EXTRA=""
+[ $# -eq 0 ] || SNELL_FARM_EXTRA=$(printf '%q ' "$@")
+export SNELL_FARM_EXTRA
 
 # --requeue: a pre-empted or requeued task runs again. --open-mode=append: its log keeps what
 # the interrupted run said.
-array=$(SNELL_FARM_MODE=task sbatch --parsable "${opts[@]}" --job-name=snell-part \
+# --export=ALL: the jobs read their parameters from the SNELL_FARM_* variables.
+array=$(SNELL_FARM_MODE=task sbatch --parsable --export=ALL "${opts[@]}" --job-name=snell-part \
     --array=0-$((tiles * batches - 1)) --cpus-per-task="$cpus" --requeue --open-mode=append \
     --output="$workdir/logs/part-%a.log" "$0")
 array=${array%%;*}
-merge_opts=(--parsable "${opts[@]}" --job-name=snell-merge --dependency=afterok:"$array"
+merge_opts=(--parsable --export=ALL "${opts[@]}" --job-name=snell-merge --dependency=afterok:"$array"
     --kill-on-invalid-dep=yes --output="$workdir/logs/merge.log")
 merge=$(SNELL_FARM_MODE=merge sbatch "${merge_opts[@]}" "$0")
 merge=${merge%%;*}

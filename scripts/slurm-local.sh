@@ -25,13 +25,15 @@ pids=$state/pids
 
 die() { echo "slurm-local.sh: $*" >&2; exit 1; }
 
-alive() { [ -n "$1" ] && kill -0 "$1" 2>/dev/null; }
+# Whether PID $2 is still daemon $1: a recorded PID reused by another process is not ours.
+alive() { [ -n "$2" ] && [ "$(cat "/proc/$2/comm" 2>/dev/null)" = "$1" ]; }
+pid_of() { awk -v n="$1" '$1 == n { print $2 }' "$pids"; }
 
 # Stops the daemons listed in $pids (the ones `up` started, by PID, newest first), after
 # cancelling the cluster's jobs so that no job step outlives its slurmd.
 down() {
     [ -f "$pids" ] || return 0
-    if [ -f "$conf" ] && alive "$(awk '$1 == "slurmctld" { print $2 }' "$pids")"; then
+    if [ -f "$conf" ] && alive slurmctld "$(pid_of slurmctld)"; then
         SLURM_CONF=$conf scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
         for _ in $(seq 50); do
             [ -z "$(SLURM_CONF=$conf squeue -h -o %A 2>/dev/null)" ] && break
@@ -40,10 +42,10 @@ down() {
     fi
     local name pid
     tac "$pids" | while read -r name pid; do
-        alive "$pid" || continue
+        alive "$name" "$pid" || continue
         kill -TERM "$pid" 2>/dev/null || true
-        for _ in $(seq 50); do alive "$pid" || break; sleep 0.1; done
-        if alive "$pid"; then
+        for _ in $(seq 50); do alive "$name" "$pid" || break; sleep 0.1; done
+        if alive "$name" "$pid"; then
             echo "slurm-local.sh: $name ($pid) ignored SIGTERM; killing it" >&2
             kill -KILL "$pid" 2>/dev/null || true
         fi
@@ -83,7 +85,7 @@ up() {
     [ "$(id -u)" -eq 0 ] || die "must run as root: slurmd starts jobs as their users (uid $(id -u))"
     if [ -f "$pids" ]; then
         local all=1 name pid
-        while read -r name pid; do alive "$pid" || all=0; done <"$pids"
+        while read -r name pid; do alive "$name" "$pid" || all=0; done <"$pids"
         [ $all -eq 1 ] && { echo "slurm-local.sh: already up in $state" >&2; return 0; }
         down
     fi
@@ -163,7 +165,7 @@ EOF
                 scontrol update nodename="$host" state=resume 2>/dev/null || true ;;
         esac
         for name in munged slurmctld slurmd; do
-            alive "$(awk -v n=$name '$1 == n { print $2 }' "$pids")" ||
+            alive $name "$(pid_of $name)" ||
                 { logs; down; die "$name exited (its log is above)"; }
         done
         sleep 0.5

@@ -166,7 +166,9 @@ fn slurm_job_array_merges_to_the_single_render_also_after_a_requeue() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", text(&o));
-    let cluster = Cluster::up(d.join("cluster"));
+    // Not under `d`, which is emptied: a run that was killed before its teardown left the PIDs
+    // of its daemons here, and `up` stops those before it starts its own.
+    let cluster = Cluster::up(scratch::shared("snell-slurm-cluster"));
     let minute = Duration::from_secs(60);
 
     let (work, farm) = (d.join("parts"), d.join("farm.exr"));
