@@ -140,6 +140,14 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
     if area != (x1 - x0) as u64 * (y1 - y0) as u64 {
         return Err(hole_or_overlap(&windows, &names, [x0, y0, x1, y1]));
     }
+    if [x0, y0, x1, y1] != [0, 0, fw, fh] {
+        // A crop is a legitimate result (`--crop`), but so is a farm whose edge tiles are
+        // missing from the list: say which it is.
+        warnings.push(format!(
+            "the parts cover pixels {x0}..{x1} × {y0}..{y1} of the {fw}×{fh} image: the result \
+             is that crop (if the whole frame was meant, the parts at its edges are missing)"
+        ));
+    }
     let mut out = Film::new(fw, fh, [x0, y0, x1, y1]);
     out.spp = s1 - s0;
     out.first_sample = s0;
@@ -493,6 +501,24 @@ mod tests {
         assert!(
             err.contains("b0.exr does not fit") && err.contains("a sample batch is missing"),
             "{err}"
+        );
+        // A set without its last tile merges as a crop, with a warning that says so.
+        let mut parts = whole();
+        parts.truncate(2);
+        let m = merge(&write(&parts)).unwrap();
+        assert_eq!(m.film.window, top);
+        assert!(
+            m.warnings
+                .iter()
+                .any(|w| w.contains("pixels 0..4 × 0..2 of the 4×4 image")),
+            "{:?}",
+            m.warnings
+        );
+        let full = merge(&write(&whole())).unwrap();
+        assert!(
+            !full.warnings.iter().any(|w| w.contains("cover pixels")),
+            "{:?}",
+            full.warnings
         );
         let parts = vec![
             part(&dir, "r0.exr", [0, 0, 4, 1], 0, 4),
