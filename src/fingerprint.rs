@@ -136,6 +136,24 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.f32(ior);
                 h.vec3(tint);
             }
+            Bsdf::Conductor { f0, roughness, ggx } => {
+                h.u32(3);
+                h.vec3(f0);
+                h.f32(roughness);
+                h.u32(ggx as u32);
+            }
+            Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ggx,
+            } => {
+                h.u32(4);
+                h.f32(ior);
+                h.vec3(tint);
+                h.f32(roughness);
+                h.u32(ggx as u32);
+            }
         }
         h.vec3(m.emission);
         h.u32(m.double_sided as u32);

@@ -15,7 +15,7 @@ use glam::{DVec3, Vec3};
 use snell::output::exr::Aovs;
 use snell::render::{IntegratorKind, RenderOptions, SetupOptions};
 use snell::sampling::Pattern;
-use snell::scene::{self, LightUnits, LoadOptions, Scene};
+use snell::scene::{self, GgxMode, LightUnits, LoadOptions, Scene};
 
 /// The default scene, embedded so that `snell` works from any directory.
 const DEFAULT_GLTF: &[u8] = include_bytes!("../models/room.gltf");
@@ -63,6 +63,12 @@ enum SamplerArg {
 }
 
 #[derive(Copy, Clone, ValueEnum)]
+enum GgxArg {
+    Multiscatter,
+    Single,
+}
+
+#[derive(Copy, Clone, ValueEnum)]
 enum UnitsArg {
     Photometric,
     Radiometric,
@@ -94,6 +100,10 @@ struct SceneArgs {
     /// Keep sphere-shaped meshes as meshes.
     #[arg(long)]
     no_auto_spheres: bool,
+    /// Rough (GGX) materials: multiscatter adds back the energy single scattering loses, as
+    /// Cycles' default "Multiscatter GGX"; single is plain GGX (Blender's "GGX", Mitsuba's ggx).
+    #[arg(long, value_enum, default_value = "multiscatter")]
+    ggx: GgxArg,
     /// Messages on stderr: error (errors only), warn (also warnings, such as a missing .mtl or
     /// dropped faces), info (also a line saying what was loaded). Independent of --quiet.
     #[arg(long, value_enum, default_value = "warn")]
@@ -415,6 +425,10 @@ fn read_scene(a: &SceneArgs) -> snell::Result<Scene> {
             UnitsArg::Radiometric => LightUnits::Radiometric,
         },
         auto_spheres: !a.no_auto_spheres,
+        ggx: match a.ggx {
+            GgxArg::Multiscatter => GgxMode::Multiscatter,
+            GgxArg::Single => GgxMode::Single,
+        },
     };
     match &a.scene {
         Some(p) => scene::load(p, &opts),
@@ -663,6 +677,7 @@ fn main() -> ExitCode {
                     scene_index: None,
                     light_units: UnitsArg::Photometric,
                     no_auto_spheres: false,
+                    ggx: GgxArg::Multiscatter,
                     log_level: LogLevel::Warn,
                 },
                 view: ViewArgs {

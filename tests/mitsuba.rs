@@ -24,7 +24,8 @@ use std::time::Instant;
 use glam::{Vec2, Vec3};
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
 use snell::render::{IntegratorKind, RenderOptions, Setup};
-use snell::scene::{Bsdf, Camera, Light, Material, Mesh, Scene, Sphere, SpotLight};
+use snell::bsdf::microfacet::Ggx;
+use snell::scene::{Bsdf, Camera, GgxMode, Light, Material, Mesh, Scene, Sphere, SpotLight};
 
 #[path = "support/scratch.rs"]
 mod scratch;
@@ -713,4 +714,178 @@ fn calibrate_noise_only() {
             agreement(&format!("calibrate {kind:?} {trial}"), &dir, &a, &b);
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rough (GGX) spheres: snell `--ggx single` against Mitsuba on its own export, per roughness.
+// Mitsuba's GGX masking is separable (G1·G1), snell's height-correlated; the test measures
+// what that changes (the albedo of each lobe under both forms) and prints it beside the
+// renderers' difference.
+
+/// The rough spheres' roughness values (α = roughness²).
+const ROUGHNESS: [f32; 4] = [0.1, 0.3, 0.5, 0.8];
+/// The issue's thresholds for the rough spheres.
+const ROUGH_BRIGHTNESS_TOL: f64 = 0.01;
+const ROUGH_BLOCK_TOL: f64 = 0.02;
+
+fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Setup {
+    let diffuse = |r, g, b| Bsdf::Diffuse {
+        albedo: Vec3::new(r, g, b),
+    };
+    let mut materials = vec![
+        material("floor", diffuse(0.6, 0.6, 0.6), Vec3::ZERO, true),
+        material("stripe a", diffuse(0.7, 0.2, 0.15), Vec3::ZERO, true),
+        material("stripe b", diffuse(0.15, 0.3, 0.7), Vec3::ZERO, true),
+        material("lamp", diffuse(0.0, 0.0, 0.0), Vec3::new(6.0, 5.5, 5.0), false),
+        material(
+            "gold",
+            Bsdf::Conductor {
+                f0: Vec3::new(1.0, 0.766, 0.336),
+                roughness,
+                ggx: GgxMode::Single,
+            },
+            Vec3::ZERO,
+            true,
+        ),
+    ];
+    let _ = &mut materials;
+    let mut meshes = vec![quad(
+        "floor",
+        Vec3::new(-3.0, 0.0, 3.0),
+        Vec3::new(6.0, 0.0, 0.0),
+        Vec3::new(0.0, 0.0, -6.0),
+        0,
+        true,
+    )];
+    // A striped back wall, so that the blur of each lobe shows in its reflection.
+    for k in 0..6 {
+        meshes.push(quad(
+            &format!("stripe {k}"),
+            Vec3::new(-3.0 + k as f32, 0.0, -1.5),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 2.5, 0.0),
+            1 + (k % 2) as u32,
+            true,
+        ));
+    }
+    // A lamp facing down, in front of the spheres.
+    meshes.push(quad(
+        "lamp",
+        Vec3::new(-0.6, 2.4, 1.6),
+        Vec3::new(0.0, 0.0, -0.8),
+        Vec3::new(1.2, 0.0, 0.0),
+        3,
+        false,
+    ));
+    let scene = Scene {
+        source: "rough spheres (built in tests/mitsuba.rs)".into(),
+        materials,
+        meshes,
+        spheres: vec![Sphere {
+            name: "gold".into(),
+            center: Vec3::new(-0.55, 0.5, 0.0),
+            radius: 0.5,
+            material: 4,
+        }],
+        lights: vec![Light::Point {
+            position: Vec3::new(1.5, 2.0, 2.0),
+            intensity: Vec3::new(2.0, 2.0, 2.0),
+        }],
+        background: Vec3::new(0.1, 0.1, 0.12),
+        ..Default::default()
+    };
+    let camera = Camera::look_at(
+        "cam",
+        Vec3::new(0.0, 1.0, 3.5),
+        Vec3::new(0.0, 0.5, 0.0),
+        Vec3::Y,
+        40f32.to_radians(),
+    )
+    .unwrap();
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: IntegratorKind::Path,
+        max_depth: 16,
+        seed: 0,
+        sampler: Default::default(),
+    }
+}
+
+/// The albedo of a white GGX conductor lobe at `cos_o` under height-correlated and separable
+/// masking (Mitsuba's), by quadrature over the visible-normal samples.
+fn masking_albedos(roughness: f32, cos_o: f32) -> (f64, f64) {
+    let g = Ggx::from_roughness(roughness);
+    let wo = Vec3::new((1.0 - cos_o * cos_o).sqrt(), 0.0, cos_o);
+    let n = 256;
+    let (mut corr, mut sep) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        for j in 0..n {
+            let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
+            let m = g.sample_visible(wo, u);
+            let wi = m * (2.0 * wo.dot(m)) - wo;
+            if wi.z <= 0.0 {
+                continue;
+            }
+            // weight = G2 / G1(wo) for the sampled visible normal.
+            corr += (g.g2(wo, wi) / g.g1(wo)) as f64;
+            sep += g.g1(wi) as f64;
+        }
+    }
+    let k = (n * n) as f64;
+    (corr / k, sep / k)
+}
+
+fn rough_spheres(roughness: f32) {
+    let _ = mitsuba_python();
+    let label = format!("rough_spheres_{roughness}");
+    eprintln!("{label}:");
+    let (c60, s60) = masking_albedos(roughness, 0.5);
+    let (c85, s85) = masking_albedos(roughness, 85f32.to_radians().cos());
+    eprintln!(
+        "{label}: white-conductor albedo, height-correlated / separable masking: \
+         {c60:.4} / {s60:.4} at 60°, {c85:.4} / {s85:.4} at 85°"
+    );
+    let setup = rough_spheres_setup(roughness, 128, 96, PATH_SPP);
+    let dir = work_dir(&label);
+    let snell = snell_passes_in_process(&setup, 1, &dir);
+    let export = dir.join("export");
+    snell::export::mitsuba::export(&setup, &export).unwrap();
+    let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+    let a = agreement(&label, &dir, &snell, &mitsuba);
+    let m = &a.metrics;
+    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0), "{label}: non-finite pixels");
+    assert!(
+        (m.brightness_ratio - 1.0).abs() <= ROUGH_BRIGHTNESS_TOL,
+        "{label}: brightness ratio {:.4}",
+        m.brightness_ratio
+    );
+    assert!(
+        m.block_rel_error <= ROUGH_BLOCK_TOL,
+        "{label}: 8×8 block error {:.4} (see heatmap.png)",
+        m.block_rel_error
+    );
+}
+
+#[test]
+fn rough_spheres_01() {
+    rough_spheres(ROUGHNESS[0]);
+}
+
+#[test]
+fn rough_spheres_03() {
+    rough_spheres(ROUGHNESS[1]);
+}
+
+#[test]
+fn rough_spheres_05() {
+    rough_spheres(ROUGHNESS[2]);
+}
+
+#[test]
+fn rough_spheres_08() {
+    rough_spheres(ROUGHNESS[3]);
 }

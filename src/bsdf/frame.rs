@@ -18,6 +18,33 @@ pub struct Frame {
 }
 
 impl Frame {
+    /// The shading basis (t, b) completing `ns`, for the rough models' local frame.
+    #[inline]
+    pub fn basis(&self) -> (Vec3, Vec3) {
+        crate::sampling::basis(self.ns)
+    }
+
+    /// `w` in the local frame of basis `tb` (z = `ns`).
+    #[inline]
+    pub fn to_local(&self, (t, b): (Vec3, Vec3), w: Vec3) -> Vec3 {
+        Vec3::new(w.dot(t), w.dot(b), w.dot(self.ns))
+    }
+
+    /// The local `w` in world space.
+    #[inline]
+    pub fn to_world(&self, (t, b): (Vec3, Vec3), w: Vec3) -> Vec3 {
+        t * w.x + b * w.y + self.ns * w.z
+    }
+
+    /// Whether world direction `wi` leaves on the geometric side the local lobe meant
+    /// (`above` = reflection, on `wo`'s side): a shading normal that differs from the
+    /// geometric one would otherwise let a lobe leak light through the surface.
+    #[inline]
+    pub fn same_side(&self, wi: Vec3, above: bool) -> bool {
+        let c = wi.dot(self.ng);
+        c != 0.0 && (c > 0.0) == above
+    }
+
     /// Cosine of `w` with the shading normal, when `w` is on the incident side of both the
     /// shading and the geometric surface (otherwise 0: no light leaks through the surface).
     #[inline]

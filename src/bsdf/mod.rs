@@ -15,15 +15,19 @@ mod dielectric;
 mod frame;
 mod fresnel;
 pub mod microfacet;
+pub mod rough_dielectric;
 
 pub use dielectric::{dielectric_branches, Branch, Transmission};
 pub use frame::{keep_side, Frame};
 pub use fresnel::{fresnel_dielectric, reflect, refract};
 
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 use crate::sampling::to_world;
-use crate::scene::Bsdf;
+use crate::scene::{Bsdf, GgxMode};
+use conductor::RoughConductor;
+use microfacet::Ggx;
+use rough_dielectric::RoughDielectric;
 
 /// A sampled scattering direction.
 #[derive(Clone, Copy, Debug)]
@@ -51,18 +55,74 @@ pub fn eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
             )
         }
         Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => (Vec3::ZERO, 0.0),
+        Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } => {
+            let tb = f.basis();
+            let (wo, wl) = (f.to_local(tb, f.wo), f.to_local(tb, wi));
+            if !f.same_side(wi, wl.z > 0.0) {
+                return (Vec3::ZERO, 0.0);
+            }
+            match *bsdf {
+                Bsdf::Conductor { f0, roughness, ggx } => conductor(f0, roughness, ggx).eval(wo, wl),
+                Bsdf::RoughDielectric {
+                    ior,
+                    tint,
+                    roughness,
+                    ..
+                } => rough_dielectric(f, ior, tint, roughness).eval(wo, wl),
+                _ => unreachable!(),
+            }
+        }
     }
 }
 
-/// Samples a direction. `u1` picks between reflection and refraction for dielectrics;
-/// `cosine` is the direction a diffuse lobe takes, cosine-weighted about +z
-/// (`sampling::cosine_local`, which callers may compute before the hit is known).
+/// The rough metal at a hit.
+#[inline]
+fn conductor(f0: Vec3, roughness: f32, _mode: GgxMode) -> RoughConductor {
+    RoughConductor {
+        f0,
+        ggx: Ggx::from_roughness(roughness),
+    }
+}
+
+/// The rough interface at a hit, its relative index by the side the ray arrives from.
+#[inline]
+fn rough_dielectric(f: &Frame, ior: f32, tint: Vec3, roughness: f32) -> RoughDielectric {
+    RoughDielectric {
+        eta: if f.front { ior } else { 1.0 / ior },
+        tint,
+        ggx: Ggx::from_roughness(roughness),
+    }
+}
+
+/// Samples a direction. `u1` picks between lobes (reflection or refraction for dielectrics);
+/// `u2` draws the direction of a rough lobe; `cosine` is the direction a diffuse lobe takes,
+/// cosine-weighted about +z (`sampling::cosine_local(u2)`, which callers may compute before
+/// the hit is known).
 ///
 /// Always inlined into the integrators (one call site each): out of line, the `Option` of a
 /// 40-byte sample went through memory on every bounce.
 #[inline(always)]
-pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, cosine: Vec3) -> Option<BsdfSample> {
+pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option<BsdfSample> {
     match bsdf {
+        Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } => {
+            let tb = f.basis();
+            let wo = f.to_local(tb, f.wo);
+            let s = match *bsdf {
+                Bsdf::Conductor { f0, roughness, ggx } => {
+                    conductor(f0, roughness, ggx).sample(wo, u2)
+                }
+                Bsdf::RoughDielectric {
+                    ior,
+                    tint,
+                    roughness,
+                    ..
+                } => rough_dielectric(f, ior, tint, roughness).sample(wo, u1, u2),
+                _ => unreachable!(),
+            }?;
+            let wi = f.to_world(tb, s.wi);
+            f.same_side(wi, s.wi.z > 0.0)
+                .then_some(BsdfSample { wi, ..s })
+        }
         Bsdf::Diffuse { albedo } => {
             let wi = to_world(f.ns, cosine);
             let c = f.cos_above(wi);
@@ -109,7 +169,6 @@ pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, cosine: Vec3) -> Option<BsdfSampl
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::Vec2;
 
     #[test]
     fn diffuse_weight_is_the_albedo_and_eval_matches_the_pdf() {
@@ -126,6 +185,7 @@ mod tests {
             &b,
             &f,
             0.3,
+            Vec2::new(0.2, 0.7),
             crate::sampling::cosine_local(Vec2::new(0.2, 0.7)),
         )
         .unwrap();

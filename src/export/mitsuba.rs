@@ -26,7 +26,7 @@ use glam::{Vec2, Vec3};
 
 use crate::output::atomic_write;
 use crate::render::{IntegratorKind, Setup};
-use crate::scene::{Bsdf, Light, Material, Mesh};
+use crate::scene::{Bsdf, GgxMode, Light, Material, Mesh};
 use crate::{Error, Result};
 
 /// Russian roulette start depth written for `path`, equal to snell's (Mitsuba's default).
@@ -42,6 +42,33 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
                 "material '{}' is textured; textures are not exported: Mitsuba renders the \
                  material's constant factors",
                 m.name
+            ));
+        }
+        let rough = matches!(
+            m.bsdf,
+            Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. }
+        );
+        if rough {
+            let ms = matches!(
+                m.bsdf,
+                Bsdf::Conductor {
+                    ggx: GgxMode::Multiscatter,
+                    ..
+                } | Bsdf::RoughDielectric {
+                    ggx: GgxMode::Multiscatter,
+                    ..
+                }
+            );
+            out.push(format!(
+                "material '{}' is rough GGX: Mitsuba's masking is separable where snell's is \
+                 height-correlated{}",
+                m.name,
+                if ms {
+                    ", and Mitsuba has no multiscatter energy compensation (render snell with \
+                     --ggx single to compare)"
+                } else {
+                    ""
+                }
             ));
         }
     }
@@ -312,7 +339,7 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
     let id = format!("mat_{i}");
     // Mitsuba's diffuse and conductor are black from the back: a double-sided material wraps
     // them in `twosided`, which then carries the id. The dielectric is two-sided by nature.
-    let twosided = m.double_sided && !matches!(m.bsdf, Bsdf::Dielectric { .. });
+    let twosided = m.double_sided && !m.bsdf.transmits();
     if twosided {
         x.open(&open_bsdf("twosided", Some(&id)));
     }
@@ -335,10 +362,48 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             x.param("float", "ext_ior", "1.0");
             reflectance(x, "specular_transmittance", tint);
         }
+        Bsdf::Conductor { f0, roughness, ggx } => {
+            // Mitsuba's `roughconductor` has no Schlick Fresnel; its `principled` at metallic 1
+            // is GGX (α = roughness²) with Schlick's Fresnel of the base colour, as snell.
+            ggx_comment(x, ggx);
+            x.open(&open_bsdf("principled", bsdf_id));
+            reflectance(x, "base_color", f0);
+            x.param("float", "metallic", "1.0");
+            x.param("float", "roughness", roughness);
+        }
+        Bsdf::RoughDielectric {
+            ior,
+            tint,
+            roughness,
+            ggx,
+        } => {
+            ggx_comment(x, ggx);
+            x.open(&open_bsdf("roughdielectric", bsdf_id));
+            x.param("string", "distribution", "ggx");
+            x.param("float", "alpha", roughness * roughness);
+            x.param("float", "int_ior", ior);
+            x.param("float", "ext_ior", "1.0");
+            reflectance(x, "specular_transmittance", tint);
+        }
     }
     x.close("</bsdf>");
     if twosided {
         x.close("</bsdf>");
+    }
+}
+
+/// What Mitsuba cannot express of a GGX model: its lobes are single-scatter, with Smith's
+/// separable masking (G1·G1) where snell's is height-correlated.
+fn ggx_comment(x: &mut Xml, mode: GgxMode) {
+    x.comment(
+        "GGX with separable masking-shadowing in Mitsuba, height-correlated in snell \
+         (slightly brighter at grazing angles)",
+    );
+    if mode == GgxMode::Multiscatter {
+        x.comment(
+            "snell renders this lobe with multiscatter energy compensation, which Mitsuba \
+             cannot express: compare with a render in the single-scatter mode (ggx single)",
+        );
     }
 }
 

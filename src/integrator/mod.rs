@@ -141,7 +141,7 @@ pub(crate) fn frame(hit: &Hit, d: Vec3) -> Frame {
 /// back (Mitsuba's convention without `twosided`); dielectrics are two-sided by nature.
 #[inline]
 pub(crate) fn scatters_from(m: &Material, front: bool) -> bool {
-    front || m.double_sided || matches!(m.bsdf, Bsdf::Dielectric { .. })
+    front || m.double_sided || m.bsdf.transmits()
 }
 
 /// The albedo a compositor's albedo layer shows for a material.
@@ -149,7 +149,8 @@ pub(crate) fn albedo_of(b: &Bsdf) -> Vec3 {
     match *b {
         Bsdf::Diffuse { albedo } => albedo,
         Bsdf::Mirror { color } => color,
-        Bsdf::Dielectric { tint, .. } => tint,
+        Bsdf::Dielectric { tint, .. } | Bsdf::RoughDielectric { tint, .. } => tint,
+        Bsdf::Conductor { f0, .. } => f0,
     }
 }
 

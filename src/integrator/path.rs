@@ -36,7 +36,8 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         let u_light = sampler.next_f32();
         let u2_light = sampler.next_2d();
         let u1 = sampler.next_f32();
-        let cosine = cosine_local(sampler.next_2d());
+        let u2 = sampler.next_2d();
+        let cosine = cosine_local(u2);
 
         // ---- intersect; escaped rays see the environment ----
         let Some(hit) = ctx.intersect::<I>(&ray) else {
@@ -62,12 +63,12 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
             break;
         }
         let f = frame(&hit, ray.d);
-        let is_delta = !matches!(b, crate::scene::Bsdf::Diffuse { .. });
+        let is_delta = b.is_delta();
 
         // ---- BSDF sampling, before the light sample that it does not depend on: the next
         // ray's serial chain (sample, spawn, intersect) then starts while the shadow ray's
         // square roots and divisions are still in flight ----
-        let bs = bsdf::sample(&b, &f, u1, cosine);
+        let bs = bsdf::sample(&b, &f, u1, u2, cosine);
 
         // ---- next-event estimation ----
         if !is_delta && !ctx.lights.is_empty() {

@@ -137,15 +137,16 @@ fn shade<I: Isa>(
     }
     let f = frame(&hit, ray.d);
     match b {
-        Bsdf::Diffuse { albedo } => {
-            // ---- direct light: every punctual light exactly, one sample of the area lights ----
+        Bsdf::Diffuse { .. } | Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } => {
+            // ---- direct light: every punctual light exactly, one sample of the area lights.
+            // Rough lobes get direct light only: Whitted follows delta lobes alone. ----
             for light in &ctx.scene.lights {
                 let Some((ls, _)) = crate::light::sample_punctual(light, hit.p, 0.0) else {
                     continue;
                 };
-                let c = f.cos_above(ls.wi);
-                if c > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
-                    l += albedo * std::f32::consts::FRAC_1_PI * c * ls.weight;
+                let (fc, _) = bsdf::eval(&b, &f, ls.wi);
+                if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                    l += fc * ls.weight;
                 }
             }
             if !ctx.area_lights.is_empty() {
@@ -154,16 +155,16 @@ fn shade<I: Isa>(
                     .area_lights
                     .sample(ctx.scene, hit.p, u, sampler.next_2d())
                 {
-                    let c = f.cos_above(ls.wi);
-                    if c > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
-                        l += albedo * std::f32::consts::FRAC_1_PI * c * ls.weight;
+                    let (fc, _) = bsdf::eval(&b, &f, ls.wi);
+                    if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                        l += fc * ls.weight;
                     }
                 }
             }
         }
         Bsdf::Mirror { color } => {
             if depth < ctx.max_depth && weight * color.max_element() > MIN_BRANCH_WEIGHT {
-                if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec3::Z) {
+                if let Some(s) = bsdf::sample(&b, &f, 0.0, glam::Vec2::ZERO, glam::Vec3::Z) {
                     stack.push(Branch {
                         ray: hit.spawn(s.wi, ctx.offset),
                         depth: depth + 1,

@@ -191,6 +191,9 @@ impl SceneBuilder {
         if materials.is_empty() {
             materials.push(Material::default_grey());
         }
+        for m in &mut materials {
+            m.bsdf = m.bsdf.with_ggx(opts.ggx);
+        }
         let mut scene = Scene {
             source: source.clone(),
             world_offset: offset,

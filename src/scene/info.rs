@@ -94,6 +94,23 @@ pub fn describe(s: &Scene) -> String {
             Bsdf::Dielectric { ior, tint } => {
                 format!("dielectric ior {ior} tint {:?}", tint.to_array())
             }
+            Bsdf::Conductor { f0, roughness, ggx } => format!(
+                "rough conductor (GGX, {}) F0 {:?} roughness {roughness} (α {:.4})",
+                ggx.name(),
+                f0.to_array(),
+                roughness * roughness
+            ),
+            Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ggx,
+            } => format!(
+                "rough dielectric (GGX, {}) ior {ior} tint {:?} roughness {roughness} (α {:.4})",
+                ggx.name(),
+                tint.to_array(),
+                roughness * roughness
+            ),
         };
         let emit = if m.is_emissive() {
             format!(", emits {:?} W/(m²·sr)", m.emission.to_array())

@@ -80,6 +80,107 @@ pub enum Bsdf {
     /// Smooth dielectric interface (reflection + refraction by exact Fresnel).
     /// `tint` multiplies transmitted light.
     Dielectric { ior: f32, tint: Vec3 },
+    /// A rough metal: GGX of `roughness` (α = roughness², glTF's and Blender's convention)
+    /// with Schlick's Fresnel of reflectance `f0` at normal incidence (`bsdf::conductor`).
+    Conductor { f0: Vec3, roughness: f32, ggx: GgxMode },
+    /// A rough dielectric interface (Walter et al. 2007, `bsdf::rough_dielectric`).
+    RoughDielectric {
+        ior: f32,
+        tint: Vec3,
+        roughness: f32,
+        ggx: GgxMode,
+    },
+}
+
+/// Below this roughness a rough model is rendered as its smooth delta counterpart (mirror or
+/// glass), exactly: a GGX lobe of α = 10⁻⁴ is a mirror for every purpose, and the delta
+/// models keep the smooth scenes' paths (`docs/design/materials.md`).
+pub const SMOOTH_ROUGHNESS: f32 = 0.01;
+
+/// How the rough (GGX) models treat the energy that single scattering loses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum GgxMode {
+    /// Cycles' "Multiscatter GGX": the lost energy is added back by albedo tables.
+    #[default]
+    Multiscatter,
+    /// Plain single-scatter GGX: Blender's "GGX", Mitsuba's `ggx`, pbrt's TrowbridgeReitz.
+    Single,
+}
+
+impl GgxMode {
+    /// The name on the command line (`--ggx`).
+    pub fn name(self) -> &'static str {
+        match self {
+            GgxMode::Multiscatter => "multiscatter",
+            GgxMode::Single => "single",
+        }
+    }
+}
+
+impl Bsdf {
+    /// A metal of colour `f0` and `roughness`: the delta mirror when smooth.
+    pub fn metal(f0: Vec3, roughness: f32) -> Bsdf {
+        if roughness < SMOOTH_ROUGHNESS {
+            Bsdf::Mirror { color: f0 }
+        } else {
+            Bsdf::Conductor {
+                f0,
+                roughness,
+                ggx: GgxMode::default(),
+            }
+        }
+    }
+
+    /// Glass of index `ior`, transmission `tint` and `roughness`: the delta dielectric when
+    /// smooth.
+    pub fn glass(ior: f32, tint: Vec3, roughness: f32) -> Bsdf {
+        if roughness < SMOOTH_ROUGHNESS {
+            Bsdf::Dielectric { ior, tint }
+        } else {
+            Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ggx: GgxMode::default(),
+            }
+        }
+    }
+
+    /// Whether every lobe is a delta (the integrators follow it instead of sampling lights).
+    #[inline]
+    pub fn is_delta(&self) -> bool {
+        matches!(self, Bsdf::Mirror { .. } | Bsdf::Dielectric { .. })
+    }
+
+    /// Whether light passes through the surface (both sides scatter whatever the material's
+    /// sidedness).
+    #[inline]
+    pub fn transmits(&self) -> bool {
+        matches!(self, Bsdf::Dielectric { .. } | Bsdf::RoughDielectric { .. })
+    }
+
+    /// The same model with the energy treatment `mode`.
+    pub fn with_ggx(self, mode: GgxMode) -> Bsdf {
+        match self {
+            Bsdf::Conductor { f0, roughness, .. } => Bsdf::Conductor {
+                f0,
+                roughness,
+                ggx: mode,
+            },
+            Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ..
+            } => Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ggx: mode,
+            },
+            b => b,
+        }
+    }
 }
 
 /// A material: one BSDF plus optional emission.
@@ -212,6 +313,22 @@ impl Scene {
                 ior,
                 tint: tint * t,
             },
+            Bsdf::Conductor { f0, roughness, ggx } => Bsdf::Conductor {
+                f0: f0 * t,
+                roughness,
+                ggx,
+            },
+            Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ggx,
+            } => Bsdf::RoughDielectric {
+                ior,
+                tint: tint * t,
+                roughness,
+                ggx,
+            },
         }
     }
 
@@ -327,6 +444,8 @@ pub struct LoadOptions {
     pub light_units: LightUnits,
     /// Detect meshes that are spheres and replace them by analytic spheres.
     pub auto_spheres: bool,
+    /// The energy treatment of every rough (GGX) material.
+    pub ggx: GgxMode,
 }
 
 impl Default for LoadOptions {
@@ -335,6 +454,7 @@ impl Default for LoadOptions {
             scene_index: None,
             light_units: LightUnits::Photometric,
             auto_spheres: true,
+            ggx: GgxMode::default(),
         }
     }
 }

@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use super::images::texture_ref;
 use super::{Ctx, State};
-use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures};
+use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
 use crate::Result;
 
 /// The builder index of a glTF material, converting it on first use.
@@ -104,8 +104,8 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 "metallic {metallic:.2} ignored: transmission {transmission:.2} makes it glass"
             ));
         }
-        if roughness > 0.0 {
-            notes.push(format!("roughness {roughness:.2} rendered as smooth glass"));
+        if roughness > 0.0 && roughness < SMOOTH_ROUGHNESS {
+            notes.push(format!("roughness {roughness:.3} rendered as smooth glass"));
         }
         let ior = if ior < 1.0 {
             notes.push(format!("ior {ior:.3} below 1: rendered with ior 1"));
@@ -130,17 +130,17 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 ));
             }
         }
-        Bsdf::Dielectric { ior, tint: color }
+        Bsdf::glass(ior, color, roughness)
     } else if metallic >= 0.5 {
         if metallic < 1.0 {
-            notes.push(format!("metallic {metallic:.2} rendered as a full mirror"));
+            notes.push(format!("metallic {metallic:.2} rendered as a full metal"));
         }
-        if roughness > 0.0 {
+        if roughness > 0.0 && roughness < SMOOTH_ROUGHNESS {
             notes.push(format!(
-                "roughness {roughness:.2} rendered as a smooth mirror"
+                "roughness {roughness:.3} rendered as a smooth mirror"
             ));
         }
-        Bsdf::Mirror { color }
+        Bsdf::metal(color, roughness)
     } else {
         if metallic > 0.0 {
             notes.push(format!(
