@@ -159,6 +159,18 @@ pub fn scene(scene: &Scene) -> u64 {
         h.u32(m.double_sided as u32);
         h.texture_ref(&m.textures.base_color);
         h.texture_ref(&m.textures.emission);
+        h.texture_ref(&m.textures.metallic_roughness);
+        match m.pbr {
+            None => h.u32(0),
+            Some(p) => {
+                h.u32(1);
+                h.vec3(p.base);
+                for v in [p.metallic, p.roughness, p.ior, p.transmission, p.specular] {
+                    h.f32(v);
+                }
+                h.u32(p.ggx as u32);
+            }
+        }
         h.f32(m.textures.coat);
     }
     h.len(scene.textures.len());

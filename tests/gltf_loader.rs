@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use glam::{DVec3, Vec3};
 use serde_json::{json, Value};
 use snell::scene::gltf::{load, load_from_memory};
-use snell::scene::{
+use snell::scene::{GgxMode, 
     spheres, Bsdf, Light, LightUnits, LoadOptions, Material, Mesh, Scene, SpotLight,
 };
 
@@ -789,9 +789,17 @@ fn material_mapping() {
     );
     assert_eq!(
         material_of(&scene, "rough mirror").bsdf,
-        Bsdf::Mirror { color: Vec3::ONE }
+        Bsdf::Conductor {
+            f0: Vec3::ONE,
+            roughness: 0.4,
+            ggx: GgxMode::Multiscatter
+        }
     );
-    assert!(notes("rough mirror").contains("roughness 0.40 rendered as a smooth mirror"));
+    assert!(
+        material_of(&scene, "rough mirror").notes.is_empty(),
+        "{}",
+        notes("rough mirror")
+    );
 
     assert_eq!(
         material_of(&scene, "glass").bsdf,
@@ -816,16 +824,17 @@ fn material_mapping() {
     );
     assert!(lamp.double_sided);
 
-    // Textured: the texture multiplies (1 − E)·factor and the folded layer E is added after
-    // (the default specular layer, roughness 1: E = coat_albedo(0.04, 1)).
+    // Textured: mapped per hit from the factors; the folded layer E is added after the
+    // texture multiplies the base (the default specular layer, roughness 1:
+    // E = coat_albedo(0.04, 1)).
     let textured = material_of(&scene, "textured");
     let e = snell::scene::coat_albedo(0.04, 1.0);
     assert!(textured.textures.base_color.is_some());
-    assert!((textured.textures.coat - e).abs() < 1e-6);
+    assert!(textured.pbr.is_some());
     assert_eq!(
         textured.bsdf,
         Bsdf::Diffuse {
-            albedo: Vec3::splat(0.5 * (1.0 - e))
+            albedo: Vec3::splat(e + 0.5 * (1.0 - e))
         }
     );
     assert!(

@@ -524,6 +524,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3, double_sided: bool) -> Mater
         double_sided,
         notes: vec![],
         textures: Default::default(),
+        pbr: None,
     }
 }
 

@@ -226,11 +226,13 @@ d 1.0
     let rough = material(&s, "rough_metal");
     assert_eq!(
         rough.bsdf,
-        Bsdf::Mirror {
-            color: Vec3::splat(0.8)
+        Bsdf::Conductor {
+            f0: Vec3::splat(0.8),
+            roughness: 0.3,
+            ggx: snell::scene::GgxMode::Multiscatter
         }
     );
-    assert!(rough.notes.iter().any(|n| n == "Pr 0.3 rendered smooth"));
+    assert!(!rough.notes.iter().any(|n| n.contains("rendered smooth")));
     assert!(rough.notes.iter().any(|n| n.contains("Pm 0.7")));
     assert_eq!(
         material(&s, "glass").bsdf,

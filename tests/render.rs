@@ -19,6 +19,7 @@ fn mat(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         double_sided: true,
         notes: vec![],
         textures: Default::default(),
+        pbr: None,
     }
 }
 

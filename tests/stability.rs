@@ -48,6 +48,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         double_sided: true,
         notes: vec![],
         textures: Default::default(),
+        pbr: None,
     }
 }
 

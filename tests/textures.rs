@@ -456,3 +456,41 @@ fn each_image_is_read_once_and_unsampled_ones_are_still_checked() {
         "{e}"
     );
 }
+
+/// `metallicRoughnessTexture` is read as data (no sRGB decoding): G scales the roughness, B
+/// the metalness, so one material is a rough metal on some texels and a non-metal on others.
+#[test]
+fn metallic_roughness_texture_switches_metal_and_scales_roughness_as_data() {
+    // Left column: B 255 (metal), G 128 (roughness ≈ 0.5 × factor); right: B 0 (non-metal).
+    let p = png(2, 1, |x, _| if x == 0 { [0, 128, 255] } else { [0, 64, 0] });
+    let uri = format!("data:image/png;base64,{}", base64(&p));
+    let text = quad_gltf(
+        json!({ "pbrMetallicRoughness": {
+            "baseColorFactor": [0.9, 0.6, 0.3, 1.0], "metallicFactor": 1.0, "roughnessFactor": 0.8,
+            "metallicRoughnessTexture": { "index": 0 } } }),
+        json!([{ "uri": uri }]),
+        json!([{ "magFilter": 9728 }]),
+    );
+    let s = load_text(&text).expect("loads");
+    let m = &s.materials[0];
+    assert!(m.pbr.is_some() && m.textures.metallic_roughness.is_some());
+    assert!(
+        !m.notes.iter().any(|n| n.contains("metallicRoughnessTexture")),
+        "{:?}",
+        m.notes
+    );
+    match s.bsdf_at(m, Vec2::new(0.25, 0.5)) {
+        snell::scene::Bsdf::Conductor { f0, roughness, .. } => {
+            assert!((f0 - Vec3::new(0.9, 0.6, 0.3)).abs().max_element() < 1e-6);
+            // Data, not colour: 128/255 × 0.8, where sRGB decoding would give 0.17.
+            assert!((roughness - 0.8 * 128.0 / 255.0).abs() < 1e-4, "{roughness}");
+        }
+        b => panic!("expected a rough metal, got {b:?}"),
+    }
+    match s.bsdf_at(m, Vec2::new(0.75, 0.5)) {
+        snell::scene::Bsdf::Diffuse { albedo } => {
+            assert!((albedo - Vec3::new(0.9, 0.6, 0.3)).abs().max_element() < 1e-6)
+        }
+        b => panic!("expected the non-metal (specularFactor 0: Lambertian), got {b:?}"),
+    }
+}

@@ -144,6 +144,7 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         double_sided: true,
         notes: Vec::new(),
         textures: Default::default(),
+        pbr: None,
     });
     let floor = b.add_material(Material {
         name: "floor".into(),
@@ -154,6 +155,7 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         double_sided: true,
         notes: Vec::new(),
         textures: Default::default(),
+        pbr: None,
     });
     let mut m = displaced_sphere(n);
     m.material = clay;

@@ -624,6 +624,7 @@ mod tests {
                 double_sided: true,
                 notes: vec![],
                 textures: Default::default(),
+                pbr: None,
             },
             Material {
                 name: "mirror".into(),
@@ -634,6 +635,7 @@ mod tests {
                 double_sided: false,
                 notes: vec![],
                 textures: Default::default(),
+                pbr: None,
             },
             Material {
                 name: "glass".into(),
@@ -645,6 +647,7 @@ mod tests {
                 double_sided: true,
                 notes: vec![],
                 textures: Default::default(),
+                pbr: None,
             },
             Material {
                 name: "lamp".into(),
@@ -655,6 +658,7 @@ mod tests {
                 double_sided: false,
                 notes: vec![],
                 textures: Default::default(),
+                pbr: None,
             },
         ];
         scene.meshes = vec![

@@ -193,6 +193,9 @@ impl SceneBuilder {
         }
         for m in &mut materials {
             m.bsdf = m.bsdf.with_ggx(opts.ggx);
+            if let Some(p) = &mut m.pbr {
+                p.ggx = opts.ggx;
+            }
         }
         let mut scene = Scene {
             source: source.clone(),

@@ -200,6 +200,50 @@ pub struct Material {
     pub notes: Vec<String>,
     /// Textures multiplying the BSDF colour and the emission.
     pub textures: MaterialTextures,
+    /// The glTF metallic-roughness factors, when a texture makes the model vary over the
+    /// surface: [`Scene::bsdf_at`] then maps them per hit, as the loader mapped `bsdf`.
+    pub pbr: Option<Pbr>,
+}
+
+/// A glTF metallic-roughness material's factors, and the one mapping of them onto [`Bsdf`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pbr {
+    pub base: Vec3,
+    pub metallic: f32,
+    pub roughness: f32,
+    pub ior: f32,
+    pub transmission: f32,
+    /// `KHR_materials_specular` `specularFactor` (1 without the extension).
+    pub specular: f32,
+    pub ggx: GgxMode,
+}
+
+impl Pbr {
+    /// The model for base colour `base`, metalness `metallic` and `roughness` (the factors
+    /// times their textures): glass from transmission 0.5 on, a metal from metalness 0.5 on,
+    /// else a diffuse base whose albedo holds the dielectric specular layer's mean reflectance
+    /// (`E + (1 − E)·base`, [`coat_albedo`]).
+    pub fn model(&self, base: Vec3, metallic: f32, roughness: f32) -> Bsdf {
+        let b = if self.transmission >= 0.5 {
+            Bsdf::glass(self.ior.max(1.0), base, roughness)
+        } else if metallic >= 0.5 {
+            Bsdf::metal(base, roughness)
+        } else if self.specular <= 0.0 {
+            Bsdf::Diffuse { albedo: base }
+        } else {
+            let e = coat_albedo(self.layer_f0(), roughness);
+            Bsdf::Diffuse {
+                albedo: Vec3::splat(e) + (1.0 - e) * base,
+            }
+        };
+        b.with_ggx(self.ggx)
+    }
+
+    /// The dielectric layer's reflectance at normal incidence: F0 of `ior` times the
+    /// specular factor.
+    pub fn layer_f0(&self) -> f32 {
+        (((self.ior - 1.0) / (self.ior + 1.0)).powi(2) * self.specular).clamp(0.0, 1.0)
+    }
 }
 
 impl Material {
@@ -214,6 +258,7 @@ impl Material {
             double_sided: true,
             notes: Vec::new(),
             textures: MaterialTextures::default(),
+            pbr: None,
         }
     }
 
@@ -296,10 +341,28 @@ impl Scene {
     /// vector registers on every bounce); the texture lookup stays out of line.
     #[inline(always)]
     pub fn bsdf_at(&self, m: &Material, uv: Vec2) -> Bsdf {
+        if let Some(p) = &m.pbr {
+            return self.pbr_bsdf(m, p, uv);
+        }
         match &m.textures.base_color {
             None => m.bsdf,
             Some(r) => self.textured_bsdf(m, r, uv),
         }
+    }
+
+    /// A glTF material's model at `uv`, its factors times their textures.
+    #[inline(never)]
+    fn pbr_bsdf(&self, m: &Material, p: &Pbr, uv: Vec2) -> Bsdf {
+        let sample = |r: &Option<TextureRef>| {
+            r.as_ref()
+                .map(|r| self.textures[r.texture as usize].sample(r, uv))
+        };
+        let base = sample(&m.textures.base_color).map_or(p.base, |t| p.base * t);
+        let (metallic, roughness) = sample(&m.textures.metallic_roughness)
+            .map_or((p.metallic, p.roughness), |t| {
+                (p.metallic * t.z, p.roughness * t.y)
+            });
+        p.model(base, metallic, roughness)
     }
 
     fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {

@@ -107,6 +107,9 @@ pub struct MaterialTextures {
     pub base_color: Option<TextureRef>,
     /// Multiplies the emitted radiance.
     pub emission: Option<TextureRef>,
+    /// glTF `metallicRoughnessTexture`, read as data: G multiplies the roughness, B the
+    /// metalness ([`crate::scene::Material::pbr`] holds the factors).
+    pub metallic_roughness: Option<TextureRef>,
     /// Reflectance of a dielectric specular layer folded into a diffuse albedo
     /// ([`crate::scene::coat_albedo`]): added to the BSDF colour after the texture multiplies
     /// the rest (`E + (1 − E)·base·texture`; the albedo holds `(1 − E)·base`).
@@ -116,7 +119,7 @@ pub struct MaterialTextures {
 impl MaterialTextures {
     /// Whether no texture slot is bound.
     pub fn is_empty(&self) -> bool {
-        self.base_color.is_none() && self.emission.is_none()
+        self.base_color.is_none() && self.emission.is_none() && self.metallic_roughness.is_none()
     }
 }
 
@@ -255,6 +258,20 @@ impl Texture {
         })
     }
 
+    /// The image read as data (metal and roughness, normals): its stored values, not decoded
+    /// from sRGB. Deep images were decoded when read, so they are encoded back.
+    pub fn into_data(mut self) -> Texture {
+        if self.encoding == Encoding::Linear {
+            for t in &mut self.texels {
+                *t = t.map(linear_to_srgb);
+            }
+        }
+        self.encoding = Encoding::Linear;
+        let sum: glam::DVec3 = self.texels.iter().map(|t| t.as_dvec3()).sum();
+        self.average = (sum / self.texels.len().max(1) as f64).as_vec3();
+        self
+    }
+
     /// The texture's linear value at `uv` (v down the image), wrapped and filtered as `r` says.
     #[inline]
     pub fn sample(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
@@ -313,7 +330,16 @@ fn wrap(i: i64, n: i64, mode: Wrap) -> i64 {
     }
 }
 
-/// The sRGB electro-optical transfer function (IEC 61966-2-1).
+/// The sRGB transfer function's encoding (IEC 61966-2-1).
+pub fn linear_to_srgb(c: f32) -> f32 {
+    if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// The sRGB transfer function's decoding (IEC 61966-2-1).
 pub fn srgb_to_linear(c: f32) -> f32 {
     if c <= 0.04045 {
         c / 12.92

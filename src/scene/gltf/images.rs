@@ -31,6 +31,7 @@ pub(super) fn decode_images(
         let slots = [
             &m.pbr_metallic_roughness.base_color_texture,
             &m.emissive_texture,
+            &m.pbr_metallic_roughness.metallic_roughness_texture,
         ];
         for info in slots.into_iter().flatten() {
             if let Some(t) = root.textures.get(info.index.value()) {
@@ -106,17 +107,20 @@ pub(super) fn texture_ref(
     st: &mut State,
     info: &gltf::texture::Info,
     at: &str,
+    data: bool,
 ) -> Result<Option<TextureRef>> {
     let tex = info.texture();
     let i = tex.source().index();
-    let texture = match st.images.get(&i) {
+    let texture = match st.images.get(&(i, data)) {
         Some(&k) => k,
         None => {
-            let Some(decoded) = st.textures.get_mut(i).and_then(Option::take) else {
+            // An image may serve as colour and as data: each use gets its own texture.
+            let Some(decoded) = st.textures.get(i).and_then(Option::clone) else {
                 return Ok(None);
             };
+            let decoded = if data { decoded.into_data() } else { decoded };
             let k = st.builder.add_texture(decoded);
-            st.images.insert(i, k);
+            st.images.insert((i, data), k);
             k
         }
     };

@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use super::images::texture_ref;
 use super::{Ctx, State};
-use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
+use crate::scene::{coat_albedo, Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
 use crate::Result;
 
 /// The builder index of a glTF material, converting it on first use.
@@ -42,7 +42,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         .name()
         .map(str::to_owned)
         .unwrap_or_else(|| format!("material {i}"));
-    let pbr = gm.pbr_metallic_roughness();
+    let gm_pbr = gm.pbr_metallic_roughness();
     let finite = |path: &str, v: &[f32]| -> Result<()> {
         if v.iter().all(|x| x.is_finite()) {
             Ok(())
@@ -50,11 +50,11 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             Err(ctx.bad(format!("{at}.{path}"), "value is not finite"))
         }
     };
-    let bc = pbr.base_color_factor();
+    let bc = gm_pbr.base_color_factor();
     finite("pbrMetallicRoughness.baseColorFactor", &bc)?;
-    let metallic = pbr.metallic_factor();
+    let metallic = gm_pbr.metallic_factor();
     finite("pbrMetallicRoughness.metallicFactor", &[metallic])?;
-    let roughness = pbr.roughness_factor();
+    let roughness = gm_pbr.roughness_factor();
     finite("pbrMetallicRoughness.roughnessFactor", &[roughness])?;
     let transmission = gm.transmission().map_or(0.0, |t| t.transmission_factor());
     finite(
@@ -92,7 +92,15 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         ));
     }
     let specular = gm.specular();
-    let mut coat = 0.0;
+    let pbr = Pbr {
+        base: color,
+        metallic,
+        roughness,
+        ior,
+        transmission,
+        specular: specular.as_ref().map_or(1.0, |s| s.specular_factor()),
+        ggx: Default::default(),
+    };
     let bsdf = if transmission >= 0.5 {
         if transmission < 1.0 {
             notes.push(format!(
@@ -107,12 +115,9 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         if roughness > 0.0 && roughness < SMOOTH_ROUGHNESS {
             notes.push(format!("roughness {roughness:.3} rendered as smooth glass"));
         }
-        let ior = if ior < 1.0 {
+        if ior < 1.0 {
             notes.push(format!("ior {ior:.3} below 1: rendered with ior 1"));
-            1.0
-        } else {
-            ior
-        };
+        }
         if let Some(s) = &specular {
             if s.specular_factor() != 1.0 || s.specular_color_factor() != [1.0; 3] {
                 notes.push(format!(
@@ -130,7 +135,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 ));
             }
         }
-        Bsdf::glass(ior, color, roughness)
+        pbr.model(color, metallic, roughness)
     } else if metallic >= 0.5 {
         if metallic < 1.0 {
             notes.push(format!("metallic {metallic:.2} rendered as a full metal"));
@@ -140,34 +145,29 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 "roughness {roughness:.3} rendered as a smooth mirror"
             ));
         }
-        Bsdf::metal(color, roughness)
+        pbr.model(color, metallic, roughness)
     } else {
         if metallic > 0.0 {
             notes.push(format!(
                 "metallic {metallic:.2} below 0.5: rendered diffuse"
             ));
         }
-        let factor = specular.as_ref().map_or(1.0, |s| s.specular_factor());
-        // With a base colour texture the layer's reflectance is added after it multiplies.
-        let albedo = if factor <= 0.0 {
+        if pbr.specular <= 0.0 {
             notes.push("specularFactor 0: pure diffuse, as rendered".to_owned());
-            color
         } else {
-            let f0 = (((ior - 1.0) / (ior + 1.0)).powi(2) * factor).clamp(0.0, 1.0);
-            let e = coat_albedo(f0, roughness);
+            let f0 = pbr.layer_f0();
             notes.push(format!(
                 "dielectric specular layer (F0 {f0:.3}, roughness {roughness:.2}) folded into \
-                 the albedo as its mean reflectance {e:.3}: albedo E + (1 − E)·base"
+                 the albedo as its mean reflectance {:.3}: albedo E + (1 − E)·base",
+                coat_albedo(f0, roughness)
             ));
-            if pbr.base_color_texture().is_some() {
-                coat = e;
-                (1.0 - e) * color
-            } else {
-                Vec3::splat(e) + (1.0 - e) * color
-            }
-        };
-        Bsdf::Diffuse { albedo }
+        }
+        pbr.model(color, metallic, roughness)
     };
+    // Textures that change the factors make the model vary over the surface: it is then
+    // mapped per hit from the same factors.
+    let per_hit = gm_pbr.base_color_texture().is_some()
+        || gm_pbr.metallic_roughness_texture().is_some();
 
     let mut warnings = Vec::new();
     let alpha = match gm.alpha_mode() {
@@ -184,9 +184,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         notes.push(note);
     }
     let mut textures = Vec::new();
-    if pbr.metallic_roughness_texture().is_some() {
-        textures.push("metallicRoughnessTexture not supported: using the factors");
-    }
     if gm.normal_texture().is_some() {
         textures.push("normalTexture not supported: ignored");
     }
@@ -220,10 +217,8 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             emission: Vec3::from(emissive) * strength,
             double_sided: gm.double_sided(),
             notes,
-            textures: MaterialTextures {
-                coat,
-                ..Default::default()
-            },
+            textures: MaterialTextures::default(),
+            pbr: per_hit.then_some(pbr),
         },
         warnings,
     ))
@@ -258,10 +253,14 @@ fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Mater
             gm.emissive_texture(),
             format!("materials[{i}].emissiveTexture"),
         ),
+        (
+            gm.pbr_metallic_roughness().metallic_roughness_texture(),
+            format!("materials[{i}].pbrMetallicRoughness.metallicRoughnessTexture"),
+        ),
     ];
     for (k, (info, at)) in slots.into_iter().enumerate() {
         let Some(info) = info else { continue };
-        let Some(r) = texture_ref(ctx, st, &info, &at)? else {
+        let Some(r) = texture_ref(ctx, st, &info, &at, k == 2)? else {
             continue;
         };
         let set = info
@@ -275,10 +274,10 @@ fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Mater
                 mat.name
             ));
         }
-        if k == 0 {
-            mat.textures.base_color = Some(r);
-        } else {
-            mat.textures.emission = Some(r);
+        match k {
+            0 => mat.textures.base_color = Some(r),
+            1 => mat.textures.emission = Some(r),
+            _ => mat.textures.metallic_roughness = Some(r),
         }
     }
     Ok(())

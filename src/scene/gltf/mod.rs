@@ -139,7 +139,8 @@ struct State {
     /// glTF material index (`None`: the default) → builder material index.
     materials: HashMap<Option<usize>, u32>,
     /// glTF image index → builder texture index.
-    images: HashMap<usize, u32>,
+    /// Builder texture of each (image, read as data) use.
+    images: HashMap<(usize, bool), u32>,
     /// The images materials sample, decoded by [`decode_images`] (indexed like `images`; `None`
     /// for the others, for an unsupported format, and once moved into the builder).
     textures: Vec<Option<Texture>>,

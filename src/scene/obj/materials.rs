@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures};
+use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
 
 fn v3(c: [f32; 3]) -> Vec3 {
     Vec3::from_array(c)
@@ -47,8 +47,9 @@ fn unit_colour(c: Vec3, key: &str, notes: &mut Vec<String>) -> Vec3 {
 /// Maps one MTL material onto snell's model.
 ///
 /// - Blender's PBR extension (`Pr` or `Pm` present) decides when present: `Pm` ≥ 0.5 →
-///   Mirror(Kd); else a non-zero `Tf` → Dielectric(Ni) tinted by Kd (Blender's base colour,
-///   which also tints Cycles' transmission); else Diffuse(Kd).
+///   a metal of colour Kd and roughness `Pr` (the mirror when smooth); else a non-zero `Tf` →
+///   glass of index Ni and roughness `Pr`, tinted by Kd (Blender's base colour, which also
+///   tints Cycles' transmission); else Diffuse(Kd).
 /// - Classic MTL: `illum` 3 or 5 → Mirror(Ks); 4, 6 or 7 → Dielectric(Ni) tinted by `Tf`
 ///   (white without); anything else → Diffuse(Kd).
 /// - Emission is `Ke`; without a non-zero `Ke`, an ambient `Ka` above 1 is read as emission
@@ -98,7 +99,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         let pr = pr.unwrap_or(0.0);
         let transmits = tf.is_some_and(|t| t.max_element() > 0.0);
         let smooth_note = |notes: &mut Vec<String>| {
-            if pr > 0.0 {
+            if pr > 0.0 && pr < SMOOTH_ROUGHNESS {
                 notes.push(format!("Pr {pr} rendered smooth"));
             }
         };
@@ -107,7 +108,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
                 notes.push(format!("Pm {pm} rendered as a full metal"));
             }
             smooth_note(&mut notes);
-            Bsdf::Mirror { color: kd }
+            Bsdf::metal(kd, pr)
         } else if transmits {
             let t = tf.unwrap_or(Vec3::ONE);
             if t.min_element() < 1.0 {
@@ -120,10 +121,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
                 notes.push(format!("Pm {pm} ignored: glass"));
             }
             smooth_note(&mut notes);
-            Bsdf::Dielectric {
-                ior: ior(&mut notes, warnings),
-                tint: kd,
-            }
+            Bsdf::glass(ior(&mut notes, warnings), kd, pr)
         } else {
             if pm > 0.0 {
                 notes.push(format!("Pm {pm} below 0.5 rendered as non-metal"));
@@ -200,7 +198,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         }
     };
 
-    let is_glass = matches!(bsdf, Bsdf::Dielectric { .. });
+    let is_glass = bsdf.transmits();
     if dissolve < 1.0 && !is_glass {
         notes.push(format!(
             "d {dissolve} (partial opacity) not modelled: opaque"
@@ -281,5 +279,6 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
             coat,
             ..Default::default()
         },
+        pbr: None,
     }
 }
