@@ -157,6 +157,7 @@ pub fn scene(scene: &Scene) -> u64 {
         }
         h.vec3(m.emission);
         h.u32(m.double_sided as u32);
+        h.u32(m.two_sided_emission as u32);
         h.texture_ref(&m.textures.base_color);
         h.texture_ref(&m.textures.emission);
         h.texture_ref(&m.textures.metallic_roughness);

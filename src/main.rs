@@ -104,6 +104,10 @@ struct SceneArgs {
     /// Cycles' default "Multiscatter GGX"; single is plain GGX (Blender's "GGX", Mitsuba's ggx).
     #[arg(long, value_enum, default_value = "multiscatter")]
     ggx: GgxArg,
+    /// OBJ emitters emit from both faces (default: from the front face only, by winding, as
+    /// pbrt and Mitsuba; glTF follows each material's doubleSided).
+    #[arg(long)]
+    two_sided_emitters: bool,
     /// Messages on stderr: error (errors only), warn (also warnings, such as a missing .mtl or
     /// dropped faces), info (also a line saying what was loaded). Independent of --quiet.
     #[arg(long, value_enum, default_value = "warn")]
@@ -429,6 +433,7 @@ fn read_scene(a: &SceneArgs) -> snell::Result<Scene> {
             GgxArg::Multiscatter => GgxMode::Multiscatter,
             GgxArg::Single => GgxMode::Single,
         },
+        two_sided_emitters: a.two_sided_emitters,
     };
     match &a.scene {
         Some(p) => scene::load(p, &opts),
@@ -678,6 +683,7 @@ fn main() -> ExitCode {
                     light_units: UnitsArg::Photometric,
                     no_auto_spheres: false,
                     ggx: GgxArg::Multiscatter,
+                    two_sided_emitters: false,
                     log_level: LogLevel::Warn,
                 },
                 view: ViewArgs {

@@ -401,8 +401,7 @@ newmtl box\nKd 0.45 0.30 0.90\nillum 1\n\n\
 newmtl white\nKd 0.885809 0.698859 0.666422\nillum 1\n\n\
 newmtl red\nKd 0.570068 0.0430135 0.0443706\nillum 1\n\n\
 newmtl green\nKd 0.105421 0.37798 0.076425\nillum 1\n\n\
-newmtl light\nKd 0.936461 0.740433 0.705267\nKe 18.387 10.9873 2.75357\nillum 1\n\n\
-newmtl black\nKd 0 0 0\nillum 1\n";
+newmtl light\nKd 0.936461 0.740433 0.705267\nKe 18.387 10.9873 2.75357\nillum 1\n";
 
 /// Writes `cbox.obj` + `cbox.mtl` into `dir`: every mesh's vertices and faces, in one file.
 fn write_cbox_obj(shared: &Path, dir: &Path) -> PathBuf {
@@ -435,14 +434,7 @@ fn write_cbox_obj(shared: &Path, dir: &Path) -> PathBuf {
         }
         base += count;
     }
-    // Mitsuba's luminaire emits downwards only, but OBJ materials are double-sided and snell's
-    // double-sided emitters emit from the back too. A black cap 0.1 above the luminaire, of
-    // the same footprint (hidden behind it from everywhere in the box), absorbs that.
-    let _ = writeln!(obj, "o cbox_luminaire_cap\nusemtl black");
-    for (x, z) in [(343, 227), (343, 332), (213, 332), (213, 227)] {
-        let _ = writeln!(obj, "v {x} 548.4 {z}");
-    }
-    let _ = writeln!(obj, "f {} {} {} {}", base + 1, base + 2, base + 3, base + 4);
+    // OBJ emitters emit from their front face only, as Mitsuba's luminaire: no cap is needed.
     std::fs::write(dir.join("cbox.mtl"), CBOX_MTL).unwrap();
     let path = dir.join("cbox.obj");
     std::fs::write(&path, obj).unwrap();
@@ -522,6 +514,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3, double_sided: bool) -> Mater
         bsdf,
         emission,
         double_sided,
+        two_sided_emission: double_sided,
         notes: vec![],
         textures: Default::default(),
         pbr: None,

@@ -17,6 +17,7 @@ fn mat(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         bsdf,
         emission,
         double_sided: true,
+        two_sided_emission: true,
         notes: vec![],
         textures: Default::default(),
         pbr: None,

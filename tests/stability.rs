@@ -46,6 +46,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         bsdf,
         emission,
         double_sided: true,
+        two_sided_emission: true,
         notes: vec![],
         textures: Default::default(),
         pbr: None,
@@ -81,6 +82,7 @@ fn glass(ior: f32) -> Material {
 fn emitter(radiance: Vec3) -> Material {
     Material {
         double_sided: false,
+        two_sided_emission: false,
         ..material("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, radiance)
     }
 }
@@ -639,6 +641,7 @@ fn case3_coarse_smooth_mirror_and_glass_spheres_have_no_black_pixels() {
         // The mirror is one-sided, so a reflection sent through the facet would find black.
         let one_sided_mirror = Material {
             double_sided: false,
+            two_sided_emission: false,
             ..mirror(1.0)
         };
         for (name, m, mean_floor) in [
@@ -682,6 +685,7 @@ fn case3_shading_normals_leak_no_light_through_the_surface() {
         let mut b = builder();
         let mi = b.add_material(Material {
             double_sided: false,
+            two_sided_emission: false,
             ..m
         });
         let light = b.add_material(emitter(Vec3::splat(10.0)));
@@ -1003,6 +1007,7 @@ fn case4_glass_of_index_one_vanishes() {
         // under the sphere only BSDF sampling brings light — unbiased, but noisier).
         let lamp = b.add_material(Material {
             double_sided: false,
+            two_sided_emission: false,
             ..emitter(Vec3::splat(2.0))
         });
         let g = b.add_material(glass(1.0));

@@ -117,7 +117,7 @@ fn emits_both_sides(scene: &crate::scene::Scene, mesh: &Mesh) -> bool {
     scene
         .materials
         .get(mesh.material as usize)
-        .is_some_and(|m| m.is_emissive() && m.double_sided)
+        .is_some_and(|m| m.is_emissive() && m.two_sided_emission)
 }
 
 /// The back side of a double-sided emitter as its own shape: the same triangles with the
@@ -622,6 +622,7 @@ mod tests {
                 },
                 emission: Vec3::ZERO,
                 double_sided: true,
+                two_sided_emission: true,
                 notes: vec![],
                 textures: Default::default(),
                 pbr: None,
@@ -633,6 +634,7 @@ mod tests {
                 },
                 emission: Vec3::ZERO,
                 double_sided: false,
+                two_sided_emission: false,
                 notes: vec![],
                 textures: Default::default(),
                 pbr: None,
@@ -645,6 +647,7 @@ mod tests {
                 },
                 emission: Vec3::ZERO,
                 double_sided: true,
+                two_sided_emission: true,
                 notes: vec![],
                 textures: Default::default(),
                 pbr: None,
@@ -656,6 +659,7 @@ mod tests {
                 },
                 emission: Vec3::new(10.0, 9.0, 8.0),
                 double_sided: false,
+                two_sided_emission: false,
                 notes: vec![],
                 textures: Default::default(),
                 pbr: None,

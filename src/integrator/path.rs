@@ -51,7 +51,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         }
 
         // ---- emission found by BSDF sampling, MIS-weighted against light sampling ----
-        if (hit.front || m.double_sided) && m.is_emissive() {
+        if (hit.front || m.two_sided_emission) && m.is_emissive() {
             let w = if depth == 0 || prev_delta {
                 1.0
             } else {

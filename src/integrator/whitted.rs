@@ -127,7 +127,7 @@ fn shade<I: Isa>(
     }
     // Area emitters emit from their front side, double-sided ones from both (glTF's
     // `doubleSided` lights the back face too; Cycles emits from both sides).
-    let mut l = if hit.front || m.double_sided {
+    let mut l = if hit.front || m.two_sided_emission {
         ctx.scene.emission_at(m, hit.uv)
     } else {
         Vec3::ZERO

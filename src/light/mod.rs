@@ -101,7 +101,7 @@ impl LightSet {
                 continue;
             }
             mesh_first[mi] = Some(emitters.len() as u32);
-            let sides = if mat.double_sided { 2.0 } else { 1.0 };
+            let sides = if mat.two_sided_emission { 2.0 } else { 1.0 };
             let le = sides * luminance(scene.mean_emission(mat));
             let textured = mat.textures.emission.is_some();
             for (ti, t) in m.indices.iter().enumerate() {
@@ -115,7 +115,7 @@ impl LightSet {
                     n: e1.cross(e2).normalize_or_zero(),
                     area,
                     le: mat.emission,
-                    two_sided: mat.double_sided,
+                    two_sided: mat.two_sided_emission,
                     textured: textured.then_some((mi as u32, ti as u32)),
                 }));
                 power.push(std::f32::consts::PI * area * le);

@@ -113,7 +113,15 @@ pub fn describe(s: &Scene) -> String {
             ),
         };
         let emit = if m.is_emissive() {
-            format!(", emits {:?} W/(m²·sr)", m.emission.to_array())
+            let faces = if m.two_sided_emission {
+                "both faces"
+            } else {
+                "the front face"
+            };
+            format!(
+                ", emits {:?} W/(m²·sr) from {faces}",
+                m.emission.to_array()
+            )
         } else {
             String::new()
         };

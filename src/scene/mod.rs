@@ -190,11 +190,14 @@ pub struct Material {
     pub bsdf: Bsdf,
     /// Emitted radiance [W/(m²·sr)], black if none. Emits from the front side (the side the
     /// winding's normal points to), as Mitsuba's `area` emitter, and from the back too when
-    /// `double_sided` (glTF lights a double-sided back face; Cycles emits from both sides).
-    /// Spheres emit outwards only.
+    /// `two_sided_emission`. Spheres emit outwards only.
     pub emission: Vec3,
     /// Whether the back face shades like the front (glTF `doubleSided`; OBJ: always).
     pub double_sided: bool,
+    /// Whether an emitter emits from its back face too: glTF `doubleSided` (Cycles emits from
+    /// both sides); for OBJ, which says nothing about sides, only with
+    /// [`LoadOptions::two_sided_emitters`] (pbrt and Mitsuba emit from the front only).
+    pub two_sided_emission: bool,
     /// How the source material was mapped onto [`Bsdf`], when the mapping lost something
     /// (e.g. "roughness 0.4 rendered as smooth"). Shown by `snell info`.
     pub notes: Vec<String>,
@@ -256,6 +259,7 @@ impl Material {
             },
             emission: Vec3::ZERO,
             double_sided: true,
+            two_sided_emission: true,
             notes: Vec::new(),
             textures: MaterialTextures::default(),
             pbr: None,
@@ -509,6 +513,8 @@ pub struct LoadOptions {
     pub auto_spheres: bool,
     /// The energy treatment of every rough (GGX) material.
     pub ggx: GgxMode,
+    /// OBJ: emitters emit from both faces (default: the front face, by winding).
+    pub two_sided_emitters: bool,
 }
 
 impl Default for LoadOptions {
@@ -518,6 +524,7 @@ impl Default for LoadOptions {
             light_units: LightUnits::Photometric,
             auto_spheres: true,
             ggx: GgxMode::default(),
+            two_sided_emitters: false,
         }
     }
 }

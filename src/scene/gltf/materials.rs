@@ -216,6 +216,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             bsdf,
             emission: Vec3::from(emissive) * strength,
             double_sided: gm.double_sided(),
+            two_sided_emission: gm.double_sided(),
             notes,
             textures: MaterialTextures::default(),
             pbr: per_hit.then_some(pbr),

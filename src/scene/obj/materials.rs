@@ -274,6 +274,8 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         bsdf,
         emission,
         double_sided: true,
+        // The loader sets it from `LoadOptions::two_sided_emitters`.
+        two_sided_emission: false,
         notes,
         textures: MaterialTextures {
             coat,

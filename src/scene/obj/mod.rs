@@ -116,6 +116,7 @@ fn load_with(
     let mut images: HashMap<PathBuf, u32> = HashMap::new();
     for m in &materials {
         let mut mapped = map_material(m, &mut warnings);
+        mapped.two_sided_emission = builder.options().two_sided_emitters;
         if let Some(spec) = &m.diffuse_texture {
             mapped.textures.base_color = diffuse_texture(
                 path,
