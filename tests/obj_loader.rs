@@ -832,3 +832,23 @@ fn mangled_files_never_panic() {
     }
     assert!(loaded > 0);
 }
+
+/// OBJ says nothing about sides: an emitter emits from its front face (by winding) unless
+/// the option asks for both, while its surface still shades from both sides.
+#[test]
+fn emitters_emit_from_the_front_face_unless_asked_for_both() {
+    let mtl = "newmtl lamp\nKd 0.5 0.5 0.5\nKe 4 4 4\n";
+    let p = write("emit-sides", &obj_with_materials(&["lamp"]), Some(mtl));
+    let s = load(&p);
+    let m = material(&s, "lamp");
+    assert!(m.is_emissive() && m.double_sided && !m.two_sided_emission);
+    let both = snell::scene::obj::load(
+        &p,
+        &LoadOptions {
+            two_sided_emitters: true,
+            ..LoadOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(material(&both, "lamp").two_sided_emission);
+}
