@@ -515,6 +515,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3, double_sided: bool) -> Mater
         emission,
         double_sided,
         two_sided_emission: double_sided,
+        absorption: Vec3::ZERO,
         notes: vec![],
         textures: Default::default(),
         pbr: None,

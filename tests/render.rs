@@ -18,6 +18,7 @@ fn mat(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         emission,
         double_sided: true,
         two_sided_emission: true,
+        absorption: Vec3::ZERO,
         notes: vec![],
         textures: Default::default(),
         pbr: None,

@@ -47,6 +47,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         emission,
         double_sided: true,
         two_sided_emission: true,
+        absorption: Vec3::ZERO,
         notes: vec![],
         textures: Default::default(),
         pbr: None,
@@ -83,6 +84,7 @@ fn emitter(radiance: Vec3) -> Material {
     Material {
         double_sided: false,
         two_sided_emission: false,
+        absorption: Vec3::ZERO,
         ..material("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, radiance)
     }
 }
@@ -642,6 +644,7 @@ fn case3_coarse_smooth_mirror_and_glass_spheres_have_no_black_pixels() {
         let one_sided_mirror = Material {
             double_sided: false,
             two_sided_emission: false,
+            absorption: Vec3::ZERO,
             ..mirror(1.0)
         };
         for (name, m, mean_floor) in [
@@ -686,6 +689,7 @@ fn case3_shading_normals_leak_no_light_through_the_surface() {
         let mi = b.add_material(Material {
             double_sided: false,
             two_sided_emission: false,
+            absorption: Vec3::ZERO,
             ..m
         });
         let light = b.add_material(emitter(Vec3::splat(10.0)));
@@ -1008,6 +1012,7 @@ fn case4_glass_of_index_one_vanishes() {
         let lamp = b.add_material(Material {
             double_sided: false,
             two_sided_emission: false,
+            absorption: Vec3::ZERO,
             ..emitter(Vec3::splat(2.0))
         });
         let g = b.add_material(glass(1.0));

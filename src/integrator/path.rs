@@ -25,6 +25,9 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
     let mut prev_p = ray.o;
     let mut prev_pdf = 1.0f32;
     let mut prev_delta = true;
+    // The absorption of the medium the ray travels in (a closed transmissive mesh's inside;
+    // media do not nest).
+    let mut sigma = Vec3::ZERO;
 
     for depth in 0.. {
         // ---- this bounce's random numbers: the light sample's, then the BSDF's, drawn for
@@ -44,6 +47,9 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
             l += throughput * ctx.scene.background;
             break;
         };
+        if sigma != Vec3::ZERO {
+            throughput *= (-sigma * hit.t).exp();
+        }
         let m = ctx.material(&hit);
         let b = ctx.scene.bsdf_at(m, hit.uv);
         if depth == 0 {
@@ -90,6 +96,11 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         };
         throughput *= bs.weight;
         eta *= bs.eta;
+        if bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
+            // Transmitted: into the material's medium through a front face, out of it through
+            // a back face.
+            sigma = if hit.front { m.absorption } else { Vec3::ZERO };
+        }
         prev_p = hit.p;
         prev_pdf = bs.pdf;
         prev_delta = bs.delta;

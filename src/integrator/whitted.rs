@@ -33,6 +33,7 @@ pub fn sample<I: Isa>(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleR
         depth: 0,
         weight: 1.0,
         throughput: Vec3::ONE,
+        sigma: Vec3::ZERO,
     });
     let mut l = Vec3::ZERO;
     let mut first = true;
@@ -54,6 +55,8 @@ struct Branch {
     depth: u32,
     weight: f32,
     throughput: Vec3,
+    /// The absorption of the medium the ray travels in (`Material::absorption`).
+    sigma: Vec3,
 }
 
 /// Branches waiting to be traced: a few inline (the tree of a glass ball at the default depth
@@ -116,10 +119,18 @@ fn shade<I: Isa>(
         depth,
         weight,
         throughput,
+        sigma,
     } = br;
     let Some(hit) = ctx.intersect::<I>(&ray) else {
         return ctx.scene.background;
     };
+    // Beer–Lambert along the ray: it scales this surface's radiance and every child branch.
+    let att = if sigma == Vec3::ZERO {
+        Vec3::ONE
+    } else {
+        (-sigma * hit.t).exp()
+    };
+    let throughput = throughput * att;
     let m = ctx.material(&hit);
     let b = ctx.scene.bsdf_at(m, hit.uv);
     if let Some(res) = first {
@@ -133,7 +144,7 @@ fn shade<I: Isa>(
         Vec3::ZERO
     };
     if !scatters_from(m, hit.front) {
-        return l;
+        return l * att;
     }
     let f = frame(&hit, ray.d);
     match b {
@@ -170,6 +181,7 @@ fn shade<I: Isa>(
                         depth: depth + 1,
                         weight: weight * color.max_element(),
                         throughput: throughput * color,
+                        sigma,
                     });
                 }
             }
@@ -186,6 +198,7 @@ fn shade<I: Isa>(
                             depth: depth + 1,
                             weight: w,
                             throughput: throughput * tint * (ft * scale),
+                            sigma: if hit.front { m.absorption } else { Vec3::ZERO },
                         });
                     }
                 }
@@ -195,10 +208,11 @@ fn shade<I: Isa>(
                         depth: depth + 1,
                         weight: weight * fr,
                         throughput: throughput * fr,
+                        sigma,
                     });
                 }
             }
         }
     }
-    l
+    l * att
 }

@@ -198,6 +198,10 @@ pub struct Material {
     /// both sides); for OBJ, which says nothing about sides, only with
     /// [`LoadOptions::two_sided_emitters`] (pbrt and Mitsuba emit from the front only).
     pub two_sided_emission: bool,
+    /// Absorption coefficient σ [1/scene unit] inside a closed transmissive mesh
+    /// (`KHR_materials_volume`: σ = −ln(attenuationColor) / attenuationDistance): light that
+    /// travels a distance t inside keeps exp(−σ t) (Beer–Lambert). Zero for none.
+    pub absorption: Vec3,
     /// How the source material was mapped onto [`Bsdf`], when the mapping lost something
     /// (e.g. "roughness 0.4 rendered as smooth"). Shown by `snell info`.
     pub notes: Vec<String>,
@@ -260,6 +264,7 @@ impl Material {
             emission: Vec3::ZERO,
             double_sided: true,
             two_sided_emission: true,
+            absorption: Vec3::ZERO,
             notes: Vec::new(),
             textures: MaterialTextures::default(),
             pbr: None,

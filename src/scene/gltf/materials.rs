@@ -92,6 +92,30 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         ));
     }
     let specular = gm.specular();
+    // Beer–Lambert absorption inside (`thicknessFactor` is for rasterisers: the geometry is
+    // here). An infinite distance, the default, absorbs nothing.
+    let absorption = match gm.volume() {
+        Some(v) if transmission >= 0.5 => {
+            let (c, d) = (Vec3::from(v.attenuation_color()), v.attenuation_distance());
+            finite("extensions.KHR_materials_volume.attenuationColor", &c.to_array())?;
+            if !(d > 0.0) {
+                return Err(ctx.bad(
+                    format!("{at}.extensions.KHR_materials_volume.attenuationDistance"),
+                    "must be positive",
+                ));
+            }
+            if d.is_finite() {
+                c.clamp(Vec3::splat(1e-6), Vec3::ONE).map(|x| -x.ln() / d)
+            } else {
+                Vec3::ZERO
+            }
+        }
+        Some(_) => {
+            notes.push("KHR_materials_volume without transmission: ignored".to_owned());
+            Vec3::ZERO
+        }
+        None => Vec3::ZERO,
+    };
     let pbr = Pbr {
         base: color,
         metallic,
@@ -123,15 +147,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 notes.push(format!(
                     "KHR_materials_specular (factor {:.2}) ignored: exact dielectric Fresnel",
                     s.specular_factor()
-                ));
-            }
-        }
-        if let Some(v) = gm.volume() {
-            let d = v.attenuation_distance();
-            if d.is_finite() && v.attenuation_color() != [1.0; 3] {
-                notes.push(format!(
-                    "volume attenuation (colour {:?}, distance {d}) not rendered",
-                    v.attenuation_color()
                 ));
             }
         }
@@ -217,6 +232,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             emission: Vec3::from(emissive) * strength,
             double_sided: gm.double_sided(),
             two_sided_emission: gm.double_sided(),
+            absorption,
             notes,
             textures: MaterialTextures::default(),
             pbr: per_hit.then_some(pbr),

@@ -276,6 +276,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         double_sided: true,
         // The loader sets it from `LoadOptions::two_sided_emitters`.
         two_sided_emission: false,
+        absorption: Vec3::ZERO,
         notes,
         textures: MaterialTextures {
             coat,
