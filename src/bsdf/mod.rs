@@ -9,11 +9,15 @@
 //! (`fresnel`: reflection, refraction, Fresnel reflectance) and the GGX microfacet distribution
 //! that the rough models are built on (`microfacet`: D, G, visible-normal sampling), with the
 //! first of them, the rough metal (`conductor`).
+//! `energy` holds Cycles' Multiscatter GGX compensation tables and `layered` the Principled
+//! BSDF's dielectric specular layer over a diffuse base that uses them.
 
 pub mod conductor;
 mod dielectric;
+pub mod energy;
 mod frame;
 mod fresnel;
+pub mod layered;
 pub mod microfacet;
 
 pub use dielectric::{dielectric_branches, Branch, Transmission};
