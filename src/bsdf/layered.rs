@@ -194,7 +194,10 @@ mod tests {
         for c in [1.0f32, 0.7, 0.3, 0.05] {
             let f = energy::dielectric_layer_fresnel(c, l.ior, l.f0);
             let real = crate::bsdf::fresnel_dielectric(c, 1.0 / 1.5);
-            assert!((f - Vec3::splat(real)).abs().max_element() < 1e-5, "{c}: {f}");
+            assert!(
+                (f - Vec3::splat(real)).abs().max_element() < 1e-5,
+                "{c}: {f}"
+            );
         }
     }
 
@@ -203,7 +206,11 @@ mod tests {
         // Blender Specular IOR Level 1 (glTF factor 2) doubles F0 and raises the index with it.
         let l = Layered::principled(Vec3::ONE, 1.5, 2.0, Vec3::ONE, 0.3, true);
         assert!((l.f0.x - 0.08).abs() < 1e-6);
-        assert!((energy::f0_from_ior(l.ior) - 0.08).abs() < 1e-5, "{}", l.ior);
+        assert!(
+            (energy::f0_from_ior(l.ior) - 0.08).abs() < 1e-5,
+            "{}",
+            l.ior
+        );
         let l = Layered::principled(Vec3::ONE, 1.5, 0.0, Vec3::ONE, 0.3, true);
         assert_eq!((l.f0, l.ior), (Vec3::ZERO, 1.0));
         assert_eq!(l.layer_albedo(0.5), Vec3::ZERO);
