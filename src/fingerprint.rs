@@ -154,6 +154,22 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.f32(roughness);
                 h.u32(ggx as u32);
             }
+            Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ggx,
+            } => {
+                h.u32(5);
+                h.vec3(base);
+                h.f32(ior);
+                h.f32(specular);
+                h.vec3(specular_color);
+                h.f32(roughness);
+                h.u32(ggx as u32);
+            }
         }
         h.vec3(m.emission);
         h.u32(m.double_sided as u32);
@@ -169,10 +185,10 @@ pub fn scene(scene: &Scene) -> u64 {
                 for v in [p.metallic, p.roughness, p.ior, p.transmission, p.specular] {
                     h.f32(v);
                 }
+                h.vec3(p.specular_color);
                 h.u32(p.ggx as u32);
             }
         }
-        h.f32(m.textures.coat);
     }
     h.len(scene.textures.len());
     for t in &scene.textures {

@@ -30,6 +30,7 @@ use glam::{Vec2, Vec3};
 use crate::sampling::to_world;
 use crate::scene::{Bsdf, GgxMode};
 use conductor::RoughConductor;
+use layered::Layered;
 use microfacet::Ggx;
 use rough_dielectric::RoughDielectric;
 
@@ -59,42 +60,96 @@ pub fn eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
             )
         }
         Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => (Vec3::ZERO, 0.0),
-        Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } => {
+        _ => {
             let tb = f.basis();
             let (wo, wl) = (f.to_local(tb, f.wo), f.to_local(tb, wi));
             if !f.same_side(wi, wl.z > 0.0) {
                 return (Vec3::ZERO, 0.0);
             }
-            match *bsdf {
-                Bsdf::Conductor { f0, roughness, ggx } => conductor(f0, roughness, ggx).eval(wo, wl),
-                Bsdf::RoughDielectric {
-                    ior,
-                    tint,
-                    roughness,
-                    ..
-                } => rough_dielectric(f, ior, tint, roughness).eval(wo, wl),
-                _ => unreachable!(),
-            }
+            Lobe::at(bsdf, f, wo).eval(wo, wl)
         }
     }
 }
 
-/// The rough metal at a hit.
-#[inline]
-fn conductor(f0: Vec3, roughness: f32, _mode: GgxMode) -> RoughConductor {
-    RoughConductor {
-        f0,
-        ggx: Ggx::from_roughness(roughness),
-    }
+/// A rough model at a hit, in the local frame.
+enum Lobe {
+    /// The metal, and the factor that multiplies it (Cycles' multiscatter, or 1).
+    Conductor(RoughConductor, Vec3),
+    Dielectric(RoughDielectric),
+    Layered(Layered),
 }
 
-/// The rough interface at a hit, its relative index by the side the ray arrives from.
-#[inline]
-fn rough_dielectric(f: &Frame, ior: f32, tint: Vec3, roughness: f32) -> RoughDielectric {
-    RoughDielectric {
-        eta: if f.front { ior } else { 1.0 / ior },
-        tint,
-        ggx: Ggx::from_roughness(roughness),
+impl Lobe {
+    /// The lobe of the rough model `bsdf` seen from the local direction `wo`.
+    #[inline]
+    fn at(bsdf: &Bsdf, f: &Frame, wo: Vec3) -> Lobe {
+        match *bsdf {
+            Bsdf::Conductor { f0, roughness, ggx } => {
+                let scale = match ggx {
+                    GgxMode::Multiscatter => energy::conductor_multiscatter(wo.z, roughness, f0),
+                    GgxMode::Single => Vec3::ONE,
+                };
+                Lobe::Conductor(
+                    RoughConductor {
+                        f0,
+                        ggx: Ggx::from_roughness(roughness),
+                    },
+                    scale,
+                )
+            }
+            Bsdf::RoughDielectric {
+                ior,
+                tint,
+                roughness,
+                ..
+            } => Lobe::Dielectric(RoughDielectric {
+                eta: if f.front { ior } else { 1.0 / ior },
+                tint,
+                ggx: Ggx::from_roughness(roughness),
+            }),
+            Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ggx,
+            } => Lobe::Layered(Layered::principled(
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ggx == GgxMode::Multiscatter,
+            )),
+            Bsdf::Diffuse { .. } | Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => {
+                unreachable!("not a rough model")
+            }
+        }
+    }
+
+    #[inline]
+    fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
+        match self {
+            Lobe::Conductor(c, k) => {
+                let (f, pdf) = c.eval(wo, wi);
+                (f * *k, pdf)
+            }
+            Lobe::Dielectric(d) => d.eval(wo, wi),
+            Lobe::Layered(l) => l.eval(wo, wi),
+        }
+    }
+
+    #[inline]
+    fn sample(&self, wo: Vec3, u1: f32, u2: Vec2) -> Option<BsdfSample> {
+        match self {
+            Lobe::Conductor(c, k) => c.sample(wo, u2).map(|s| BsdfSample {
+                weight: s.weight * *k,
+                ..s
+            }),
+            Lobe::Dielectric(d) => d.sample(wo, u1, u2),
+            Lobe::Layered(l) => l.sample(wo, u1, u2),
+        }
     }
 }
 
@@ -108,21 +163,10 @@ fn rough_dielectric(f: &Frame, ior: f32, tint: Vec3, roughness: f32) -> RoughDie
 #[inline(always)]
 pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option<BsdfSample> {
     match bsdf {
-        Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } => {
+        Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. } => {
             let tb = f.basis();
             let wo = f.to_local(tb, f.wo);
-            let s = match *bsdf {
-                Bsdf::Conductor { f0, roughness, ggx } => {
-                    conductor(f0, roughness, ggx).sample(wo, u2)
-                }
-                Bsdf::RoughDielectric {
-                    ior,
-                    tint,
-                    roughness,
-                    ..
-                } => rough_dielectric(f, ior, tint, roughness).sample(wo, u1, u2),
-                _ => unreachable!(),
-            }?;
+            let s = Lobe::at(bsdf, f, wo).sample(wo, u1, u2)?;
             let wi = f.to_world(tb, s.wi);
             f.same_side(wi, s.wi.z > 0.0)
                 .then_some(BsdfSample { wi, ..s })

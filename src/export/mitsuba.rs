@@ -46,7 +46,7 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
         }
         let rough = matches!(
             m.bsdf,
-            Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. }
+            Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. }
         );
         if rough {
             let ms = matches!(
@@ -55,6 +55,9 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
                     ggx: GgxMode::Multiscatter,
                     ..
                 } | Bsdf::RoughDielectric {
+                    ggx: GgxMode::Multiscatter,
+                    ..
+                } | Bsdf::Layered {
                     ggx: GgxMode::Multiscatter,
                     ..
                 }
@@ -384,6 +387,36 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             x.param("float", "int_ior", ior);
             x.param("float", "ext_ior", "1.0");
             reflectance(x, "specular_transmittance", tint);
+        }
+        Bsdf::Layered {
+            base,
+            ior,
+            specular,
+            specular_color,
+            roughness,
+            ggx,
+        } => {
+            // Mitsuba's `principled` at metallic 0 is the nearest: GGX over a diffuse base,
+            // but its base is not weighted by the layer's albedo as Cycles' (and snell's) is,
+            // and its Fresnel is Schlick's.
+            ggx_comment(x, ggx);
+            x.comment(
+                "a dielectric layer over a diffuse base: Mitsuba's principled layers them \
+                 differently (Disney diffuse, no albedo weighting)",
+            );
+            if specular_color != Vec3::ONE {
+                x.comment("the layer's specular colour is not expressible: white used");
+            }
+            let eta = if specular == 1.0 {
+                ior
+            } else {
+                crate::bsdf::energy::ior_from_f0(crate::bsdf::energy::f0_from_ior(ior) * specular)
+            };
+            x.open(&open_bsdf("principled", bsdf_id));
+            reflectance(x, "base_color", base);
+            x.param("float", "metallic", "0.0");
+            x.param("float", "roughness", roughness);
+            x.param("float", "eta", eta.max(1.0 + 1e-4));
         }
     }
     x.close("</bsdf>");

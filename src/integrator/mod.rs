@@ -151,6 +151,7 @@ pub(crate) fn albedo_of(b: &Bsdf) -> Vec3 {
         Bsdf::Mirror { color } => color,
         Bsdf::Dielectric { tint, .. } | Bsdf::RoughDielectric { tint, .. } => tint,
         Bsdf::Conductor { f0, .. } => f0,
+        Bsdf::Layered { base, .. } => base,
     }
 }
 

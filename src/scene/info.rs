@@ -100,6 +100,20 @@ pub fn describe(s: &Scene) -> String {
                 f0.to_array(),
                 roughness * roughness
             ),
+            Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ggx,
+            } => format!(
+                "dielectric GGX layer ({}, ior {ior}, specular {specular} × {:?}, roughness \
+                 {roughness}) over diffuse base {:?}, layered as Cycles' Principled",
+                ggx.name(),
+                specular_color.to_array(),
+                base.to_array()
+            ),
             Bsdf::RoughDielectric {
                 ior,
                 tint,

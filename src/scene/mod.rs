@@ -90,6 +90,17 @@ pub enum Bsdf {
         roughness: f32,
         ggx: GgxMode,
     },
+    /// A dielectric GGX specular layer over a Lambertian base, layered as Cycles' Principled
+    /// BSDF (`bsdf::layered`): glTF's non-metal. `specular` is `KHR_materials_specular`'s
+    /// factor (2 × Blender's Specular IOR Level), `specular_color` its colour.
+    Layered {
+        base: Vec3,
+        ior: f32,
+        specular: f32,
+        specular_color: Vec3,
+        roughness: f32,
+        ggx: GgxMode,
+    },
 }
 
 /// Below this roughness a rough model is rendered as its smooth delta counterpart (mirror or
@@ -178,7 +189,46 @@ impl Bsdf {
                 roughness,
                 ggx: mode,
             },
+            Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ..
+            } => Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ggx: mode,
+            },
             b => b,
+        }
+    }
+
+    /// A non-metal of base colour `base` with a dielectric layer of index `ior`, factor
+    /// `specular` and colour `specular_color`: pure Lambertian when the factor is 0 (a
+    /// diffuse-only scene pays nothing for GGX).
+    pub fn non_metal(
+        base: Vec3,
+        ior: f32,
+        specular: f32,
+        specular_color: Vec3,
+        roughness: f32,
+    ) -> Bsdf {
+        if specular <= 0.0 || specular_color.max_element() <= 0.0 || ior == 1.0 {
+            Bsdf::Diffuse { albedo: base }
+        } else {
+            Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness: roughness.max(SMOOTH_ROUGHNESS),
+                ggx: GgxMode::default(),
+            }
         }
     }
 }
@@ -220,36 +270,32 @@ pub struct Pbr {
     pub roughness: f32,
     pub ior: f32,
     pub transmission: f32,
-    /// `KHR_materials_specular` `specularFactor` (1 without the extension).
+    /// `KHR_materials_specular` `specularFactor` and `specularColorFactor` (1 and white
+    /// without the extension).
     pub specular: f32,
+    pub specular_color: Vec3,
     pub ggx: GgxMode,
 }
 
 impl Pbr {
     /// The model for base colour `base`, metalness `metallic` and `roughness` (the factors
     /// times their textures): glass from transmission 0.5 on, a metal from metalness 0.5 on,
-    /// else a diffuse base whose albedo holds the dielectric specular layer's mean reflectance
-    /// (`E + (1 − E)·base`, [`coat_albedo`]).
+    /// else the dielectric layer over a Lambertian base.
     pub fn model(&self, base: Vec3, metallic: f32, roughness: f32) -> Bsdf {
         let b = if self.transmission >= 0.5 {
             Bsdf::glass(self.ior.max(1.0), base, roughness)
         } else if metallic >= 0.5 {
             Bsdf::metal(base, roughness)
-        } else if self.specular <= 0.0 {
-            Bsdf::Diffuse { albedo: base }
         } else {
-            let e = coat_albedo(self.layer_f0(), roughness);
-            Bsdf::Diffuse {
-                albedo: Vec3::splat(e) + (1.0 - e) * base,
-            }
+            Bsdf::non_metal(
+                base,
+                self.ior,
+                self.specular,
+                self.specular_color,
+                roughness,
+            )
         };
         b.with_ggx(self.ggx)
-    }
-
-    /// The dielectric layer's reflectance at normal incidence: F0 of `ior` times the
-    /// specular factor.
-    pub fn layer_f0(&self) -> f32 {
-        (((self.ior - 1.0) / (self.ior + 1.0)).powi(2) * self.specular).clamp(0.0, 1.0)
     }
 }
 
@@ -378,7 +424,7 @@ impl Scene {
         let t = self.textures[r.texture as usize].sample(r, uv);
         match m.bsdf {
             Bsdf::Diffuse { albedo } => Bsdf::Diffuse {
-                albedo: albedo * t + Vec3::splat(m.textures.coat),
+                albedo: albedo * t,
             },
             Bsdf::Mirror { color } => Bsdf::Mirror { color: color * t },
             Bsdf::Dielectric { ior, tint } => Bsdf::Dielectric {
@@ -398,6 +444,21 @@ impl Scene {
             } => Bsdf::RoughDielectric {
                 ior,
                 tint: tint * t,
+                roughness,
+                ggx,
+            },
+            Bsdf::Layered {
+                base,
+                ior,
+                specular,
+                specular_color,
+                roughness,
+                ggx,
+            } => Bsdf::Layered {
+                base: base * t,
+                ior,
+                specular,
+                specular_color,
                 roughness,
                 ggx,
             },
@@ -476,26 +537,6 @@ impl Scene {
             yfov,
         )
     }
-}
-
-/// Mean reflectance of the dielectric specular layer that glTF's metallic-roughness model and
-/// Blender's Principled BSDF put over a diffuse base (F0 at normal incidence, GGX roughness),
-/// for folding into a Lambertian albedo: `E + (1 − E)·base` keeps the energy a white furnace
-/// sees, which is what the layered model conserves.
-///
-/// The numbers for F0 = 0.04 were measured on Cycles (Blender 5.0.1, Principled BSDF, white
-/// furnace, 256 spp): black base, roughness 0.5, reflects 0.037 seen head-on and 0.068 at 60°;
-/// roughness 1, 0.013 head-on. A smooth interface reflects 0.092 averaged over the cosine-
-/// weighted hemisphere. Between those, E is interpolated in roughness and scaled with F0.
-pub fn coat_albedo(f0: f32, roughness: f32) -> f32 {
-    const AT_F0_004: [(f32, f32); 3] = [(0.0, 0.092), (0.5, 0.055), (1.0, 0.02)];
-    let r = roughness.clamp(0.0, 1.0);
-    let e = if r <= 0.5 {
-        AT_F0_004[0].1 + (AT_F0_004[1].1 - AT_F0_004[0].1) * (r / 0.5)
-    } else {
-        AT_F0_004[1].1 + (AT_F0_004[2].1 - AT_F0_004[1].1) * ((r - 0.5) / 0.5)
-    };
-    (e * f0 / 0.04).clamp(0.0, 1.0)
 }
 
 /// How to read light intensities in the file.

@@ -110,10 +110,6 @@ pub struct MaterialTextures {
     /// glTF `metallicRoughnessTexture`, read as data: G multiplies the roughness, B the
     /// metalness ([`crate::scene::Material::pbr`] holds the factors).
     pub metallic_roughness: Option<TextureRef>,
-    /// Reflectance of a dielectric specular layer folded into a diffuse albedo
-    /// ([`crate::scene::coat_albedo`]): added to the BSDF colour after the texture multiplies
-    /// the rest (`E + (1 − E)·base·texture`; the albedo holds `(1 − E)·base`).
-    pub coat: f32,
 }
 
 impl MaterialTextures {

@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use super::images::texture_ref;
 use super::{Ctx, State};
-use crate::scene::{coat_albedo, Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
+use crate::scene::{Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
 use crate::Result;
 
 /// The builder index of a glTF material, converting it on first use.
@@ -92,6 +92,16 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         ));
     }
     let specular = gm.specular();
+    if let Some(s) = &specular {
+        finite(
+            "extensions.KHR_materials_specular.specularFactor",
+            &[s.specular_factor()],
+        )?;
+        finite(
+            "extensions.KHR_materials_specular.specularColorFactor",
+            &s.specular_color_factor(),
+        )?;
+    }
     // Beer–Lambert absorption inside (`thicknessFactor` is for rasterisers: the geometry is
     // here). An infinite distance, the default, absorbs nothing.
     let absorption = match gm.volume() {
@@ -123,6 +133,9 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         ior,
         transmission,
         specular: specular.as_ref().map_or(1.0, |s| s.specular_factor()),
+        specular_color: specular
+            .as_ref()
+            .map_or(Vec3::ONE, |s| Vec3::from(s.specular_color_factor())),
         ggx: Default::default(),
     };
     let bsdf = if transmission >= 0.5 {
@@ -169,13 +182,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         }
         if pbr.specular <= 0.0 {
             notes.push("specularFactor 0: pure diffuse, as rendered".to_owned());
-        } else {
-            let f0 = pbr.layer_f0();
-            notes.push(format!(
-                "dielectric specular layer (F0 {f0:.3}, roughness {roughness:.2}) folded into \
-                 the albedo as its mean reflectance {:.3}: albedo E + (1 − E)·base",
-                coat_albedo(f0, roughness)
-            ));
         }
         pbr.model(color, metallic, roughness)
     };

@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use crate::scene::{coat_albedo, Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
+use crate::scene::{Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
 
 fn v3(c: [f32; 3]) -> Vec3 {
     Vec3::from_array(c)
@@ -93,7 +93,6 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         }
     };
 
-    let mut coat = 0.0;
     let bsdf = if pbr {
         let pm = pm.unwrap_or(0.0);
         let pr = pr.unwrap_or(0.0);
@@ -127,28 +126,10 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
                 notes.push(format!("Pm {pm} below 0.5 rendered as non-metal"));
             }
             // Blender writes Principled's Specular IOR Level as Ks (0.5: F0 from Ni unchanged,
-            // 0: none); its dielectric layer is folded into the albedo as for glTF.
+            // 0: none): the dielectric layer over the Kd base, as for glTF.
             let level = ks.max_element().clamp(0.0, 1.0);
-            if level > 0.0 {
-                let n = m.optical_density.filter(|n| *n > 0.0).unwrap_or(1.5);
-                let f0 = (((n - 1.0) / (n + 1.0)).powi(2) * 2.0 * level).clamp(0.0, 1.0);
-                let e = coat_albedo(f0, pr);
-                notes.push(format!(
-                    "specular layer (Ks {}, Pr {pr}) folded into the albedo as its mean \
-                     reflectance {e:.3}: albedo E + (1 − E)·Kd",
-                    fmt3(ks)
-                ));
-                // With map_Kd the layer's reflectance is added after the texture multiplies.
-                let albedo = if m.diffuse_texture.is_some() {
-                    coat = e;
-                    (1.0 - e) * kd
-                } else {
-                    Vec3::splat(e) + (1.0 - e) * kd
-                };
-                Bsdf::Diffuse { albedo }
-            } else {
-                Bsdf::Diffuse { albedo: kd }
-            }
+            let n = m.optical_density.filter(|n| *n > 0.0).unwrap_or(1.5);
+            Bsdf::non_metal(kd, n, 2.0 * level, Vec3::ONE, pr)
         }
     } else {
         let illum = m.illumination_model.unwrap_or(2);
@@ -183,17 +164,25 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
                 }
             }
             _ => {
-                if illum == 2 && ks.max_element() > 0.0 {
-                    let ns = m.shininess.map(|n| format!(" Ns {n}")).unwrap_or_default();
-                    notes.push(format!(
-                        "Ks {}{ns} glossy highlight not modelled: diffuse",
-                        fmt3(ks)
-                    ));
-                }
                 if illum > 2 {
                     notes.push(format!("illum {illum} not modelled: diffuse"));
                 }
-                Bsdf::Diffuse { albedo: kd }
+                if illum == 2 && ks.max_element() > 0.0 {
+                    // As Blender's OBJ importer reads it: Specular IOR Level = mean Ks,
+                    // roughness = 1 − √(Ns / 1000).
+                    let level = ((ks.x + ks.y + ks.z) / 3.0).clamp(0.0, 1.0);
+                    let ns = m.shininess.unwrap_or(0.0).clamp(0.0, 1000.0);
+                    let roughness = 1.0 - (ns / 1000.0).sqrt();
+                    notes.push(format!(
+                        "Ks {} Ns {ns}: a dielectric layer of level {level:.2} and roughness \
+                         {roughness:.2} over Kd (Blender's OBJ import)",
+                        fmt3(ks)
+                    ));
+                    let n = m.optical_density.filter(|n| *n > 1.0).unwrap_or(1.5);
+                    Bsdf::non_metal(kd, n, 2.0 * level, Vec3::ONE, roughness)
+                } else {
+                    Bsdf::Diffuse { albedo: kd }
+                }
             }
         }
     };
@@ -278,10 +267,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         two_sided_emission: false,
         absorption: Vec3::ZERO,
         notes,
-        textures: MaterialTextures {
-            coat,
-            ..Default::default()
-        },
+        textures: MaterialTextures::default(),
         pbr: None,
     }
 }
