@@ -8,13 +8,16 @@
 //! (`dielectric`), the local frame at a hit (`frame`), the optics of a smooth interface
 //! (`fresnel`: reflection, refraction, Fresnel reflectance) and the GGX microfacet distribution
 //! that the rough models are built on (`microfacet`: D, G, visible-normal sampling), with the
-//! first of them, the rough metal (`conductor`).
+//! first of them, the rough metal (`conductor`), and the rough glass (`rough_dielectric`:
+//! Walter et al. 2007's microfacet refraction, radiance scaled across the interface as the
+//! smooth dielectric does).
 
 pub mod conductor;
 mod dielectric;
 mod frame;
 mod fresnel;
 pub mod microfacet;
+pub mod rough_dielectric;
 
 pub use dielectric::{dielectric_branches, Branch, Transmission};
 pub use frame::{keep_side, Frame};

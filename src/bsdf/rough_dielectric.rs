@@ -1,0 +1,354 @@
+//! A rough interface between two dielectrics (frosted glass): GGX microfacets
+//! ([`super::microfacet`]) that each reflect or refract as a smooth interface does, after
+//! Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces", with the
+//! normals visible from `wo` sampled as in Heitz 2018, "Sampling the GGX Distribution of
+//! Visible Normals". Single scattering: light that would bounce between microfacets is lost,
+//! as in the rough conductor.
+//!
+//! # Conventions
+//!
+//! In the local frame (z = shading normal turned to `wo`'s side, so `wo.z > 0`), with
+//! η = n_far / n_wo, the index beyond the surface over the index on `wo`'s side. A direction
+//! `wi` with `wi.z > 0` is reflected, with `wi.z < 0` transmitted.
+//!
+//! Radiance follows the smooth dielectric ([`super::dielectric_branches`], Mitsuba's radiance
+//! mode): light crossing into `wo`'s medium is scaled by (n_wo/n_far)² = 1/η², so a lossless
+//! interface has ∫ f_r cos + η² ∫ f_t cos = 1, not ∫ f cos = 1. With a microfacet `m` on
+//! `wo`'s side, `o = wo·m > 0`, `i = wi·m`, `F = F(o)` the exact dielectric Fresnel term and
+//! G2 height-correlated Smith masking–shadowing:
+//!
+//! - reflection, m = (wo + wi)/|wo + wi|:
+//!   f_r cos θi = F D G2 / (4 cos θo), pdf = F · D_wo(m) / (4 o);
+//! - transmission, Walter's generalised half-vector m ∝ ±(wo + η wi), the sign that puts m on
+//!   `wo`'s side, valid when i < 0 (the microfacet side test χ⁺ of Walter's eq. 33):
+//!   f_t cos θi = tint (1 − F) D G2 o |i| / (cos θo (o + η i)²),
+//!   pdf = (1 − F) · D_wo(m) · η² |i| / (o + η i)²,
+//!   the last factor being the Jacobian dω_m/dω_i of the half-vector map (Walter's eq. 17).
+//!   This is Walter's eq. 21 divided by n_wo², so it carries the 1/η² of the radiance scaling:
+//!   the sample weight f cos / pdf is tint · G2 / (G1(wo) η²).
+//!
+//! f_t is then reciprocal in the form f(wo, wi) / n_wo² = f(wi, wo) / n_far², i.e.
+//! f(wo, wi) = f(wi, wo) / η² (Veach's adjoint relation for radiance BSDFs; evaluating
+//! f(wi, wo) means a frame on `wi`'s side and index 1/η).
+//!
+//! G2 = 1 / (1 + Λ(wo) + Λ(wi)) for both branches, Λ taking |cos θ| (as pbrt-v4 and Mitsuba
+//! do; the exactly height-correlated transmission term of Heitz 2014 is a Beta function of
+//! the two Λ, within a few per cent of this one).
+//!
+//! # No interface
+//!
+//! Within [`RoughDielectric::INDEX_MATCHED`] of η = 1 there is no interface: every facet
+//! refracts light straight on, F vanishes and the transmission lobe collapses to a delta
+//! (the generalised half-vector is undefined there). Such a surface passes light straight
+//! through with weight `tint`: `sample` returns wi = −wo as a *delta* sample, and `eval`
+//! returns zero, as the smooth dielectric at index 1 does.
+
+use glam::{Vec2, Vec3};
+
+use super::fresnel::{fresnel_dielectric, refract};
+use super::microfacet::Ggx;
+use super::BsdfSample;
+
+/// A rough interface between two dielectrics. Local frame: z is the shading normal turned to
+/// the side `wo` is on, so `wo.z > 0` always; `eta` = index on the far side / index on wo's side
+/// (the material's ior when the ray arrives from outside, 1/ior when from inside).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoughDielectric {
+    pub eta: f32,
+    /// Multiplies transmitted light only (glTF's transmission colour): reflection off a
+    /// dielectric is white.
+    pub tint: Vec3,
+    pub ggx: Ggx,
+}
+
+impl RoughDielectric {
+    /// |η − 1| below this is no interface (see the module documentation): the transmission
+    /// Jacobian grows as 1/(η − 1)², and below it the half-vector is mostly rounding.
+    pub const INDEX_MATCHED: f32 = 1e-4;
+
+    /// Whether the two media have the same index, so that light passes straight through.
+    #[inline]
+    pub fn index_matched(&self) -> bool {
+        (self.eta - 1.0).abs() < Self::INDEX_MATCHED
+    }
+
+    /// f(wo, wi)·|cos θi| and the solid-angle pdf of `sample` choosing wi; wi.z > 0 is
+    /// reflection, wi.z < 0 transmission. (0, 0) where f is 0.
+    #[inline]
+    pub fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
+        if wo.z <= 0.0 || wi.z == 0.0 || self.index_matched() {
+            return (Vec3::ZERO, 0.0);
+        }
+        let g = &self.ggx;
+        let eta = self.eta;
+        if wi.z > 0.0 {
+            let Some(m) = (wo + wi).try_normalize() else {
+                return (Vec3::ZERO, 0.0);
+            };
+            let o = wo.dot(m);
+            if o <= 0.0 || m.z <= 0.0 {
+                return (Vec3::ZERO, 0.0);
+            }
+            let f = fresnel_dielectric(o, 1.0 / eta);
+            let fc = f * d(g, m) * g.g2(wo, wi) / (4.0 * wo.z);
+            let pdf = f * pdf_visible(g, wo, m) / (4.0 * o);
+            return (Vec3::splat(fc), pdf);
+        }
+        let Some(m) = half_vector_transmission(wo, wi, eta) else {
+            return (Vec3::ZERO, 0.0);
+        };
+        let (o, i) = (wo.dot(m), wi.dot(m));
+        if o <= 0.0 || i >= 0.0 {
+            return (Vec3::ZERO, 0.0);
+        }
+        let f = fresnel_dielectric(o, 1.0 / eta);
+        if f >= 1.0 {
+            // Total internal reflection at this microfacet: nothing crosses it.
+            return (Vec3::ZERO, 0.0);
+        }
+        let denom = o + eta * i;
+        let denom2 = denom * denom;
+        if !(denom2 > 0.0) {
+            return (Vec3::ZERO, 0.0);
+        }
+        let t = 1.0 - f;
+        let fc = t * d(g, m) * g.g2(wo, wi) * o * -i / (wo.z * denom2);
+        let pdf = t * pdf_visible(g, wo, m) * eta * eta * -i / denom2;
+        if !(pdf > 0.0) || !pdf.is_finite() {
+            return (Vec3::ZERO, 0.0);
+        }
+        (self.tint * fc, pdf)
+    }
+
+    /// u1 picks reflection (u1 < F(wo·m)) or transmission, u the visible normal.
+    ///
+    /// The pdf is `eval`'s, recomputed from the direction as the rough conductor does (MIS
+    /// weighs a sample with both); the weight is f cos / pdf in closed form, G2/G1(wo) for
+    /// reflection and tint · G2 / (G1(wo) η²) for transmission, F, D and the Jacobian
+    /// cancelling. `None` where the sampled direction falls on the wrong side of the
+    /// macro-surface (the single-scattering loss).
+    #[inline]
+    pub fn sample(&self, wo: Vec3, u1: f32, u: Vec2) -> Option<BsdfSample> {
+        if wo.z <= 0.0 {
+            return None;
+        }
+        if self.index_matched() {
+            return Some(BsdfSample {
+                wi: -wo,
+                weight: self.tint,
+                pdf: 1.0,
+                delta: true,
+                eta: 1.0,
+            });
+        }
+        let g = &self.ggx;
+        let m = g.sample_visible(wo, u);
+        let o = wo.dot(m);
+        if o <= 0.0 {
+            return None;
+        }
+        let f = fresnel_dielectric(o, 1.0 / self.eta);
+        let reflected = u1 < f;
+        let wi = if reflected {
+            m * (2.0 * o) - wo
+        } else {
+            // Under total internal reflection F = 1, so this branch is not taken.
+            refract(-wo, m, 1.0 / self.eta)?
+        };
+        if (wi.z > 0.0) != reflected || wi.z == 0.0 {
+            return None;
+        }
+        let (_, pdf) = self.eval(wo, wi);
+        if !(pdf > 0.0) {
+            return None;
+        }
+        let ratio = g.g2(wo, wi) / g.g1(wo);
+        let (weight, eta) = if reflected {
+            (Vec3::splat(ratio), 1.0)
+        } else {
+            (self.tint * (ratio / (self.eta * self.eta)), self.eta)
+        };
+        Some(BsdfSample {
+            wi,
+            weight,
+            pdf,
+            delta: false,
+            eta,
+        })
+    }
+}
+
+/// GGX's D(m), as [`Ggx::d`] but with its denominator written as sin²θ_m + α² cos²θ_m from
+/// the tangential components of `m`. `Ggx::d` forms it as cos²θ_m (α² − 1) + 1, in which
+/// α² − 1 rounds to −1 below α ≈ 2.4e-4 (f32), so that D is infinite at `m = z` and at
+/// [`Ggx::MIN_ALPHA`] (glTF roughness 0) nearly every sampled normal got an infinite pdf.
+#[inline]
+fn d(g: &Ggx, m: Vec3) -> f32 {
+    if m.z <= 0.0 {
+        return 0.0;
+    }
+    let a2 = g.alpha * g.alpha;
+    let k = (m.x * m.x + m.y * m.y) + a2 * (m.z * m.z);
+    a2 / (std::f32::consts::PI * k * k)
+}
+
+/// [`Ggx::pdf_visible`] with the D above: G1(wo) max(0, wo·m) D(m) / cos θo.
+#[inline]
+fn pdf_visible(g: &Ggx, wo: Vec3, m: Vec3) -> f32 {
+    g.g1(wo) * wo.dot(m).max(0.0) * d(g, m) / wo.z
+}
+
+/// Walter's generalised half-vector of a transmitted pair, ∝ ±(wo + η wi), turned to the side
+/// of the macro-normal (microfacets face up). `None` if degenerate.
+#[inline]
+fn half_vector_transmission(wo: Vec3, wi: Vec3, eta: f32) -> Option<Vec3> {
+    let m = (wo + wi * eta).try_normalize()?;
+    let m = if m.z < 0.0 { -m } else { m };
+    (m.z > 0.0).then_some(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::Sampler;
+
+    fn dir(theta_deg: f32, phi: f32) -> Vec3 {
+        let t = theta_deg.to_radians();
+        Vec3::new(t.sin() * phi.cos(), t.sin() * phi.sin(), t.cos())
+    }
+
+    fn glass(eta: f32, alpha: f32) -> RoughDielectric {
+        RoughDielectric {
+            eta,
+            tint: Vec3::ONE,
+            ggx: Ggx { alpha },
+        }
+    }
+
+    /// The generalised half-vector of a refracted pair is the microfacet it was refracted
+    /// through, entering and leaving.
+    #[test]
+    fn half_vector_recovers_the_refracting_facet() {
+        for eta in [1.5f32, 1.0 / 1.5, 2.4, 1.0 / 1.33] {
+            for (t, p) in [(0.0, 0.0), (20.0, 1.0), (35.0, 2.5)] {
+                let m = dir(t, p);
+                let wo = dir(25.0, 0.4);
+                let Some(wi) = refract(-wo, m, 1.0 / eta) else {
+                    continue;
+                };
+                let h = half_vector_transmission(wo, wi, eta).unwrap();
+                assert!((h - m).length() < 1e-5, "η {eta}: {h} vs {m}");
+                assert!(wo.dot(h) > 0.0 && wi.dot(h) < 0.0);
+            }
+        }
+    }
+
+    /// The rewritten D is the distribution's own where that is accurate, and finite at the
+    /// peak of the narrowest one, where `Ggx::d` is not.
+    #[test]
+    fn stable_d_agrees_with_ggx_and_stays_finite() {
+        for alpha in [0.05f32, 0.3, 1.0] {
+            let g = Ggx { alpha };
+            for t in [0.0f32, 10.0, 45.0, 80.0] {
+                let m = dir(t, 0.7);
+                assert!((d(&g, m) - g.d(m)).abs() <= 1e-4 * g.d(m), "α {alpha} θ {t}");
+            }
+        }
+        let g = Ggx {
+            alpha: Ggx::MIN_ALPHA,
+        };
+        let peak = 1.0 / (std::f32::consts::PI * Ggx::MIN_ALPHA * Ggx::MIN_ALPHA);
+        assert!((d(&g, Vec3::Z) - peak).abs() < 1e-4 * peak);
+        assert!(d(&g, dir(0.001, 0.0)).is_finite());
+    }
+
+    /// The sampled weight in closed form is eval's f·cos over eval's pdf.
+    #[test]
+    fn closed_form_weight_is_eval_over_pdf() {
+        let mut s = Sampler::new(1, 0, 5);
+        for eta in [1.5f32, 1.0 / 1.5] {
+            let mut b = glass(eta, 0.3);
+            b.tint = Vec3::new(0.9, 0.5, 0.2);
+            let wo = dir(40.0, 0.3);
+            let mut n = [0usize; 2];
+            for _ in 0..2000 {
+                let Some(x) = b.sample(wo, s.next_f32(), s.next_2d()) else {
+                    continue;
+                };
+                n[(x.wi.z < 0.0) as usize] += 1;
+                let (fc, pdf) = b.eval(wo, x.wi);
+                assert!((x.pdf - pdf).abs() <= 1e-6 * pdf);
+                let w = fc / pdf;
+                assert!((x.weight - w).abs().max_element() < 1e-5 * w.max_element());
+                assert_eq!(x.eta, if x.wi.z > 0.0 { 1.0 } else { eta });
+            }
+            assert!(n[0] > 50 && n[1] > 500, "{n:?}");
+        }
+    }
+
+    #[test]
+    fn index_one_passes_straight_through() {
+        let mut b = glass(1.0, 0.5);
+        b.tint = Vec3::new(0.9, 0.5, 0.2);
+        let wo = dir(50.0, 1.0);
+        let s = b.sample(wo, 0.01, Vec2::new(0.3, 0.7)).unwrap();
+        assert!(s.delta && s.wi == -wo && s.weight == b.tint && s.eta == 1.0);
+        assert_eq!(b.eval(wo, -wo), (Vec3::ZERO, 0.0));
+        assert_eq!(b.eval(wo, dir(30.0, 2.0)), (Vec3::ZERO, 0.0));
+        // Just outside the threshold the lobe is a narrow but finite one.
+        let b = glass(1.0 + 2.0 * RoughDielectric::INDEX_MATCHED, 0.5);
+        let s = b.sample(wo, 0.5, Vec2::new(0.3, 0.7)).unwrap();
+        assert!(!s.delta && s.wi.z < 0.0 && s.pdf.is_finite() && s.weight.is_finite());
+        assert!((s.wi + wo).length() < 1e-2);
+    }
+
+    /// Past the critical angle from inside, a nearly smooth interface reflects everything.
+    #[test]
+    fn total_internal_reflection() {
+        let b = glass(1.0 / 1.5, Ggx::MIN_ALPHA);
+        let wo = dir(60.0, 0.2);
+        let mut s = Sampler::new(2, 0, 9);
+        for _ in 0..1000 {
+            let x = b.sample(wo, s.next_f32(), s.next_2d()).unwrap();
+            assert!(x.wi.z > 0.0 && x.eta == 1.0);
+        }
+        // Only the far tail of the distribution still has facets steep enough to refract.
+        let (fc, pdf) = b.eval(wo, dir(120.0, 3.3));
+        assert!(fc.max_element() < 1e-6 && pdf < 1e-6, "{fc} {pdf}");
+    }
+
+    /// No NaN or infinity for grazing `wo` and the extreme widths, in sample or eval.
+    #[test]
+    fn finite_everywhere() {
+        let mut s = Sampler::new(3, 0, 1);
+        for alpha in [Ggx::MIN_ALPHA, 0.05, 1.0] {
+            for eta in [1.5f32, 1.0 / 1.5, 1.00011, 0.99989] {
+                for wz in [1e-4f32, 0.01, 0.5, 1.0] {
+                    let b = glass(eta, alpha);
+                    let wo = Vec3::new((1.0 - wz * wz).sqrt(), 0.0, wz);
+                    for _ in 0..2000 {
+                        if let Some(x) = b.sample(wo, s.next_f32(), s.next_2d()) {
+                            assert!(
+                                x.weight.is_finite() && x.pdf.is_finite() && x.pdf > 0.0,
+                                "α {alpha} η {eta} wo.z {wz}: {x:?}"
+                            );
+                            assert!((x.wi.length() - 1.0).abs() < 1e-4);
+                            let (fc, pdf) = b.eval(wo, x.wi);
+                            assert!(fc.is_finite() && pdf.is_finite());
+                        }
+                        let u = s.next_2d();
+                        let z = 2.0 * u.x - 1.0;
+                        let r = (1.0 - z * z).max(0.0).sqrt();
+                        let p = std::f32::consts::TAU * u.y;
+                        let wi = Vec3::new(r * p.cos(), r * p.sin(), z);
+                        let (fc, pdf) = b.eval(wo, wi);
+                        assert!(
+                            fc.is_finite() && pdf.is_finite() && fc.min_element() >= 0.0,
+                            "α {alpha} η {eta} wo.z {wz} wi {wi}: {fc} {pdf}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
