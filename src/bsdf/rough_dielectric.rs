@@ -101,9 +101,16 @@ impl RoughDielectric {
         if o <= 0.0 || i >= 0.0 {
             return (Vec3::ZERO, 0.0);
         }
-        let f = fresnel_dielectric(o, 1.0 / eta);
+        // Fresnel's reflectance is the same from either side of a refracting pair; taken at
+        // the cosine on the rarer side, it never meets total internal reflection by rounding,
+        // which would otherwise zero one of f(wo, wi) and f(wi, wo) and not the other for a
+        // facet near grazing.
+        let f = if eta > 1.0 {
+            fresnel_dielectric(o, 1.0 / eta)
+        } else {
+            fresnel_dielectric(-i, eta)
+        };
         if f >= 1.0 {
-            // Total internal reflection at this microfacet: nothing crosses it.
             return (Vec3::ZERO, 0.0);
         }
         let denom = o + eta * i;
@@ -251,7 +258,10 @@ mod tests {
             let g = Ggx { alpha };
             for t in [0.0f32, 10.0, 45.0, 80.0] {
                 let m = dir(t, 0.7);
-                assert!((d(&g, m) - g.d(m)).abs() <= 1e-4 * g.d(m), "α {alpha} θ {t}");
+                assert!(
+                    (d(&g, m) - g.d(m)).abs() <= 1e-4 * g.d(m),
+                    "α {alpha} θ {t}"
+                );
             }
         }
         let g = Ggx {
