@@ -28,11 +28,8 @@ const WO_THETAS: [f32; 4] = [0.0, 30.0, 60.0, 85.0];
 /// 41.8°).
 const ETAS: [f32; 2] = [1.5, 1.0 / 1.5];
 
-/// The (α, θo) cases left out of the χ² fit; see [`chi2_skipped`].
-const CHI2_SKIPPED: usize = 2;
-
 /// χ² tests in this file, sharing the family-wise α = 0.01 by Šidák's correction.
-const CHI2_TESTS: usize = ALPHAS.len() * WO_THETAS.len() * ETAS.len() - CHI2_SKIPPED;
+const CHI2_TESTS: usize = ALPHAS.len() * WO_THETAS.len() * ETAS.len();
 
 /// An azimuth for `wo` off the grid's cell boundaries and axes.
 const WO_PHI: f32 = 0.7;
@@ -57,31 +54,18 @@ fn side(eta: f32) -> &'static str {
     }
 }
 
-/// The narrow lobe pressed against the horizon: at 85° its reflected part is a few degrees
-/// wide and cut by the horizon, which the grid's Simpson rule cannot integrate over a cell to
-/// better than a few per cent (as for the rough conductor in `tests/bsdf.rs`). Leaving
-/// glass, the whole lobe is that reflection (total internal reflection); entering, the
-/// transmitted part is still fitted at 60° and covered at 85° by the furnace and the
-/// eval-integral check.
-fn chi2_skipped(alpha: f32, theta: f32) -> bool {
-    alpha < 0.1 && theta > 80.0
-}
-
 #[test]
 fn sampling_fits_its_pdf_over_the_sphere() {
     let mut ran = 0;
     for (a, &alpha) in ALPHAS.iter().enumerate() {
         for (k, &theta) in WO_THETAS.iter().enumerate() {
-            if chi2_skipped(alpha, theta) {
-                continue;
-            }
             for (e, &eta) in ETAS.iter().enumerate() {
                 let b = glass(eta, alpha);
                 let wo = dir(theta, WO_PHI);
-                // A narrow lobe needs a finer integration of the pdf over each cell.
-                // The pdf is discontinuous too, along the directions refracted through facets
-                // at the horizon (GGX's D does not vanish there), which only fine quadrature
-                // integrates over the cells that curve crosses.
+                // Fine quadrature of the pdf over each cell: a narrow lobe at 85° is a few
+                // degrees wide and cut by the horizon, and every lobe is discontinuous along
+                // the directions refracted through facets at the horizon (GGX's D does not
+                // vanish there); at 12 intervals the cells that curve crosses were off by 3×.
                 let quad = 64;
                 let cfg = Chi2Config {
                     quad,
