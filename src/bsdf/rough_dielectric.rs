@@ -20,7 +20,8 @@
 //! - reflection, m = (wo + wi)/|wo + wi|:
 //!   f_r cos θi = F D G2 / (4 cos θo), pdf = F · D_wo(m) / (4 o);
 //! - transmission, Walter's generalised half-vector m ∝ ±(wo + η wi), the sign that puts m on
-//!   `wo`'s side, valid when i < 0 (the microfacet side test χ⁺ of Walter's eq. 33):
+//!   `wo`'s side, valid when i < 0 (the side test χ⁺ in Walter's G1: wi is behind the facet
+//!   that wo sees):
 //!   f_t cos θi = tint (1 − F) D G2 o |i| / (cos θo (o + η i)²),
 //!   pdf = (1 − F) · D_wo(m) · η² |i| / (o + η i)²,
 //!   the last factor being the Jacobian dω_m/dω_i of the half-vector map (Walter's eq. 17).
@@ -32,8 +33,9 @@
 //! f(wi, wo) means a frame on `wi`'s side and index 1/η).
 //!
 //! G2 = 1 / (1 + Λ(wo) + Λ(wi)) for both branches, Λ taking |cos θ| (as pbrt-v4 and Mitsuba
-//! do; the exactly height-correlated transmission term of Heitz 2014 is a Beta function of
-//! the two Λ, within a few per cent of this one).
+//! do; Heitz 2014's exactly height-correlated term for transmission is instead a Beta
+//! function of the two Λ). F is the same from either side of a refracting pair; `eval`
+//! takes it at the cosine on the rarer side (see there).
 //!
 //! # No interface
 //!
