@@ -38,8 +38,9 @@ impl Ggx {
             return 0.0;
         }
         let a2 = self.alpha * self.alpha;
-        let c2 = m.z * m.z;
-        let k = c2 * (a2 - 1.0) + 1.0;
+        // cos²θ (α² − 1) + 1 written as sin²θ + α² cos²θ: the textbook form rounds α² − 1
+        // to −1 below α ≈ 2.4e-4, and D at the peak to infinity.
+        let k = (m.x * m.x + m.y * m.y) + a2 * (m.z * m.z);
         a2 / (PI * k * k)
     }
 
@@ -97,6 +98,17 @@ impl Ggx {
 
 #[cfg(test)]
 mod tests {
+    /// At the narrowest lobe (glTF roughness 0) D stays finite at its peak, 1/(π α²).
+    #[test]
+    fn d_is_finite_at_the_narrowest_lobe() {
+        let g = Ggx {
+            alpha: Ggx::MIN_ALPHA,
+        };
+        let peak = 1.0 / (PI * Ggx::MIN_ALPHA * Ggx::MIN_ALPHA);
+        assert!((g.d(Vec3::Z) - peak).abs() < 1e-4 * peak);
+        assert!(g.d(Vec3::new(1e-3, 0.0, 1.0).normalize()).is_finite());
+    }
+
     use super::*;
     use crate::sampling::Sampler;
 

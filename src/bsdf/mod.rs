@@ -7,10 +7,12 @@
 //! This file dispatches over the models; below it stand the smooth dielectric's two branches
 //! (`dielectric`), the local frame at a hit (`frame`), the optics of a smooth interface
 //! (`fresnel`: reflection, refraction, Fresnel reflectance) and the GGX microfacet distribution
-//! that the rough models are built on (`microfacet`: D, G, visible-normal sampling), with the
-//! first of them, the rough metal (`conductor`).
-//! `energy` holds Cycles' Multiscatter GGX compensation tables and `layered` the Principled
-//! BSDF's dielectric specular layer over a diffuse base that uses them.
+//! that the rough models are built on (`microfacet`: D, G, visible-normal sampling), and the
+//! rough models built on it: the rough metal (`conductor`), the rough glass
+//! (`rough_dielectric`: Walter et al. 2007's microfacet refraction, radiance scaled across the
+//! interface as the smooth dielectric does) and the Principled BSDF's dielectric specular
+//! layer over a diffuse base (`layered`), with Cycles' Multiscatter GGX compensation tables
+//! (`energy`).
 
 pub mod conductor;
 mod dielectric;
