@@ -712,7 +712,8 @@ fn calibrate_noise_only() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Rough (GGX) spheres: snell `--ggx single` against Mitsuba on its own export, per roughness.
+// Rough (GGX) spheres, a gold conductor and a glass: snell `--ggx single` against Mitsuba on
+// its own export, per roughness.
 // Mitsuba's GGX masking is separable (G1·G1), snell's height-correlated; the test measures
 // what that changes (the albedo of each lobe under both forms) and prints it beside the
 // renderers' difference.
@@ -722,12 +723,15 @@ const ROUGHNESS: [f32; 4] = [0.1, 0.3, 0.5, 0.8];
 /// The issue's thresholds for the rough spheres.
 const ROUGH_BRIGHTNESS_TOL: f64 = 0.01;
 const ROUGH_BLOCK_TOL: f64 = 0.02;
+/// Samples per pixel of each renderer: caustics through the smoothest glass onto the floor are
+/// found by BSDF sampling alone, and at 256 spp their noise moves the mean by 1 %.
+const ROUGH_SPP: u32 = 1024;
 
 fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Setup {
     let diffuse = |r, g, b| Bsdf::Diffuse {
         albedo: Vec3::new(r, g, b),
     };
-    let mut materials = vec![
+    let materials = vec![
         material("floor", diffuse(0.6, 0.6, 0.6), Vec3::ZERO, true),
         material("stripe a", diffuse(0.7, 0.2, 0.15), Vec3::ZERO, true),
         material("stripe b", diffuse(0.15, 0.3, 0.7), Vec3::ZERO, true),
@@ -742,8 +746,18 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
             Vec3::ZERO,
             true,
         ),
+        material(
+            "glass",
+            Bsdf::RoughDielectric {
+                ior: 1.5,
+                tint: Vec3::ONE,
+                roughness,
+                ggx: GgxMode::Single,
+            },
+            Vec3::ZERO,
+            true,
+        ),
     ];
-    let _ = &mut materials;
     let mut meshes = vec![quad(
         "floor",
         Vec3::new(-3.0, 0.0, 3.0),
@@ -776,12 +790,20 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
         source: "rough spheres (built in tests/mitsuba.rs)".into(),
         materials,
         meshes,
-        spheres: vec![Sphere {
-            name: "gold".into(),
-            center: Vec3::new(-0.55, 0.5, 0.0),
-            radius: 0.5,
-            material: 4,
-        }],
+        spheres: vec![
+            Sphere {
+                name: "gold".into(),
+                center: Vec3::new(-0.55, 0.5, 0.0),
+                radius: 0.5,
+                material: 4,
+            },
+            Sphere {
+                name: "glass".into(),
+                center: Vec3::new(0.55, 0.5, 0.0),
+                radius: 0.5,
+                material: 5,
+            },
+        ],
         lights: vec![Light::Point {
             position: Vec3::new(1.5, 2.0, 2.0),
             intensity: Vec3::new(2.0, 2.0, 2.0),
@@ -844,7 +866,7 @@ fn rough_spheres(roughness: f32) {
         "{label}: white-conductor albedo, height-correlated / separable masking: \
          {c60:.4} / {s60:.4} at 60°, {c85:.4} / {s85:.4} at 85°"
     );
-    let setup = rough_spheres_setup(roughness, 128, 96, PATH_SPP);
+    let setup = rough_spheres_setup(roughness, 128, 96, ROUGH_SPP);
     let dir = work_dir(&label);
     let snell = snell_passes_in_process(&setup, 1, &dir);
     let export = dir.join("export");
