@@ -15,6 +15,19 @@ fn mix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// A uniform number in [0, 1) from a ray's origin and direction (pbrt-v4's `HashFloat` for
+/// alpha tests): the decision whether a ray passes a partly covered surface then needs no
+/// number from the sample's stream, whose order stays that of opaque scenes. The ray is random,
+/// so the number is too.
+#[inline]
+pub fn hash_ray(o: Vec3, d: Vec3) -> f32 {
+    let bits = |v: Vec3| {
+        (v.x.to_bits() as u64) ^ ((v.y.to_bits() as u64) << 21) ^ ((v.z.to_bits() as u64) << 42)
+    };
+    let h = mix64(bits(o) ^ mix64(bits(d).wrapping_add(0x9e37_79b9_7f4a_7c15)));
+    (h >> 40) as f32 * (1.0 / (1u64 << 24) as f32)
+}
+
 /// How the random numbers of a camera sample are made.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Pattern {

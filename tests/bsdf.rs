@@ -51,7 +51,7 @@ fn cfg(seed: u64) -> Chi2Config {
 
 /// The sampler of `b` at `f`, as the harness calls it.
 fn sampler(b: Bsdf, f: Frame) -> impl Fn(Vec2, f32) -> Option<BsdfSample> {
-    move |u2, u1| bsdf::sample(&b, &f, u1, cosine_local(u2))
+    move |u2, u1| bsdf::sample(&b, &f, u1, u2, cosine_local(u2))
 }
 
 fn dv(v: Vec3) -> DVec3 {
@@ -164,7 +164,7 @@ fn chi2_rejects_wrong_samplers() {
     let wo = dir(30.0, WO_PHI);
     let f = frame(wo, true);
     let b = Bsdf::Diffuse { albedo: Vec3::ONE };
-    let diffuse = |u2: Vec2, u1: f32| bsdf::sample(&b, &f, u1, cosine_local(u2));
+    let diffuse = |u2: Vec2, u1: f32| bsdf::sample(&b, &f, u1, u2, cosine_local(u2));
 
     // Cosine-weighted directions claimed uniform over the hemisphere.
     let uniform = |w: Vec3| if w.z > 0.0 { 0.5 / PI } else { 0.0 };
@@ -243,7 +243,7 @@ fn diffuse_sampling_fits_its_pdf() {
         let b = Bsdf::Diffuse { albedo: ALBEDOS[k] };
         let f = frame(dir(theta, WO_PHI), true);
         let r = chi2_test(
-            |u2, u1| bsdf::sample(&b, &f, u1, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta)),
+            |u2, u1| bsdf::sample(&b, &f, u1, u2, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta)),
             |w| bsdf::eval(&b, &f, w).1,
             &cfg(100 + k as u64),
         );
@@ -339,7 +339,7 @@ fn mirror_reflects_its_colour_about_the_normal() {
             assert!(fu.weight.agrees(dv(color), 0.0, 1e-6), "{ctx}");
             assert_eq!((fu.delta, fu.reflected), (1.0, 1.0), "{ctx}");
 
-            let s = bsdf::sample(&b, &f, 0.5, cosine_local(Vec2::splat(0.5))).unwrap();
+            let s = bsdf::sample(&b, &f, 0.5, Vec2::splat(0.5), cosine_local(Vec2::splat(0.5))).unwrap();
             let mirror = Vec3::new(-wo.x, -wo.y, wo.z);
             assert!(
                 (s.wi - mirror).length() < 1e-5,
@@ -412,7 +412,8 @@ fn check_dielectric(ior: f32, tint: Vec3, theta: f32, front: bool, seed: u64) {
     let mut rng = rng(seed + 1);
     for _ in 0..2_000 {
         let u1 = rng.next_f32();
-        let s = bsdf::sample(&b, &f, u1, cosine_local(rng.next_2d())).unwrap();
+        let u2 = rng.next_2d();
+        let s = bsdf::sample(&b, &f, u1, u2, cosine_local(u2)).unwrap();
         assert!(s.delta);
         if s.wi.z > 0.0 {
             assert!(
@@ -503,7 +504,7 @@ fn delta_lobes_are_counted_apart_by_the_chi2_test() {
                 ..cfg(1300)
             };
             let r = chi2_test(
-                |u2, u1| bsdf::sample(&b, &f, u1, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta)),
+                |u2, u1| bsdf::sample(&b, &f, u1, u2, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta)),
                 |w| bsdf::eval(&b, &f, w).1,
                 &c,
             );

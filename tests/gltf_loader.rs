@@ -772,9 +772,9 @@ fn material_mapping() {
 
     assert!(matches!(
         material_of(&scene, "semi").bsdf,
-        Bsdf::Diffuse { .. }
+        Bsdf::Layered { .. }
     ));
-    assert!(notes("semi").contains("metallic 0.30 below 0.5: rendered diffuse"));
+    assert!(notes("semi").contains("metallic 0.30 below 0.5: rendered as a non-metal"));
 
     assert_eq!(
         material_of(&scene, "mirror").bsdf,
@@ -824,23 +824,21 @@ fn material_mapping() {
     );
     assert!(lamp.double_sided);
 
-    // Textured: mapped per hit from the factors; the folded layer E is added after the
-    // texture multiplies the base (the default specular layer, roughness 1:
-    // E = coat_albedo(0.04, 1)).
+    // Textured: mapped per hit from the factors; untextured, the default specular layer
+    // (F0 0.04, roughness 1) over the base.
     let textured = material_of(&scene, "textured");
-    let e = snell::scene::coat_albedo(0.04, 1.0);
     assert!(textured.textures.base_color.is_some());
     assert!(textured.pbr.is_some());
     assert_eq!(
         textured.bsdf,
-        Bsdf::Diffuse {
-            albedo: Vec3::splat(e + 0.5 * (1.0 - e))
+        Bsdf::Layered {
+            base: Vec3::splat(0.5),
+            ior: 1.5,
+            specular: 1.0,
+            specular_color: Vec3::ONE,
+            roughness: 1.0,
+            ggx: GgxMode::Multiscatter
         }
-    );
-    assert!(
-        notes("textured").contains("folded into the albedo"),
-        "{}",
-        notes("textured")
     );
     assert!(
         !has_warning(&scene, "baseColorTexture"),
@@ -1303,7 +1301,7 @@ fn khronos_box_in_all_three_containers() {
             "{rel}: {lo} {hi}"
         );
         assert_eq!(scene.materials.len(), 1);
-        assert!(matches!(scene.materials[0].bsdf, Bsdf::Diffuse { .. }));
+        assert!(matches!(scene.materials[0].bsdf, Bsdf::Layered { .. }));
         counts.push(scene.triangle_count());
     }
     assert_eq!(counts, vec![12, 12, 12]);

@@ -516,6 +516,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3, double_sided: bool) -> Mater
         double_sided,
         two_sided_emission: double_sided,
         absorption: Vec3::ZERO,
+        alpha: Default::default(),
         notes: vec![],
         textures: Default::default(),
         pbr: None,

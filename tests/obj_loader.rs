@@ -242,20 +242,19 @@ d 1.0
         }
     );
     // Blender's Ks 0.5 is Principled's default Specular IOR Level: its dielectric layer
-    // (F0 0.04 for Ni 1.5, roughness Pr) is folded into the albedo.
+    // (F0 0.04 for Ni 1.5, roughness Pr) over the Kd base, as Cycles layers it.
     let paint = material(&s, "paint");
-    let e = snell::scene::coat_albedo(0.04, 0.3);
-    let Bsdf::Diffuse { albedo } = paint.bsdf else {
-        panic!("{:?}", paint.bsdf)
-    };
-    assert!(
-        close(
-            albedo,
-            Vec3::splat(e) + (1.0 - e) * Vec3::new(0.2, 0.3, 0.4)
-        ),
-        "{albedo}"
+    assert_eq!(
+        paint.bsdf,
+        Bsdf::Layered {
+            base: Vec3::new(0.2, 0.3, 0.4),
+            ior: 1.5,
+            specular: 1.0,
+            specular_color: Vec3::ONE,
+            roughness: 0.3,
+            ggx: snell::scene::GgxMode::Multiscatter
+        }
     );
-    assert!(paint.notes.iter().any(|n| n.contains("specular layer")));
     // The glass warning is for classic materials only: PBR says what it is.
     assert!(!has_warning(&s, "looks like glass"), "{:?}", s.warnings);
 }

@@ -19,6 +19,7 @@ fn mat(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         double_sided: true,
         two_sided_emission: true,
         absorption: Vec3::ZERO,
+        alpha: Default::default(),
         notes: vec![],
         textures: Default::default(),
         pbr: None,
@@ -456,4 +457,145 @@ fn renders_are_bit_identical_for_every_render_loop() {
             );
         }
     }
+}
+
+/// A card of alpha a in front of an emitter passes 1 − a of its light to the camera, and a
+/// card between a point light and a Lambert plane passes 1 − a of the shadow: stochastically,
+/// unbiased, for camera and shadow rays alike. A masked card at alpha below its cutoff is not
+/// there at all.
+#[test]
+fn partly_covered_cards_pass_light_in_proportion_to_alpha() {
+    use snell::scene::Alpha;
+    let le = Vec3::new(1.0, 0.5, 0.25);
+    for (alpha, pass) in [
+        (Alpha::Blend { factor: 0.25 }, 0.75),
+        (
+            Alpha::Mask {
+                factor: 0.4,
+                cutoff: 0.5,
+            },
+            1.0,
+        ),
+        (
+            Alpha::Mask {
+                factor: 0.6,
+                cutoff: 0.5,
+            },
+            0.0,
+        ),
+    ] {
+        let mut b = SceneBuilder::new("test", &LoadOptions::default());
+        let mut card = mat("card", Bsdf::Diffuse { albedo: Vec3::ZERO }, Vec3::ZERO);
+        card.alpha = alpha;
+        let card = b.add_material(card);
+        let light = b.add_material(mat("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, le));
+        b.add_mesh(
+            quad(
+                Vec3::new(-1.0, -1.0, -1.0),
+                Vec3::new(2.0, 0.0, 0.0),
+                Vec3::new(0.0, 2.0, 0.0),
+                card,
+            ),
+            DMat4::IDENTITY,
+            "card",
+            SphereHint::Detect,
+        );
+        b.add_mesh(
+            quad(
+                Vec3::new(-5.0, -5.0, -3.0),
+                Vec3::new(10.0, 0.0, 0.0),
+                Vec3::new(0.0, 10.0, 0.0),
+                light,
+            ),
+            DMat4::IDENTITY,
+            "light",
+            SphereHint::Detect,
+        );
+        let scene = b.finish().unwrap();
+        let off = scene.world_offset.as_vec3();
+        let cam = Camera::look_at(
+            "c",
+            -off,
+            Vec3::new(0.0, 0.0, -1.0) - off,
+            Vec3::Y,
+            10f32.to_radians(),
+        )
+        .unwrap();
+        let (film, _) =
+            render::render(&setup(scene, cam, 4, 4096, IntegratorKind::Path), &quiet()).unwrap();
+        let got = (0..4)
+            .flat_map(|x| (0..4).map(move |y| (x, y)))
+            .map(|(x, y)| pixel(&film, x, y))
+            .sum::<Vec3>()
+            / 16.0;
+        let want = le * pass;
+        assert!(
+            (got - want).abs().max_element() < 0.01,
+            "{alpha:?}: {got} against {want}"
+        );
+    }
+
+    // Shadow rays: a Lambert floor under a point light, half covered by a card of alpha 0.25.
+    let mut b = SceneBuilder::new("test", &LoadOptions::default());
+    let floor = b.add_material(mat(
+        "floor",
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.5),
+        },
+        Vec3::ZERO,
+    ));
+    let mut card = mat("card", Bsdf::Diffuse { albedo: Vec3::ZERO }, Vec3::ZERO);
+    card.alpha = Alpha::Blend { factor: 0.25 };
+    card.double_sided = true;
+    let card = b.add_material(card);
+    b.add_mesh(
+        quad(
+            Vec3::new(-1.0, 0.0, 1.0),
+            Vec3::new(2.0, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -2.0),
+            floor,
+        ),
+        DMat4::IDENTITY,
+        "floor",
+        SphereHint::Detect,
+    );
+    b.add_mesh(
+        quad(
+            Vec3::new(-5.0, 0.5, 5.0),
+            Vec3::new(10.0, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -10.0),
+            card,
+        ),
+        DMat4::IDENTITY,
+        "card",
+        SphereHint::Detect,
+    );
+    b.add_light(
+        Light::Point {
+            position: Vec3::new(0.0, 1.0, 0.0),
+            intensity: Vec3::ONE,
+        },
+        DMat4::IDENTITY,
+    );
+    let scene = b.finish().unwrap();
+    let off = scene.world_offset.as_vec3();
+    // From between the card and the floor, looking down at the floor's centre.
+    let cam = Camera::look_at(
+        "c",
+        Vec3::new(0.0, 0.3, 0.0) - off,
+        Vec3::new(0.0, 0.0, 0.0) - off,
+        Vec3::Z,
+        2f32.to_radians(),
+    )
+    .unwrap();
+    let (film, _) =
+        render::render(&setup(scene, cam, 2, 8192, IntegratorKind::Path), &quiet()).unwrap();
+    // E = I / d² at normal incidence, radiance = albedo/π · E, times the card's 1 − alpha.
+    let want = 0.5 / std::f32::consts::PI * 0.75;
+    let got = (0..2)
+        .flat_map(|x| (0..2).map(move |y| (x, y)))
+        .map(|(x, y)| pixel(&film, x, y).x)
+        .sum::<f32>()
+        / 4.0;
+    assert!((got - want).abs() < 0.01 * want + 2e-3, "{got} against {want}");
 }

@@ -48,6 +48,7 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         double_sided: true,
         two_sided_emission: true,
         absorption: Vec3::ZERO,
+        alpha: Default::default(),
         notes: vec![],
         textures: Default::default(),
         pbr: None,
@@ -85,6 +86,7 @@ fn emitter(radiance: Vec3) -> Material {
         double_sided: false,
         two_sided_emission: false,
         absorption: Vec3::ZERO,
+        alpha: Default::default(),
         ..material("light", Bsdf::Diffuse { albedo: Vec3::ZERO }, radiance)
     }
 }
@@ -645,6 +647,7 @@ fn case3_coarse_smooth_mirror_and_glass_spheres_have_no_black_pixels() {
             double_sided: false,
             two_sided_emission: false,
             absorption: Vec3::ZERO,
+            alpha: Default::default(),
             ..mirror(1.0)
         };
         for (name, m, mean_floor) in [
@@ -690,6 +693,7 @@ fn case3_shading_normals_leak_no_light_through_the_surface() {
             double_sided: false,
             two_sided_emission: false,
             absorption: Vec3::ZERO,
+            alpha: Default::default(),
             ..m
         });
         let light = b.add_material(emitter(Vec3::splat(10.0)));
@@ -1013,6 +1017,7 @@ fn case4_glass_of_index_one_vanishes() {
             double_sided: false,
             two_sided_emission: false,
             absorption: Vec3::ZERO,
+            alpha: Default::default(),
             ..emitter(Vec3::splat(2.0))
         });
         let g = b.add_material(glass(1.0));

@@ -11,7 +11,8 @@ use crate::accel::{Accel, Hit, Ray, RayOffset};
 use crate::bsdf::Frame;
 use crate::light::LightSet;
 use crate::sampling::Sampler;
-use crate::scene::{Bsdf, Material, Scene};
+use crate::sampling::hash_ray;
+use crate::scene::{Alpha, Bsdf, Material, Scene};
 use crate::simd::Isa;
 
 /// Which light-transport algorithm to run.
@@ -71,7 +72,14 @@ pub struct Context<'a> {
     pub lights: LightSet,
     /// Only area emitters (Whitted handles punctual lights deterministically).
     pub area_lights: LightSet,
+    /// Whether some material is partly transparent (`scene::Alpha`): only then do queries
+    /// test what they hit for coverage.
+    has_alpha: bool,
 }
+
+/// The most partly covered surfaces one query passes before it takes the next as opaque
+/// (a bound on the work of pathological stacks of cut-outs).
+const MAX_ALPHA_LAYERS: u32 = 256;
 
 impl<'a> Context<'a> {
     /// A context for `accel`'s scene.
@@ -86,6 +94,7 @@ impl<'a> Context<'a> {
             offset: RayOffset::ErrorBounds,
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
+            has_alpha: scene.materials.iter().any(|m| m.alpha != Alpha::Opaque),
         }
     }
 
@@ -98,10 +107,43 @@ impl<'a> Context<'a> {
         }
     }
 
-    /// The closest hit along `ray`.
+    /// The closest hit along `ray` of a surface that is there: partly covered surfaces are
+    /// passed with probability 1 − alpha.
     #[inline(always)]
     pub(crate) fn intersect<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
-        self.accel.intersect_in::<I>(ray)
+        let hit = self.accel.intersect_in::<I>(ray)?;
+        if self.has_alpha {
+            self.through_alpha::<I>(*ray, hit)
+        } else {
+            Some(hit)
+        }
+    }
+
+    /// Whether `hit`, found along `ray`, is a surface the ray stops at.
+    #[inline]
+    fn stops(&self, ray: &Ray, hit: &Hit) -> bool {
+        let a = self.scene.opacity_at(self.material(hit), hit.uv);
+        a >= 1.0 || (a > 0.0 && hash_ray(ray.o, ray.d) < a)
+    }
+
+    /// Continues `ray` past the partly covered surfaces it hits, from `hit` on.
+    #[inline(never)]
+    fn through_alpha<I: Isa>(&self, mut ray: Ray, mut hit: Hit) -> Option<Hit> {
+        let mut travelled = 0.0;
+        for _ in 0..MAX_ALPHA_LAYERS {
+            if self.stops(&ray, &hit) {
+                break;
+            }
+            travelled += hit.t;
+            let tmax = ray.tmax - hit.t;
+            ray = Ray {
+                tmax,
+                ..hit.spawn(ray.d, self.offset)
+            };
+            hit = self.accel.intersect_in::<I>(&ray)?;
+        }
+        hit.t += travelled;
+        Some(hit)
     }
 
     #[inline]
@@ -114,13 +156,39 @@ impl<'a> Context<'a> {
     /// (Always inlined, so that it is part of each copy of the render loop, see `crate::simd`.)
     #[inline(always)]
     pub(crate) fn visible<I: Isa>(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
-        match target {
+        let ray = match target {
             Some(q) => match hit.spawn_towards(q, wi, self.offset) {
-                Some(ray) => !self.accel.occluded_in::<I>(&ray),
-                None => false,
+                Some(ray) => ray,
+                None => return false,
             },
-            None => !self.accel.occluded_in::<I>(&hit.spawn(wi, self.offset)),
+            None => hit.spawn(wi, self.offset),
+        };
+        if self.has_alpha {
+            self.visible_through_alpha::<I>(ray, target)
+        } else {
+            !self.accel.occluded_in::<I>(&ray)
         }
+    }
+
+    /// A shadow ray that passes partly covered surfaces as camera rays do.
+    #[inline(never)]
+    fn visible_through_alpha<I: Isa>(&self, mut ray: Ray, target: Option<Vec3>) -> bool {
+        for _ in 0..MAX_ALPHA_LAYERS {
+            let Some(h) = self.accel.intersect_in::<I>(&ray) else {
+                return true;
+            };
+            if self.stops(&ray, &h) {
+                return false;
+            }
+            ray = match target {
+                Some(q) => match h.spawn_towards(q, ray.d, self.offset) {
+                    Some(r) => r,
+                    None => return true,
+                },
+                None => h.spawn(ray.d, self.offset),
+            };
+        }
+        false
     }
 }
 

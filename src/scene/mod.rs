@@ -252,6 +252,9 @@ pub struct Material {
     /// (`KHR_materials_volume`: σ = −ln(attenuationColor) / attenuationDistance): light that
     /// travels a distance t inside keeps exp(−σ t) (Beer–Lambert). Zero for none.
     pub absorption: Vec3,
+    /// How the surface's alpha (the factor times the base-colour texture's alpha) lets light
+    /// through.
+    pub alpha: Alpha,
     /// How the source material was mapped onto [`Bsdf`], when the mapping lost something
     /// (e.g. "roughness 0.4 rendered as smooth"). Shown by `snell info`.
     pub notes: Vec<String>,
@@ -260,6 +263,18 @@ pub struct Material {
     /// The glTF metallic-roughness factors, when a texture makes the model vary over the
     /// surface: [`Scene::bsdf_at`] then maps them per hit, as the loader mapped `bsdf`.
     pub pbr: Option<Pbr>,
+}
+
+/// Coverage: how much of a surface is there (glTF `alphaMode`, MTL `d`). Light passes a
+/// surface of alpha a with probability 1 − a, for camera and shadow rays alike.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Alpha {
+    #[default]
+    Opaque,
+    /// There where alpha ≥ `cutoff`, absent elsewhere (cut-outs such as leaves).
+    Mask { factor: f32, cutoff: f32 },
+    /// Partly there, in proportion to alpha.
+    Blend { factor: f32 },
 }
 
 /// A glTF metallic-roughness material's factors, and the one mapping of them onto [`Bsdf`].
@@ -311,6 +326,7 @@ impl Material {
             double_sided: true,
             two_sided_emission: true,
             absorption: Vec3::ZERO,
+            alpha: Default::default(),
             notes: Vec::new(),
             textures: MaterialTextures::default(),
             pbr: None,
@@ -462,6 +478,20 @@ impl Scene {
                 roughness,
                 ggx,
             },
+        }
+    }
+
+    /// The fraction of `m`'s surface present at `uv` (1 for opaque materials).
+    #[inline]
+    pub fn opacity_at(&self, m: &Material, uv: Vec2) -> f32 {
+        let alpha = |factor: f32| match &m.textures.base_color {
+            Some(r) => factor * self.textures[r.texture as usize].alpha(r, uv),
+            None => factor,
+        };
+        match m.alpha {
+            Alpha::Opaque => 1.0,
+            Alpha::Mask { factor, cutoff } => (alpha(factor) >= cutoff) as u32 as f32,
+            Alpha::Blend { factor } => alpha(factor).clamp(0.0, 1.0),
         }
     }
 

@@ -53,6 +53,8 @@ pub struct Texture {
     pub encoding: Encoding,
     /// Mean texel value: light selection weighs textured emitters by it.
     pub average: Vec3,
+    /// Per-texel alpha (linear), for images that have an alpha channel.
+    pub alphas: Option<Vec<f32>>,
 }
 
 /// A material's use of a texture: which image, how it is wrapped and filtered, and the affine
@@ -219,6 +221,12 @@ impl Texture {
         if width == 0 || height == 0 {
             return Err("the image is empty".into());
         }
+        let alphas = img.color().has_alpha().then(|| {
+            img.to_rgba32f()
+                .pixels()
+                .map(|p| p[3].clamp(0.0, 1.0))
+                .collect()
+        });
         let (texels, encoding): (Vec<Vec3>, _) = match img {
             image::DynamicImage::ImageLuma8(_)
             | image::DynamicImage::ImageLumaA8(_)
@@ -251,6 +259,7 @@ impl Texture {
             texels,
             encoding,
             average,
+            alphas,
         })
     }
 
@@ -281,18 +290,34 @@ impl Texture {
     /// The stored (possibly encoded) value at `uv`, filtered.
     #[inline]
     fn filtered(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
+        self.filter(r, uv, self.average, |k| self.texels[k])
+    }
+
+    /// The image's alpha at `uv` (1 where it has none), filtered as its colour.
+    #[inline]
+    pub fn alpha(&self, r: &TextureRef, uv: Vec2) -> f32 {
+        match &self.alphas {
+            None => 1.0,
+            Some(a) => self.filter(r, uv, 1.0, |k| a[k]),
+        }
+    }
+
+    /// The value of `texel` (by index) at `uv`, wrapped and filtered as `r` says; `fallback`
+    /// where `uv` is not finite.
+    #[inline]
+    fn filter<T: Lerp>(&self, r: &TextureRef, uv: Vec2, fallback: T, texel: impl Fn(usize) -> T) -> T {
         let uv = r.map(uv);
         if !uv.is_finite() {
-            return self.average;
+            return fallback;
         }
         let (w, h) = (self.width as i64, self.height as i64);
         // Texel centres sit at (i + ½)/w, as in glTF viewers and Cycles.
         let x = uv.x as f64 * w as f64 - 0.5;
         let y = uv.y as f64 * h as f64 - 0.5;
-        let at = |i: i64, j: i64| -> Vec3 {
+        let at = |i: i64, j: i64| -> T {
             let i = wrap(i, w, r.wrap[0]);
             let j = wrap(j, h, r.wrap[1]);
-            self.texels[(j * w + i) as usize]
+            texel((j * w + i) as usize)
         };
         match r.filter {
             Filter::Nearest => at((x + 0.5).floor() as i64, (y + 0.5).floor() as i64),
@@ -305,6 +330,25 @@ impl Texture {
                 top.lerp(bottom, fy)
             }
         }
+    }
+}
+
+/// What a texture stores per texel: filtered by linear interpolation.
+trait Lerp: Copy {
+    fn lerp(self, other: Self, t: f32) -> Self;
+}
+
+impl Lerp for Vec3 {
+    #[inline]
+    fn lerp(self, other: Self, t: f32) -> Self {
+        Vec3::lerp(self, other, t)
+    }
+}
+
+impl Lerp for f32 {
+    #[inline]
+    fn lerp(self, other: Self, t: f32) -> Self {
+        self + (other - self) * t
     }
 }
 
@@ -360,6 +404,7 @@ mod tests {
             texels,
             encoding: Encoding::Linear,
             average: Vec3::ZERO,
+            alphas: None,
         }
     }
 

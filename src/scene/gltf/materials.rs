@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use super::images::texture_ref;
 use super::{Ctx, State};
-use crate::scene::{Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
+use crate::scene::{Alpha, Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
 use crate::Result;
 
 /// The builder index of a glTF material, converting it on first use.
@@ -177,7 +177,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     } else {
         if metallic > 0.0 {
             notes.push(format!(
-                "metallic {metallic:.2} below 0.5: rendered diffuse"
+                "metallic {metallic:.2} below 0.5: rendered as a non-metal"
             ));
         }
         if pbr.specular <= 0.0 {
@@ -191,18 +191,21 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         || gm_pbr.metallic_roughness_texture().is_some();
 
     let mut warnings = Vec::new();
+    let factor = bc[3].clamp(0.0, 1.0);
     let alpha = match gm.alpha_mode() {
-        gltf::material::AlphaMode::Opaque => None,
-        gltf::material::AlphaMode::Mask => Some("MASK"),
-        gltf::material::AlphaMode::Blend => Some("BLEND"),
+        gltf::material::AlphaMode::Opaque => Alpha::Opaque,
+        gltf::material::AlphaMode::Mask => {
+            let cutoff = gm.alpha_cutoff().unwrap_or(0.5);
+            finite("alphaCutoff", &[cutoff])?;
+            Alpha::Mask { factor, cutoff }
+        }
+        gltf::material::AlphaMode::Blend => Alpha::Blend { factor },
     };
-    if let Some(mode) = alpha {
-        let note = format!(
-            "alphaMode {mode} not supported: rendered opaque (alpha {:.2})",
-            bc[3]
-        );
-        warnings.push(format!("material '{name}': {note}"));
-        notes.push(note);
+    if alpha != Alpha::Opaque && transmission >= 0.5 {
+        notes.push(format!(
+            "alphaMode {:?} on glass: the glass's coverage is its alpha",
+            gm.alpha_mode()
+        ));
     }
     let mut textures = Vec::new();
     if gm.normal_texture().is_some() {
@@ -239,6 +242,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             double_sided: gm.double_sided(),
             two_sided_emission: gm.double_sided(),
             absorption,
+            alpha,
             notes,
             textures: MaterialTextures::default(),
             pbr: per_hit.then_some(pbr),

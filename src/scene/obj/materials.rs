@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use crate::scene::{Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
+use crate::scene::{Alpha, Bsdf, Material, MaterialTextures, SMOOTH_ROUGHNESS};
 
 fn v3(c: [f32; 3]) -> Vec3 {
     Vec3::from_array(c)
@@ -188,11 +188,15 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
     };
 
     let is_glass = bsdf.transmits();
-    if dissolve < 1.0 && !is_glass {
-        notes.push(format!(
-            "d {dissolve} (partial opacity) not modelled: opaque"
-        ));
-    }
+    // `d` is coverage (Blender's importer reads it as Principled alpha); glass transmits by
+    // its own model.
+    let alpha = if dissolve < 1.0 && !is_glass {
+        Alpha::Blend {
+            factor: dissolve.clamp(0.0, 1.0),
+        }
+    } else {
+        Alpha::Opaque
+    };
     if !pbr && !is_glass {
         let named = name.to_ascii_lowercase().contains("glass");
         if named || dissolve < 1.0 {
@@ -266,6 +270,7 @@ pub(super) fn map_material(m: &tobj::Material, warnings: &mut Vec<String>) -> Ma
         // The loader sets it from `LoadOptions::two_sided_emitters`.
         two_sided_emission: false,
         absorption: Vec3::ZERO,
+        alpha,
         notes,
         textures: MaterialTextures::default(),
         pbr: None,
