@@ -136,11 +136,18 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.f32(ior);
                 h.vec3(tint);
             }
-            Bsdf::Conductor { f0, roughness, ggx } => {
+            Bsdf::Conductor {
+                f0,
+                roughness,
+                ggx,
+                coat,
+            } => {
                 h.u32(3);
                 h.vec3(f0);
                 h.f32(roughness);
                 h.u32(ggx as u32);
+                h.f32(coat.weight);
+                h.f32(coat.roughness);
             }
             Bsdf::RoughDielectric {
                 ior,
@@ -161,6 +168,7 @@ pub fn scene(scene: &Scene) -> u64 {
                 specular_color,
                 roughness,
                 ggx,
+                coat,
             } => {
                 h.u32(5);
                 h.vec3(base);
@@ -169,6 +177,8 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.vec3(specular_color);
                 h.f32(roughness);
                 h.u32(ggx as u32);
+                h.f32(coat.weight);
+                h.f32(coat.roughness);
             }
         }
         h.vec3(m.emission);
@@ -186,6 +196,8 @@ pub fn scene(scene: &Scene) -> u64 {
                     h.f32(v);
                 }
                 h.vec3(p.specular_color);
+                h.f32(p.coat.weight);
+                h.f32(p.coat.roughness);
                 h.u32(p.ggx as u32);
             }
         }

@@ -30,7 +30,7 @@ pub use fresnel::{fresnel_dielectric, reflect, refract};
 use glam::{Vec2, Vec3};
 
 use crate::sampling::to_world;
-use crate::scene::{Bsdf, GgxMode};
+use crate::scene::{Bsdf, Coat, GgxMode, SMOOTH_ROUGHNESS};
 use conductor::RoughConductor;
 use layered::Layered;
 use microfacet::Ggx;
@@ -68,12 +68,18 @@ pub fn eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
             if !f.same_side(wi, wl.z > 0.0) {
                 return (Vec3::ZERO, 0.0);
             }
-            Lobe::at(bsdf, f, wo).eval(wo, wl)
+            Rough::at(bsdf, f, wo).eval(wo, wl)
         }
     }
 }
 
-/// A rough model at a hit, in the local frame.
+/// A rough model at a hit, in the local frame: its base lobe and, if any, its clear coat.
+struct Rough {
+    base: Lobe,
+    coat: Option<CoatLobe>,
+}
+
+/// The base lobe of a rough model.
 enum Lobe {
     /// The metal, and the factor that multiplies it (Cycles' multiscatter, or 1).
     Conductor(RoughConductor, Vec3),
@@ -81,34 +87,78 @@ enum Lobe {
     Layered(Layered),
 }
 
-impl Lobe {
-    /// The lobe of the rough model `bsdf` seen from the local direction `wo`.
+/// A clear coat: a dielectric layer of index 1.5 over a black base (so [`Layered`] is its
+/// specular lobe alone), of coverage `weight`. The base below sees `below` = 1 − weight × the
+/// coat's albedo at wo (Cycles' `closure_layering_weight`), and is sampled with probability
+/// 1 − `p_coat`.
+struct CoatLobe {
+    layer: Layered,
+    weight: f32,
+    below: f32,
+    p_coat: f32,
+}
+
+impl CoatLobe {
     #[inline]
-    fn at(bsdf: &Bsdf, f: &Frame, wo: Vec3) -> Lobe {
-        match *bsdf {
-            Bsdf::Conductor { f0, roughness, ggx } => {
+    fn new(c: Coat, ggx: GgxMode, mu: f32) -> CoatLobe {
+        let layer = Layered::principled(
+            Vec3::ZERO,
+            1.5,
+            1.0,
+            Vec3::ONE,
+            c.roughness.max(SMOOTH_ROUGHNESS),
+            ggx == GgxMode::Multiscatter,
+        );
+        let weight = c.weight.clamp(0.0, 1.0);
+        let e = weight * layer.layer_albedo(mu).max_element();
+        let below = (1.0 - e).clamp(0.0, 1.0);
+        // The coat's share of the energy, against a base assumed to reflect half of what
+        // reaches it: MIS keeps any split unbiased, this one draws each about as often as it
+        // contributes.
+        let p_coat = if e > 0.0 { e / (e + 0.5 * below) } else { 0.0 };
+        CoatLobe {
+            layer,
+            weight,
+            below,
+            p_coat,
+        }
+    }
+}
+
+impl Rough {
+    /// The rough model `bsdf` seen from the local direction `wo`.
+    #[inline]
+    fn at(bsdf: &Bsdf, f: &Frame, wo: Vec3) -> Rough {
+        let (base, coat) = match *bsdf {
+            Bsdf::Conductor {
+                f0,
+                roughness,
+                ggx,
+                coat,
+            } => {
                 let scale = match ggx {
                     GgxMode::Multiscatter => energy::conductor_multiscatter(wo.z, roughness, f0),
                     GgxMode::Single => Vec3::ONE,
                 };
-                Lobe::Conductor(
-                    RoughConductor {
-                        f0,
-                        ggx: Ggx::from_roughness(roughness),
-                    },
-                    scale,
-                )
+                let c = RoughConductor {
+                    f0,
+                    ggx: Ggx::from_roughness(roughness),
+                };
+                (Lobe::Conductor(c, scale), (coat, ggx))
             }
             Bsdf::RoughDielectric {
                 ior,
                 tint,
                 roughness,
-                ..
-            } => Lobe::Dielectric(RoughDielectric {
-                eta: if f.front { ior } else { 1.0 / ior },
-                tint,
-                ggx: Ggx::from_roughness(roughness),
-            }),
+                ggx,
+            } => (
+                Lobe::Dielectric(RoughDielectric {
+                    eta: if f.front { ior } else { 1.0 / ior },
+                    tint,
+                    ggx: Ggx::from_roughness(roughness),
+                }),
+                (Coat::NONE, ggx),
+            ),
             Bsdf::Layered {
                 base,
                 ior,
@@ -116,20 +166,67 @@ impl Lobe {
                 specular_color,
                 roughness,
                 ggx,
-            } => Lobe::Layered(Layered::principled(
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx == GgxMode::Multiscatter,
-            )),
+                coat,
+            } => (
+                Lobe::Layered(Layered::principled(
+                    base,
+                    ior,
+                    specular,
+                    specular_color,
+                    roughness,
+                    ggx == GgxMode::Multiscatter,
+                )),
+                (coat, ggx),
+            ),
             Bsdf::Diffuse { .. } | Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => {
                 unreachable!("not a rough model")
+            }
+        };
+        let coat = coat
+            .0
+            .is_some()
+            .then(|| CoatLobe::new(coat.0, coat.1, wo.z));
+        Rough { base, coat }
+    }
+
+    #[inline]
+    fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
+        let (fb, pb) = self.base.eval(wo, wi);
+        match &self.coat {
+            None => (fb, pb),
+            Some(c) => {
+                let (fc, pc) = c.layer.eval(wo, wi);
+                (
+                    fc * c.weight + fb * c.below,
+                    c.p_coat * pc + (1.0 - c.p_coat) * pb,
+                )
             }
         }
     }
 
+    #[inline]
+    fn sample(&self, wo: Vec3, u1: f32, u2: Vec2) -> Option<BsdfSample> {
+        let Some(c) = &self.coat else {
+            return self.base.sample(wo, u1, u2);
+        };
+        // `u1` picks the coat or the base, and is stretched back to [0, 1) for the base's
+        // own choice between its lobes.
+        let s = if u1 < c.p_coat {
+            c.layer.sample(wo, u1 / c.p_coat, u2)
+        } else {
+            let u = ((u1 - c.p_coat) / (1.0 - c.p_coat)).min(1.0 - f32::EPSILON);
+            self.base.sample(wo, u, u2)
+        }?;
+        let (f, pdf) = self.eval(wo, s.wi);
+        (pdf > 0.0).then(|| BsdfSample {
+            weight: f / pdf,
+            pdf,
+            ..s
+        })
+    }
+}
+
+impl Lobe {
     #[inline]
     fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
         match self {
@@ -168,7 +265,7 @@ pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option
         Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. } => {
             let tb = f.basis();
             let wo = f.to_local(tb, f.wo);
-            let s = Lobe::at(bsdf, f, wo).sample(wo, u1, u2)?;
+            let s = Rough::at(bsdf, f, wo).sample(wo, u1, u2)?;
             let wi = f.to_world(tb, s.wi);
             f.same_side(wi, s.wi.z > 0.0)
                 .then_some(BsdfSample { wi, ..s })

@@ -26,7 +26,7 @@ use glam::{Vec2, Vec3};
 
 use crate::output::atomic_write;
 use crate::render::{IntegratorKind, Setup};
-use crate::scene::{Bsdf, GgxMode, Light, Material, Mesh};
+use crate::scene::{Bsdf, Coat, GgxMode, Light, Material, Mesh};
 use crate::{Error, Result};
 
 /// Russian roulette start depth written for `path`, equal to snell's (Mitsuba's default).
@@ -365,7 +365,12 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             x.param("float", "ext_ior", "1.0");
             reflectance(x, "specular_transmittance", tint);
         }
-        Bsdf::Conductor { f0, roughness, ggx } => {
+        Bsdf::Conductor {
+            f0,
+            roughness,
+            ggx,
+            coat,
+        } => {
             // Mitsuba's `roughconductor` has no Schlick Fresnel; its `principled` at metallic 1
             // is GGX (α = roughness²) with Schlick's Fresnel of the base colour, as snell.
             ggx_comment(x, ggx);
@@ -373,6 +378,7 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             reflectance(x, "base_color", f0);
             x.param("float", "metallic", "1.0");
             x.param("float", "roughness", roughness);
+            clearcoat(x, coat);
         }
         Bsdf::RoughDielectric {
             ior,
@@ -395,6 +401,7 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             specular_color,
             roughness,
             ggx,
+            coat,
         } => {
             // Mitsuba's `principled` at metallic 0 is the nearest: GGX over a diffuse base,
             // but its base is not weighted by the layer's albedo as Cycles' (and snell's) is,
@@ -417,12 +424,29 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             x.param("float", "metallic", "0.0");
             x.param("float", "roughness", roughness);
             x.param("float", "eta", eta.max(1.0 + 1e-4));
+            clearcoat(x, coat);
         }
     }
     x.close("</bsdf>");
     if twosided {
         x.close("</bsdf>");
     }
+}
+
+/// A clear coat as `principled`'s: Disney's GTR1 coat, whose gloss maps α = lerp(0.1, 0.001,
+/// gloss); an approximation of snell's GGX coat, said in the XML.
+fn clearcoat(x: &mut Xml, c: Coat) {
+    if !c.is_some() {
+        return;
+    }
+    x.comment("clear coat: Mitsuba's principled coat is Disney's (GTR1), snell's a GGX layer");
+    let alpha = c.roughness * c.roughness;
+    x.param("float", "clearcoat", c.weight);
+    x.param(
+        "float",
+        "clearcoat_gloss",
+        ((0.1 - alpha) / 0.099).clamp(0.0, 1.0),
+    );
 }
 
 /// What Mitsuba cannot express of a GGX model: its lobes are single-scatter, with Smith's

@@ -94,11 +94,17 @@ pub fn describe(s: &Scene) -> String {
             Bsdf::Dielectric { ior, tint } => {
                 format!("dielectric ior {ior} tint {:?}", tint.to_array())
             }
-            Bsdf::Conductor { f0, roughness, ggx } => format!(
-                "rough conductor (GGX, {}) F0 {:?} roughness {roughness} (α {:.4})",
+            Bsdf::Conductor {
+                f0,
+                roughness,
+                ggx,
+                coat,
+            } => format!(
+                "rough conductor (GGX, {}) F0 {:?} roughness {roughness} (α {:.4}){}",
                 ggx.name(),
                 f0.to_array(),
-                roughness * roughness
+                roughness * roughness,
+                coat_text(coat)
             ),
             Bsdf::Layered {
                 base,
@@ -107,12 +113,14 @@ pub fn describe(s: &Scene) -> String {
                 specular_color,
                 roughness,
                 ggx,
+                coat,
             } => format!(
                 "dielectric GGX layer ({}, ior {ior}, specular {specular} × {:?}, roughness \
-                 {roughness}) over diffuse base {:?}, layered as Cycles' Principled",
+                 {roughness}) over diffuse base {:?}, layered as Cycles' Principled{}",
                 ggx.name(),
                 specular_color.to_array(),
-                base.to_array()
+                base.to_array(),
+                coat_text(coat)
             ),
             Bsdf::RoughDielectric {
                 ior,
@@ -132,10 +140,7 @@ pub fn describe(s: &Scene) -> String {
             } else {
                 "the front face"
             };
-            format!(
-                ", emits {:?} W/(m²·sr) from {faces}",
-                m.emission.to_array()
-            )
+            format!(", emits {:?} W/(m²·sr) from {faces}", m.emission.to_array())
         } else {
             String::new()
         };
@@ -198,4 +203,16 @@ pub fn describe(s: &Scene) -> String {
         }
     }
     o
+}
+
+/// A clear coat, for a material's line.
+fn coat_text(c: super::Coat) -> String {
+    if c.is_some() {
+        format!(
+            ", under a clear coat (weight {}, roughness {}, ior 1.5)",
+            c.weight, c.roughness
+        )
+    } else {
+        String::new()
+    }
 }

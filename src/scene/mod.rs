@@ -81,8 +81,14 @@ pub enum Bsdf {
     /// `tint` multiplies transmitted light.
     Dielectric { ior: f32, tint: Vec3 },
     /// A rough metal: GGX of `roughness` (α = roughness², glTF's and Blender's convention)
-    /// with Schlick's Fresnel of reflectance `f0` at normal incidence (`bsdf::conductor`).
-    Conductor { f0: Vec3, roughness: f32, ggx: GgxMode },
+    /// with Schlick's Fresnel of reflectance `f0` at normal incidence (`bsdf::conductor`),
+    /// under an optional clear coat.
+    Conductor {
+        f0: Vec3,
+        roughness: f32,
+        ggx: GgxMode,
+        coat: Coat,
+    },
     /// A rough dielectric interface (Walter et al. 2007, `bsdf::rough_dielectric`).
     RoughDielectric {
         ior: f32,
@@ -100,7 +106,31 @@ pub enum Bsdf {
         specular_color: Vec3,
         roughness: f32,
         ggx: GgxMode,
+        coat: Coat,
     },
+}
+
+/// A clear coat over a model (`KHR_materials_clearcoat`, Blender's Coat): a GGX dielectric
+/// layer of index 1.5, of coverage `weight` and its own roughness, above which the base sees
+/// 1 − weight × the coat's albedo (Cycles' Principled layering).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Coat {
+    pub weight: f32,
+    pub roughness: f32,
+}
+
+impl Coat {
+    /// No coat.
+    pub const NONE: Coat = Coat {
+        weight: 0.0,
+        roughness: 0.0,
+    };
+
+    /// Whether there is a coat at all.
+    #[inline]
+    pub fn is_some(&self) -> bool {
+        self.weight > 0.0
+    }
 }
 
 /// Below this roughness a rough model is rendered as its smooth delta counterpart (mirror or
@@ -138,6 +168,7 @@ impl Bsdf {
                 f0,
                 roughness,
                 ggx: GgxMode::default(),
+                coat: Coat::NONE,
             }
         }
     }
@@ -171,41 +202,44 @@ impl Bsdf {
     }
 
     /// The same model with the energy treatment `mode`.
-    pub fn with_ggx(self, mode: GgxMode) -> Bsdf {
-        match self {
-            Bsdf::Conductor { f0, roughness, .. } => Bsdf::Conductor {
-                f0,
-                roughness,
-                ggx: mode,
+    pub fn with_ggx(mut self, mode: GgxMode) -> Bsdf {
+        if let Bsdf::Conductor { ggx, .. }
+        | Bsdf::RoughDielectric { ggx, .. }
+        | Bsdf::Layered { ggx, .. } = &mut self
+        {
+            *ggx = mode;
+        }
+        self
+    }
+
+    /// The same model under `coat`: a metal or a non-metal (a smooth mirror becomes the
+    /// narrowest GGX metal, a Lambertian base a layer of factor 0); glass keeps no coat.
+    pub fn with_coat(self, c: Coat) -> Bsdf {
+        if !c.is_some() {
+            return self;
+        }
+        let mut b = match self {
+            Bsdf::Mirror { color } => Bsdf::Conductor {
+                f0: color,
+                roughness: SMOOTH_ROUGHNESS,
+                ggx: GgxMode::default(),
+                coat: Coat::NONE,
             },
-            Bsdf::RoughDielectric {
-                ior,
-                tint,
-                roughness,
-                ..
-            } => Bsdf::RoughDielectric {
-                ior,
-                tint,
-                roughness,
-                ggx: mode,
-            },
-            Bsdf::Layered {
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ..
-            } => Bsdf::Layered {
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx: mode,
+            Bsdf::Diffuse { albedo } => Bsdf::Layered {
+                base: albedo,
+                ior: 1.5,
+                specular: 0.0,
+                specular_color: Vec3::ONE,
+                roughness: 1.0,
+                ggx: GgxMode::default(),
+                coat: Coat::NONE,
             },
             b => b,
+        };
+        if let Bsdf::Conductor { coat, .. } | Bsdf::Layered { coat, .. } = &mut b {
+            *coat = c;
         }
+        b
     }
 
     /// A non-metal of base colour `base` with a dielectric layer of index `ior`, factor
@@ -228,6 +262,7 @@ impl Bsdf {
                 specular_color,
                 roughness: roughness.max(SMOOTH_ROUGHNESS),
                 ggx: GgxMode::default(),
+                coat: Coat::NONE,
             }
         }
     }
@@ -289,6 +324,7 @@ pub struct Pbr {
     /// without the extension).
     pub specular: f32,
     pub specular_color: Vec3,
+    pub coat: Coat,
     pub ggx: GgxMode,
 }
 
@@ -310,7 +346,7 @@ impl Pbr {
                 roughness,
             )
         };
-        b.with_ggx(self.ggx)
+        b.with_coat(self.coat).with_ggx(self.ggx)
     }
 }
 
@@ -439,18 +475,22 @@ impl Scene {
     fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {
         let t = self.textures[r.texture as usize].sample(r, uv);
         match m.bsdf {
-            Bsdf::Diffuse { albedo } => Bsdf::Diffuse {
-                albedo: albedo * t,
-            },
+            Bsdf::Diffuse { albedo } => Bsdf::Diffuse { albedo: albedo * t },
             Bsdf::Mirror { color } => Bsdf::Mirror { color: color * t },
             Bsdf::Dielectric { ior, tint } => Bsdf::Dielectric {
                 ior,
                 tint: tint * t,
             },
-            Bsdf::Conductor { f0, roughness, ggx } => Bsdf::Conductor {
+            Bsdf::Conductor {
+                f0,
+                roughness,
+                ggx,
+                coat,
+            } => Bsdf::Conductor {
                 f0: f0 * t,
                 roughness,
                 ggx,
+                coat,
             },
             Bsdf::RoughDielectric {
                 ior,
@@ -470,6 +510,7 @@ impl Scene {
                 specular_color,
                 roughness,
                 ggx,
+                coat,
             } => Bsdf::Layered {
                 base: base * t,
                 ior,
@@ -477,6 +518,7 @@ impl Scene {
                 specular_color,
                 roughness,
                 ggx,
+                coat,
             },
         }
     }

@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use super::images::texture_ref;
 use super::{Ctx, State};
-use crate::scene::{Alpha, Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
+use crate::scene::{Alpha, Coat, Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
 use crate::Result;
 
 /// The builder index of a glTF material, converting it on first use.
@@ -107,7 +107,10 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     let absorption = match gm.volume() {
         Some(v) if transmission >= 0.5 => {
             let (c, d) = (Vec3::from(v.attenuation_color()), v.attenuation_distance());
-            finite("extensions.KHR_materials_volume.attenuationColor", &c.to_array())?;
+            finite(
+                "extensions.KHR_materials_volume.attenuationColor",
+                &c.to_array(),
+            )?;
             if !(d > 0.0) {
                 return Err(ctx.bad(
                     format!("{at}.extensions.KHR_materials_volume.attenuationDistance"),
@@ -126,7 +129,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         }
         None => Vec3::ZERO,
     };
-    let pbr = Pbr {
+    let mut pbr = Pbr {
         base: color,
         metallic,
         roughness,
@@ -136,6 +139,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         specular_color: specular
             .as_ref()
             .map_or(Vec3::ONE, |s| Vec3::from(s.specular_color_factor())),
+        coat: Coat::NONE,
         ggx: Default::default(),
     };
     let bsdf = if transmission >= 0.5 {
@@ -187,10 +191,13 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     };
     // Textures that change the factors make the model vary over the surface: it is then
     // mapped per hit from the same factors.
-    let per_hit = gm_pbr.base_color_texture().is_some()
-        || gm_pbr.metallic_roughness_texture().is_some();
+    let per_hit =
+        gm_pbr.base_color_texture().is_some() || gm_pbr.metallic_roughness_texture().is_some();
 
     let mut warnings = Vec::new();
+    let coat = clearcoat(ctx, gm, &at, &mut notes, &mut warnings)?;
+    let bsdf = bsdf.with_coat(coat);
+    pbr.coat = coat;
     let factor = bc[3].clamp(0.0, 1.0);
     let alpha = match gm.alpha_mode() {
         gltf::material::AlphaMode::Opaque => Alpha::Opaque,
@@ -249,6 +256,50 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         },
         warnings,
     ))
+}
+
+/// `KHR_materials_clearcoat` (the `gltf` crate has no parser for it: read from the JSON).
+/// Its textures and normal are not rendered: the factors are, with a note.
+fn clearcoat(
+    ctx: &Ctx,
+    gm: &gltf::Material,
+    at: &str,
+    notes: &mut Vec<String>,
+    warnings: &mut Vec<String>,
+) -> Result<Coat> {
+    let Some(v) = gm.extension_value("KHR_materials_clearcoat") else {
+        return Ok(Coat::NONE);
+    };
+    let at = format!("{at}.extensions.KHR_materials_clearcoat");
+    let number = |key: &str| -> Result<f32> {
+        match v.get(key) {
+            None => Ok(0.0),
+            Some(x) => x
+                .as_f64()
+                .map(|x| x as f32)
+                .filter(|x| x.is_finite() && (0.0..=1.0).contains(x))
+                .ok_or_else(|| ctx.bad(format!("{at}.{key}"), "must be a number in [0, 1]")),
+        }
+    };
+    let weight = number("clearcoatFactor")?;
+    let roughness = number("clearcoatRoughnessFactor")?;
+    let dropped: Vec<&str> = [
+        "clearcoatTexture",
+        "clearcoatRoughnessTexture",
+        "clearcoatNormalTexture",
+    ]
+    .into_iter()
+    .filter(|k| v.get(*k).is_some())
+    .collect();
+    if !dropped.is_empty() && weight > 0.0 {
+        let note = format!(
+            "clear coat {} not supported: using the factors",
+            dropped.join(", ")
+        );
+        warnings.push(format!("material '{}': {note}", gm.name().unwrap_or("?")));
+        notes.push(note);
+    }
+    Ok(Coat { weight, roughness })
 }
 
 /// The texture-coordinate set a material's textures read (`KHR_texture_transform` may override

@@ -40,6 +40,7 @@ pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "KHR_materials_emissive_strength",
     "KHR_materials_specular",
     "KHR_materials_volume",
+    "KHR_materials_clearcoat",
     "KHR_texture_transform",
 ];
 
