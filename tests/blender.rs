@@ -23,7 +23,7 @@ fn out_dir() -> PathBuf {
 }
 
 /// Renders `file` as a Blender user would and compares it with Cycles.
-fn against_cycles(file: &str, reference: &str, spp: u32) -> Metrics {
+fn against_cycles(file: &str, reference: &str, spp: u32, flags: &[&str]) -> Metrics {
     let out = out_dir().join(format!("{file}.exr"));
     let o = Command::new(env!("CARGO_BIN_EXE_snell"))
         .args(["render"])
@@ -39,6 +39,7 @@ fn against_cycles(file: &str, reference: &str, spp: u32) -> Metrics {
             &spp.to_string(),
             "--quiet",
         ])
+        .args(flags)
         .output()
         .expect("run snell");
     let stderr = String::from_utf8_lossy(&o.stderr);
@@ -57,8 +58,8 @@ fn against_cycles(file: &str, reference: &str, spp: u32) -> Metrics {
     m
 }
 
-fn assert_matches_cycles(file: &str, reference: &str) {
-    let m = against_cycles(file, reference, 256);
+fn assert_matches_cycles(file: &str, reference: &str, flags: &[&str]) {
+    let m = against_cycles(file, reference, 256, flags);
     assert!(
         (m.brightness_ratio - 1.0).abs() < 0.02,
         "{file}: mean brightness {:.4} of Cycles'",
@@ -73,7 +74,7 @@ fn assert_matches_cycles(file: &str, reference: &str) {
 
 #[test]
 fn gltf_export_matches_cycles() {
-    assert_matches_cycles("scene.gltf", "cycles.exr");
+    assert_matches_cycles("scene.gltf", "cycles.exr", &[]);
 }
 
 /// The GLB holds the same scene as the glTF (texture embedded instead of beside it): the
@@ -103,8 +104,97 @@ fn glb_export_renders_exactly_as_the_gltf() {
 }
 
 /// OBJ carries neither camera nor lights: snell renders the emissive quad alone through its
-/// automatic camera, and so does the reference `cycles-obj.exr` (see `make_scene.py`).
+/// automatic camera, and so does the reference `cycles-obj.exr` (see `make_scene.py`). OBJ
+/// says nothing about sides, so snell's emitters emit from their front face unless asked:
+/// Cycles emits from both, which `--two-sided-emitters` asks for.
 #[test]
 fn obj_export_matches_cycles() {
-    assert_matches_cycles("scene.obj", "cycles-obj.exr");
+    assert_matches_cycles("scene.obj", "cycles-obj.exr", &["--two-sided-emitters"]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The PBR scene of `models/blender-pbr/` (its `make_scene.py`, Blender 5 with the stock glTF
+// exporter): a default Principled, rough gold, a metal with a roughness texture, rough glass,
+// tinted glass with volume absorption, clear-coated paint, a normal-mapped surface and an
+// alpha-masked leaf card, against a 6144-spp Cycles reference, whole image and per object
+// (the object-index mask `mask.png`, legend `mask.json`).
+
+fn pbr_models() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("models/blender-pbr")
+}
+
+/// The per-object regions that already agree within the 3 %; the others are
+/// measured and printed (see docs/blender.md for the table).
+const PBR_REGIONS_WITHIN_3_PERCENT: &[&str] = &[
+    "default_principled",
+    "gold_rough_metal",
+    "metal_roughness_texture",
+    "tinted_glass_volume",
+    "alpha_mask_leaf",
+    "floor",
+    "back_wall",
+];
+
+#[test]
+fn pbr_gltf_export_matches_cycles() {
+    let out = out_dir().join("pbr.exr");
+    let o = Command::new(env!("CARGO_BIN_EXE_snell"))
+        .arg("render")
+        .arg(pbr_models().join("scene.gltf"))
+        .arg("-o")
+        .arg(&out)
+        .args([
+            "--width", "320", "--height", "240", "--spp", "256", "--quiet",
+        ])
+        .output()
+        .expect("run snell");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m = compare_files(&out, pbr_models().join("cycles.exr")).unwrap();
+    eprintln!(
+        "blender-pbr at 256 spp vs Cycles: brightness ratio {:.4}, block error {:.4}",
+        m.brightness_ratio, m.block_rel_error
+    );
+    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0));
+    assert!(
+        (m.brightness_ratio - 1.0).abs() < 0.02,
+        "mean brightness {:.4} of Cycles'",
+        m.brightness_ratio
+    );
+    assert!(
+        m.block_rel_error < 0.02,
+        "8×8-block relative error {:.4} against Cycles",
+        m.block_rel_error
+    );
+
+    // Per object: mean brightness over the object's pixels.
+    let (w, h, test) = snell::compare::read_rgb_exr(&out).unwrap();
+    let (_, _, reference) = snell::compare::read_rgb_exr(&pbr_models().join("cycles.exr")).unwrap();
+    let mask = image::open(pbr_models().join("mask.png"))
+        .unwrap()
+        .to_luma8();
+    assert_eq!((mask.width(), mask.height()), (w, h));
+    let legend: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(pbr_models().join("mask.json")).unwrap())
+            .unwrap();
+    let mut failures = Vec::new();
+    for (id, name) in legend["legend"].as_object().unwrap() {
+        let id: u8 = id.parse().unwrap();
+        let name = name.as_str().unwrap();
+        let (mut a, mut b) = (0.0f64, 0.0f64);
+        for (i, p) in mask.pixels().enumerate() {
+            if p[0] == id {
+                a += test[i].iter().map(|&c| c as f64).sum::<f64>();
+                b += reference[i].iter().map(|&c| c as f64).sum::<f64>();
+            }
+        }
+        let ratio = a / b;
+        eprintln!("  {name}: snell / Cycles {ratio:.4}");
+        if PBR_REGIONS_WITHIN_3_PERCENT.contains(&name) && (ratio - 1.0).abs() > 0.03 {
+            failures.push(format!("{name} {ratio:.4}"));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "regions off by more than 3 %: {failures:?}"
+    );
 }
