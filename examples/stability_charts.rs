@@ -961,6 +961,7 @@ fn case3_shading_normals(out: &Path, sum: &mut String) -> Result<()> {
             ],
             normals: vec![lean; 4],
             uvs: vec![],
+            tangents: Vec::new(),
             indices: vec![[0, 1, 2], [0, 2, 3]],
             material: mi,
         }),

@@ -503,6 +503,7 @@ fn quad(name: &str, corner: Vec3, u: Vec3, v: Vec3, material: u32, normals: bool
         } else {
             vec![]
         },
+        tangents: Vec::new(),
         indices: vec![[0, 1, 2], [0, 2, 3]],
         material,
     }

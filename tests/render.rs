@@ -32,6 +32,7 @@ fn quad(c: Vec3, u: Vec3, v: Vec3, material: u32) -> Arc<LocalMesh> {
         positions: vec![c, c + u, c + u + v, c + v],
         normals: vec![],
         uvs: vec![],
+        tangents: Vec::new(),
         indices: vec![[0, 1, 2], [0, 2, 3]],
         material,
     })
@@ -66,6 +67,7 @@ fn cuboid(lo: Vec3, hi: Vec3, material: u32) -> Arc<LocalMesh> {
         positions,
         normals: vec![],
         uvs: vec![],
+        tangents: Vec::new(),
         indices,
         material,
     })

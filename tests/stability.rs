@@ -704,6 +704,7 @@ fn case3_shading_normals_leak_no_light_through_the_surface() {
                 ],
                 normals: vec![lean; 4],
                 uvs: vec![],
+                tangents: Vec::new(),
                 indices: vec![[0, 1, 2], [0, 2, 3]],
                 material: mi,
             }),
@@ -1291,6 +1292,7 @@ fn case6_degenerate_and_extreme_input() {
                 .collect(),
             normals: junk.normals.iter().map(|n| n.normalize_or_zero()).collect(),
             uvs: vec![],
+            tangents: Vec::new(),
             indices: junk.indices.clone(),
             material: white,
         });

@@ -376,6 +376,7 @@ impl<'s> Accel<'s> {
                 ns: n,
                 // Spheres carry no texture coordinates (no material of snell's needs them).
                 uv: Vec2::ZERO,
+                bary: Vec2::ZERO,
                 material: s.material,
                 front: ray.d.dot(n) < 0.0,
                 prim: pr,
@@ -422,6 +423,7 @@ impl<'s> Accel<'s> {
             ng,
             ns,
             uv,
+            bary: Vec2::new(b[1], b[2]),
             material: mesh.material,
             front: ray.d.dot(ng) < 0.0,
             prim: pr,

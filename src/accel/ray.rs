@@ -55,6 +55,10 @@ pub struct Hit {
     /// Unit shading normal (interpolated vertex normal), on the same side as `ng`.
     pub ns: Vec3,
     pub uv: Vec2,
+    /// Barycentrics (b1, b2) of the hit in the triangle's vertices 1 and 2 (vertex 0 has
+    /// 1 − b1 − b2), for attributes the integrator interpolates only when it needs them
+    /// (normal-map tangents); zero for spheres.
+    pub bary: Vec2,
     pub material: u32,
     /// The ray arrived on the side `ng` points to.
     pub front: bool,

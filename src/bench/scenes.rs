@@ -122,6 +122,7 @@ pub fn displaced_sphere(n: usize) -> LocalMesh {
         positions,
         normals,
         uvs: Vec::new(),
+        tangents: Vec::new(),
         indices: idx,
         material: 0,
     }
@@ -176,6 +177,7 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         ],
         normals: Vec::new(),
         uvs: Vec::new(),
+        tangents: Vec::new(),
         indices: vec![[0, 1, 2], [0, 2, 3]],
         material: floor,
     };

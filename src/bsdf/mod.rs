@@ -24,7 +24,7 @@ pub mod microfacet;
 pub mod rough_dielectric;
 
 pub use dielectric::{dielectric_branches, Branch, Transmission};
-pub use frame::{keep_side, Frame};
+pub use frame::{keep_side, valid_normal, Frame};
 pub use fresnel::{fresnel_dielectric, reflect, refract};
 
 use glam::{Vec2, Vec3};

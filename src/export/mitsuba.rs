@@ -150,6 +150,7 @@ fn back_copy(scene: &crate::scene::Scene, mesh: &Mesh) -> Mesh {
             .collect(),
         normals: mesh.normals.iter().map(|n| -*n).collect(),
         uvs: mesh.uvs.clone(),
+        tangents: Vec::new(),
         indices: mesh.indices.iter().map(|t| [t[0], t[2], t[1]]).collect(),
         material: mesh.material,
     }
@@ -712,6 +713,7 @@ mod tests {
                 ],
                 normals: vec![Vec3::Y; 3],
                 uvs: vec![Vec2::ZERO, Vec2::X, Vec2::ONE],
+                tangents: Vec::new(),
                 indices: vec![[0, 1, 2]],
                 material: 0,
             },

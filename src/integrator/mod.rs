@@ -124,6 +124,64 @@ impl<'a> Context<'a> {
     }
 }
 
+/// `hit` with its shading normal bent by the material's normal map, for a ray travelling
+/// along `d`: the one call the integrators make per hit, right after looking up the material,
+/// so that the BSDF frame, the light samples and the first-hit normal all see the bent normal.
+/// Without a normal texture it is one branch and returns `hit` unchanged.
+///
+/// The bent normal is made valid for the view ([`crate::bsdf::valid_normal`]: Cycles'
+/// rule), so a strong map at grazing angles neither turns pixels black nor leaks light.
+#[inline(always)]
+pub fn normal_mapped(ctx: &Context, m: &Material, hit: Hit, d: Vec3) -> Hit {
+    match &m.textures.normal {
+        None => hit,
+        Some(_) => bend(ctx.scene, m, hit, d),
+    }
+}
+
+/// [`normal_mapped`]'s work, out of line: the render loop keeps only the branch.
+#[inline(never)]
+fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> Hit {
+    let Some(n) = bent_normal(scene, m, &hit) else {
+        return hit;
+    };
+    // Correct on the incident side, as the BSDF frame will see it, and store it on ng's side
+    // again (`Hit::ns`'s convention; `frame` turns both towards the ray).
+    let s = if hit.front { 1.0 } else { -1.0 };
+    hit.ns = crate::bsdf::valid_normal(n * s, hit.ng * s, -d) * s;
+    hit
+}
+
+/// The normal map's shading normal at `hit`, taken as it is (on `hit.ns`'s side of the
+/// surface, not yet made valid for any view): `None` when the material has no normal texture
+/// or the mesh no tangents (a sphere, a mesh without texture coordinates).
+///
+/// glTF's tangent space: texel rgb → (2·rgb − 1), x and y times `normalTexture.scale`, in the
+/// frame (tangent, bitangent, normal) with the tangent along +u and bitangent =
+/// w · normal × tangent. The tangent is interpolated like the normal and made orthogonal to
+/// the interpolated normal (Gram–Schmidt), as MikkTSpace's bakers expect.
+pub fn bent_normal(scene: &Scene, m: &Material, hit: &Hit) -> Option<Vec3> {
+    let r = m.textures.normal.as_ref()?;
+    if hit.prim.mesh == crate::accel::PrimRef::SPHERE {
+        return None;
+    }
+    let mesh = &scene.meshes[hit.prim.mesh as usize];
+    if mesh.tangents.is_empty() {
+        return None;
+    }
+    let idx = mesh.indices[hit.prim.index as usize];
+    let b = [1.0 - hit.bary.x - hit.bary.y, hit.bary.x, hit.bary.y];
+    let tg = idx.map(|i| mesh.tangents[i as usize]);
+    let t4 = tg[0] * b[0] + tg[1] * b[1] + tg[2] * b[2];
+    let n = hit.ns;
+    let t = (t4.truncate() - n * n.dot(t4.truncate())).try_normalize()?;
+    let w = if t4.w < 0.0 { -1.0 } else { 1.0 };
+    let bt = n.cross(t) * w;
+    let c = scene.textures[r.texture as usize].sample(r, hit.uv) * 2.0 - Vec3::ONE;
+    let k = m.textures.normal_scale;
+    (t * (c.x * k) + bt * (c.y * k) + n * c.z).try_normalize()
+}
+
 /// The BSDF frame at `hit` for a ray travelling along `d`: both normals turned towards the
 /// ray, so that inside an object the normal is flipped.
 #[inline]

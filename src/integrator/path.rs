@@ -51,6 +51,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
             throughput *= (-sigma * hit.t).exp();
         }
         let m = ctx.material(&hit);
+        let hit = super::normal_mapped(ctx, m, hit, ray.d);
         let b = ctx.scene.bsdf_at(m, hit.uv);
         if depth == 0 {
             first_hit(&mut res, &hit, &b);

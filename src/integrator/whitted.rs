@@ -132,6 +132,7 @@ fn shade<I: Isa>(
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
+    let hit = super::normal_mapped(ctx, m, hit, ray.d);
     let b = ctx.scene.bsdf_at(m, hit.uv);
     if let Some(res) = first {
         first_hit(res, &hit, &b);

@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use glam::{DMat4, DVec3, Vec3};
+use glam::{DMat4, DVec3, Vec3, Vec4};
 
 use super::{
     spheres, Camera, Light, LoadOptions, Material, Mesh, Scene, Sphere, SpotLight, Texture,
@@ -268,6 +268,7 @@ impl SceneBuilder {
             }
 
             let flip = xf.determinant() < 0.0;
+            let tangents = world_tangents(&m.tangents, xf, flip);
             let positions: Vec<Vec3> = world.iter().map(|p| to_local(*p)).collect();
             let mut indices = Vec::with_capacity(m.indices.len());
             for t in &m.indices {
@@ -295,6 +296,7 @@ impl SceneBuilder {
                 positions,
                 normals: world_n.iter().map(|n| n.as_vec3()).collect(),
                 uvs: m.uvs.clone(),
+                tangents,
                 indices,
                 material: m.material,
             });
@@ -374,4 +376,20 @@ impl SceneBuilder {
         scene.warnings = warnings;
         Ok(scene)
     }
+}
+
+/// Tangents placed by `xf`: a tangent is a surface direction (dP/du), so it takes the linear
+/// part of the transform, not the normals' inverse transpose. A mirroring transform (`flip`)
+/// reverses the handedness of (tangent, bitangent, normal): the bitangent sign `w` flips so
+/// that `w · n × t` still points along +v. A tangent that degenerates is zero: that vertex is
+/// then shaded without its normal map.
+fn world_tangents(tangents: &[Vec4], xf: DMat4, flip: bool) -> Vec<Vec4> {
+    let sign = if flip { -1.0 } else { 1.0 };
+    tangents
+        .iter()
+        .map(|t| {
+            let v = xf.transform_vector3(t.truncate().as_dvec3()).normalize_or_zero();
+            v.as_vec3().extend(t.w * sign)
+        })
+        .collect()
 }

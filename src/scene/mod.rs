@@ -11,12 +11,13 @@ pub mod gltf;
 pub mod info;
 pub mod obj;
 pub mod spheres;
+pub mod tangents;
 pub mod texture;
 
 pub use builder::SceneBuilder;
 pub use texture::{MaterialTextures, Texture, TextureRef};
 
-use glam::{DVec3, Vec2, Vec3};
+use glam::{DVec3, Vec2, Vec3, Vec4};
 
 /// Everything a render needs, in world space relative to [`Scene::world_offset`].
 #[derive(Clone, Debug, Default)]
@@ -56,6 +57,10 @@ pub struct Mesh {
     /// Per-vertex texture coordinates, or empty; v runs down the image (glTF's convention; the
     /// OBJ loader flips OBJ's v).
     pub uvs: Vec<Vec2>,
+    /// Per-vertex tangents for normal maps, or empty: xyz the unit tangent along +u, w = ±1
+    /// the sign of the bitangent (bitangent = w · normal × tangent, glTF's `TANGENT`). Read
+    /// from the file or generated (MikkTSpace) when the material has a normal texture.
+    pub tangents: Vec<Vec4>,
     /// Counter-clockwise triangles (front face by the right-hand rule).
     pub indices: Vec<[u32; 3]>,
     pub material: u32,

@@ -101,7 +101,7 @@ impl TextureRef {
 }
 
 /// Texture slots of a material; each multiplies the corresponding factor.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MaterialTextures {
     /// Multiplies the BSDF colour (diffuse albedo, mirror colour, glass tint).
     pub base_color: Option<TextureRef>,
@@ -110,12 +110,33 @@ pub struct MaterialTextures {
     /// glTF `metallicRoughnessTexture`, read as data: G multiplies the roughness, B the
     /// metalness ([`crate::scene::Material::pbr`] holds the factors).
     pub metallic_roughness: Option<TextureRef>,
+    /// glTF `normalTexture`, read as data: a tangent-space normal, rgb = (n + 1)/2, applied
+    /// where the mesh has tangents (`crate::integrator::normal_mapped`).
+    pub normal: Option<TextureRef>,
+    /// glTF `normalTexture.scale`: multiplies the map's x and y (Blender's Normal Map
+    /// strength); 1 when absent.
+    pub normal_scale: f32,
+}
+
+impl Default for MaterialTextures {
+    fn default() -> Self {
+        MaterialTextures {
+            base_color: None,
+            emission: None,
+            metallic_roughness: None,
+            normal: None,
+            normal_scale: 1.0,
+        }
+    }
 }
 
 impl MaterialTextures {
     /// Whether no texture slot is bound.
     pub fn is_empty(&self) -> bool {
-        self.base_color.is_none() && self.emission.is_none() && self.metallic_roughness.is_none()
+        self.base_color.is_none()
+            && self.emission.is_none()
+            && self.metallic_roughness.is_none()
+            && self.normal.is_none()
     }
 }
 

@@ -23,6 +23,7 @@ pub fn quad(c: [f64; 3], u: [f64; 3], v: [f64; 3], material: u32) -> Arc<LocalMe
             .collect(),
         normals: vec![],
         uvs: vec![],
+        tangents: Vec::new(),
         indices: vec![[0, 1, 2], [0, 2, 3]],
         material,
     })
@@ -61,6 +62,7 @@ pub fn cuboid(lo: DVec3, hi: DVec3, material: u32, inward: bool) -> Arc<LocalMes
         positions: (0..8).map(p).collect(),
         normals: vec![],
         uvs: vec![],
+        tangents: Vec::new(),
         indices,
         material,
     })
@@ -74,6 +76,7 @@ pub fn uv_mesh(radius: f64, segments: u32, rings: u32, material: u32) -> Arc<Loc
         positions: p.iter().map(|q| q.as_vec3()).collect(),
         normals: n.iter().map(|q| q.as_vec3()).collect(),
         uvs: vec![],
+        tangents: Vec::new(),
         indices,
         material,
     })

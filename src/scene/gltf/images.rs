@@ -14,7 +14,7 @@ use crate::{Error, Result};
 
 /// Reads and decodes every image once, so that a missing or corrupt one is an error naming it
 /// now (formats snell cannot read are a warning). The images a material's base-colour or
-/// emissive slot samples come back as textures, for [`texture_ref`] to bind; the others are
+/// emissive, metallic-roughness or normal slot samples come back as textures, for [`texture_ref`] to bind; the others are
 /// only checked.
 pub(super) fn decode_images(
     name: &str,
@@ -33,8 +33,9 @@ pub(super) fn decode_images(
             &m.emissive_texture,
             &m.pbr_metallic_roughness.metallic_roughness_texture,
         ];
-        for info in slots.into_iter().flatten() {
-            if let Some(t) = root.textures.get(info.index.value()) {
+        let normal = m.normal_texture.as_ref().map(|n| n.index.value());
+        for index in slots.into_iter().flatten().map(|i| i.index.value()).chain(normal) {
+            if let Some(t) = root.textures.get(index) {
                 sampled.insert(t.source.value());
             }
         }
@@ -109,15 +110,35 @@ pub(super) fn texture_ref(
     at: &str,
     data: bool,
 ) -> Result<Option<TextureRef>> {
-    let tex = info.texture();
+    let Some(mut r) = image_ref(st, &info.texture(), data) else {
+        return Ok(None);
+    };
+    if let Some(tt) = info.texture_transform() {
+        let (o, rot, sc) = (tt.offset(), tt.rotation(), tt.scale());
+        if !(o.iter().chain(&sc).all(|x| x.is_finite()) && rot.is_finite()) {
+            return Err(ctx.bad(
+                format!("{at}.extensions.KHR_texture_transform"),
+                "offset, rotation and scale must be finite",
+            ));
+        }
+        r = r.with_transform(Vec2::from(o), rot, Vec2::from(sc));
+    }
+    Ok(Some(r))
+}
+
+/// [`texture_ref`] without a texture transform: the image and its sampler. (The gltf crate
+/// reads `KHR_texture_transform` only on `textureInfo`s, not on `normalTexture`.)
+pub(super) fn image_ref(
+    st: &mut State,
+    tex: &gltf::texture::Texture,
+    data: bool,
+) -> Option<TextureRef> {
     let i = tex.source().index();
     let texture = match st.images.get(&(i, data)) {
         Some(&k) => k,
         None => {
             // An image may serve as colour and as data: each use gets its own texture.
-            let Some(decoded) = st.textures.get(i).and_then(Option::clone) else {
-                return Ok(None);
-            };
+            let decoded = st.textures.get(i).and_then(Option::clone)?;
             let decoded = if data { decoded.into_data() } else { decoded };
             let k = st.builder.add_texture(decoded);
             st.images.insert((i, data), k);
@@ -134,20 +155,9 @@ pub(super) fn texture_ref(
         Some(gltf::texture::MagFilter::Nearest) => Filter::Nearest,
         _ => Filter::Bilinear,
     };
-    let mut r = TextureRef {
+    Some(TextureRef {
         wrap: [wrap(sampler.wrap_s()), wrap(sampler.wrap_t())],
         filter,
         ..TextureRef::new(texture)
-    };
-    if let Some(tt) = info.texture_transform() {
-        let (o, rot, sc) = (tt.offset(), tt.rotation(), tt.scale());
-        if !(o.iter().chain(&sc).all(|x| x.is_finite()) && rot.is_finite()) {
-            return Err(ctx.bad(
-                format!("{at}.extensions.KHR_texture_transform"),
-                "offset, rotation and scale must be finite",
-            ));
-        }
-        r = r.with_transform(Vec2::from(o), rot, Vec2::from(sc));
-    }
-    Ok(Some(r))
+    })
 }

@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 
-use super::images::texture_ref;
+use super::images::{image_ref, texture_ref};
 use super::{Ctx, State};
 use crate::scene::{Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
 use crate::Result;
@@ -205,9 +205,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         notes.push(note);
     }
     let mut textures = Vec::new();
-    if gm.normal_texture().is_some() {
-        textures.push("normalTexture not supported: ignored");
-    }
     if gm.occlusion_texture().is_some() {
         textures.push("occlusionTexture ignored (occlusion comes from light transport)");
     }
@@ -249,7 +246,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
 
 /// The texture-coordinate set a material's textures read (`KHR_texture_transform` may override
 /// `texCoord`). A mesh carries one set, so the base-colour texture's wins; the emissive
-/// texture's is used when there is no base-colour texture.
+/// texture's is used when there is no base-colour texture, then the normal texture's.
 pub(super) fn uv_set(m: &gltf::Material) -> u32 {
     let set = |info: &gltf::texture::Info| {
         info.texture_transform()
@@ -260,10 +257,12 @@ pub(super) fn uv_set(m: &gltf::Material) -> u32 {
         .base_color_texture()
         .map(|i| set(&i))
         .or_else(|| m.emissive_texture().map(|i| set(&i)))
+        .or_else(|| m.normal_texture().map(|n| n.tex_coord()))
         .unwrap_or(0)
 }
 
-/// Decodes and binds the base-colour and emissive textures of `gm` onto `mat`.
+/// Decodes and binds the base-colour, emissive, metallic-roughness and normal textures of
+/// `gm` onto `mat`.
 fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Material) -> Result<()> {
     let i = gm.index().unwrap_or(0);
     let base_set = uv_set(gm);
@@ -301,6 +300,26 @@ fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Mater
             0 => mat.textures.base_color = Some(r),
             1 => mat.textures.emission = Some(r),
             _ => mat.textures.metallic_roughness = Some(r),
+        }
+    }
+    if let Some(nt) = gm.normal_texture() {
+        let at = format!("materials[{i}].normalTexture");
+        let scale = nt.scale();
+        if !scale.is_finite() {
+            return Err(ctx.bad(format!("{at}.scale"), "value is not finite"));
+        }
+        let set = nt.tex_coord();
+        if set != base_set {
+            st.builder.warn(format!(
+                "material '{}': {at} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
+                 (the base colour's): sampled with TEXCOORD_{base_set}",
+                mat.name
+            ));
+        }
+        // Normals are data: the image's values, never sRGB-decoded.
+        if let Some(r) = image_ref(st, &nt.texture(), true) {
+            mat.textures.normal = Some(r);
+            mat.textures.normal_scale = scale;
         }
     }
     Ok(())

@@ -2,12 +2,13 @@
 
 use std::sync::Arc;
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use gltf::mesh::{Mode, Semantic};
 
 use super::materials::{material_index, uv_set};
 use super::{Ctx, State};
 use crate::scene::builder::LocalMesh;
+use crate::scene::tangents::{self, TangentError};
 use crate::Result;
 
 /// One shared [`LocalMesh`] per triangle primitive of a glTF mesh.
@@ -106,6 +107,34 @@ pub(super) fn build_mesh(
             }
         }
 
+        let mut tangents: Vec<Vec4> = Vec::new();
+        if let Some(acc) = prim.get(&Semantic::Tangents) {
+            let el = format!("{at}.attributes[\"TANGENT\"] (accessor {})", acc.index());
+            tangents = ctx
+                .read_vecs::<4>(&acc, &el)?
+                .into_iter()
+                .map(Vec4::from)
+                .collect();
+            if tangents.len() != n {
+                return Err(ctx.bad(el, format!("{} tangents for {n} positions", tangents.len())));
+            }
+            if let Some(k) = tangents.iter().position(|v| !v.is_finite()) {
+                return Err(ctx.bad(el, format!("tangent {k} is not finite (NaN or Inf)")));
+            }
+            // glTF: xyz unit, w = ±1. Normalise what rounding left; a zero tangent has no
+            // direction, so the file's tangents are replaced by generated ones.
+            for t in &mut tangents {
+                let xyz = t.truncate().normalize_or_zero();
+                *t = xyz.extend(if t.w < 0.0 { -1.0 } else { 1.0 });
+            }
+            if tangents.iter().any(|t| t.truncate() == Vec3::ZERO) {
+                st.builder.warn(format!(
+                    "{el}: zero-length tangents: MikkTSpace tangents generated instead"
+                ));
+                tangents.clear();
+            }
+        }
+
         let raw: Vec<u32> = match prim.indices() {
             Some(acc) => {
                 let el = format!("{at}.indices (accessor {})", acc.index());
@@ -129,7 +158,7 @@ pub(super) fn build_mesh(
         }
 
         let material = material_index(ctx, st, prim.material().index())?;
-        out.push(Arc::new(LocalMesh {
+        let mut local = LocalMesh {
             name: if many {
                 format!("{mesh_name}/{p}")
             } else {
@@ -138,9 +167,26 @@ pub(super) fn build_mesh(
             positions,
             normals,
             uvs,
+            tangents,
             indices: triangles,
             material,
-        }));
+        };
+        // Blender exports no TANGENT by default: the normal map then needs the MikkTSpace
+        // frame it was baked against, generated here in object space (the builder places it).
+        if prim.material().normal_texture().is_some() && local.tangents.is_empty() {
+            if let Err(why) = tangents::generate(&mut local) {
+                let why = match why {
+                    TangentError::NoUvs => "it has no texture coordinates",
+                    TangentError::NoNormals => "it has no (valid) vertex normals",
+                    TangentError::Failed => "MikkTSpace found no tangent frame",
+                };
+                st.builder.warn(format!(
+                    "mesh '{}': normalTexture ignored: {why}",
+                    local.name
+                ));
+            }
+        }
+        out.push(Arc::new(local));
     }
     if morphed {
         st.counts.morphed += 1;

@@ -80,6 +80,7 @@ pub(super) fn convert_mesh(
             positions,
             normals,
             uvs,
+            tangents: Vec::new(),
             indices,
             material,
         },
