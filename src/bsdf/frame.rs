@@ -103,16 +103,26 @@ pub fn valid_normal(n: Vec3, ng: Vec3, wo: Vec3) -> Vec3 {
     if c > 0.0 && r.dot(ng) >= lift {
         return n;
     }
+    // In f64: near grazing, wo and the lifted reflection are almost opposite, and their f32
+    // sum would lose the lift in cancellation (reflections 4× below it were measured). For
+    // the same reason wo is renormalised: the half vector reflects wo onto the lifted
+    // direction only if both have the same length, and the near-cancellation amplifies an
+    // f32 direction's last-bit length error a hundredfold.
+    let (n, ng, wo) = (n.as_dvec3(), ng.as_dvec3(), wo.as_dvec3().normalize());
+    let (cos_o, lift) = (cos_o as f64, lift as f64);
+    let r = n * (2.0 * n.dot(wo)) - wo;
     // The reflection's direction along the surface: the mirror's, else (a normal
     // perpendicular to the view) the direction away from the viewer, as a flat mirror's.
     let along = (r - ng * r.dot(ng))
         .try_normalize()
         .or_else(|| (ng * cos_o - wo).try_normalize());
     let Some(along) = along else {
-        return ng;
+        return ng.as_vec3();
     };
     let lifted = along * (1.0 - lift * lift).sqrt() + ng * lift;
-    (wo + lifted).try_normalize().unwrap_or(ng)
+    (wo + lifted)
+        .try_normalize()
+        .map_or(ng.as_vec3(), |v| v.as_vec3())
 }
 
 #[cfg(test)]
