@@ -168,7 +168,10 @@ mod tests {
                 fixed += 1;
             }
         }
-        assert!(kept > 10_000 && fixed > 10_000, "kept {kept}, fixed {fixed}");
+        assert!(
+            kept > 10_000 && fixed > 10_000,
+            "kept {kept}, fixed {fixed}"
+        );
         // A gentle bend seen from above is untouched.
         let n = Vec3::new(0.1, 0.0, 1.0).normalize();
         assert_eq!(valid_normal(n, ng, Vec3::Z), n);

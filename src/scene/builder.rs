@@ -388,7 +388,9 @@ fn world_tangents(tangents: &[Vec4], xf: DMat4, flip: bool) -> Vec<Vec4> {
     tangents
         .iter()
         .map(|t| {
-            let v = xf.transform_vector3(t.truncate().as_dvec3()).normalize_or_zero();
+            let v = xf
+                .transform_vector3(t.truncate().as_dvec3())
+                .normalize_or_zero();
             v.as_vec3().extend(t.w * sign)
         })
         .collect()

@@ -118,9 +118,12 @@ impl mikktspace::Geometry for Corners<'_> {
         self.mesh.normals[self.vertex(face, vert)].to_array()
     }
 
+    /// v flipped back to Blender's (and OpenGL's) v-up convention, which MikkTSpace's
+    /// bitangent follows: the bitangent then points up the image, the +Y of glTF's normal
+    /// maps (glTF's v runs down; Blender's exporter flips it the same way).
     fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
         let uv: Vec2 = self.mesh.uvs[self.vertex(face, vert)];
-        uv.to_array()
+        [uv.x, 1.0 - uv.y]
     }
 
     fn set_tangent_encoded(&mut self, tangent: [f32; 4], face: usize, vert: usize) {
@@ -160,8 +163,8 @@ mod tests {
         assert_eq!(m.tangents.len(), 4, "no split on a plain quad");
         for t in &m.tangents {
             assert!((t.truncate() - Vec3::X).length() < 1e-5, "{t}");
-            // v runs along −y: the bitangent n × t = +y is −v, so w = −1.
-            assert_eq!(t.w, -1.0);
+            // The bitangent w · n × t = +y points up the image (−v): glTF's +Y-up maps.
+            assert_eq!(t.w, 1.0);
         }
     }
 
@@ -169,7 +172,8 @@ mod tests {
     fn a_mirrored_uv_seam_splits_the_shared_vertices() {
         let mut m = quad();
         // The second triangle's u runs the other way: its frame is mirrored.
-        m.positions.extend([Vec3::new(2.0, 0.0, 0.0), Vec3::new(2.0, 1.0, 0.0)]);
+        m.positions
+            .extend([Vec3::new(2.0, 0.0, 0.0), Vec3::new(2.0, 1.0, 0.0)]);
         m.normals.extend([Vec3::Z; 2]);
         m.uvs.extend([Vec2::new(0.0, 1.0), Vec2::new(0.0, 0.0)]);
         m.indices.extend([[1, 4, 5], [1, 5, 2]]);

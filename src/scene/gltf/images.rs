@@ -34,7 +34,12 @@ pub(super) fn decode_images(
             &m.pbr_metallic_roughness.metallic_roughness_texture,
         ];
         let normal = m.normal_texture.as_ref().map(|n| n.index.value());
-        for index in slots.into_iter().flatten().map(|i| i.index.value()).chain(normal) {
+        for index in slots
+            .into_iter()
+            .flatten()
+            .map(|i| i.index.value())
+            .chain(normal)
+        {
             if let Some(t) = root.textures.get(index) {
                 sampled.insert(t.source.value());
             }
