@@ -1,4 +1,4 @@
-//! Stability where textbook methods fail (issue 5): seven cases, each a scene or a ray set on
+//! Stability where textbook methods fail (issue 5): eight cases, each a scene or a ray set on
 //! which the textbook method (fixed ε offsets, Möller–Trumbore, the b² − 4ac quadratic, f32
 //! world coordinates, raw shading normals, a truncated or biased estimator) goes wrong, and on
 //! which snell's method must hold.
@@ -15,7 +15,9 @@
 //!    vanishes;
 //! 5. furnace tests with a constant environment (path tracer);
 //! 6. degenerate and extreme input renders without NaN, panic or hang;
-//! 7. tessellated spheres converge to the analytic one, which is exact and smaller.
+//! 7. tessellated spheres converge to the analytic one, which is exact and smaller;
+//! 8. a strong normal map at grazing view angles gives no invalid shading normal (the naive
+//!    bent normal's failure rate is measured here too, in the test's output).
 //!
 //! Images are small (at most 96²) so that the whole file runs in about 15 s on 2 cores in the
 //! fast-test profile; every test prints its measurements
@@ -1243,6 +1245,7 @@ fn case6_degenerate_and_extreme_input() {
             Vec3::Z,
         ],
         uvs: vec![],
+        tangents: vec![],
         indices: vec![
             [0, 1, 2],
             [3, 4, 5],
@@ -1619,4 +1622,158 @@ fn case7_analytic_sphere_is_exact_and_tessellations_converge_to_it() {
 #[allow(dead_code)]
 fn _offsets_stay_selectable() -> [RayOffset; 2] {
     [RayOffset::ErrorBounds, RayOffset::Fixed(1e-4)]
+}
+
+// =============================================================================================
+// Case 8: normal maps at grazing view angles
+// =============================================================================================
+
+/// A 2 × 2 plane in y = 0 facing +y, u along +x, tangents along +x, with a strong normal map:
+/// 32² texels of tangent-space normals tilted 60–80° in random azimuths (a rough bump pattern
+/// at full strength).
+fn normal_mapped_plane() -> Scene {
+    let mut b = SceneBuilder::new("normal-mapped plane", &LoadOptions::default());
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let texels: Vec<Vec3> = (0..32 * 32)
+        .map(|_| {
+            let tilt = (60.0 + 20.0 * rnd()).to_radians();
+            let az = std::f32::consts::TAU * rnd();
+            let n = Vec3::new(tilt.sin() * az.cos(), tilt.sin() * az.sin(), tilt.cos());
+            (n + Vec3::ONE) * 0.5
+        })
+        .collect();
+    let tex = b.add_texture(snell::scene::Texture {
+        name: "bumps".into(),
+        width: 32,
+        height: 32,
+        texels,
+        encoding: snell::scene::texture::Encoding::Linear,
+        average: Vec3::splat(0.5),
+    });
+    let mut m = diffuse("bumped", Vec3::splat(0.8));
+    m.textures.normal = Some(snell::scene::TextureRef::new(tex));
+    let mat = b.add_material(m);
+    b.add_mesh(
+        Arc::new(LocalMesh {
+            name: "plane".into(),
+            positions: vec![
+                Vec3::new(-1.0, 0.0, 1.0),
+                Vec3::new(1.0, 0.0, 1.0),
+                Vec3::new(1.0, 0.0, -1.0),
+                Vec3::new(-1.0, 0.0, -1.0),
+            ],
+            normals: vec![Vec3::Y; 4],
+            uvs: vec![
+                Vec2::new(0.0, 1.0),
+                Vec2::new(1.0, 1.0),
+                Vec2::new(1.0, 0.0),
+                Vec2::new(0.0, 0.0),
+            ],
+            tangents: vec![glam::Vec4::new(1.0, 0.0, 0.0, 1.0); 4],
+            indices: vec![[0, 1, 2], [0, 2, 3]],
+            material: mat,
+        }),
+        DMat4::IDENTITY,
+        "plane",
+        SphereHint::Detect,
+    );
+    b.finish().unwrap()
+}
+
+/// The fraction of view rays at elevation `elev_deg` over the normal-mapped plane whose
+/// shading normal is invalid: facing away from the viewer (the BSDF is zero there: a black
+/// pixel) or mirroring the view direction into the surface (folded back or leaking), for the
+/// bent normal taken as it is (naive) and for snell's view-corrected normal.
+fn invalid_normal_fractions(scene: &Scene, elev_deg: f32, rays: usize) -> (f64, f64) {
+    use snell::integrator::{bent_normal, normal_mapped, Context, IntegratorKind};
+    let accel = Accel::build(scene);
+    let ctx = Context::new(&accel, IntegratorKind::Path, 4);
+    let (mut naive, mut snell_bad, mut n_hits) = (0usize, 0usize, 0usize);
+    let e = elev_deg.to_radians();
+    for k in 0..rays {
+        let a = std::f32::consts::TAU * (k as f32 + 0.5) / rays as f32;
+        // Targets spread over the plane, each seen from its own azimuth at elevation e.
+        let target = Vec3::new(
+            0.9 * ((k * 7919) % 1000) as f32 / 1000.0 - 0.45,
+            0.0,
+            0.9 * ((k * 104_729) % 1000) as f32 / 1000.0 - 0.45,
+        ) + scene_offset(scene);
+        let wo = Vec3::new(e.cos() * a.cos(), e.sin(), e.cos() * a.sin());
+        let ray = Ray::new(target + wo * 3.0, -wo);
+        let Some(hit) = accel.intersect(&ray) else {
+            continue;
+        };
+        n_hits += 1;
+        let m = &scene.materials[hit.material as usize];
+        let invalid = |n: Vec3| {
+            let r = n * (2.0 * n.dot(wo)) - wo;
+            n.dot(wo) <= 0.0 || r.dot(hit.ng) <= 0.0
+        };
+        let raw = bent_normal(scene, m, &hit).expect("the plane is normal-mapped");
+        naive += invalid(raw) as usize;
+        let fixed = normal_mapped(&ctx, m, hit, ray.d).ns;
+        snell_bad += (invalid(fixed) || (fixed.length() - 1.0).abs() > 1e-5) as usize;
+    }
+    assert!(
+        n_hits > rays * 9 / 10,
+        "{n_hits} of {rays} rays hit the plane"
+    );
+    (
+        naive as f64 / n_hits as f64,
+        snell_bad as f64 / n_hits as f64,
+    )
+}
+
+/// The builder re-centres the scene: the file's origin in scene coordinates.
+fn scene_offset(scene: &Scene) -> Vec3 {
+    (-scene.world_offset).as_vec3()
+}
+
+/// A strong normal map seen at grazing angles (1°–30° above the plane): taken as it is, the
+/// bent normal faces away from the viewer or mirrors the view into the surface for a large
+/// fraction of the pixels (black or leaking); snell's view correction
+/// (`bsdf::valid_normal`, Cycles' rule) leaves none, and keeps every normal a unit vector.
+/// The path tracer renders it under a white environment without a NaN or a black pixel.
+#[test]
+fn case8_normal_maps_at_grazing_angles_give_no_invalid_normals() {
+    let scene = normal_mapped_plane();
+    for elev in [1.0f32, 3.0, 10.0, 30.0] {
+        let (naive, snell) = invalid_normal_fractions(&scene, elev, 4000);
+        println!(
+            "case 8: elevation {elev:>4}°: invalid shading normals naive {:5.1} %, snell {:.1} %",
+            100.0 * naive,
+            100.0 * snell
+        );
+        assert_eq!(snell, 0.0, "elevation {elev}°");
+    }
+    // A white environment lighting the bumped plane, seen from a grazing camera: every pixel
+    // must be lit (no black pixel), and none is NaN. (Whitted lights diffuse surfaces by
+    // point lights only, so the environment test is the path tracer's.)
+    let mut lit = scene.clone();
+    lit.background = Vec3::ONE;
+    let cam = camera(
+        &lit,
+        DVec3::new(0.0, 0.08, 1.6),
+        DVec3::new(0.0, 0.0, -0.5),
+        30.0,
+    );
+    {
+        let kind = IntegratorKind::Path;
+        let s = setup(lit.clone(), cam.clone(), 48, 4, kind, 4);
+        let (film, _) = render_ok(&s, &default_opts());
+        let black = (0..film.beauty.len())
+            .filter(|&i| luminance(&film, i) <= 0.0)
+            .count();
+        println!(
+            "case 8: {kind:?}: {black} black pixels of {}",
+            film.beauty.len()
+        );
+        assert_eq!(black, 0, "{kind:?}");
+    }
 }
