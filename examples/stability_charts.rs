@@ -145,8 +145,12 @@ fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
         bsdf,
         emission,
         double_sided: true,
+        two_sided_emission: true,
+        absorption: Vec3::ZERO,
+        alpha: Default::default(),
         notes: vec![],
         textures: Default::default(),
+        pbr: None,
     }
 }
 
@@ -779,7 +783,11 @@ fn raw_direction_crosses_the_facet(hit: &Hit, d: Vec3, b: &Bsdf) -> bool {
                 .flatten();
             r.dot(ng) <= 0.0 || t.is_some_and(|t| t.dot(ng) >= 0.0)
         }
-        Bsdf::Diffuse { .. } => false,
+        // Lobes that are sampled, not followed: the BSDF keeps them on their side.
+        Bsdf::Diffuse { .. }
+        | Bsdf::Conductor { .. }
+        | Bsdf::RoughDielectric { .. }
+        | Bsdf::Layered { .. } => false,
     }
 }
 
@@ -961,6 +969,7 @@ fn case3_shading_normals(out: &Path, sum: &mut String) -> Result<()> {
             ],
             normals: vec![lean; 4],
             uvs: vec![],
+            tangents: Vec::new(),
             indices: vec![[0, 1, 2], [0, 2, 3]],
             material: mi,
         }),
