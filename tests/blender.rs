@@ -168,7 +168,7 @@ fn pbr_gltf_export_matches_cycles() {
 
     // Per object: mean brightness over the object's pixels.
     let (w, h, test) = snell::compare::read_rgb_exr(&out).unwrap();
-    let (_, _, reference) = snell::compare::read_rgb_exr(&pbr_models().join("cycles.exr")).unwrap();
+    let (_, _, reference) = snell::compare::read_rgb_exr(pbr_models().join("cycles.exr")).unwrap();
     let mask = image::open(pbr_models().join("mask.png"))
         .unwrap()
         .to_luma8();

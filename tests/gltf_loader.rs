@@ -792,7 +792,8 @@ fn material_mapping() {
         Bsdf::Conductor {
             f0: Vec3::ONE,
             roughness: 0.4,
-            ggx: GgxMode::Multiscatter
+            ggx: GgxMode::Multiscatter,
+            coat: Default::default()
         }
     );
     assert!(
@@ -837,7 +838,8 @@ fn material_mapping() {
             specular: 1.0,
             specular_color: Vec3::ONE,
             roughness: 1.0,
-            ggx: GgxMode::Multiscatter
+            ggx: GgxMode::Multiscatter,
+            coat: Default::default()
         }
     );
     assert!(

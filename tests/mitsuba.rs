@@ -749,6 +749,7 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
                 f0: Vec3::new(1.0, 0.766, 0.336),
                 roughness,
                 ggx: GgxMode::Single,
+                coat: Default::default(),
             },
             Vec3::ZERO,
             true,

@@ -229,7 +229,8 @@ d 1.0
         Bsdf::Conductor {
             f0: Vec3::splat(0.8),
             roughness: 0.3,
-            ggx: snell::scene::GgxMode::Multiscatter
+            ggx: snell::scene::GgxMode::Multiscatter,
+            coat: Default::default()
         }
     );
     assert!(!rough.notes.iter().any(|n| n.contains("rendered smooth")));
@@ -252,7 +253,8 @@ d 1.0
             specular: 1.0,
             specular_color: Vec3::ONE,
             roughness: 0.3,
-            ggx: snell::scene::GgxMode::Multiscatter
+            ggx: snell::scene::GgxMode::Multiscatter,
+            coat: Default::default()
         }
     );
     // The glass warning is for classic materials only: PBR says what it is.
