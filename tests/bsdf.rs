@@ -339,7 +339,14 @@ fn mirror_reflects_its_colour_about_the_normal() {
             assert!(fu.weight.agrees(dv(color), 0.0, 1e-6), "{ctx}");
             assert_eq!((fu.delta, fu.reflected), (1.0, 1.0), "{ctx}");
 
-            let s = bsdf::sample(&b, &f, 0.5, Vec2::splat(0.5), cosine_local(Vec2::splat(0.5))).unwrap();
+            let s = bsdf::sample(
+                &b,
+                &f,
+                0.5,
+                Vec2::splat(0.5),
+                cosine_local(Vec2::splat(0.5)),
+            )
+            .unwrap();
             let mirror = Vec3::new(-wo.x, -wo.y, wo.z);
             assert!(
                 (s.wi - mirror).length() < 1e-5,
@@ -504,7 +511,9 @@ fn delta_lobes_are_counted_apart_by_the_chi2_test() {
                 ..cfg(1300)
             };
             let r = chi2_test(
-                |u2, u1| bsdf::sample(&b, &f, u1, u2, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta)),
+                |u2, u1| {
+                    bsdf::sample(&b, &f, u1, u2, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta))
+                },
                 |w| bsdf::eval(&b, &f, w).1,
                 &c,
             );

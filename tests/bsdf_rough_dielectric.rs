@@ -8,6 +8,7 @@
 //! together, as one density that integrates to the probability of not losing the sample.
 
 use glam::{DVec3, Vec3};
+use snell::bsdf::energy;
 use snell::bsdf::fresnel_dielectric;
 use snell::bsdf::microfacet::Ggx;
 use snell::bsdf::rough_dielectric::RoughDielectric;
@@ -39,6 +40,7 @@ fn glass(eta: f32, alpha: f32) -> RoughDielectric {
         eta,
         tint: Vec3::ONE,
         ggx: Ggx { alpha },
+        multiscatter: false,
     }
 }
 
@@ -307,6 +309,7 @@ fn tint_colours_transmission_only() {
             eta,
             tint,
             ggx: Ggx { alpha: 0.3 },
+            multiscatter: false,
         };
         let wo = dir(30.0, WO_PHI);
         let fu = furnace(|u2, u1| b.sample(wo, u1, u2), 100_000, 1000);
@@ -334,6 +337,7 @@ fn index_one_passes_straight_through() {
                 eta: 1.0,
                 tint,
                 ggx: Ggx { alpha },
+                multiscatter: false,
             };
             let wo = dir(theta, WO_PHI);
             let fu = furnace(|u2, u1| b.sample(wo, u1, u2), 1_000, 1100);
@@ -342,6 +346,135 @@ fn index_one_passes_straight_through() {
             let s = b.sample(wo, 0.5, glam::Vec2::splat(0.5)).unwrap();
             assert_eq!(s.wi, -wo);
             assert_eq!(b.eval(wo, -wo), (Vec3::ZERO, 0.0));
+        }
+    }
+}
+
+/// With Cycles' multiscatter compensation the white furnace (transmitted weight × η², as
+/// above) keeps all the energy, entering and leaving, at every roughness, up to the
+/// interpolation of the 16³ table (see `docs/design/energy.md` for the numbers).
+#[test]
+fn multiscatter_furnace_keeps_the_energy() {
+    println!("multiscatter 1 − E[weight·η²]:");
+    let mut worst = (0.0f64, String::new());
+    for &eta in &ETAS {
+        for step in 0..=10 {
+            let roughness = step as f32 / 10.0;
+            let mut b = glass(eta, 0.0);
+            b.ggx = Ggx::from_roughness(roughness);
+            b.multiscatter = true;
+            let mut line = format!("  r {roughness:3.1}, {:8}:", side(eta));
+            for (k, &theta) in WO_THETAS.iter().enumerate() {
+                let wo = dir(theta, WO_PHI);
+                let fu = furnace(
+                    |u2, u1| b.sample(wo, u1, u2),
+                    200_000,
+                    1200 + 10 * step as u64 + k as u64,
+                );
+                let ctx = format!("r {roughness}, θo {theta}°, {}:\n{fu}", side(eta));
+                assert!(fu.malformed == 0, "{ctx}");
+                let e = fu.energy.mean().x;
+                line += &format!("  θo {theta:2}° {:+.4}", 1.0 - e);
+                if (e - 1.0).abs() > worst.0 {
+                    worst = ((e - 1.0).abs(), ctx.clone());
+                }
+                assert!((e - 1.0).abs() < 0.01, "{ctx}");
+            }
+            println!("{line}");
+        }
+    }
+    println!("worst |1 − E| = {:.4} at {}", worst.0, worst.1);
+}
+
+/// The glass table at its nodes is the single-scatter lobe's furnace energy, measured here by
+/// plain Monte Carlo through `RoughDielectric::sample` (independent of the table generator's
+/// quadrature), entering and leaving, from normal incidence to grazing.
+#[test]
+fn glass_albedo_table_matches_brute_force() {
+    // (roughness node, μ node, z node) of the 16-node axes.
+    let cells = [
+        (3, 15, 7),
+        (6, 8, 7),
+        (12, 4, 7),
+        (15, 1, 7),
+        (9, 12, 3),
+        (15, 15, 11),
+        (5, 0, 7),
+    ];
+    let node = |i: usize, hi: f32| (i as f32 / 15.0).clamp(1e-4, hi);
+    for (n, &(x, y, z)) in cells.iter().enumerate() {
+        let ior = energy::ior_from_f0(node(z, 0.99).powi(4));
+        for eta in [ior, 1.0 / ior] {
+            let (r, mu) = (node(x, 1.0), node(y, 1.0));
+            let table = energy::glass_albedo(mu, r, eta) as f64;
+            let mut b = glass(eta, 0.0);
+            b.ggx = Ggx::from_roughness(r);
+            let wo = Vec3::new((1.0 - mu * mu).sqrt(), 0.0, mu);
+            let fu = furnace(|u2, u1| b.sample(wo, u1, u2), 400_000, 1400 + n as u64);
+            let (e, err) = (fu.energy.mean().x, fu.energy.stderr().x);
+            let ctx = format!("r {r}, μ {mu}, η {eta}: table {table:.5}, MC {e:.5} ± {err:.5}");
+            println!("{ctx}");
+            assert!((e - table).abs() < 4.0 * err + 3e-3, "{ctx}");
+        }
+    }
+}
+
+/// The compensation scales `eval` and the sample weight by the same factor and leaves the
+/// pdf alone, so `sample` still agrees with `eval`; it is 1/E for a white tint and between 1
+/// and 1/E per channel for a coloured one (Cycles' multi-bounce saturation, Fss = tint).
+#[test]
+fn multiscatter_scales_eval_and_weight_not_pdf() {
+    for (a, &alpha) in ALPHAS.iter().enumerate() {
+        for &eta in &ETAS {
+            let mut single = glass(eta, alpha);
+            single.tint = Vec3::new(0.9, 0.6, 0.3);
+            let multi = RoughDielectric {
+                multiscatter: true,
+                ..single
+            };
+            let wo = dir(60.0, WO_PHI);
+            let k = multi.energy_scale(wo);
+            let e = energy::glass_albedo(wo.z, alpha.sqrt(), eta);
+            let ctx = format!("α {alpha}, {}: factor {k}, E {e}", side(eta));
+            assert!(
+                k.min_element() >= 1.0 && k.max_element() <= 1.0 / e + 1e-5,
+                "{ctx}"
+            );
+            let white = RoughDielectric {
+                tint: Vec3::ONE,
+                ..multi
+            };
+            let kw = white.energy_scale(wo);
+            assert!(
+                (kw - Vec3::splat(1.0 / e)).abs().max_element() < 1e-5,
+                "{ctx}"
+            );
+            let mut r = rng(1500 + a as u64);
+            for _ in 0..2000 {
+                let (u2, u1) = (r.next_2d(), r.next_f32());
+                let (Some(s1), Some(s2)) = (single.sample(wo, u1, u2), multi.sample(wo, u1, u2))
+                else {
+                    continue;
+                };
+                assert_eq!((s1.wi, s1.pdf, s1.eta), (s2.wi, s2.pdf, s2.eta), "{ctx}");
+                assert!(
+                    (s2.weight - s1.weight * k).abs().max_element() < 1e-6,
+                    "{ctx}"
+                );
+                let ((f1, p1), (f2, p2)) = (single.eval(wo, s1.wi), multi.eval(wo, s1.wi));
+                assert_eq!(p1, p2, "{ctx}");
+                assert!(
+                    (f2 - f1 * k).abs().max_element() <= 1e-6 * f2.max_element(),
+                    "{ctx}"
+                );
+            }
+            let m = sample_matches_eval(
+                |u2, u1| multi.sample(wo, u1, u2),
+                |w| multi.eval(wo, w),
+                20_000,
+                1550 + a as u64,
+            );
+            assert!(m.weight_rel < 1e-4 && m.pdf_rel < 1e-4, "{m:?}; {ctx}");
         }
     }
 }

@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use glam::{DVec3, Vec3};
 use serde_json::{json, Value};
 use snell::scene::gltf::{load, load_from_memory};
-use snell::scene::{GgxMode, 
-    spheres, Bsdf, Light, LightUnits, LoadOptions, Material, Mesh, Scene, SpotLight,
+use snell::scene::{
+    spheres, Bsdf, GgxMode, Light, LightUnits, LoadOptions, Material, Mesh, Scene, SpotLight,
 };
 
 #[path = "support/scratch.rs"]

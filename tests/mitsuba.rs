@@ -22,9 +22,9 @@ use std::process::Command;
 use std::time::Instant;
 
 use glam::{Vec2, Vec3};
+use snell::bsdf::microfacet::Ggx;
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
 use snell::render::{IntegratorKind, RenderOptions, Setup};
-use snell::bsdf::microfacet::Ggx;
 use snell::scene::{Bsdf, Camera, GgxMode, Light, Material, Mesh, Scene, Sphere, SpotLight};
 
 #[path = "support/scratch.rs"]
@@ -736,7 +736,12 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
         material("floor", diffuse(0.6, 0.6, 0.6), Vec3::ZERO, true),
         material("stripe a", diffuse(0.7, 0.2, 0.15), Vec3::ZERO, true),
         material("stripe b", diffuse(0.15, 0.3, 0.7), Vec3::ZERO, true),
-        material("lamp", diffuse(0.0, 0.0, 0.0), Vec3::new(6.0, 5.5, 5.0), false),
+        material(
+            "lamp",
+            diffuse(0.0, 0.0, 0.0),
+            Vec3::new(6.0, 5.5, 5.0),
+            false,
+        ),
         material(
             "gold",
             Bsdf::Conductor {
@@ -875,7 +880,11 @@ fn rough_spheres(roughness: f32) {
     let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
     let a = agreement(&label, &dir, &snell, &mitsuba);
     let m = &a.metrics;
-    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0), "{label}: non-finite pixels");
+    assert_eq!(
+        (m.nonfinite_test, m.nonfinite_ref),
+        (0, 0),
+        "{label}: non-finite pixels"
+    );
     assert!(
         (m.brightness_ratio - 1.0).abs() <= ROUGH_BRIGHTNESS_TOL,
         "{label}: brightness ratio {:.4}",

@@ -597,5 +597,8 @@ fn partly_covered_cards_pass_light_in_proportion_to_alpha() {
         .map(|(x, y)| pixel(&film, x, y).x)
         .sum::<f32>()
         / 4.0;
-    assert!((got - want).abs() < 0.01 * want + 2e-3, "{got} against {want}");
+    assert!(
+        (got - want).abs() < 0.01 * want + 2e-3,
+        "{got} against {want}"
+    );
 }

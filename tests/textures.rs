@@ -475,7 +475,9 @@ fn metallic_roughness_texture_switches_metal_and_scales_roughness_as_data() {
     let m = &s.materials[0];
     assert!(m.pbr.is_some() && m.textures.metallic_roughness.is_some());
     assert!(
-        !m.notes.iter().any(|n| n.contains("metallicRoughnessTexture")),
+        !m.notes
+            .iter()
+            .any(|n| n.contains("metallicRoughnessTexture")),
         "{:?}",
         m.notes
     );
@@ -483,7 +485,10 @@ fn metallic_roughness_texture_switches_metal_and_scales_roughness_as_data() {
         snell::scene::Bsdf::Conductor { f0, roughness, .. } => {
             assert!((f0 - Vec3::new(0.9, 0.6, 0.3)).abs().max_element() < 1e-6);
             // Data, not colour: 128/255 × 0.8, where sRGB decoding would give 0.17.
-            assert!((roughness - 0.8 * 128.0 / 255.0).abs() < 1e-4, "{roughness}");
+            assert!(
+                (roughness - 0.8 * 128.0 / 255.0).abs() < 1e-4,
+                "{roughness}"
+            );
         }
         b => panic!("expected a rough metal, got {b:?}"),
     }

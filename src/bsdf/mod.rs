@@ -103,11 +103,12 @@ impl Lobe {
                 ior,
                 tint,
                 roughness,
-                ..
+                ggx,
             } => Lobe::Dielectric(RoughDielectric {
                 eta: if f.front { ior } else { 1.0 / ior },
                 tint,
                 ggx: Ggx::from_roughness(roughness),
+                multiscatter: ggx == GgxMode::Multiscatter,
             }),
             Bsdf::Layered {
                 base,

@@ -3,7 +3,8 @@
 //! Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces", with the
 //! normals visible from `wo` sampled as in Heitz 2018, "Sampling the GGX Distribution of
 //! Visible Normals". Single scattering: light that would bounce between microfacets is lost,
-//! as in the rough conductor.
+//! as in the rough conductor, unless [`RoughDielectric::multiscatter`] puts it back the way
+//! Cycles' default "Multiscatter GGX" does (a factor of wo on the whole lobe).
 //!
 //! # Conventions
 //!
@@ -49,7 +50,7 @@ use glam::{Vec2, Vec3};
 
 use super::fresnel::{fresnel_dielectric, refract};
 use super::microfacet::Ggx;
-use super::BsdfSample;
+use super::{energy, BsdfSample};
 
 /// A rough interface between two dielectrics. Local frame: z is the shading normal turned to
 /// the side `wo` is on, so `wo.z > 0` always; `eta` = index on the far side / index on wo's side
@@ -61,6 +62,11 @@ pub struct RoughDielectric {
     /// dielectric is white.
     pub tint: Vec3,
     pub ggx: Ggx,
+    /// Cycles' energy compensation for its GGX glass ([`energy::glass_multiscatter_tinted`]):
+    /// `eval`'s value and `sample`'s weight, reflection and transmission alike, are scaled by
+    /// a factor of wo alone (1/E(μo, r, η) for a white tint), so that a white interface loses
+    /// nothing in a furnace. The pdf is untouched, and the lobe is no longer reciprocal.
+    pub multiscatter: bool,
 }
 
 impl RoughDielectric {
@@ -74,10 +80,31 @@ impl RoughDielectric {
         (self.eta - 1.0).abs() < Self::INDEX_MATCHED
     }
 
+    /// The factor on the single-scatter lobe seen from `wo` (1 without multiscatter).
+    #[inline]
+    pub fn energy_scale(&self, wo: Vec3) -> Vec3 {
+        if !self.multiscatter {
+            return Vec3::ONE;
+        }
+        let roughness = self.ggx.alpha.sqrt();
+        energy::glass_multiscatter_tinted(wo.z, roughness, self.eta, self.tint)
+    }
+
     /// f(wo, wi)·|cos θi| and the solid-angle pdf of `sample` choosing wi; wi.z > 0 is
     /// reflection, wi.z < 0 transmission. (0, 0) where f is 0.
     #[inline]
     pub fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
+        let (f, pdf) = self.eval_single(wo, wi);
+        if self.multiscatter && pdf > 0.0 {
+            (f * self.energy_scale(wo), pdf)
+        } else {
+            (f, pdf)
+        }
+    }
+
+    /// `eval` of the single-scatter lobe, before any energy compensation.
+    #[inline]
+    fn eval_single(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
         if wo.z <= 0.0 || wi.z == 0.0 || self.index_matched() {
             return (Vec3::ZERO, 0.0);
         }
@@ -167,7 +194,7 @@ impl RoughDielectric {
         if (wi.z > 0.0) != reflected || wi.z == 0.0 {
             return None;
         }
-        let (_, pdf) = self.eval(wo, wi);
+        let (_, pdf) = self.eval_single(wo, wi);
         if !(pdf > 0.0) {
             return None;
         }
@@ -177,6 +204,7 @@ impl RoughDielectric {
         } else {
             (self.tint * (ratio / (self.eta * self.eta)), self.eta)
         };
+        let weight = weight * self.energy_scale(wo);
         Some(BsdfSample {
             wi,
             weight,
@@ -211,6 +239,7 @@ mod tests {
             eta,
             tint: Vec3::ONE,
             ggx: Ggx { alpha },
+            multiscatter: false,
         }
     }
 

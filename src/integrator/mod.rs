@@ -10,8 +10,8 @@ use glam::Vec3;
 use crate::accel::{Accel, Hit, Ray, RayOffset};
 use crate::bsdf::Frame;
 use crate::light::LightSet;
-use crate::sampling::Sampler;
 use crate::sampling::hash_ray;
+use crate::sampling::Sampler;
 use crate::scene::{Alpha, Bsdf, Material, Scene};
 use crate::simd::Isa;
 

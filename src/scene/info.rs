@@ -132,10 +132,7 @@ pub fn describe(s: &Scene) -> String {
             } else {
                 "the front face"
             };
-            format!(
-                ", emits {:?} W/(m²·sr) from {faces}",
-                m.emission.to_array()
-            )
+            format!(", emits {:?} W/(m²·sr) from {faces}", m.emission.to_array())
         } else {
             String::new()
         };

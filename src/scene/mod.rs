@@ -82,7 +82,11 @@ pub enum Bsdf {
     Dielectric { ior: f32, tint: Vec3 },
     /// A rough metal: GGX of `roughness` (α = roughness², glTF's and Blender's convention)
     /// with Schlick's Fresnel of reflectance `f0` at normal incidence (`bsdf::conductor`).
-    Conductor { f0: Vec3, roughness: f32, ggx: GgxMode },
+    Conductor {
+        f0: Vec3,
+        roughness: f32,
+        ggx: GgxMode,
+    },
     /// A rough dielectric interface (Walter et al. 2007, `bsdf::rough_dielectric`).
     RoughDielectric {
         ior: f32,
@@ -439,9 +443,7 @@ impl Scene {
     fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {
         let t = self.textures[r.texture as usize].sample(r, uv);
         match m.bsdf {
-            Bsdf::Diffuse { albedo } => Bsdf::Diffuse {
-                albedo: albedo * t,
-            },
+            Bsdf::Diffuse { albedo } => Bsdf::Diffuse { albedo: albedo * t },
             Bsdf::Mirror { color } => Bsdf::Mirror { color: color * t },
             Bsdf::Dielectric { ior, tint } => Bsdf::Dielectric {
                 ior,

@@ -305,7 +305,13 @@ impl Texture {
     /// The value of `texel` (by index) at `uv`, wrapped and filtered as `r` says; `fallback`
     /// where `uv` is not finite.
     #[inline]
-    fn filter<T: Lerp>(&self, r: &TextureRef, uv: Vec2, fallback: T, texel: impl Fn(usize) -> T) -> T {
+    fn filter<T: Lerp>(
+        &self,
+        r: &TextureRef,
+        uv: Vec2,
+        fallback: T,
+        texel: impl Fn(usize) -> T,
+    ) -> T {
         let uv = r.map(uv);
         if !uv.is_finite() {
             return fallback;

@@ -107,7 +107,10 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     let absorption = match gm.volume() {
         Some(v) if transmission >= 0.5 => {
             let (c, d) = (Vec3::from(v.attenuation_color()), v.attenuation_distance());
-            finite("extensions.KHR_materials_volume.attenuationColor", &c.to_array())?;
+            finite(
+                "extensions.KHR_materials_volume.attenuationColor",
+                &c.to_array(),
+            )?;
             if !(d > 0.0) {
                 return Err(ctx.bad(
                     format!("{at}.extensions.KHR_materials_volume.attenuationDistance"),
@@ -187,8 +190,8 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     };
     // Textures that change the factors make the model vary over the surface: it is then
     // mapped per hit from the same factors.
-    let per_hit = gm_pbr.base_color_texture().is_some()
-        || gm_pbr.metallic_roughness_texture().is_some();
+    let per_hit =
+        gm_pbr.base_color_texture().is_some() || gm_pbr.metallic_roughness_texture().is_some();
 
     let mut warnings = Vec::new();
     let factor = bc[3].clamp(0.0, 1.0);
