@@ -16,6 +16,11 @@
 //! product is what [`multiscatter_factor`] returns. It depends on wo only, so it leaves the
 //! sampling pdf alone, and it makes the lobe non-reciprocal.
 //!
+//! Rough glass gets the same treatment from its own tables, E(r, μ, η) of reflection and
+//! transmission together (`ggx_glass_E`, and `ggx_glass_inv_E` for light leaving the denser
+//! medium): [`glass_multiscatter`] is 1/E, and [`glass_multiscatter_tinted`] adds the tint's
+//! saturation as Cycles does.
+//!
 //! The tables are Cycles' shape (`intern/cycles/app/cycles_precompute.cpp`): `ggx_E` 32×32 over
 //! (r, μ), `ggx_Eavg` 32 over r, and `ggx_gen_schlick_ior_s` 16³ over (r, μ, z) with
 //! η = `ior_from_F0(z⁴)`; nodes at i/(n − 1) clamped to ≥ 1e-4 (z ≤ 0.99), read by
