@@ -156,6 +156,7 @@ impl Rough {
                     eta: if f.front { ior } else { 1.0 / ior },
                     tint,
                     ggx: Ggx::from_roughness(roughness),
+                    multiscatter: ggx == GgxMode::Multiscatter,
                 }),
                 (Coat::NONE, ggx),
             ),
