@@ -123,13 +123,15 @@ fn pbr_models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("models/blender-pbr")
 }
 
-/// The per-object regions that already agree within the 3 %; the others are
-/// measured and printed (see docs/blender.md for the table).
+/// The per-object regions that agree within the 3 %: all but the clear coat, which
+/// is measured and printed (see docs/blender.md for the table).
 const PBR_REGIONS_WITHIN_3_PERCENT: &[&str] = &[
     "default_principled",
     "gold_rough_metal",
     "metal_roughness_texture",
+    "rough_glass",
     "tinted_glass_volume",
+    "normal_mapped",
     "alpha_mask_leaf",
     "floor",
     "back_wall",
