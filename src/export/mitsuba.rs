@@ -838,7 +838,7 @@ mod tests {
         let lamp = s.scene.meshes.iter().position(|m| m.material == 3).unwrap();
         let one_sided = export_xml_string(&s).unwrap();
         assert!(!one_sided.contains("_back.ply"));
-        s.scene.materials[3].double_sided = true;
+        s.scene.materials[3].two_sided_emission = true;
         let xml = export_xml_string(&s).unwrap();
         assert!(xml.contains(&format!("meshes/mesh_{lamp}_back.ply")));
         assert_eq!(xml.matches("<emitter type=\"area\">").count(), 2);

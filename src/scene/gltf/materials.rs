@@ -196,6 +196,11 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
 
     let mut warnings = Vec::new();
     let coat = clearcoat(ctx, gm, &at, &mut notes, &mut warnings)?;
+    if gm.extension_value("KHR_materials_sheen").is_some() {
+        // Cycles' microfibre sheen is not modelled: the file says the extension is used, the
+        // material says it is not rendered.
+        notes.push("KHR_materials_sheen not rendered".to_owned());
+    }
     let bsdf = bsdf.with_coat(coat);
     pbr.coat = coat;
     let factor = bc[3].clamp(0.0, 1.0);
