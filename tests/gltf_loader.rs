@@ -986,10 +986,10 @@ fn unsupported_required_extension_is_an_error() {
 #[test]
 fn used_but_unsupported_extension_is_a_warning() {
     let mut a = simple_asset();
-    a.root["extensionsUsed"] = json!(["KHR_materials_clearcoat"]);
+    a.root["extensionsUsed"] = json!(["KHR_materials_sheen"]);
     let scene = a.load().expect("loads");
     assert!(
-        has_warning(&scene, "KHR_materials_clearcoat"),
+        has_warning(&scene, "KHR_materials_sheen"),
         "{:?}",
         scene.warnings
     );

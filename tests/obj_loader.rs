@@ -110,18 +110,29 @@ illum 2
     let s = load(&p);
     assert_eq!(s.meshes.len(), 6);
 
+    // As Blender's OBJ importer reads it: Specular IOR Level = mean Ks (glTF's factor is
+    // twice that), roughness = 1 − √(Ns / 1000).
     let plastic = material(&s, "plastic");
-    assert_eq!(
-        plastic.bsdf,
-        Bsdf::Diffuse {
-            albedo: Vec3::new(0.5, 0.4, 0.3)
-        }
+    let Bsdf::Layered {
+        base,
+        specular,
+        roughness,
+        ..
+    } = plastic.bsdf
+    else {
+        panic!("{:?}", plastic.bsdf)
+    };
+    assert!(close(base, Vec3::new(0.5, 0.4, 0.3)));
+    assert!((specular - 1.4).abs() < 1e-5, "{specular}");
+    assert!(
+        (roughness - (1.0 - 0.032f32.sqrt())).abs() < 1e-5,
+        "{roughness}"
     );
     assert!(
         plastic
             .notes
             .iter()
-            .any(|n| n.contains("Ks 0.7 Ns 32 glossy highlight not modelled")),
+            .any(|n| n.contains("Ks 0.7 Ns 32: a dielectric layer of level 0.70")),
         "{:?}",
         plastic.notes
     );
@@ -292,10 +303,11 @@ fn classic_material_that_looks_like_glass_warns() {
     ));
     assert!(has_warning(&s, "'veil' looks like glass (d 0.4)"));
     assert!(!has_warning(&s, "'ok_glass' looks like glass"));
-    assert!(material(&s, "veil")
-        .notes
-        .iter()
-        .any(|n| n.contains("partial opacity")));
+    // `d` is coverage.
+    assert_eq!(
+        material(&s, "veil").alpha,
+        snell::scene::Alpha::Blend { factor: 0.4 }
+    );
 }
 
 #[test]
