@@ -62,15 +62,32 @@ pub fn eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
             )
         }
         Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => (Vec3::ZERO, 0.0),
-        _ => {
-            let tb = f.basis();
-            let (wo, wl) = (f.to_local(tb, f.wo), f.to_local(tb, wi));
-            if !f.same_side(wi, wl.z > 0.0) {
-                return (Vec3::ZERO, 0.0);
-            }
-            Rough::at(bsdf, f, wo).eval(wo, wl)
-        }
+        _ => rough_eval(bsdf, f, wi),
     }
+}
+
+/// [`eval`] of the rough models, out of line: inlined, their code made the smooth scenes'
+/// render loop 11 % slower (`farm-bench` on the emissive room, 256², 64 spp), which never
+/// runs it.
+#[inline(never)]
+fn rough_eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
+    let tb = f.basis();
+    let (wo, wl) = (f.to_local(tb, f.wo), f.to_local(tb, wi));
+    if !f.same_side(wi, wl.z > 0.0) {
+        return (Vec3::ZERO, 0.0);
+    }
+    Rough::at(bsdf, f, wo).eval(wo, wl)
+}
+
+/// [`sample`] of the rough models, out of line as [`rough_eval`].
+#[inline(never)]
+fn rough_sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2) -> Option<BsdfSample> {
+    let tb = f.basis();
+    let wo = f.to_local(tb, f.wo);
+    let s = Rough::at(bsdf, f, wo).sample(wo, u1, u2)?;
+    let wi = f.to_world(tb, s.wi);
+    f.same_side(wi, s.wi.z > 0.0)
+        .then_some(BsdfSample { wi, ..s })
 }
 
 /// A rough model at a hit, in the local frame: its base lobe and, if any, its clear coat.
@@ -264,12 +281,7 @@ impl Lobe {
 pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option<BsdfSample> {
     match bsdf {
         Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. } => {
-            let tb = f.basis();
-            let wo = f.to_local(tb, f.wo);
-            let s = Rough::at(bsdf, f, wo).sample(wo, u1, u2)?;
-            let wi = f.to_world(tb, s.wi);
-            f.same_side(wi, s.wi.z > 0.0)
-                .then_some(BsdfSample { wi, ..s })
+            rough_sample(bsdf, f, u1, u2)
         }
         Bsdf::Diffuse { albedo } => {
             let wi = to_world(f.ns, cosine);

@@ -75,6 +75,9 @@ pub struct Context<'a> {
     /// Whether some material is partly transparent (`scene::Alpha`): only then do queries
     /// test what they hit for coverage.
     has_alpha: bool,
+    /// Whether some material absorbs inside (`Material::absorption`): only then do paths
+    /// track the medium they travel in.
+    pub(crate) has_media: bool,
 }
 
 /// The most partly covered surfaces one query passes before it takes the next as opaque
@@ -95,6 +98,10 @@ impl<'a> Context<'a> {
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
             has_alpha: scene.materials.iter().any(|m| m.alpha != Alpha::Opaque),
+            has_media: scene
+                .materials
+                .iter()
+                .any(|m| m.absorption != Vec3::ZERO),
         }
     }
 

@@ -47,7 +47,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
             l += throughput * ctx.scene.background;
             break;
         };
-        if sigma != Vec3::ZERO {
+        if ctx.has_media && sigma != Vec3::ZERO {
             throughput *= (-sigma * hit.t).exp();
         }
         let m = ctx.material(&hit);
@@ -97,7 +97,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         };
         throughput *= bs.weight;
         eta *= bs.eta;
-        if bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
+        if ctx.has_media && bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
             // Transmitted: into the material's medium through a front face, out of it through
             // a back face.
             sigma = if hit.front { m.absorption } else { Vec3::ZERO };
