@@ -78,6 +78,8 @@ pub struct Context<'a> {
     /// Whether some material absorbs inside (`Material::absorption`): only then do paths
     /// track the medium they travel in.
     pub(crate) has_media: bool,
+    /// Whether some material has a normal map.
+    has_normal_maps: bool,
 }
 
 /// The most partly covered surfaces one query passes before it takes the next as opaque
@@ -98,10 +100,8 @@ impl<'a> Context<'a> {
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
             has_alpha: scene.materials.iter().any(|m| m.alpha != Alpha::Opaque),
-            has_media: scene
-                .materials
-                .iter()
-                .any(|m| m.absorption != Vec3::ZERO),
+            has_normal_maps: scene.materials.iter().any(|m| m.textures.normal.is_some()),
+            has_media: scene.materials.iter().any(|m| m.absorption != Vec3::ZERO),
         }
     }
 
@@ -118,12 +118,10 @@ impl<'a> Context<'a> {
     /// passed with probability 1 − alpha.
     #[inline(always)]
     pub(crate) fn intersect<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
-        let hit = self.accel.intersect_in::<I>(ray)?;
         if self.has_alpha {
-            self.through_alpha::<I>(*ray, hit)
-        } else {
-            Some(hit)
+            return self.intersect_covered::<I>(ray);
         }
+        self.accel.intersect_in::<I>(ray)
     }
 
     /// Whether `hit`, found along `ray`, is a surface the ray stops at.
@@ -133,9 +131,13 @@ impl<'a> Context<'a> {
         a >= 1.0 || (a > 0.0 && hash_ray(ray.o, ray.d) < a)
     }
 
-    /// Continues `ray` past the partly covered surfaces it hits, from `hit` on.
+    /// [`Context::intersect`] in a scene with partly covered surfaces: `ray` continues past
+    /// those it passes. Out of line, so that opaque scenes' loop keeps only the branch (inlined,
+    /// it cost them 5 % more instructions: callgrind on the emissive room).
     #[inline(never)]
-    fn through_alpha<I: Isa>(&self, mut ray: Ray, mut hit: Hit) -> Option<Hit> {
+    fn intersect_covered<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
+        let mut ray = *ray;
+        let mut hit = self.accel.intersect_in::<I>(&ray)?;
         let mut travelled = 0.0;
         for _ in 0..MAX_ALPHA_LAYERS {
             if self.stops(&ray, &hit) {
@@ -163,23 +165,29 @@ impl<'a> Context<'a> {
     /// (Always inlined, so that it is part of each copy of the render loop, see `crate::simd`.)
     #[inline(always)]
     pub(crate) fn visible<I: Isa>(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
-        let ray = match target {
+        if self.has_alpha {
+            return self.visible_covered::<I>(hit, target, wi);
+        }
+        match target {
+            Some(q) => match hit.spawn_towards(q, wi, self.offset) {
+                Some(ray) => !self.accel.occluded_in::<I>(&ray),
+                None => false,
+            },
+            None => !self.accel.occluded_in::<I>(&hit.spawn(wi, self.offset)),
+        }
+    }
+
+    /// [`Context::visible`] in a scene with partly covered surfaces: the shadow ray passes
+    /// them as camera rays do. Out of line as [`Context::intersect_covered`].
+    #[inline(never)]
+    fn visible_covered<I: Isa>(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
+        let mut ray = match target {
             Some(q) => match hit.spawn_towards(q, wi, self.offset) {
                 Some(ray) => ray,
                 None => return false,
             },
             None => hit.spawn(wi, self.offset),
         };
-        if self.has_alpha {
-            self.visible_through_alpha::<I>(ray, target)
-        } else {
-            !self.accel.occluded_in::<I>(&ray)
-        }
-    }
-
-    /// A shadow ray that passes partly covered surfaces as camera rays do.
-    #[inline(never)]
-    fn visible_through_alpha<I: Isa>(&self, mut ray: Ray, target: Option<Vec3>) -> bool {
         for _ in 0..MAX_ALPHA_LAYERS {
             let Some(h) = self.accel.intersect_in::<I>(&ray) else {
                 return true;
@@ -208,13 +216,15 @@ impl<'a> Context<'a> {
 /// rule), so a strong map at grazing angles neither turns pixels black nor leaks light.
 #[inline(always)]
 pub fn normal_mapped(ctx: &Context, m: &Material, hit: Hit, d: Vec3) -> Hit {
-    match &m.textures.normal {
-        None => hit,
-        Some(_) => bend(ctx.scene, m, hit, d),
+    if ctx.has_normal_maps && m.textures.normal.is_some() {
+        bend(ctx.scene, m, hit, d)
+    } else {
+        hit
     }
 }
 
-/// [`normal_mapped`]'s work, out of line: the render loop keeps only the branch.
+/// [`normal_mapped`]'s work, out of line: the render loop keeps only the branch on a flag of
+/// the scene's.
 #[inline(never)]
 fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> Hit {
     let Some(n) = bent_normal(scene, m, &hit) else {
