@@ -44,6 +44,20 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
                 m.name
             ));
         }
+        if m.absorption != Vec3::ZERO {
+            out.push(format!(
+                "material '{}' absorbs inside (KHR_materials_volume): not exported, Mitsuba \
+                 renders clear glass",
+                m.name
+            ));
+        }
+        if m.alpha != crate::scene::Alpha::Opaque {
+            out.push(format!(
+                "material '{}' is partly covered (alpha): not exported, Mitsuba renders it \
+                 opaque",
+                m.name
+            ));
+        }
         let rough = matches!(
             m.bsdf,
             Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. }
