@@ -16,11 +16,11 @@
 //! The harness never sees the `Bsdf` enum, only closures of one fixed `wo`:
 //!
 //! - a sampler `Fn(u2: Vec2, u1: f32) -> Option<BsdfSample>` — `u2` is the 2D number the
-//!   lobe warps (for today's diffuse lobe, through `sampling::cosine_local`; a GGX lobe would
-//!   warp it into a visible normal), `u1` the lobe / reflect-or-refract choice;
+//!   lobe warps (the diffuse lobe through `sampling::cosine_local`, a GGX lobe into a visible
+//!   normal), `u1` the lobe / reflect-or-refract choice;
 //! - an evaluator `Fn(wi) -> (f·|cos θi|, pdf)`.
 //!
-//! A rough GGX conductor, a rough dielectric or a layered BSDF therefore plugs in with the
+//! The rough GGX conductor, the rough dielectric and the layered BSDF therefore plug in with the
 //! same few lines as the diffuse lobe in `tests/bsdf.rs`: build the `Frame`, call `sample` /
 //! `eval`, and run [`chi2_test`], [`furnace`], [`eval_integral`], [`sample_matches_eval`]
 //! and [`reciprocity`]. Peaked lobes (small roughness) want a finer grid or more sub-cell
@@ -764,9 +764,10 @@ pub struct Reciprocity {
 /// the cosines.
 ///
 /// `expected_ratio(wo, wi)` is the ratio f(wo, wi) / f(wi, wo) the BSDF should have: 1 for
-/// reflection. A radiance BSDF's transmission is not symmetric: f(wo, wi)/η_i² =
-/// f(wi, wo)/η_o², η_i and η_o being the indices on the sides of wi and wo, so the ratio is
-/// (η_i/η_o)². The closure says so, since only the test knows which side is which medium.
+/// reflection. A radiance BSDF's transmission is not symmetric: f(wo, wi)/η_o² =
+/// f(wi, wo)/η_i² (Veach 1997), η_i and η_o being the indices on the sides of wi and wo, so
+/// the ratio is (η_o/η_i)². The closure says so, since only the test knows which side is which
+/// medium.
 pub fn reciprocity(
     f_cos: impl Fn(Vec3, Vec3) -> Vec3,
     expected_ratio: impl Fn(Vec3, Vec3) -> f32,
