@@ -187,6 +187,7 @@ pub fn scene(scene: &Scene) -> u64 {
         h.texture_ref(&m.textures.base_color);
         h.texture_ref(&m.textures.emission);
         h.texture_ref(&m.textures.metallic_roughness);
+        h.texture_ref(&m.textures.transmission);
         match m.pbr {
             None => h.u32(0),
             Some(p) => {

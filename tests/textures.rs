@@ -499,3 +499,36 @@ fn metallic_roughness_texture_switches_metal_and_scales_roughness_as_data() {
         b => panic!("expected the non-metal (specularFactor 0: Lambertian), got {b:?}"),
     }
 }
+
+/// `transmissionTexture` is read as data: R multiplies the transmission factor, so one
+/// material is glass on some texels and opaque on others.
+#[test]
+fn transmission_texture_switches_glass_per_texel() {
+    let p = png(2, 1, |x, _| if x == 0 { [255, 0, 0] } else { [0, 0, 0] });
+    let uri = format!("data:image/png;base64,{}", base64(&p));
+    let mut material = json!({ "pbrMetallicRoughness": {
+        "baseColorFactor": [0.9, 0.8, 0.7, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.0 } });
+    material["extensions"]["KHR_materials_transmission"] =
+        json!({ "transmissionFactor": 1.0, "transmissionTexture": { "index": 0 } });
+    let text = quad_gltf(
+        material,
+        json!([{ "uri": uri }]),
+        json!([{ "magFilter": 9728 }]),
+    );
+    let s = load_text(&text).expect("loads");
+    let m = &s.materials[0];
+    assert!(m.textures.transmission.is_some() && m.pbr.is_some());
+    assert!(
+        !m.notes.iter().any(|n| n.contains("transmissionTexture")),
+        "{:?}",
+        m.notes
+    );
+    assert!(matches!(
+        s.bsdf_at(m, Vec2::new(0.25, 0.5)),
+        snell::scene::Bsdf::Dielectric { .. }
+    ));
+    assert!(matches!(
+        s.bsdf_at(m, Vec2::new(0.75, 0.5)),
+        snell::scene::Bsdf::Diffuse { .. }
+    ));
+}

@@ -474,7 +474,14 @@ impl Scene {
             .map_or((p.metallic, p.roughness), |t| {
                 (p.metallic * t.z, p.roughness * t.y)
             });
-        p.model(base, metallic, roughness)
+        match sample(&m.textures.transmission) {
+            None => p.model(base, metallic, roughness),
+            Some(t) => Pbr {
+                transmission: p.transmission * t.x,
+                ..*p
+            }
+            .model(base, metallic, roughness),
+        }
     }
 
     fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {

@@ -118,6 +118,9 @@ pub struct MaterialTextures {
     /// glTF `normalTexture.scale`: multiplies the map's x and y (Blender's Normal Map
     /// strength); 1 when absent.
     pub normal_scale: f32,
+    /// `KHR_materials_transmission`'s `transmissionTexture`, read as data: R multiplies the
+    /// transmission factor.
+    pub transmission: Option<TextureRef>,
 }
 
 impl Default for MaterialTextures {
@@ -128,6 +131,7 @@ impl Default for MaterialTextures {
             metallic_roughness: None,
             normal: None,
             normal_scale: 1.0,
+            transmission: None,
         }
     }
 }
@@ -139,6 +143,7 @@ impl MaterialTextures {
             && self.emission.is_none()
             && self.metallic_roughness.is_none()
             && self.normal.is_none()
+            && self.transmission.is_none()
     }
 }
 

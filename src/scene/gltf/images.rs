@@ -34,11 +34,18 @@ pub(super) fn decode_images(
             &m.pbr_metallic_roughness.metallic_roughness_texture,
         ];
         let normal = m.normal_texture.as_ref().map(|n| n.index.value());
+        let transmission = m
+            .extensions
+            .as_ref()
+            .and_then(|e| e.transmission.as_ref())
+            .and_then(|t| t.transmission_texture.as_ref())
+            .map(|i| i.index.value());
         for index in slots
             .into_iter()
             .flatten()
             .map(|i| i.index.value())
             .chain(normal)
+            .chain(transmission)
         {
             if let Some(t) = root.textures.get(index) {
                 sampled.insert(t.source.value());

@@ -191,8 +191,11 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     };
     // Textures that change the factors make the model vary over the surface: it is then
     // mapped per hit from the same factors.
-    let per_hit =
-        gm_pbr.base_color_texture().is_some() || gm_pbr.metallic_roughness_texture().is_some();
+    let per_hit = gm_pbr.base_color_texture().is_some()
+        || gm_pbr.metallic_roughness_texture().is_some()
+        || gm
+            .transmission()
+            .is_some_and(|t| t.transmission_texture().is_some());
 
     let mut warnings = Vec::new();
     let coat = clearcoat(ctx, gm, &at, &mut notes, &mut warnings)?;
@@ -222,12 +225,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     let mut textures = Vec::new();
     if gm.occlusion_texture().is_some() {
         textures.push("occlusionTexture ignored (occlusion comes from light transport)");
-    }
-    if gm
-        .transmission()
-        .is_some_and(|t| t.transmission_texture().is_some())
-    {
-        textures.push("transmissionTexture not supported: using transmissionFactor");
     }
     if specular
         .as_ref()
@@ -339,10 +336,14 @@ fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Mater
             gm.pbr_metallic_roughness().metallic_roughness_texture(),
             format!("materials[{i}].pbrMetallicRoughness.metallicRoughnessTexture"),
         ),
+        (
+            gm.transmission().and_then(|t| t.transmission_texture()),
+            format!("materials[{i}].extensions.KHR_materials_transmission.transmissionTexture"),
+        ),
     ];
     for (k, (info, at)) in slots.into_iter().enumerate() {
         let Some(info) = info else { continue };
-        let Some(r) = texture_ref(ctx, st, &info, &at, k == 2)? else {
+        let Some(r) = texture_ref(ctx, st, &info, &at, k >= 2)? else {
             continue;
         };
         let set = info
@@ -359,7 +360,8 @@ fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Mater
         match k {
             0 => mat.textures.base_color = Some(r),
             1 => mat.textures.emission = Some(r),
-            _ => mat.textures.metallic_roughness = Some(r),
+            2 => mat.textures.metallic_roughness = Some(r),
+            _ => mat.textures.transmission = Some(r),
         }
     }
     if let Some(nt) = gm.normal_texture() {

@@ -42,6 +42,9 @@ pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "KHR_materials_volume",
     "KHR_materials_clearcoat",
     "KHR_texture_transform",
+    // Metadata (authorship, licences): nothing to render.
+    "KHR_xmp",
+    "KHR_xmp_json_ld",
 ];
 
 /// Loads a `.gltf` or `.glb` file; external buffers are read relative to the file's directory.
