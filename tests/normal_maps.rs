@@ -9,31 +9,9 @@ use snell::integrator::{bent_normal, normal_mapped, Context, IntegratorKind};
 use snell::render::{self, RenderOptions, Setup};
 use snell::scene::{gltf, Camera, Light, LoadOptions, Scene};
 
-fn png(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 3]) -> Vec<u8> {
-    let img = image::RgbImage::from_fn(w, h, |x, y| image::Rgb(f(x, y)));
-    let mut out = Vec::new();
-    img.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)
-        .unwrap();
-    out
-}
-
-fn base64(bytes: &[u8]) -> String {
-    const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::new();
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
-}
+#[path = "support/images.rs"]
+mod images;
+use images::{base64, png};
 
 /// A unit quad in z = 0 facing +z (u along +x, v down the image = along −y), optionally with
 /// a `TANGENT` of `tangent` at every vertex; `material` with a 1×1 normal texture of `texel`.

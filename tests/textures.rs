@@ -16,32 +16,9 @@ fn dir(name: &str) -> PathBuf {
     scratch::fresh(&format!("snell-textures-{name}"))
 }
 
-/// A PNG of `w`×`h` sRGB texels given by `f(x, y)`.
-fn png(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 3]) -> Vec<u8> {
-    let img = image::RgbImage::from_fn(w, h, |x, y| image::Rgb(f(x, y)));
-    let mut out = Vec::new();
-    img.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)
-        .unwrap();
-    out
-}
-
-fn base64(bytes: &[u8]) -> String {
-    const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::new();
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
-}
+#[path = "support/images.rs"]
+mod images;
+use images::{base64, png};
 
 /// A unit quad in the z = 0 plane facing +z, with two UV sets (set 1 = set 0 mirrored in u),
 /// as one buffer: positions, normals, uv0, uv1, u16 indices.
