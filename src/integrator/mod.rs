@@ -238,7 +238,7 @@ fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> Hit {
 }
 
 /// The normal map's shading normal at `hit`, taken as it is (on `hit.ns`'s side of the
-/// surface, not yet made valid for any view): `None` when the material has no normal texture
+/// surface, before it is made valid for a view): `None` when the material has no normal texture
 /// or the mesh no tangents (a sphere, a mesh without texture coordinates).
 ///
 /// glTF's tangent space: texel rgb → (2·rgb − 1), x and y times `normalTexture.scale`, in the
