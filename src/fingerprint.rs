@@ -184,10 +184,16 @@ pub fn scene(scene: &Scene) -> u64 {
         h.vec3(m.emission);
         h.u32(m.double_sided as u32);
         h.u32(m.two_sided_emission as u32);
-        h.texture_ref(&m.textures.base_color);
-        h.texture_ref(&m.textures.emission);
-        h.texture_ref(&m.textures.metallic_roughness);
-        h.texture_ref(&m.textures.transmission);
+        for (slot, r, channel) in m.textures.slots() {
+            for b in slot.bytes() {
+                h.u32(b as u32);
+            }
+            h.texture_ref(&Some(r));
+            h.u32(channel.map_or(4, |c| c as u32));
+        }
+        for n in [m.textures.normal, m.textures.coat_normal] {
+            h.f32(n.map_or(0.0, |n| n.scale));
+        }
         match m.pbr {
             None => h.u32(0),
             Some(p) => {

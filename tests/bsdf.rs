@@ -33,12 +33,7 @@ const WO_THETAS: [f32; 4] = [0.0, 30.0, 60.0, 89.0];
 const WO_PHI: f32 = 0.7;
 
 fn frame(wo: Vec3, front: bool) -> Frame {
-    Frame {
-        wo,
-        ns: Vec3::Z,
-        ng: Vec3::Z,
-        front,
-    }
+    Frame::new(wo, Vec3::Z, Vec3::Z, front)
 }
 
 fn cfg(seed: u64) -> Chi2Config {

@@ -108,8 +108,13 @@ fn normals_at(scene: &Scene, o: Vec3, d: Vec3) -> (Vec3, Vec3, Vec3) {
         .intersect(&Ray::new(o, d.normalize()))
         .expect("the ray hits the quad");
     let m = &scene.materials[hit.material as usize];
-    let raw = bent_normal(scene, m, &hit).unwrap_or(hit.ns);
-    (hit.ns, raw, normal_mapped(&ctx, m, hit, d.normalize()).ns)
+    let map = m
+        .textures
+        .normal
+        .as_ref()
+        .expect("a normal-mapped material");
+    let raw = bent_normal(scene, map, &hit).unwrap_or(hit.ns);
+    (hit.ns, raw, normal_mapped(&ctx, m, hit, d.normalize()).0.ns)
 }
 
 #[test]
@@ -129,11 +134,11 @@ fn tangent_attribute_is_read_and_normal_texture_bound_as_data_with_scale() {
         );
     }
     let tex = &s.materials[0].textures;
-    assert!(tex.normal.is_some());
-    assert_eq!(tex.normal_scale, 0.5);
+    let map = tex.normal.expect("a normal map");
+    assert_eq!(map.scale, 0.5);
     // Data, not sRGB: 128 reads 128/255.
-    let t = &s.textures[tex.normal.unwrap().texture as usize];
-    let v = t.sample(&tex.normal.unwrap(), Vec2::splat(0.5));
+    let t = &s.textures[map.r.texture as usize];
+    let v = t.sample(&map.r, Vec2::splat(0.5));
     assert!((v.x - 128.0 / 255.0).abs() < 1e-6, "{v}");
     assert!(
         !s.warnings.iter().any(|w| w.contains("normalTexture")),
@@ -162,7 +167,7 @@ fn mikktspace_tangents_are_generated_when_the_file_has_none() {
     let s = mapped([128, 128, 255], None);
     let mesh = &s.meshes[0];
     assert_eq!(mesh.tangents.len(), mesh.positions.len());
-    assert_eq!(s.materials[0].textures.normal_scale, 1.0);
+    assert_eq!(s.materials[0].textures.normal.map(|n| n.scale), Some(1.0));
     for (t, n) in mesh.tangents.iter().zip(&mesh.normals) {
         assert!(t.truncate().dot(*n).abs() < 1e-5, "{t} ⟂ {n}");
         assert!((t.truncate() - Vec3::X).length() < 1e-5, "{t} along +u");

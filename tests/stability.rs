@@ -818,12 +818,7 @@ fn case4_fresnel_at_exactly_90_degrees_is_finite_and_total() {
     }
     // A ray skimming the surface, from outside and from inside.
     for front in [true, false] {
-        let f = Frame {
-            wo: Vec3::X,
-            ns: Vec3::Y,
-            ng: Vec3::Y,
-            front,
-        };
+        let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Y, front);
         let ((r, fr), t) = bsdf::dielectric_branches(&f, 1.5);
         assert!(r.is_finite() && fr == 1.0, "front {front}: {r} {fr}");
         assert!(t.is_none_or(|(t, w, s)| t.is_finite() && w.is_finite() && s.is_finite()));
@@ -1663,7 +1658,10 @@ fn normal_mapped_plane() -> Scene {
         alphas: None,
     });
     let mut m = diffuse("bumped", Vec3::splat(0.8));
-    m.textures.normal = Some(snell::scene::TextureRef::new(tex));
+    m.textures.normal = Some(snell::scene::NormalMap {
+        r: snell::scene::TextureRef::new(tex),
+        scale: 1.0,
+    });
     let mat = b.add_material(m);
     b.add_mesh(
         Arc::new(LocalMesh {
@@ -1721,9 +1719,14 @@ fn invalid_normal_fractions(scene: &Scene, elev_deg: f32, rays: usize) -> (f64, 
             let r = n * (2.0 * n.dot(wo)) - wo;
             n.dot(wo) <= 0.0 || r.dot(hit.ng) <= 0.0
         };
-        let raw = bent_normal(scene, m, &hit).expect("the plane is normal-mapped");
+        let map = m
+            .textures
+            .normal
+            .as_ref()
+            .expect("the plane is normal-mapped");
+        let raw = bent_normal(scene, map, &hit).expect("the plane is normal-mapped");
         naive += invalid(raw) as usize;
-        let fixed = normal_mapped(&ctx, m, hit, ray.d).ns;
+        let fixed = normal_mapped(&ctx, m, hit, ray.d).0.ns;
         snell_bad += (invalid(fixed) || (fixed.length() - 1.0).abs() > 1e-5) as usize;
     }
     assert!(

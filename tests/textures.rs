@@ -450,7 +450,7 @@ fn metallic_roughness_texture_switches_metal_and_scales_roughness_as_data() {
     );
     let s = load_text(&text).expect("loads");
     let m = &s.materials[0];
-    assert!(m.pbr.is_some() && m.textures.metallic_roughness.is_some());
+    assert!(m.pbr.is_some() && m.textures.roughness.is_some() && m.textures.metallic.is_some());
     assert!(
         !m.notes
             .iter()

@@ -47,12 +47,7 @@ mod tests {
     use super::*;
 
     fn frame(wo: Vec3, front: bool) -> Frame {
-        Frame {
-            wo,
-            ns: Vec3::Y,
-            ng: Vec3::Y,
-            front,
-        }
+        Frame::new(wo, Vec3::Y, Vec3::Y, front)
     }
 
     #[test]

@@ -15,9 +15,24 @@ pub struct Frame {
     pub ng: Vec3,
     /// Whether the ray arrived on the front (outside) of the surface.
     pub front: bool,
+    /// The clear coat's shading normal on the side of `wo`: `ns` unless the coat has its own
+    /// normal map (`clearcoatNormalTexture`).
+    pub nc: Vec3,
 }
 
 impl Frame {
+    /// The frame with normals `ns` and `ng` (both on `wo`'s side), the coat sharing `ns`.
+    #[inline]
+    pub fn new(wo: Vec3, ns: Vec3, ng: Vec3, front: bool) -> Frame {
+        Frame {
+            wo,
+            ns,
+            ng,
+            front,
+            nc: ns,
+        }
+    }
+
     /// The shading basis (t, b) completing `ns`, for the rough models' local frame.
     #[inline]
     pub fn basis(&self) -> (Vec3, Vec3) {

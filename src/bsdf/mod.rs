@@ -76,7 +76,7 @@ fn rough_eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
     if !f.same_side(wi, wl.z > 0.0) {
         return (Vec3::ZERO, 0.0);
     }
-    Rough::at(bsdf, f, wo).eval(wo, wl)
+    Rough::at(bsdf, f, tb, wo).eval(wo, wl)
 }
 
 /// [`sample`] of the rough models, out of line as [`rough_eval`].
@@ -84,7 +84,7 @@ fn rough_eval(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> (Vec3, f32) {
 fn rough_sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2) -> Option<BsdfSample> {
     let tb = f.basis();
     let wo = f.to_local(tb, f.wo);
-    let s = Rough::at(bsdf, f, wo).sample(wo, u1, u2)?;
+    let s = Rough::at(bsdf, f, tb, wo).sample(wo, u1, u2)?;
     let wi = f.to_world(tb, s.wi);
     f.same_side(wi, s.wi.z > 0.0)
         .then_some(BsdfSample { wi, ..s })
@@ -107,17 +107,20 @@ enum Lobe {
 /// A clear coat: a dielectric layer of index 1.5 over a black base (so [`Layered`] is its
 /// specular lobe alone), of coverage `weight`. The base below sees `below` = 1 − weight × the
 /// coat's albedo at wo (Cycles' `closure_layering_weight`), and is sampled with probability
-/// 1 − `p_coat`.
+/// 1 − `p_coat`. A coat with its own normal (`Frame::nc`) works in that normal's frame,
+/// `frame` = its (t, b, n) in the base's local frame.
 struct CoatLobe {
     layer: Layered,
     weight: f32,
     below: f32,
     p_coat: f32,
+    frame: Option<[Vec3; 3]>,
 }
 
 impl CoatLobe {
     #[inline]
-    fn new(c: Coat, ggx: GgxMode, mu: f32) -> CoatLobe {
+    fn new(c: Coat, ggx: GgxMode, wo: Vec3, frame: Option<[Vec3; 3]>) -> CoatLobe {
+        let mu = to_frame(frame, wo).z;
         let layer = Layered::principled(
             Vec3::ZERO,
             1.5,
@@ -138,14 +141,42 @@ impl CoatLobe {
             weight,
             below,
             p_coat,
+            frame,
         }
+    }
+
+    #[inline]
+    fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
+        let to = |w| to_frame(self.frame, w);
+        self.layer.eval(to(wo), to(wi))
+    }
+
+    #[inline]
+    fn sample(&self, wo: Vec3, u1: f32, u2: Vec2) -> Option<BsdfSample> {
+        let s = self.layer.sample(to_frame(self.frame, wo), u1, u2)?;
+        Some(match self.frame {
+            None => s,
+            Some([t, b, n]) => BsdfSample {
+                wi: t * s.wi.x + b * s.wi.y + n * s.wi.z,
+                ..s
+            },
+        })
+    }
+}
+
+/// `w` in `frame` (rows t, b, n), or `w` itself without one.
+#[inline]
+fn to_frame(frame: Option<[Vec3; 3]>, w: Vec3) -> Vec3 {
+    match frame {
+        None => w,
+        Some([t, b, n]) => Vec3::new(w.dot(t), w.dot(b), w.dot(n)),
     }
 }
 
 impl Rough {
     /// The rough model `bsdf` seen from the local direction `wo`.
     #[inline]
-    fn at(bsdf: &Bsdf, f: &Frame, wo: Vec3) -> Rough {
+    fn at(bsdf: &Bsdf, f: &Frame, tb: (Vec3, Vec3), wo: Vec3) -> Rough {
         let (base, coat) = match *bsdf {
             Bsdf::Conductor {
                 f0,
@@ -200,10 +231,14 @@ impl Rough {
                 unreachable!("not a rough model")
             }
         };
-        let coat = coat
-            .0
-            .is_some()
-            .then(|| CoatLobe::new(coat.0, coat.1, wo.z));
+        let coat = coat.0.is_some().then(|| {
+            let frame = (f.nc != f.ns).then(|| {
+                let n = f.to_local(tb, f.nc);
+                let (t, b) = crate::sampling::basis(n);
+                [t, b, n]
+            });
+            CoatLobe::new(coat.0, coat.1, wo, frame)
+        });
         Rough { base, coat }
     }
 
@@ -213,7 +248,7 @@ impl Rough {
         match &self.coat {
             None => (fb, pb),
             Some(c) => {
-                let (fc, pc) = c.layer.eval(wo, wi);
+                let (fc, pc) = c.eval(wo, wi);
                 (
                     fc * c.weight + fb * c.below,
                     c.p_coat * pc + (1.0 - c.p_coat) * pb,
@@ -230,7 +265,7 @@ impl Rough {
         // `u1` picks the coat or the base, and is stretched back to [0, 1) for the base's
         // own choice between its lobes.
         let s = if u1 < c.p_coat {
-            c.layer.sample(wo, u1 / c.p_coat, u2)
+            c.sample(wo, u1 / c.p_coat, u2)
         } else {
             let u = ((u1 - c.p_coat) / (1.0 - c.p_coat)).min(1.0 - f32::EPSILON);
             self.base.sample(wo, u, u2)
@@ -335,12 +370,7 @@ mod tests {
         let b = Bsdf::Diffuse {
             albedo: Vec3::splat(0.5),
         };
-        let f = Frame {
-            wo: Vec3::Y,
-            ns: Vec3::Y,
-            ng: Vec3::Y,
-            front: true,
-        };
+        let f = Frame::new(Vec3::Y, Vec3::Y, Vec3::Y, true);
         let s = sample(
             &b,
             &f,

@@ -12,7 +12,7 @@ use crate::bsdf::Frame;
 use crate::light::LightSet;
 use crate::sampling::hash_ray;
 use crate::sampling::Sampler;
-use crate::scene::{Alpha, Bsdf, Material, Scene};
+use crate::scene::{Alpha, Bsdf, Material, NormalMap, Scene};
 use crate::simd::Isa;
 
 /// Which light-transport algorithm to run.
@@ -100,7 +100,10 @@ impl<'a> Context<'a> {
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
             has_alpha: scene.materials.iter().any(|m| m.alpha != Alpha::Opaque),
-            has_normal_maps: scene.materials.iter().any(|m| m.textures.normal.is_some()),
+            has_normal_maps: scene
+                .materials
+                .iter()
+                .any(|m| m.textures.normal.is_some() || m.textures.coat_normal.is_some()),
             has_media: scene.materials.iter().any(|m| m.absorption != Vec3::ZERO),
         }
     }
@@ -208,33 +211,44 @@ impl<'a> Context<'a> {
 }
 
 /// `hit` with its shading normal bent by the material's normal map, for a ray travelling
-/// along `d`: the one call the integrators make per hit, right after looking up the material,
-/// so that the BSDF frame, the light samples and the first-hit normal all see the bent normal.
-/// Without a normal texture it is one branch and returns `hit` unchanged.
+/// along `d`, and the clear coat's own bent normal if it has one: the one call the integrators
+/// make per hit, right after looking up the material, so that the BSDF frame, the light
+/// samples and the first-hit normal all see the bent normal. Without a normal texture it is
+/// one branch and returns `hit` unchanged.
 ///
-/// The bent normal is made valid for the view ([`crate::bsdf::valid_normal`]: Cycles'
-/// rule), so a strong map at grazing angles neither turns pixels black nor leaks light.
+/// Bent normals are made valid for the view ([`crate::bsdf::valid_normal`]: Cycles' rule),
+/// so a strong map at grazing angles neither turns pixels black nor leaks light.
 #[inline(always)]
-pub fn normal_mapped(ctx: &Context, m: &Material, hit: Hit, d: Vec3) -> Hit {
-    if ctx.has_normal_maps && m.textures.normal.is_some() {
+pub fn normal_mapped(ctx: &Context, m: &Material, hit: Hit, d: Vec3) -> (Hit, Option<Vec3>) {
+    if ctx.has_normal_maps && (m.textures.normal.is_some() || m.textures.coat_normal.is_some()) {
         bend(ctx.scene, m, hit, d)
     } else {
-        hit
+        (hit, None)
     }
 }
 
 /// [`normal_mapped`]'s work, out of line: the render loop keeps only the branch on a flag of
 /// the scene's.
 #[inline(never)]
-fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> Hit {
-    let Some(n) = bent_normal(scene, m, &hit) else {
-        return hit;
-    };
+fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> (Hit, Option<Vec3>) {
     // Correct on the incident side, as the BSDF frame will see it, and store it on ng's side
     // again (`Hit::ns`'s convention; `frame` turns both towards the ray).
     let s = if hit.front { 1.0 } else { -1.0 };
-    hit.ns = crate::bsdf::valid_normal(n * s, hit.ng * s, -d) * s;
-    hit
+    let valid = |n: Vec3| crate::bsdf::valid_normal(n * s, hit.ng * s, -d) * s;
+    // Both maps bend the interpolated normal.
+    let coat = m.textures.coat_normal.as_ref();
+    let nc = coat
+        .and_then(|map| bent_normal(scene, map, &hit))
+        .map(valid);
+    if let Some(n) = m
+        .textures
+        .normal
+        .as_ref()
+        .and_then(|map| bent_normal(scene, map, &hit))
+    {
+        hit.ns = valid(n);
+    }
+    (hit, nc)
 }
 
 /// The normal map's shading normal at `hit`, taken as it is (on `hit.ns`'s side of the
@@ -245,8 +259,7 @@ fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> Hit {
 /// frame (tangent, bitangent, normal) with the tangent along +u and bitangent =
 /// w · normal × tangent. The tangent is interpolated like the normal and made orthogonal to
 /// the interpolated normal (Gram–Schmidt), as MikkTSpace's bakers expect.
-pub fn bent_normal(scene: &Scene, m: &Material, hit: &Hit) -> Option<Vec3> {
-    let r = m.textures.normal.as_ref()?;
+pub fn bent_normal(scene: &Scene, map: &NormalMap, hit: &Hit) -> Option<Vec3> {
     if hit.prim.mesh == crate::accel::PrimRef::SPHERE {
         return None;
     }
@@ -262,21 +275,20 @@ pub fn bent_normal(scene: &Scene, m: &Material, hit: &Hit) -> Option<Vec3> {
     let t = (t4.truncate() - n * n.dot(t4.truncate())).try_normalize()?;
     let w = if t4.w < 0.0 { -1.0 } else { 1.0 };
     let bt = n.cross(t) * w;
-    let c = scene.textures[r.texture as usize].sample(r, hit.uv) * 2.0 - Vec3::ONE;
-    let k = m.textures.normal_scale;
+    let c = scene.textures[map.r.texture as usize].sample(&map.r, hit.uv) * 2.0 - Vec3::ONE;
+    let k = map.scale;
     (t * (c.x * k) + bt * (c.y * k) + n * c.z).try_normalize()
 }
 
 /// The BSDF frame at `hit` for a ray travelling along `d`: both normals turned towards the
 /// ray, so that inside an object the normal is flipped.
 #[inline]
-pub(crate) fn frame(hit: &Hit, d: Vec3) -> Frame {
+pub(crate) fn frame(hit: &Hit, d: Vec3, coat_normal: Option<Vec3>) -> Frame {
     let s = if hit.front { 1.0 } else { -1.0 };
-    Frame {
-        wo: -d,
-        ns: hit.ns * s,
-        ng: hit.ng * s,
-        front: hit.front,
+    let f = Frame::new(-d, hit.ns * s, hit.ng * s, hit.front);
+    match coat_normal {
+        None => f,
+        Some(n) => Frame { nc: n * s, ..f },
     }
 }
 

@@ -51,7 +51,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
             throughput *= (-sigma * hit.t).exp();
         }
         let m = ctx.material(&hit);
-        let hit = super::normal_mapped(ctx, m, hit, ray.d);
+        let (hit, coat_normal) = super::normal_mapped(ctx, m, hit, ray.d);
         let b = ctx.scene.bsdf_at(m, hit.uv);
         if depth == 0 {
             first_hit(&mut res, &hit, &b);
@@ -69,7 +69,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         if depth + 1 >= ctx.max_depth || !scatters_from(m, hit.front) {
             break;
         }
-        let f = frame(&hit, ray.d);
+        let f = frame(&hit, ray.d, coat_normal);
         let is_delta = b.is_delta();
 
         // ---- BSDF sampling, before the light sample that it does not depend on: the next

@@ -132,7 +132,7 @@ fn shade<I: Isa>(
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
-    let hit = super::normal_mapped(ctx, m, hit, ray.d);
+    let (hit, coat_normal) = super::normal_mapped(ctx, m, hit, ray.d);
     let b = ctx.scene.bsdf_at(m, hit.uv);
     if let Some(res) = first {
         first_hit(res, &hit, &b);
@@ -147,7 +147,7 @@ fn shade<I: Isa>(
     if !scatters_from(m, hit.front) {
         return l * att;
     }
-    let f = frame(&hit, ray.d);
+    let f = frame(&hit, ray.d, coat_normal);
     match b {
         Bsdf::Diffuse { .. }
         | Bsdf::Conductor { .. }

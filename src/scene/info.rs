@@ -150,12 +150,7 @@ pub fn describe(s: &Scene) -> String {
             "one-sided"
         };
         let _ = writeln!(o, "  [{i}] '{}': {kind}{emit}, {sides}", m.name);
-        let slots = [
-            ("colour", m.textures.base_color),
-            ("emission", m.textures.emission),
-        ];
-        for (slot, r) in slots {
-            let Some(r) = r else { continue };
+        for (slot, r, channel) in m.textures.slots() {
             let Some(t) = s.textures.get(r.texture as usize) else {
                 continue;
             };
@@ -164,9 +159,10 @@ pub fn describe(s: &Scene) -> String {
             } else {
                 format!(", uv transform {:?}", r.transform.map(|v| v.to_array()))
             };
+            let channel = channel.map_or(String::new(), |c| format!(" {c:?}"));
             let _ = writeln!(
                 o,
-                "       {slot} × texture '{}' ({}×{}, wrap {:?}/{:?}, {:?}{transform})",
+                "       {slot} × texture '{}'{channel} ({}×{}, wrap {:?}/{:?}, {:?}{transform})",
                 t.name, t.width, t.height, r.wrap[0], r.wrap[1], r.filter
             );
         }

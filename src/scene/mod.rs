@@ -15,7 +15,7 @@ pub mod tangents;
 pub mod texture;
 
 pub use builder::SceneBuilder;
-pub use texture::{MaterialTextures, Texture, TextureRef};
+pub use texture::{Channel, ChannelRef, MaterialTextures, NormalMap, Texture, TextureRef};
 
 use glam::{DVec3, Vec2, Vec3, Vec4};
 
@@ -334,13 +334,14 @@ pub struct Pbr {
 }
 
 impl Pbr {
-    /// The model for base colour `base`, metalness `metallic` and `roughness` (the factors
-    /// times their textures): glass from transmission 0.5 on, a metal from metalness 0.5 on,
-    /// else the dielectric layer over a Lambertian base.
-    pub fn model(&self, base: Vec3, metallic: f32, roughness: f32) -> Bsdf {
+    /// The model these parameters give (the factors, or at a hit the factors times their
+    /// textures): glass from transmission 0.5 on, a metal from metalness 0.5 on, else the
+    /// dielectric layer over a Lambertian base.
+    pub fn model(&self) -> Bsdf {
+        let (base, roughness) = (self.base, self.roughness);
         let b = if self.transmission >= 0.5 {
             Bsdf::glass(self.ior.max(1.0), base, roughness)
-        } else if metallic >= 0.5 {
+        } else if self.metallic >= 0.5 {
             Bsdf::metal(base, roughness)
         } else {
             Bsdf::non_metal(
@@ -465,23 +466,29 @@ impl Scene {
     /// A glTF material's model at `uv`, its factors times their textures.
     #[inline(never)]
     fn pbr_bsdf(&self, m: &Material, p: &Pbr, uv: Vec2) -> Bsdf {
-        let sample = |r: &Option<TextureRef>| {
-            r.as_ref()
-                .map(|r| self.textures[r.texture as usize].sample(r, uv))
+        let t = &m.textures;
+        let colour = |r: &Option<TextureRef>, v: Vec3| match r {
+            Some(r) => v * self.textures[r.texture as usize].sample(r, uv),
+            None => v,
         };
-        let base = sample(&m.textures.base_color).map_or(p.base, |t| p.base * t);
-        let (metallic, roughness) = sample(&m.textures.metallic_roughness)
-            .map_or((p.metallic, p.roughness), |t| {
-                (p.metallic * t.z, p.roughness * t.y)
-            });
-        match sample(&m.textures.transmission) {
-            None => p.model(base, metallic, roughness),
-            Some(t) => Pbr {
-                transmission: p.transmission * t.x,
-                ..*p
-            }
-            .model(base, metallic, roughness),
+        let data = |c: &Option<ChannelRef>, v: f32| match c {
+            Some(c) => v * self.textures[c.r.texture as usize].channel(c, uv),
+            None => v,
+        };
+        Pbr {
+            base: colour(&t.base_color, p.base),
+            metallic: data(&t.metallic, p.metallic),
+            roughness: data(&t.roughness, p.roughness),
+            transmission: data(&t.transmission, p.transmission),
+            specular: data(&t.specular, p.specular),
+            specular_color: colour(&t.specular_color, p.specular_color),
+            coat: Coat {
+                weight: data(&t.coat, p.coat.weight),
+                roughness: data(&t.coat_roughness, p.coat.roughness),
+            },
+            ..*p
         }
+        .model()
     }
 
     fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {

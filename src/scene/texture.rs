@@ -102,48 +102,99 @@ impl TextureRef {
     }
 }
 
-/// Texture slots of a material; each multiplies the corresponding factor.
+/// Which channel of a data texture a slot reads (glTF packs several parameters in one image).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Channel {
+    R,
+    G,
+    B,
+    /// The image's alpha (1 where it has none).
+    A,
+}
+
+/// A scalar parameter read from one channel of a texture (as data: never sRGB-decoded).
 #[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChannelRef {
+    pub r: TextureRef,
+    pub channel: Channel,
+}
+
+/// A tangent-space normal map: rgb = (n + 1)/2, read as data, x and y times `scale` (glTF's
+/// `normalTexture.scale`, Blender's Normal Map strength).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NormalMap {
+    pub r: TextureRef,
+    pub scale: f32,
+}
+
+/// Texture slots of a material; each multiplies the corresponding factor
+/// ([`crate::scene::Material::pbr`] holds the factors of the data slots).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MaterialTextures {
     /// Multiplies the BSDF colour (diffuse albedo, mirror colour, glass tint).
     pub base_color: Option<TextureRef>,
     /// Multiplies the emitted radiance.
     pub emission: Option<TextureRef>,
-    /// glTF `metallicRoughnessTexture`, read as data: G multiplies the roughness, B the
-    /// metalness ([`crate::scene::Material::pbr`] holds the factors).
-    pub metallic_roughness: Option<TextureRef>,
-    /// glTF `normalTexture`, read as data: a tangent-space normal, rgb = (n + 1)/2, applied
-    /// where the mesh has tangents (`crate::integrator::normal_mapped`).
-    pub normal: Option<TextureRef>,
-    /// glTF `normalTexture.scale`: multiplies the map's x and y (Blender's Normal Map
-    /// strength); 1 when absent.
-    pub normal_scale: f32,
-    /// `KHR_materials_transmission`'s `transmissionTexture`, read as data: R multiplies the
-    /// transmission factor.
-    pub transmission: Option<TextureRef>,
-}
-
-impl Default for MaterialTextures {
-    fn default() -> Self {
-        MaterialTextures {
-            base_color: None,
-            emission: None,
-            metallic_roughness: None,
-            normal: None,
-            normal_scale: 1.0,
-            transmission: None,
-        }
-    }
+    /// Multiplies the roughness (glTF `metallicRoughnessTexture` G, MTL `map_Pr`).
+    pub roughness: Option<ChannelRef>,
+    /// Multiplies the metalness (glTF `metallicRoughnessTexture` B, MTL `map_Pm`).
+    pub metallic: Option<ChannelRef>,
+    /// Multiplies the transmission factor (`transmissionTexture` R).
+    pub transmission: Option<ChannelRef>,
+    /// Multiplies `specularFactor` (`specularTexture` A).
+    pub specular: Option<ChannelRef>,
+    /// Multiplies `specularColorFactor` (`specularColorTexture`, a colour: sRGB).
+    pub specular_color: Option<TextureRef>,
+    /// Multiplies the clear coat's weight (`clearcoatTexture` R).
+    pub coat: Option<ChannelRef>,
+    /// Multiplies the clear coat's roughness (`clearcoatRoughnessTexture` G).
+    pub coat_roughness: Option<ChannelRef>,
+    /// Bends the shading normal of the base, where the mesh has tangents
+    /// (`crate::integrator::normal_mapped`).
+    pub normal: Option<NormalMap>,
+    /// Bends the clear coat's normal (`clearcoatNormalTexture`).
+    pub coat_normal: Option<NormalMap>,
 }
 
 impl MaterialTextures {
     /// Whether no texture slot is bound.
     pub fn is_empty(&self) -> bool {
-        self.base_color.is_none()
-            && self.emission.is_none()
-            && self.metallic_roughness.is_none()
-            && self.normal.is_none()
-            && self.transmission.is_none()
+        self.slots().next().is_none()
+    }
+
+    /// The bound slots, each with its name (as `snell info` and the export call it) and, for a
+    /// data slot, the channel it reads.
+    pub fn slots(&self) -> impl Iterator<Item = (&'static str, TextureRef, Option<Channel>)> {
+        let colour = |name, r: Option<TextureRef>| r.map(|r| (name, r, None));
+        let data = |name, c: Option<ChannelRef>| c.map(|c| (name, c.r, Some(c.channel)));
+        let normal = |name, n: Option<NormalMap>| n.map(|n| (name, n.r, None));
+        [
+            colour("colour", self.base_color),
+            colour("emission", self.emission),
+            data("roughness", self.roughness),
+            data("metallic", self.metallic),
+            data("transmission", self.transmission),
+            data("specular", self.specular),
+            colour("specular colour", self.specular_color),
+            data("coat", self.coat),
+            data("coat roughness", self.coat_roughness),
+            normal("normal", self.normal),
+            normal("coat normal", self.coat_normal),
+        ]
+        .into_iter()
+        .flatten()
+    }
+
+    /// Whether a slot other than the base colour and emission is bound: the material's model
+    /// then varies over the surface and is mapped per hit ([`crate::scene::Scene::bsdf_at`]).
+    pub fn varies_model(&self) -> bool {
+        self.roughness.is_some()
+            || self.metallic.is_some()
+            || self.transmission.is_some()
+            || self.specular.is_some()
+            || self.specular_color.is_some()
+            || self.coat.is_some()
+            || self.coat_roughness.is_some()
     }
 }
 
@@ -317,6 +368,17 @@ impl Texture {
     #[inline]
     fn filtered(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
         self.filter(r, uv, self.average, |k| self.texels[k])
+    }
+
+    /// Channel `c` of the texture at `uv` (data textures: stored values).
+    #[inline]
+    pub fn channel(&self, c: &ChannelRef, uv: Vec2) -> f32 {
+        match c.channel {
+            Channel::R => self.sample(&c.r, uv).x,
+            Channel::G => self.sample(&c.r, uv).y,
+            Channel::B => self.sample(&c.r, uv).z,
+            Channel::A => self.alpha(&c.r, uv),
+        }
     }
 
     /// The image's alpha at `uv` (1 where it has none), filtered as its colour.

@@ -28,25 +28,28 @@ pub(super) fn decode_images(
     // yet. Indices are in range: `validate` checked them.
     let mut sampled = HashSet::new();
     for m in &root.materials {
-        let slots = [
-            &m.pbr_metallic_roughness.base_color_texture,
-            &m.emissive_texture,
-            &m.pbr_metallic_roughness.metallic_roughness_texture,
-        ];
-        let normal = m.normal_texture.as_ref().map(|n| n.index.value());
-        let transmission = m
-            .extensions
-            .as_ref()
-            .and_then(|e| e.transmission.as_ref())
-            .and_then(|t| t.transmission_texture.as_ref())
-            .map(|i| i.index.value());
-        for index in slots
-            .into_iter()
-            .flatten()
-            .map(|i| i.index.value())
-            .chain(normal)
-            .chain(transmission)
-        {
+        let info = |i: &Option<gltf::json::texture::Info>| i.as_ref().map(|i| i.index.value());
+        let ext = m.extensions.as_ref();
+        let specular = ext.and_then(|e| e.specular.as_ref());
+        let clearcoat = ext.and_then(|e| e.others.get("KHR_materials_clearcoat"));
+        let indices = [
+            info(&m.pbr_metallic_roughness.base_color_texture),
+            info(&m.emissive_texture),
+            info(&m.pbr_metallic_roughness.metallic_roughness_texture),
+            m.normal_texture.as_ref().map(|n| n.index.value()),
+            ext.and_then(|e| e.transmission.as_ref())
+                .and_then(|t| info(&t.transmission_texture)),
+            specular.and_then(|s| info(&s.specular_texture)),
+            specular.and_then(|s| info(&s.specular_color_texture)),
+        ]
+        .into_iter()
+        .flatten()
+        .chain(
+            COAT_TEXTURES
+                .iter()
+                .filter_map(|k| json_index(clearcoat?.get(*k)?)),
+        );
+        for index in indices {
             if let Some(t) = root.textures.get(index) {
                 sampled.insert(t.source.value());
             }
@@ -138,8 +141,138 @@ pub(super) fn texture_ref(
     Ok(Some(r))
 }
 
-/// [`texture_ref`] without a texture transform: the image and its sampler. (The gltf crate
-/// reads `KHR_texture_transform` only on `textureInfo`s, not on `normalTexture`.)
+/// The textures of `KHR_materials_clearcoat`, which the gltf crate does not parse.
+pub(super) const COAT_TEXTURES: [&str; 3] = [
+    "clearcoatTexture",
+    "clearcoatRoughnessTexture",
+    "clearcoatNormalTexture",
+];
+
+/// The `index` of a textureInfo given as raw JSON.
+fn json_index(v: &serde_json::Value) -> Option<usize> {
+    v.get("index")?.as_u64().map(|i| i as usize)
+}
+
+/// A textureInfo the gltf crate leaves as raw JSON (an extension it does not parse): its
+/// reference, its `texCoord` (or the transform's), and its `scale` (1 when absent).
+pub(super) fn json_texture_ref(
+    ctx: &Ctx,
+    st: &mut State,
+    v: &serde_json::Value,
+    at: &str,
+    data: bool,
+) -> Result<Option<(TextureRef, u32, f32)>> {
+    let index =
+        json_index(v).ok_or_else(|| ctx.bad(format!("{at}.index"), "missing or not an index"))?;
+    let tex = ctx.doc.textures().nth(index).ok_or_else(|| {
+        ctx.bad(
+            format!("{at}.index"),
+            format!("texture {index} does not exist"),
+        )
+    })?;
+    let number = |key: &str, default: f64| -> Result<f64> {
+        match v.get(key) {
+            None => Ok(default),
+            Some(x) => x
+                .as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| ctx.bad(format!("{at}.{key}"), "must be a finite number")),
+        }
+    };
+    let scale = number("scale", 1.0)? as f32;
+    let mut set = number("texCoord", 0.0)? as u32;
+    let Some(mut r) = image_ref(st, &tex, data) else {
+        return Ok(None);
+    };
+    if let Some(t) = v
+        .get("extensions")
+        .and_then(|e| e.get("KHR_texture_transform"))
+    {
+        let (tr, s) = json_transform(ctx, t, &format!("{at}.extensions.KHR_texture_transform"))?;
+        r = tr.apply(r);
+        set = s.unwrap_or(set);
+    }
+    Ok(Some((r, set, scale)))
+}
+
+/// A `KHR_texture_transform` read from raw JSON (on a `normalTexture` or an extension's
+/// texture, which the gltf crate does not read it on), and its `texCoord` override.
+pub(super) fn json_transform(
+    ctx: &Ctx,
+    v: &serde_json::Value,
+    at: &str,
+) -> Result<(Transform, Option<u32>)> {
+    let bad = || {
+        ctx.bad(
+            at.to_owned(),
+            "offset, rotation and scale must be finite numbers",
+        )
+    };
+    let pair = |key: &str, default: [f32; 2]| -> Result<[f32; 2]> {
+        match v.get(key) {
+            None => Ok(default),
+            Some(x) => {
+                let a = x.as_array().filter(|a| a.len() == 2).ok_or_else(bad)?;
+                let f = |i: usize| a[i].as_f64().map(|x| x as f32).filter(|x| x.is_finite());
+                Ok([f(0).ok_or_else(bad)?, f(1).ok_or_else(bad)?])
+            }
+        }
+    };
+    let rotation = match v.get("rotation") {
+        None => 0.0,
+        Some(x) => x
+            .as_f64()
+            .map(|x| x as f32)
+            .filter(|x| x.is_finite())
+            .ok_or_else(bad)?,
+    };
+    let set = v.get("texCoord").and_then(|x| x.as_u64()).map(|x| x as u32);
+    Ok((
+        Transform {
+            offset: Vec2::from(pair("offset", [0.0, 0.0])?),
+            rotation,
+            scale: Vec2::from(pair("scale", [1.0, 1.0])?),
+        },
+        set,
+    ))
+}
+
+/// `KHR_texture_transform`'s three parts.
+pub(super) struct Transform {
+    offset: Vec2,
+    rotation: f32,
+    scale: Vec2,
+}
+
+impl Transform {
+    fn apply(&self, r: TextureRef) -> TextureRef {
+        r.with_transform(self.offset, self.rotation, self.scale)
+    }
+}
+
+/// A `normalTexture`'s reference with its sampler and `KHR_texture_transform`, and its
+/// `texCoord` (the transform's when it overrides it).
+pub(super) fn normal_ref(
+    ctx: &Ctx,
+    st: &mut State,
+    nt: &gltf::material::NormalTexture,
+    at: &str,
+) -> Result<Option<(TextureRef, u32)>> {
+    // Normals are data: the image's values, never sRGB-decoded.
+    let Some(r) = image_ref(st, &nt.texture(), true) else {
+        return Ok(None);
+    };
+    match nt.extension_value("KHR_texture_transform") {
+        None => Ok(Some((r, nt.tex_coord()))),
+        Some(t) => {
+            let (tr, set) =
+                json_transform(ctx, t, &format!("{at}.extensions.KHR_texture_transform"))?;
+            Ok(Some((tr.apply(r), set.unwrap_or(nt.tex_coord()))))
+        }
+    }
+}
+
+/// [`texture_ref`] without a texture transform: the image and its sampler.
 pub(super) fn image_ref(
     st: &mut State,
     tex: &gltf::texture::Texture,

@@ -3,9 +3,12 @@
 
 use glam::Vec3;
 
-use super::images::{image_ref, texture_ref};
+use super::images::{json_texture_ref, normal_ref, texture_ref, COAT_TEXTURES};
 use super::{Ctx, State};
-use crate::scene::{Alpha, Coat, Material, MaterialTextures, Pbr, SMOOTH_ROUGHNESS};
+use crate::scene::{
+    Alpha, Channel, ChannelRef, Coat, Material, MaterialTextures, NormalMap, Pbr, TextureRef,
+    SMOOTH_ROUGHNESS,
+};
 use crate::Result;
 
 /// The builder index of a glTF material, converting it on first use.
@@ -167,7 +170,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 ));
             }
         }
-        pbr.model(color, metallic, roughness)
+        pbr.model()
     } else if metallic >= 0.5 {
         if metallic < 1.0 {
             notes.push(format!("metallic {metallic:.2} rendered as a full metal"));
@@ -177,7 +180,7 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
                 "roughness {roughness:.3} rendered as a smooth mirror"
             ));
         }
-        pbr.model(color, metallic, roughness)
+        pbr.model()
     } else {
         if metallic > 0.0 {
             notes.push(format!(
@@ -187,18 +190,10 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         if pbr.specular <= 0.0 {
             notes.push("specularFactor 0: pure diffuse, as rendered".to_owned());
         }
-        pbr.model(color, metallic, roughness)
+        pbr.model()
     };
-    // Textures that change the factors make the model vary over the surface: it is then
-    // mapped per hit from the same factors.
-    let per_hit = gm_pbr.base_color_texture().is_some()
-        || gm_pbr.metallic_roughness_texture().is_some()
-        || gm
-            .transmission()
-            .is_some_and(|t| t.transmission_texture().is_some());
-
     let mut warnings = Vec::new();
-    let coat = clearcoat(ctx, gm, &at, &mut notes, &mut warnings)?;
+    let coat = clearcoat(ctx, gm, &at)?;
     if gm.extension_value("KHR_materials_sheen").is_some() {
         // Cycles' microfibre sheen is not modelled: the file says the extension is used, the
         // material says it is not rendered.
@@ -226,12 +221,6 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
     if gm.occlusion_texture().is_some() {
         textures.push("occlusionTexture ignored (occlusion comes from light transport)");
     }
-    if specular
-        .as_ref()
-        .is_some_and(|s| s.specular_texture().is_some() || s.specular_color_texture().is_some())
-    {
-        textures.push("specular textures not supported: ignored");
-    }
     if gm.volume().is_some_and(|v| v.thickness_texture().is_some()) {
         textures.push("thicknessTexture not supported: ignored");
     }
@@ -251,21 +240,16 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
             alpha,
             notes,
             textures: MaterialTextures::default(),
-            pbr: per_hit.then_some(pbr),
+            // Kept only if a texture makes the model vary (`bind_textures`).
+            pbr: Some(pbr),
         },
         warnings,
     ))
 }
 
-/// `KHR_materials_clearcoat` (the `gltf` crate has no parser for it: read from the JSON).
-/// Its textures and normal are not rendered: the factors are, with a note.
-fn clearcoat(
-    ctx: &Ctx,
-    gm: &gltf::Material,
-    at: &str,
-    notes: &mut Vec<String>,
-    warnings: &mut Vec<String>,
-) -> Result<Coat> {
+/// `KHR_materials_clearcoat`'s factors (the `gltf` crate has no parser for it: read from the
+/// JSON; its textures are bound by `bind_textures`).
+fn clearcoat(ctx: &Ctx, gm: &gltf::Material, at: &str) -> Result<Coat> {
     let Some(v) = gm.extension_value("KHR_materials_clearcoat") else {
         return Ok(Coat::NONE);
     };
@@ -280,109 +264,145 @@ fn clearcoat(
                 .ok_or_else(|| ctx.bad(format!("{at}.{key}"), "must be a number in [0, 1]")),
         }
     };
-    let weight = number("clearcoatFactor")?;
-    let roughness = number("clearcoatRoughnessFactor")?;
-    let dropped: Vec<&str> = [
-        "clearcoatTexture",
-        "clearcoatRoughnessTexture",
-        "clearcoatNormalTexture",
-    ]
-    .into_iter()
-    .filter(|k| v.get(*k).is_some())
-    .collect();
-    if !dropped.is_empty() && weight > 0.0 {
-        let note = format!(
-            "clear coat {} not supported: using the factors",
-            dropped.join(", ")
-        );
-        warnings.push(format!("material '{}': {note}", gm.name().unwrap_or("?")));
-        notes.push(note);
-    }
-    Ok(Coat { weight, roughness })
+    Ok(Coat {
+        weight: number("clearcoatFactor")?,
+        roughness: number("clearcoatRoughnessFactor")?,
+    })
 }
 
 /// The texture-coordinate set a material's textures read (`KHR_texture_transform` may override
 /// `texCoord`). A mesh carries one set, so the base-colour texture's wins; the emissive
 /// texture's is used when there is no base-colour texture, then the normal texture's.
 pub(super) fn uv_set(m: &gltf::Material) -> u32 {
-    let set = |info: &gltf::texture::Info| {
-        info.texture_transform()
-            .and_then(|t| t.tex_coord())
-            .unwrap_or_else(|| info.tex_coord())
-    };
     m.pbr_metallic_roughness()
         .base_color_texture()
-        .map(|i| set(&i))
-        .or_else(|| m.emissive_texture().map(|i| set(&i)))
+        .map(|i| info_set(&i))
+        .or_else(|| m.emissive_texture().map(|i| info_set(&i)))
         .or_else(|| m.normal_texture().map(|n| n.tex_coord()))
         .unwrap_or(0)
 }
 
-/// Decodes and binds the base-colour, emissive, metallic-roughness and normal textures of
-/// `gm` onto `mat`.
+/// The set a textureInfo reads: its transform's `texCoord`, else its own.
+fn info_set(info: &gltf::texture::Info) -> u32 {
+    info.texture_transform()
+        .and_then(|t| t.tex_coord())
+        .unwrap_or_else(|| info.tex_coord())
+}
+
+/// What a texture slot of `bind_textures` binds.
+enum Slot {
+    Colour(fn(&mut MaterialTextures) -> &mut Option<TextureRef>),
+    Data(
+        Channel,
+        fn(&mut MaterialTextures) -> &mut Option<ChannelRef>,
+    ),
+    Normal(fn(&mut MaterialTextures) -> &mut Option<NormalMap>),
+}
+
+/// Decodes and binds every texture of `gm` that snell samples onto `mat`: base colour,
+/// emission, metallic-roughness, normal, transmission, specular and clear coat. The material
+/// keeps its per-hit model ([`Material::pbr`]) only if one of them makes the model vary.
 fn bind_textures(ctx: &Ctx, st: &mut State, gm: &gltf::Material, mat: &mut Material) -> Result<()> {
     let i = gm.index().unwrap_or(0);
+    let at = |p: &str| format!("materials[{i}].{p}");
     let base_set = uv_set(gm);
-    let slots = [
+    let pbr = gm.pbr_metallic_roughness();
+    let specular = gm.specular();
+    // (textureInfo, element path, slot), through the gltf crate.
+    let infos = [
         (
-            gm.pbr_metallic_roughness().base_color_texture(),
-            format!("materials[{i}].pbrMetallicRoughness.baseColorTexture"),
+            pbr.base_color_texture(),
+            at("pbrMetallicRoughness.baseColorTexture"),
+            vec![Slot::Colour(|t| &mut t.base_color)],
         ),
         (
             gm.emissive_texture(),
-            format!("materials[{i}].emissiveTexture"),
+            at("emissiveTexture"),
+            vec![Slot::Colour(|t| &mut t.emission)],
         ),
         (
-            gm.pbr_metallic_roughness().metallic_roughness_texture(),
-            format!("materials[{i}].pbrMetallicRoughness.metallicRoughnessTexture"),
+            pbr.metallic_roughness_texture(),
+            at("pbrMetallicRoughness.metallicRoughnessTexture"),
+            vec![
+                Slot::Data(Channel::G, |t| &mut t.roughness),
+                Slot::Data(Channel::B, |t| &mut t.metallic),
+            ],
         ),
         (
             gm.transmission().and_then(|t| t.transmission_texture()),
-            format!("materials[{i}].extensions.KHR_materials_transmission.transmissionTexture"),
+            at("extensions.KHR_materials_transmission.transmissionTexture"),
+            vec![Slot::Data(Channel::R, |t| &mut t.transmission)],
+        ),
+        (
+            specular.as_ref().and_then(|s| s.specular_texture()),
+            at("extensions.KHR_materials_specular.specularTexture"),
+            vec![Slot::Data(Channel::A, |t| &mut t.specular)],
+        ),
+        (
+            specular.as_ref().and_then(|s| s.specular_color_texture()),
+            at("extensions.KHR_materials_specular.specularColorTexture"),
+            vec![Slot::Colour(|t| &mut t.specular_color)],
         ),
     ];
-    for (k, (info, at)) in slots.into_iter().enumerate() {
+    let mut bound = Vec::new();
+    for (info, path, slots) in infos {
         let Some(info) = info else { continue };
-        let Some(r) = texture_ref(ctx, st, &info, &at, k >= 2)? else {
-            continue;
-        };
-        let set = info
-            .texture_transform()
-            .and_then(|t| t.tex_coord())
-            .unwrap_or_else(|| info.tex_coord());
-        if set != base_set {
-            st.builder.warn(format!(
-                "material '{}': {at} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
-                 (the base colour's): sampled with TEXCOORD_{base_set}",
-                mat.name
-            ));
-        }
-        match k {
-            0 => mat.textures.base_color = Some(r),
-            1 => mat.textures.emission = Some(r),
-            2 => mat.textures.metallic_roughness = Some(r),
-            _ => mat.textures.transmission = Some(r),
+        let data = !matches!(slots[0], Slot::Colour(_));
+        if let Some(r) = texture_ref(ctx, st, &info, &path, data)? {
+            bound.push((r, info_set(&info), 1.0, path, slots));
         }
     }
     if let Some(nt) = gm.normal_texture() {
-        let at = format!("materials[{i}].normalTexture");
-        let scale = nt.scale();
-        if !scale.is_finite() {
-            return Err(ctx.bad(format!("{at}.scale"), "value is not finite"));
+        let path = at("normalTexture");
+        if !nt.scale().is_finite() {
+            return Err(ctx.bad(format!("{path}.scale"), "value is not finite"));
         }
-        let set = nt.tex_coord();
+        if let Some((r, set)) = normal_ref(ctx, st, &nt, &path)? {
+            bound.push((
+                r,
+                set,
+                nt.scale(),
+                path,
+                vec![Slot::Normal(|t| &mut t.normal)],
+            ));
+        }
+    }
+    // The clear coat's textures, from the JSON; only where there is a coat to vary.
+    if let Some(v) = gm.extension_value("KHR_materials_clearcoat") {
+        let coated = mat.pbr.is_some_and(|p| p.coat.weight > 0.0);
+        let slots = [
+            (Slot::Data(Channel::R, |t| &mut t.coat), true),
+            (Slot::Data(Channel::G, |t| &mut t.coat_roughness), true),
+            (Slot::Normal(|t| &mut t.coat_normal), true),
+        ];
+        for (key, (slot, data)) in COAT_TEXTURES.into_iter().zip(slots) {
+            let Some(tv) = v.get(key).filter(|_| coated) else {
+                continue;
+            };
+            let path = at(&format!("extensions.KHR_materials_clearcoat.{key}"));
+            if let Some((r, set, scale)) = json_texture_ref(ctx, st, tv, &path, data)? {
+                bound.push((r, set, scale, path, vec![slot]));
+            }
+        }
+    }
+    for (r, set, scale, path, slots) in bound {
         if set != base_set {
             st.builder.warn(format!(
-                "material '{}': {at} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
+                "material '{}': {path} reads TEXCOORD_{set} but the mesh carries TEXCOORD_{base_set} \
                  (the base colour's): sampled with TEXCOORD_{base_set}",
                 mat.name
             ));
         }
-        // Normals are data: the image's values, never sRGB-decoded.
-        if let Some(r) = image_ref(st, &nt.texture(), true) {
-            mat.textures.normal = Some(r);
-            mat.textures.normal_scale = scale;
+        for slot in slots {
+            match slot {
+                Slot::Colour(f) => *f(&mut mat.textures) = Some(r),
+                Slot::Data(channel, f) => *f(&mut mat.textures) = Some(ChannelRef { r, channel }),
+                Slot::Normal(f) => *f(&mut mat.textures) = Some(NormalMap { r, scale }),
+            }
         }
+    }
+    if !(mat.textures.varies_model() || mat.textures.base_color.is_some()) {
+        mat.pbr = None;
     }
     Ok(())
 }
