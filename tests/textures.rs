@@ -18,7 +18,7 @@ fn dir(name: &str) -> PathBuf {
 
 #[path = "support/images.rs"]
 mod images;
-use images::{base64, png};
+use images::{base64, png, png_rgba};
 
 /// A unit quad in the z = 0 plane facing +z, with two UV sets (set 1 = set 0 mirrored in u),
 /// as one buffer: positions, normals, uv0, uv1, u16 indices.
@@ -508,4 +508,131 @@ fn transmission_texture_switches_glass_per_texel() {
         s.bsdf_at(m, Vec2::new(0.75, 0.5)),
         snell::scene::Bsdf::Diffuse { .. }
     ));
+}
+
+/// `quad_gltf` with `KHR_materials_specular` set as given (the helper makes it 0).
+fn with_specular(text: &str, specular: serde_json::Value) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+    v["materials"][0]["extensions"]["KHR_materials_specular"] = specular;
+    v.to_string()
+}
+
+/// `specularTexture` is data read from A, `specularColorTexture` a colour (sRGB): both scale
+/// their factors per texel, and a texel with specular 0 is pure Lambertian.
+#[test]
+fn specular_textures_scale_the_layer_per_texel() {
+    // Left: A 255, colour (255, 128, 0); right: A 0.
+    let p = png_rgba(2, 1, |x, _| {
+        if x == 0 {
+            [255, 128, 0, 255]
+        } else {
+            [255, 128, 0, 0]
+        }
+    });
+    let uri = format!("data:image/png;base64,{}", base64(&p));
+    let text = quad_gltf(
+        json!({ "pbrMetallicRoughness": {
+            "baseColorFactor": [0.5, 0.5, 0.5, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.4 } }),
+        json!([{ "uri": uri }]),
+        json!([{ "magFilter": 9728 }]),
+    );
+    let text = with_specular(
+        &text,
+        json!({ "specularFactor": 0.8, "specularTexture": { "index": 0 },
+                "specularColorFactor": [1.0, 1.0, 0.5], "specularColorTexture": { "index": 0 } }),
+    );
+    let s = load_text(&text).expect("loads");
+    let m = &s.materials[0];
+    let t = &m.textures;
+    assert_eq!(
+        t.specular.map(|c| c.channel),
+        Some(snell::scene::Channel::A)
+    );
+    assert!(t.specular_color.is_some() && m.pbr.is_some(), "{t:?}");
+    assert!(
+        !s.warnings.iter().any(|w| w.contains("specular")),
+        "{:?}",
+        s.warnings
+    );
+    match s.bsdf_at(m, Vec2::new(0.25, 0.5)) {
+        snell::scene::Bsdf::Layered {
+            specular,
+            specular_color,
+            ..
+        } => {
+            assert!((specular - 0.8).abs() < 1e-6, "{specular}");
+            let expect =
+                Vec3::new(1.0, srgb_to_linear(128.0 / 255.0), 0.0) * Vec3::new(1.0, 1.0, 0.5);
+            assert!(
+                (specular_color - expect).abs().max_element() < 1e-5,
+                "{specular_color} vs {expect}"
+            );
+        }
+        b => panic!("expected the layered non-metal, got {b:?}"),
+    }
+    assert!(matches!(
+        s.bsdf_at(m, Vec2::new(0.75, 0.5)),
+        snell::scene::Bsdf::Diffuse { .. }
+    ));
+}
+
+/// `KHR_materials_clearcoat`'s textures: `clearcoatTexture` R scales the weight,
+/// `clearcoatRoughnessTexture` G the roughness (both data), `clearcoatNormalTexture` is the
+/// coat's own normal map with its `scale`, and `KHR_texture_transform` applies on each, as on
+/// `normalTexture`.
+#[test]
+fn clearcoat_textures_and_normal_are_bound() {
+    let p = png(
+        2,
+        1,
+        |x, _| if x == 0 { [255, 128, 0] } else { [0, 255, 0] },
+    );
+    let uri = format!("data:image/png;base64,{}", base64(&p));
+    let transform = json!({ "KHR_texture_transform": { "scale": [2.0, 2.0] } });
+    let mut material = json!({
+        "pbrMetallicRoughness": {
+            "baseColorFactor": [0.8, 0.1, 0.1, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.5 },
+        "normalTexture": { "index": 0, "scale": 0.5, "extensions": transform },
+    });
+    material["extensions"]["KHR_materials_clearcoat"] = json!({
+        "clearcoatFactor": 1.0, "clearcoatTexture": { "index": 0 },
+        "clearcoatRoughnessFactor": 0.6, "clearcoatRoughnessTexture": { "index": 0 },
+        "clearcoatNormalTexture": { "index": 0, "scale": 0.25, "extensions": transform },
+    });
+    let text = quad_gltf(
+        material,
+        json!([{ "uri": uri }]),
+        json!([{ "magFilter": 9728 }]),
+    );
+    let text = with_specular(&text, json!({ "specularFactor": 1.0 }));
+    let s = load_text(&text).expect("loads");
+    let m = &s.materials[0];
+    let t = &m.textures;
+    assert!(
+        m.notes.iter().all(|n| !n.contains("not supported")),
+        "{:?}",
+        m.notes
+    );
+    assert_eq!(t.coat.map(|c| c.channel), Some(snell::scene::Channel::R));
+    assert_eq!(
+        t.coat_roughness.map(|c| c.channel),
+        Some(snell::scene::Channel::G)
+    );
+    let scaled = [Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 2.0, 0.0)];
+    let (n, cn) = (t.normal.unwrap(), t.coat_normal.unwrap());
+    assert_eq!((n.scale, n.r.transform), (0.5, scaled));
+    assert_eq!((cn.scale, cn.r.transform), (0.25, scaled));
+    // The coat's weight and roughness per texel (data: 128 reads 128/255).
+    let coat_at = |u: f32| match s.bsdf_at(m, Vec2::new(u, 0.5)) {
+        snell::scene::Bsdf::Layered { coat, .. } => coat,
+        b => panic!("expected the layered non-metal, got {b:?}"),
+    };
+    let left = coat_at(0.25);
+    assert_eq!(left.weight, 1.0);
+    assert!(
+        (left.roughness - 0.6 * 128.0 / 255.0).abs() < 1e-6,
+        "{left:?}"
+    );
+    // R 0: no coat there.
+    assert!(!coat_at(0.75).is_some());
 }
