@@ -1,4 +1,4 @@
-//! Measures the seven stability cases of `tests/stability.rs` for snell's methods and for the
+//! Measures the eight stability cases of `tests/stability.rs` for snell's methods and for the
 //! textbook variants, and writes one CSV and one PNG chart per measurement into a directory:
 //!
 //! ```text
@@ -36,6 +36,8 @@ use snell::{Error, Result};
 #[path = "../tests/support/geometry.rs"]
 mod geometry;
 use geometry::*;
+#[path = "../tests/support/normal_mapped.rs"]
+mod normal_mapped;
 
 /// One case: writes its CSVs and charts into the directory and appends to the summary.
 type CaseFn = fn(&Path, &mut String) -> Result<()>;
@@ -53,7 +55,7 @@ fn main() -> Result<()> {
     std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
     let t0 = Instant::now();
     let mut summary = String::new();
-    let cases: [(&str, CaseFn); 7] = [
+    let cases: [(&str, CaseFn); 8] = [
         ("1 scale", case1_scale),
         ("2 watertight", case2_watertight),
         ("3 shading normals", case3_shading_normals),
@@ -61,6 +63,7 @@ fn main() -> Result<()> {
         ("5 furnace", case5_furnace),
         ("6 degenerate input", case6_degenerate),
         ("7 tessellation", case7_tessellation),
+        ("8 normal maps", case8_normal_maps),
     ];
     let only: Vec<String> = std::env::args().skip(2).collect();
     for (name, f) in cases {
@@ -1719,6 +1722,53 @@ fn case7_tessellation(out: &Path, sum: &mut String) -> Result<()> {
             x_range: Some((10.0, 1e6)),
             y_range: Some((1e-6, 1e5)),
             dashed: vec![1, 2],
+            ..Default::default()
+        },
+    )
+}
+
+// =============================================================================================
+// Case 8: normal maps at grazing view angles
+// =============================================================================================
+
+fn case8_normal_maps(out: &Path, sum: &mut String) -> Result<()> {
+    let scene = normal_mapped::normal_mapped_plane();
+    let mut rows = vec![vec![
+        "elevation_deg".to_string(),
+        "invalid_naive".into(),
+        "invalid_snell".into(),
+    ]];
+    let (mut naive_pts, mut snell_pts) = (vec![], vec![]);
+    for elev in [1.0f32, 2.0, 3.0, 5.0, 10.0, 20.0, 30.0, 45.0, 60.0] {
+        let (naive, corrected) = normal_mapped::invalid_normal_fractions(&scene, elev, 4000);
+        naive_pts.push((elev as f64, naive));
+        snell_pts.push((elev as f64, corrected));
+        rows.push(vec![f(elev as f64), f(naive), f(corrected)]);
+        let _ = writeln!(
+            sum,
+            "elevation {elev:>4}°: invalid shading normals: as is {:5.1} %, snell {:.1} %",
+            100.0 * naive,
+            100.0 * corrected
+        );
+    }
+    write_csv(&out.join("case8_normal_maps.csv"), &rows)?;
+    save(
+        out,
+        "case8_normal_maps.png",
+        Chart {
+            title: "8. Strong normal map seen at grazing angles (4000 view rays each)".into(),
+            x_label: "view elevation above the plane (degrees)".into(),
+            y_label: "fraction of hits with an invalid shading normal".into(),
+            series: vec![
+                line("bent normal as is (black or leaking)", naive_pts),
+                line("snell: bsdf::valid_normal (Cycles' rule)", snell_pts),
+            ],
+            ..Default::default()
+        },
+        Layout {
+            x_range: Some((0.8, 80.0)),
+            y_range: Some((1e-4, 1.0)),
+            y_zero_floor: true,
             ..Default::default()
         },
     )
