@@ -93,7 +93,18 @@ pub fn scene(scene: &Scene) -> u64 {
     for c in [o.x, o.y, o.z] {
         h.u64(c.to_bits());
     }
-    h.vec3(scene.background);
+    match &scene.environment {
+        crate::scene::Environment::Constant(c) => h.vec3(*c),
+        crate::scene::Environment::Map(m) => {
+            h.u32(m.width);
+            h.u32(m.height);
+            h.f32(m.strength);
+            h.f32(m.rotation);
+            for t in &m.texels {
+                h.vec3(*t);
+            }
+        }
+    }
     h.len(scene.meshes.len());
     for m in &scene.meshes {
         h.u32(m.material);
@@ -280,12 +291,12 @@ mod tests {
     #[test]
     fn a_scene_change_changes_the_fingerprint() {
         let a = Scene {
-            background: Vec3::ONE,
+            environment: crate::scene::Environment::Constant(Vec3::ONE),
             ..Default::default()
         };
         let mut b = a.clone();
         assert_eq!(scene(&a), scene(&b));
-        b.background.y = 0.5;
+        b.environment = crate::scene::Environment::Constant(Vec3::new(1.0, 0.5, 1.0));
         assert_ne!(scene(&a), scene(&b));
         let mut c = a.clone();
         c.source = "elsewhere/room.gltf".into();

@@ -160,6 +160,22 @@ struct ViewArgs {
     /// Constant environment radiance R,G,B (also a light for the path tracer).
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     background: Option<Vec3>,
+    /// Environment map: an equirectangular (lat-long) .exr or .hdr of linear radiance, placed
+    /// as Cycles places it in a Blender world (replaces --background).
+    #[arg(long, value_name = "FILE")]
+    env: Option<PathBuf>,
+    /// Multiplies the environment map (Blender's Background strength).
+    #[arg(long, default_value_t = 1.0, requires = "env")]
+    env_strength: f32,
+    /// Turns the environment map about the up axis, in degrees (a Z rotation on Blender's
+    /// Mapping node).
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        requires = "env",
+        allow_hyphen_values = true
+    )]
+    env_rotate: f32,
 }
 
 #[derive(Args)]
@@ -472,6 +488,11 @@ fn setup_options(v: &ViewArgs) -> SetupOptions {
         fov: v.fov,
         point_lights: v.point_light.clone(),
         background: v.background,
+        env: v.env.as_ref().map(|file| snell::render::EnvOptions {
+            file: file.clone(),
+            strength: v.env_strength,
+            rotate_deg: v.env_rotate,
+        }),
     }
 }
 
@@ -701,6 +722,9 @@ fn main() -> ExitCode {
                     fov: None,
                     point_light: Vec::new(),
                     background: None,
+                    env: None,
+                    env_strength: 1.0,
+                    env_rotate: 0.0,
                 },
                 output: PathBuf::from("render.exr"),
                 png: Some(PathBuf::from("render.png")),

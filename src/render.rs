@@ -71,8 +71,20 @@ pub struct SetupOptions {
     pub fov: Option<f32>,
     /// Extra point lights: world position and radiant intensity [W/sr].
     pub point_lights: Vec<(DVec3, Vec3)>,
-    /// Constant environment radiance.
+    /// Constant environment radiance (`--background`).
     pub background: Option<Vec3>,
+    /// An environment map (`--env`), which replaces any background.
+    pub env: Option<EnvOptions>,
+}
+
+/// `--env FILE --env-strength S --env-rotate DEG`.
+#[derive(Clone, Debug)]
+pub struct EnvOptions {
+    pub file: std::path::PathBuf,
+    /// Blender's Background strength (1 by default).
+    pub strength: f32,
+    /// Turn about the up axis [degrees], as a Z rotation on Blender's Mapping node.
+    pub rotate_deg: f32,
 }
 
 /// Default samples per pixel: enough for a path-traced room with glass to come out clean
@@ -98,12 +110,16 @@ pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
         });
     }
     if let Some(bg) = o.background {
-        scene.background = bg;
+        scene.environment = crate::scene::Environment::Constant(bg);
+    }
+    if let Some(e) = &o.env {
+        let map = crate::scene::EnvMap::load(&e.file, e.strength, e.rotate_deg)?;
+        scene.environment = crate::scene::Environment::Map(std::sync::Arc::new(map));
     }
     if !scene.has_light() {
         return Err(Error::Usage(format!(
             "{}: the scene has no light and nothing emits: add one with --point-light X,Y,Z,W_PER_SR, \
-             --background R,G,B, or an emissive material",
+             --env FILE.exr|.hdr, --background R,G,B, or an emissive material",
             scene.source
         )));
     }

@@ -622,7 +622,7 @@ fn every_feature_setup(integrator: IntegratorKind, width: u32, height: u32, spp:
                 irradiance: Vec3::new(0.3, 0.35, 0.4),
             },
         ],
-        background: Vec3::new(0.05, 0.06, 0.08),
+        environment: snell::scene::Environment::Constant(Vec3::new(0.05, 0.06, 0.08)),
         ..Default::default()
     };
     let camera = Camera::look_at(
@@ -816,7 +816,7 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
             position: Vec3::new(1.5, 2.0, 2.0),
             intensity: Vec3::new(2.0, 2.0, 2.0),
         }],
-        background: Vec3::new(0.1, 0.1, 0.12),
+        environment: snell::scene::Environment::Constant(Vec3::new(0.1, 0.1, 0.12)),
         ..Default::default()
     };
     let camera = Camera::look_at(

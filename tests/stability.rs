@@ -1653,7 +1653,7 @@ fn case8_normal_maps_at_grazing_angles_give_no_invalid_normals() {
     // must be lit (no black pixel), and none is NaN. (Whitted lights diffuse surfaces by
     // point lights only, so the environment test is the path tracer's.)
     let mut lit = scene.clone();
-    lit.background = Vec3::ONE;
+    lit.environment = snell::scene::Environment::Constant(Vec3::ONE);
     let cam = camera(
         &lit,
         DVec3::new(0.0, 0.08, 1.6),

@@ -26,7 +26,7 @@ use glam::{Vec2, Vec3};
 
 use crate::output::atomic_write;
 use crate::render::{IntegratorKind, Setup};
-use crate::scene::{Bsdf, Coat, GgxMode, Light, Material, Mesh};
+use crate::scene::{Bsdf, Coat, Environment, GgxMode, Light, Material, Mesh};
 use crate::{Error, Result};
 
 /// Russian roulette start depth written for `path`, equal to snell's (Mitsuba's default).
@@ -114,11 +114,25 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
             })?;
         }
     }
+    if let Environment::Map(m) = &setup.scene.environment {
+        // The texels already carry the strength: the emitter's scale stays 1.
+        let path = dir.join(ENV_FILE);
+        atomic_write(&path, |tmp| {
+            exr::prelude::write_rgb_file(tmp, m.width as usize, m.height as usize, |x, y| {
+                let t = m.texels[y * m.width as usize + x];
+                (t.x, t.y, t.z)
+            })
+            .map_err(|e| Error::io(&path, std::io::Error::other(e.to_string())))
+        })?;
+    }
     let path = dir.join("scene.xml");
     atomic_write(&path, |tmp| {
         std::fs::write(tmp, xml.as_bytes()).map_err(|e| Error::io(&path, e))
     })
 }
+
+/// The environment map's file next to `scene.xml`.
+const ENV_FILE: &str = "envmap.exr";
 
 fn mesh_file_name(i: usize) -> String {
     format!("mesh_{i}.ply")
@@ -219,10 +233,26 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
     for light in &scene.lights {
         punctual(&mut x, light);
     }
-    if scene.background.max_element() > 0.0 {
-        x.open("<emitter type=\"constant\">");
-        x.rgb("radiance", scene.background);
-        x.close("</emitter>");
+    match &scene.environment {
+        Environment::Constant(c) if c.max_element() > 0.0 => {
+            x.open("<emitter type=\"constant\">");
+            x.rgb("radiance", *c);
+            x.close("</emitter>");
+        }
+        Environment::Constant(_) => {}
+        Environment::Map(m) => {
+            // Mitsuba's lat-long direction at (u, v) is snell's turned by 90° about +Y (its
+            // image centre looks along +Z, snell's along +X); snell's own turn follows.
+            x.open("<emitter type=\"envmap\">");
+            x.line(&format!("<string name=\"filename\" value=\"{ENV_FILE}\"/>"));
+            x.open("<transform name=\"to_world\">");
+            x.line(&format!(
+                "<rotate y=\"1\" angle=\"{}\"/>",
+                90.0 - m.rotation.to_degrees()
+            ));
+            x.close("</transform>");
+            x.close("</emitter>");
+        }
     }
 
     x.close("</scene>");
@@ -802,7 +832,7 @@ mod tests {
                 irradiance: Vec3::splat(0.5),
             },
         ];
-        scene.background = Vec3::splat(0.1);
+        scene.environment = Environment::Constant(Vec3::splat(0.1));
         let camera = Camera::look_at(
             "cam",
             Vec3::new(0.0, 0.5, 3.0),

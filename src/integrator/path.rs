@@ -44,7 +44,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
 
         // ---- intersect; escaped rays see the environment ----
         let Some(hit) = ctx.intersect::<I>(&ray) else {
-            l += throughput * ctx.scene.background;
+            l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
             break;
         };
         if ctx.has_media && sigma != Vec3::ZERO {
@@ -121,4 +121,21 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
     }
     res.radiance = l;
     res
+}
+
+/// What a ray that leaves the scene along `d` brings back from the environment, MIS-weighted
+/// against light sampling unless it was a camera ray or followed a delta lobe. Out of line: it
+/// runs once per path.
+#[inline(never)]
+fn escaped(ctx: &Context, d: Vec3, unweighted: bool, prev_pdf: f32) -> Vec3 {
+    let env = &ctx.scene.environment;
+    if env.is_black() {
+        return Vec3::ZERO;
+    }
+    let w = if unweighted {
+        1.0
+    } else {
+        mis(prev_pdf, ctx.lights.pdf_env(ctx.scene, d))
+    };
+    env.radiance(d) * w
 }

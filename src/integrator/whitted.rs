@@ -122,7 +122,7 @@ fn shade<I: Isa>(
         sigma,
     } = br;
     let Some(hit) = ctx.intersect::<I>(&ray) else {
-        return ctx.scene.background;
+        return ctx.scene.environment.radiance(ray.d);
     };
     // Beer–Lambert along the ray: it scales this surface's radiance and every child branch.
     let att = if sigma == Vec3::ZERO {

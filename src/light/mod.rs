@@ -6,10 +6,12 @@
 //! samples one by one), the emissive sphere's cone sampling (`sphere`) and what every sampler
 //! returns (`sample`).
 
+mod env;
 mod punctual;
 mod sample;
 mod sphere;
 
+pub use env::EnvSampler;
 pub use punctual::{sample_punctual, spot_falloff};
 pub use sample::LightSample;
 
@@ -31,6 +33,8 @@ pub enum Emitter {
     Triangle(EmissiveTriangle),
     /// An emissive sphere (index into `scene.spheres`).
     Sphere(u32),
+    /// The environment (`scene.environment`).
+    Environment,
 }
 
 /// The geometry and radiance of one emissive triangle.
@@ -61,6 +65,8 @@ pub struct LightSet {
     sphere_index: Vec<Option<u32>>,
     /// Radius of the scene's bounding sphere (directional light power).
     scene_radius: f32,
+    /// The environment's distribution and selection probability, when it is in the table.
+    env: Option<(EnvSampler, f32)>,
 }
 
 fn luminance(c: Vec3) -> f32 {
@@ -138,6 +144,20 @@ impl LightSet {
                     * luminance(scene.mean_emission(mat)),
             );
         }
+        // The environment lights the scene's bounding disc with irradiance up to π × its mean
+        // radiance, as a directional light does.
+        let env_index = (include_punctual && !scene.environment.is_black()).then(|| {
+            let mean = match &scene.environment {
+                crate::scene::Environment::Constant(c) => luminance(*c),
+                crate::scene::Environment::Map(m) => {
+                    let sum: f64 = m.texels.iter().map(|t| luminance(*t) as f64).sum();
+                    (sum / m.texels.len() as f64) as f32
+                }
+            };
+            emitters.push(Emitter::Environment);
+            power.push(std::f32::consts::PI.powi(2) * scene_radius * scene_radius * mean);
+            emitters.len() - 1
+        });
         let total: f32 = power.iter().sum();
         let (pmf, cdf) = if total > 0.0 && total.is_finite() {
             let pmf: Vec<f32> = power.iter().map(|p| p / total).collect();
@@ -156,6 +176,7 @@ impl LightSet {
             let cdf = (1..=power.len()).map(|i| i as f32 / n).collect();
             (pmf, cdf)
         };
+        let env = env_index.map(|i| (EnvSampler::new(&scene.environment), pmf[i]));
         LightSet {
             emitters,
             cdf,
@@ -163,6 +184,7 @@ impl LightSet {
             mesh_first,
             sphere_index,
             scene_radius,
+            env,
         }
     }
 
@@ -206,6 +228,16 @@ impl LightSet {
             return 0.0;
         }
         sel * d.length_squared() / (cos_l * area)
+    }
+
+    /// Solid-angle pdf (including selection) that light sampling produces direction `d`
+    /// towards the environment, for MIS of BSDF-sampled rays that escape.
+    #[inline]
+    pub fn pdf_env(&self, scene: &Scene, d: Vec3) -> f32 {
+        match &self.env {
+            Some((s, sel)) => sel * s.pdf(&scene.environment, d),
+            None => 0.0,
+        }
     }
 
     /// Picks an emitter with probability ∝ power: returns its index and probability, and
@@ -275,6 +307,20 @@ impl LightSet {
                     wi,
                     target: Some(q),
                     weight: le * (1.0 / pdf),
+                    pdf,
+                })
+            }
+            Emitter::Environment => {
+                let (s, _) = self.env.as_ref()?;
+                let (wi, pdf) = s.sample(&scene.environment, u)?;
+                let pdf = sel * pdf;
+                if !(pdf > 0.0) {
+                    return None;
+                }
+                Some(LightSample {
+                    wi,
+                    target: None,
+                    weight: scene.environment.radiance(wi) * (1.0 / pdf),
                     pdf,
                 })
             }

@@ -200,7 +200,7 @@ impl SceneBuilder {
         let mut scene = Scene {
             source: source.clone(),
             world_offset: offset,
-            background,
+            environment: super::Environment::Constant(background),
             textures,
             ..Default::default()
         };

@@ -83,8 +83,8 @@ pub fn describe(s: &Scene) -> String {
         };
         let _ = writeln!(o, "  [{i}] {line}");
     }
-    if s.background.max_element() > 0.0 {
-        let _ = writeln!(o, "background: {:?}", s.background.to_array());
+    if !s.environment.is_black() {
+        let _ = writeln!(o, "environment: {}", s.environment.describe());
     }
     let _ = writeln!(o, "materials: {}", s.materials.len());
     for (i, m) in s.materials.iter().enumerate() {

@@ -7,6 +7,7 @@
 //! spheres (tagged, or detected) into analytic [`Sphere`]s.
 
 pub mod builder;
+pub mod environment;
 pub mod gltf;
 pub mod info;
 pub mod obj;
@@ -15,6 +16,7 @@ pub mod tangents;
 pub mod texture;
 
 pub use builder::SceneBuilder;
+pub use environment::{EnvMap, Environment};
 pub use texture::{Channel, ChannelRef, MaterialTextures, NormalMap, Texture, TextureRef};
 
 use glam::{DVec3, Vec2, Vec3, Vec4};
@@ -34,8 +36,8 @@ pub struct Scene {
     pub lights: Vec<Light>,
     /// Cameras found in the file, in file order.
     pub cameras: Vec<Camera>,
-    /// Constant environment radiance seen by rays that leave the scene (black by default).
-    pub background: Vec3,
+    /// What rays that leave the scene see (black by default).
+    pub environment: Environment,
     /// The f64 world position that (0,0,0) of this scene stands for.
     pub world_offset: DVec3,
     /// Where the scene came from, for messages.
@@ -609,7 +611,7 @@ impl Scene {
     /// Whether anything in the scene emits or lights.
     pub fn has_light(&self) -> bool {
         !self.lights.is_empty()
-            || self.background.max_element() > 0.0
+            || !self.environment.is_black()
             || self.materials.iter().any(|m| m.is_emissive())
     }
 

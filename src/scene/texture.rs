@@ -315,6 +315,14 @@ impl Texture {
                     .collect(),
                 Encoding::Srgb,
             ),
+            // Float images (EXR, Radiance HDR) hold linear values already.
+            image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_) => (
+                img.to_rgb32f()
+                    .pixels()
+                    .map(|p| Vec3::new(p[0], p[1], p[2]))
+                    .collect(),
+                Encoding::Linear,
+            ),
             _ => (
                 img.to_rgb32f()
                     .pixels()

@@ -1,0 +1,197 @@
+//! The environment light: furnaces (a white sphere under a uniform environment gives 1),
+//! maps read from `.exr` and `.hdr` files with their strength and turn, and the errors a bad
+//! map gives.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::{DMat4, DVec3, Vec3};
+use snell::render::{self, IntegratorKind, RenderOptions, Setup};
+use snell::scene::{Bsdf, Camera, EnvMap, Environment, GgxMode, Material, Scene};
+
+#[path = "support/geometry.rs"]
+mod geometry;
+#[path = "support/scratch.rs"]
+mod scratch;
+
+fn material(bsdf: Bsdf) -> Material {
+    Material {
+        name: "white".into(),
+        bsdf,
+        emission: Vec3::ZERO,
+        double_sided: true,
+        two_sided_emission: true,
+        absorption: Vec3::ZERO,
+        alpha: Default::default(),
+        notes: vec![],
+        textures: Default::default(),
+        pbr: None,
+    }
+}
+
+/// A unit sphere of `bsdf` at the origin, 15 pixels across the middle of a 24² image.
+fn sphere(bsdf: Bsdf, env: Environment) -> Setup {
+    let mut b = geometry::builder();
+    let m = b.add_material(material(bsdf));
+    geometry::add_sphere(
+        &mut b,
+        geometry::SphereModel::Analytic,
+        DMat4::IDENTITY,
+        DVec3::ZERO,
+        1.0,
+        m,
+    );
+    let mut scene: Scene = b.finish().unwrap();
+    // The builder applies the load options' GGX mode to every material: set it after.
+    scene.materials[m as usize].bsdf = bsdf;
+    scene.environment = env;
+    let camera =
+        Camera::look_at("cam", Vec3::new(0.0, 0.0, 4.0), Vec3::ZERO, Vec3::Y, 0.8).unwrap();
+    Setup {
+        scene,
+        camera,
+        width: 24,
+        height: 24,
+        spp: 64,
+        integrator: IntegratorKind::Path,
+        max_depth: 64,
+        seed: 7,
+        sampler: Default::default(),
+    }
+}
+
+/// Mean of the pixels whose centre sees the sphere (the inner 8 × 8), and the largest
+/// deviation of one of them from `target`.
+fn sphere_pixels(s: &Setup, target: f32) -> (f32, f32) {
+    let (film, _) = render::render(s, &RenderOptions::default()).unwrap();
+    let (mut sum, mut worst, mut n) = (0.0f32, 0.0f32, 0);
+    for y in 8..16 {
+        for x in 8..16 {
+            let p = film.beauty[(y * film.width() + x) as usize];
+            for c in &p[..3] {
+                sum += c;
+                worst = worst.max((c - target).abs());
+                n += 1;
+            }
+        }
+    }
+    (sum / n as f32, worst)
+}
+
+/// An equirectangular map of `w`×`h` texels from `f(x, y)`, written as EXR.
+fn write_exr(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 3] + Sync) {
+    exr::prelude::write_rgb_file(path, w, h, |x, y| {
+        let v = f(x, y);
+        (v[0], v[1], v[2])
+    })
+    .unwrap();
+}
+
+fn dir() -> PathBuf {
+    scratch::fresh("environment")
+}
+
+#[test]
+fn white_diffuse_sphere_in_a_uniform_environment_is_one_everywhere() {
+    let white = Bsdf::Diffuse { albedo: Vec3::ONE };
+    let (mean, worst) = sphere_pixels(&sphere(white, Environment::Constant(Vec3::ONE)), 1.0);
+    println!("constant: mean {mean:.5}, worst pixel off by {worst:.5}");
+    // A convex white Lambertian reflects once and escapes: 1, up to the noise of weighing
+    // light and BSDF samples against each other.
+    assert!((mean - 1.0).abs() < 3e-3 && worst < 0.05, "{mean} {worst}");
+
+    // The same through a map file: uniform radiance 0.5 at strength 2.
+    let d = dir();
+    let file = d.join("uniform.exr");
+    write_exr(&file, 32, 16, |_, _| [0.5; 3]);
+    let map = EnvMap::load(&file, 2.0, 30.0).unwrap();
+    assert_eq!((map.width, map.height, map.strength), (32, 16, 2.0));
+    let (mean, worst) = sphere_pixels(&sphere(white, Environment::Map(Arc::new(map))), 1.0);
+    println!("map: mean {mean:.5}, worst pixel off by {worst:.5}");
+    assert!((mean - 1.0).abs() < 3e-3 && worst < 0.05, "{mean} {worst}");
+}
+
+#[test]
+fn white_rough_metal_in_a_uniform_environment_keeps_its_energy_with_multiscatter() {
+    for roughness in [0.3f32, 0.8] {
+        let metal = Bsdf::metal(Vec3::ONE, roughness).with_ggx(GgxMode::Multiscatter);
+        let (mean, _) = sphere_pixels(&sphere(metal, Environment::Constant(Vec3::ONE)), 1.0);
+        println!("rough metal {roughness}: mean {mean:.5}");
+        assert!((mean - 1.0).abs() < 0.01, "roughness {roughness}: {mean}");
+        let single = Bsdf::metal(Vec3::ONE, roughness).with_ggx(GgxMode::Single);
+        let (lost, _) = sphere_pixels(&sphere(single, Environment::Constant(Vec3::ONE)), 1.0);
+        println!("rough metal {roughness}, single scatter: mean {lost:.5}");
+        assert!(
+            lost < mean - 0.005,
+            "single scattering loses energy: {lost} vs {mean}"
+        );
+    }
+}
+
+#[test]
+fn a_map_lights_by_direction_and_turns_about_up() {
+    // Bright upper half (+Y), dark lower half: a diffuse sphere is brighter on top.
+    let d = dir();
+    let file = d.join("sky.exr");
+    write_exr(
+        &file,
+        64,
+        32,
+        |_, y| if y < 16 { [2.0; 3] } else { [0.1; 3] },
+    );
+    let map = EnvMap::load(&file, 1.0, 0.0).unwrap();
+    let s = sphere(
+        Bsdf::Diffuse {
+            albedo: Vec3::splat(0.8),
+        },
+        Environment::Map(Arc::new(map)),
+    );
+    let (film, _) = render::render(&s, &RenderOptions::default()).unwrap();
+    let at = |x: u32, y: u32| film.beauty[(y * film.width() + x) as usize][1];
+    assert!(
+        at(12, 6) > 3.0 * at(12, 18),
+        "top {} bottom {}",
+        at(12, 6),
+        at(12, 18)
+    );
+    // The direction a texel stands for turns with --env-rotate about +Y.
+    let turned = EnvMap::load(&file, 1.0, 90.0).unwrap();
+    let uv0 = EnvMap::load(&file, 1.0, 0.0).unwrap().uv(Vec3::NEG_Z);
+    let uv1 = turned.uv(Vec3::X);
+    assert!((uv0 - uv1).length() < 1e-5, "{uv0} {uv1}");
+}
+
+#[test]
+fn bad_maps_are_clear_errors() {
+    let d = dir();
+    let nan = d.join("nan.exr");
+    write_exr(&nan, 8, 4, |x, y| {
+        if (x, y) == (3, 2) {
+            [f32::NAN, 0.0, 0.0]
+        } else {
+            [1.0; 3]
+        }
+    });
+    let e = EnvMap::load(&nan, 1.0, 0.0).unwrap_err().to_string();
+    assert!(e.contains("nan.exr") && e.contains("texel (3, 2)"), "{e}");
+    let neg = d.join("neg.exr");
+    write_exr(
+        &neg,
+        8,
+        4,
+        |x, _| if x == 5 { [-1.0, 0.0, 0.0] } else { [1.0; 3] },
+    );
+    let e = EnvMap::load(&neg, 1.0, 0.0).unwrap_err().to_string();
+    assert!(e.contains("texel (5, 0)") && e.contains("negative"), "{e}");
+    let png = d.join("sky.png");
+    std::fs::write(&png, b"not a map").unwrap();
+    let e = EnvMap::load(&png, 1.0, 0.0).unwrap_err().to_string();
+    assert!(e.contains(".exr or .hdr"), "{e}");
+    let broken = d.join("broken.hdr");
+    std::fs::write(&broken, b"#?RADIANCE\ngarbage").unwrap();
+    let e = EnvMap::load(&broken, 1.0, 0.0).unwrap_err().to_string();
+    assert!(e.contains("broken.hdr") && e.contains("unreadable"), "{e}");
+    let missing = d.join("missing.exr");
+    assert!(EnvMap::load(&missing, 1.0, 0.0).is_err());
+    assert!(EnvMap::load(&nan, -1.0, 0.0).is_err(), "negative strength");
+}
