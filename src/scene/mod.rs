@@ -292,16 +292,17 @@ pub struct Material {
     /// (`KHR_materials_volume`: σ = −ln(attenuationColor) / attenuationDistance): light that
     /// travels a distance t inside keeps exp(−σ t) (Beer–Lambert). Zero for none.
     pub absorption: Vec3,
-    /// How the surface's alpha (the factor times the base-colour texture's alpha) lets light
-    /// through.
+    /// How the surface's alpha (the factor times the alpha texture, else the base-colour
+    /// texture's alpha) lets light through.
     pub alpha: Alpha,
     /// How the source material was mapped onto [`Bsdf`], when the mapping lost something
     /// (e.g. "roughness 0.4 rendered as smooth"). Shown by `snell info`.
     pub notes: Vec<String>,
     /// Textures multiplying the BSDF colour and the emission.
     pub textures: MaterialTextures,
-    /// The glTF metallic-roughness factors, when a texture makes the model vary over the
-    /// surface: [`Scene::bsdf_at`] then maps them per hit, as the loader mapped `bsdf`.
+    /// The metallic-roughness factors (glTF, MTL `Pr`/`Pm`), when a texture makes the model
+    /// vary over the surface: [`Scene::bsdf_at`] then maps them per hit, as the loader mapped
+    /// `bsdf`.
     pub pbr: Option<Pbr>,
 }
 
@@ -542,12 +543,14 @@ impl Scene {
         }
     }
 
-    /// The fraction of `m`'s surface present at `uv` (1 for opaque materials).
+    /// The fraction of `m`'s surface present at `uv` (1 for opaque materials): the alpha
+    /// factor times the alpha texture (MTL `map_d`), else times the base colour's alpha.
     #[inline]
     pub fn opacity_at(&self, m: &Material, uv: Vec2) -> f32 {
-        let alpha = |factor: f32| match &m.textures.base_color {
-            Some(r) => factor * self.textures[r.texture as usize].alpha(r, uv),
-            None => factor,
+        let alpha = |factor: f32| match (&m.textures.alpha, &m.textures.base_color) {
+            (Some(c), _) => factor * self.textures[c.r.texture as usize].channel(c, uv),
+            (None, Some(r)) => factor * self.textures[r.texture as usize].alpha(r, uv),
+            (None, None) => factor,
         };
         match m.alpha {
             Alpha::Opaque => 1.0,

@@ -1,10 +1,11 @@
 //! Image textures: decoded once at load time into linear RGB texels and sampled with the
 //! sampler's wrap modes, bilinearly unless the file asks for nearest texels.
 //!
-//! Only colour textures are read (base colour, emission, MTL `map_Kd`); glTF and MTL store
-//! them sRGB-encoded. 8-bit images keep their encoded values and are decoded after filtering,
-//! as Cycles does with byte textures: a magnified texture then blends its texels the way
-//! Blender shows them (filtering linear values instead makes a dark/bright edge measurably
+//! Colour textures (base colour, emission, MTL `map_Kd`) are stored sRGB-encoded by glTF and
+//! MTL; data textures (roughness, metalness, normals, MTL `map_d`) are read as stored
+//! ([`Texture::into_data`]). 8-bit images keep their encoded values and are decoded after
+//! filtering, as Cycles does with byte textures: a magnified texture then blends its texels the
+//! way Blender shows them (filtering linear values instead makes a dark/bright edge measurably
 //! brighter: +4 % over a magnified checker floor). Deeper images are decoded to linear once.
 
 use glam::{Vec2, Vec3};
@@ -154,6 +155,9 @@ pub struct MaterialTextures {
     pub normal: Option<NormalMap>,
     /// Bends the clear coat's normal (`clearcoatNormalTexture`).
     pub coat_normal: Option<NormalMap>,
+    /// Multiplies the coverage factor ([`crate::scene::Alpha`]) in place of the base colour's
+    /// alpha (MTL `map_d`: a scalar map of its own).
+    pub alpha: Option<ChannelRef>,
 }
 
 impl MaterialTextures {
@@ -180,6 +184,7 @@ impl MaterialTextures {
             data("coat roughness", self.coat_roughness),
             normal("normal", self.normal),
             normal("coat normal", self.coat_normal),
+            data("alpha", self.alpha),
         ]
         .into_iter()
         .flatten()
