@@ -865,3 +865,698 @@ fn emitters_emit_from_the_front_face_unless_asked_for_both() {
     .unwrap();
     assert!(material(&both, "lamp").two_sided_emission);
 }
+
+// ---- MTL maps and Blender's PBR fields ----
+
+/// A PNG of `w`×`h` texels given by `f(x, y)`, in any 8-bit layout (grey, RGB, RGBA).
+fn png<P: image::Pixel<Subpixel = u8> + image::PixelWithColorType>(
+    w: u32,
+    h: u32,
+    f: impl Fn(u32, u32) -> P,
+) -> Vec<u8> {
+    let img = image::ImageBuffer::from_fn(w, h, f);
+    let mut out = Vec::new();
+    img.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)
+        .unwrap();
+    out
+}
+
+/// A 2×1 grey image: `left` and `right` texel values.
+fn grey2(left: u8, right: u8) -> Vec<u8> {
+    png(2, 1, |x, _| {
+        image::Luma([if x == 0 { left } else { right }])
+    })
+}
+
+/// A flat tangent-space normal map: every texel (0.5, 0.5, 1).
+fn flat_normals() -> Vec<u8> {
+    png(2, 2, |_, _| image::Rgb([128, 128, 255]))
+}
+
+/// One unit quad per material, with texture coordinates (u along x, OBJ's v up along y) and
+/// normals unless the material's name starts with `nouv`.
+fn quads_obj(mats: &[&str]) -> String {
+    let mut s = String::from("mtllib scene.mtl\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n");
+    for (i, m) in mats.iter().enumerate() {
+        let x = i as f32 * 2.0;
+        s += &format!(
+            "o obj_{m}\nv {x} 0 0\nv {} 0 0\nv {} 1 0\nv {x} 1 0\nusemtl {m}\n",
+            x + 1.0,
+            x + 1.0
+        );
+        if m.starts_with("nouv") {
+            s += "f -4 -3 -2 -1\n";
+        } else {
+            s += "f -4/1/1 -3/2/1 -2/3/1 -1/4/1\n";
+        }
+    }
+    s
+}
+
+/// Writes the scene's OBJ, MTL and images into a fresh directory; returns the OBJ path.
+fn write_maps(test: &str, mats: &[&str], mtl: &str, images: &[(&str, Vec<u8>)]) -> PathBuf {
+    let p = write(test, &quads_obj(mats), Some(mtl));
+    let dir = p.parent().unwrap();
+    for (name, bytes) in images {
+        std::fs::write(dir.join(name), bytes).unwrap();
+    }
+    p
+}
+
+/// The left and right texels' centres of a 2×1 image, in the scene's texture coordinates.
+const LEFT: glam::Vec2 = glam::Vec2::new(0.25, 0.5);
+const RIGHT: glam::Vec2 = glam::Vec2::new(0.75, 0.5);
+
+fn has_note(m: &Material, needle: &str) -> bool {
+    m.notes.iter().any(|n| n.contains(needle))
+}
+
+/// `map_Pr` and `map_Pm` are data (R of a grey image, never sRGB-decoded) multiplying `Pr`
+/// and `Pm` (1 when absent); the model is chosen per hit: a metal where the metalness reaches
+/// 0.5, the dielectric layer elsewhere. A colour image is read by its luminance, `-imfchan`
+/// picks a channel.
+#[test]
+fn pbr_maps_are_data_and_switch_the_model_per_hit() {
+    use snell::scene::texture::Encoding;
+    use snell::scene::{Channel, GgxMode};
+    let mtl = "\
+newmtl maps
+Kd 0.8 0.7 0.6
+Ks 0.5 0.5 0.5
+Ni 1.5
+map_Pr rough.png
+map_Pm metal.png
+
+newmtl half
+Kd 0.8 0.7 0.6
+Ks 0.5 0.5 0.5
+Pr 0.5
+Pm 0
+map_Pr rough.png
+
+newmtl luminance
+Kd 1 1 1
+Pr 0.3
+map_Pm red.png
+
+newmtl channel
+Kd 1 1 1
+Pr 0.3
+map_Pm -imfchan r red.png
+";
+    let p = write_maps(
+        "pbr-maps",
+        &["maps", "half", "luminance", "channel"],
+        mtl,
+        &[
+            ("rough.png", grey2(128, 64)),
+            ("metal.png", grey2(255, 0)),
+            ("red.png", png(2, 1, |_, _| image::Rgb([255, 0, 0]))),
+        ],
+    );
+    let s = load(&p);
+    let m = material(&s, "maps");
+    let rough = m.textures.roughness.expect("map_Pr bound");
+    let metal = m.textures.metallic.expect("map_Pm bound");
+    assert_eq!((rough.channel, metal.channel), (Channel::R, Channel::R));
+    assert_eq!(
+        s.textures[rough.r.texture as usize].encoding,
+        Encoding::Linear
+    );
+    let p0 = m.pbr.expect("the model varies per hit");
+    assert_eq!(
+        (p0.roughness, p0.metallic),
+        (1.0, 1.0),
+        "no Pr/Pm: factor 1"
+    );
+    // Data: the stored 128/255, not its sRGB decoding (0.216).
+    let (r_left, r_right) = (128.0 / 255.0, 64.0 / 255.0);
+    assert_eq!(
+        s.bsdf_at(m, LEFT),
+        Bsdf::Conductor {
+            f0: Vec3::new(0.8, 0.7, 0.6),
+            roughness: r_left,
+            ggx: GgxMode::Multiscatter,
+            coat: Default::default()
+        }
+    );
+    assert_eq!(
+        s.bsdf_at(m, RIGHT),
+        Bsdf::Layered {
+            base: Vec3::new(0.8, 0.7, 0.6),
+            ior: 1.5,
+            specular: 1.0,
+            specular_color: Vec3::ONE,
+            roughness: r_right,
+            ggx: GgxMode::Multiscatter,
+            coat: Default::default()
+        }
+    );
+    assert!(
+        has_note(m, "roughness 1 × map_Pr 'rough.png'"),
+        "{:?}",
+        m.notes
+    );
+    assert!(
+        has_note(m, "metalness 1 × map_Pm 'metal.png'"),
+        "{:?}",
+        m.notes
+    );
+    assert!(!has_note(m, "not rendered"), "{:?}", m.notes);
+
+    // Pr 0.5 × the map, as the MTL spec multiplies (Blender's exporter never writes both).
+    let half = material(&s, "half");
+    let Bsdf::Layered { roughness, .. } = s.bsdf_at(half, LEFT) else {
+        panic!("{:?}", s.bsdf_at(half, LEFT))
+    };
+    assert!((roughness - 0.5 * r_left).abs() < 1e-6, "{roughness}");
+    assert!(has_note(half, "Pr 0.5 × map_Pr"), "{:?}", half.notes);
+
+    // A red image's luminance is 0.2126: below 0.5, a non-metal; its R channel is a metal.
+    let lum = material(&s, "luminance");
+    let t = &s.textures[lum.textures.metallic.unwrap().r.texture as usize];
+    assert!(t.name.contains("luminance"), "{}", t.name);
+    assert!((t.texels[0].x - 0.2126).abs() < 1e-6);
+    assert!(matches!(
+        s.bsdf_at(lum, LEFT),
+        Bsdf::Layered { .. } | Bsdf::Diffuse { .. }
+    ));
+    let ch = material(&s, "channel");
+    assert_eq!(ch.textures.metallic.unwrap().channel, Channel::R);
+    assert!(matches!(s.bsdf_at(ch, LEFT), Bsdf::Conductor { .. }));
+
+    // `snell info` names the slots with their channels, and the per-hit reading.
+    let info = snell::scene::info::describe(&s);
+    assert!(info.contains("roughness × texture 'rough.png' R"), "{info}");
+    assert!(
+        info.contains("metallic × texture 'red.png (luminance)' R"),
+        "{info}"
+    );
+}
+
+/// `map_d` is coverage (`Alpha::Blend`) times `d`: a grey image's R, an image's alpha when
+/// it has one (Blender's importer reads the Alpha output), `-imfchan` otherwise; glass
+/// ignores it.
+#[test]
+fn map_d_is_coverage_from_the_images_channel() {
+    use snell::scene::{Alpha, Channel};
+    let mtl = "\
+newmtl grey
+Kd 0.5 0.5 0.5
+d 0.5
+map_d cut.png
+
+newmtl rgba
+Kd 0.5 0.5 0.5
+Pr 0.5
+map_Kd leaf.png
+map_d leaf.png
+
+newmtl matte
+Kd 0.5 0.5 0.5
+map_d -imfchan m leaf.png
+
+newmtl glass
+Kd 1 1 1
+Pr 0
+Tf 1 1 1
+Ni 1.5
+map_d cut.png
+";
+    let leaf = png(2, 1, |x, _| {
+        image::Rgba([0, 200, 0, if x == 0 { 0 } else { 255 }])
+    });
+    let p = write_maps(
+        "map-d",
+        &["grey", "rgba", "matte", "glass"],
+        mtl,
+        &[("cut.png", grey2(0, 255)), ("leaf.png", leaf)],
+    );
+    let s = load(&p);
+    let grey = material(&s, "grey");
+    assert_eq!(grey.alpha, Alpha::Blend { factor: 0.5 });
+    assert_eq!(grey.textures.alpha.unwrap().channel, Channel::R);
+    assert_eq!(s.opacity_at(grey, LEFT), 0.0);
+    assert_eq!(s.opacity_at(grey, RIGHT), 0.5);
+    assert!(has_note(grey, "d 0.5 × map_d"), "{:?}", grey.notes);
+    // A cut-out is not glass: no "looks like glass" warning from map_d.
+    let rgba = material(&s, "rgba");
+    assert_eq!(rgba.alpha, Alpha::Blend { factor: 1.0 });
+    assert_eq!(rgba.textures.alpha.unwrap().channel, Channel::A);
+    assert_eq!(s.opacity_at(rgba, LEFT), 0.0);
+    assert_eq!(s.opacity_at(rgba, RIGHT), 1.0);
+    // The colour and the coverage read one file, each its own way.
+    assert!(rgba.textures.base_color.is_some());
+    let matte = material(&s, "matte");
+    assert_eq!(matte.textures.alpha.unwrap().channel, Channel::A);
+    assert_eq!(s.opacity_at(matte, LEFT), 0.0);
+    let glass = material(&s, "glass");
+    assert_eq!(glass.alpha, Alpha::Opaque);
+    assert!(glass.textures.alpha.is_none());
+    assert!(has_note(glass, "map_d ignored"), "{:?}", glass.notes);
+    assert!(!has_warning(&s, "looks like glass ('d"), "{:?}", s.warnings);
+}
+
+/// `Pc` is a clear coat of weight `Pc` / 4 (Blender writes 4 × Coat Weight) and roughness
+/// `Pcr`, on metals and non-metals, per hit too; `Pcr` alone is no coat; glass keeps none.
+#[test]
+fn pc_and_pcr_are_the_clear_coat() {
+    use snell::scene::Coat;
+    let mtl = "\
+newmtl paint
+Kd 0.5 0.5 0.5
+Ks 0.5 0.5 0.5
+Pr 0.4
+Pm 0
+Pc 1
+Pcr 0.2
+
+newmtl chrome
+Kd 0.9 0.9 0.9
+Pr 0
+Pm 1
+Pc 2
+
+newmtl plain
+Kd 0.5 0.5 0.5
+Pr 0.4
+Pm 0
+Pc 0
+Pcr 0.3
+
+newmtl glass
+Kd 1 1 1
+Pr 0
+Tf 1 1 1
+Ni 1.5
+Pc 1
+
+newmtl textured
+Kd 0.5 0.5 0.5
+Ks 0.5 0.5 0.5
+Pm 0
+Pc 4
+Pcr 0.1
+map_Pr rough.png
+";
+    let p = write_maps(
+        "coat",
+        &["paint", "chrome", "plain", "glass", "textured"],
+        mtl,
+        &[("rough.png", grey2(128, 64))],
+    );
+    let s = load(&p);
+    let coat = |b: Bsdf| match b {
+        Bsdf::Layered { coat, .. } | Bsdf::Conductor { coat, .. } => coat,
+        _ => Coat::NONE,
+    };
+    let paint = material(&s, "paint");
+    assert_eq!(
+        coat(paint.bsdf),
+        Coat {
+            weight: 0.25,
+            roughness: 0.2
+        }
+    );
+    assert!(
+        has_note(paint, "clear coat of weight 0.25"),
+        "{:?}",
+        paint.notes
+    );
+    // A smooth mirror under a coat is the narrowest GGX metal; no Pcr: Blender's 0.03.
+    let chrome = material(&s, "chrome");
+    assert!(
+        matches!(chrome.bsdf, Bsdf::Conductor { .. }),
+        "{:?}",
+        chrome.bsdf
+    );
+    assert_eq!(
+        coat(chrome.bsdf),
+        Coat {
+            weight: 0.5,
+            roughness: 0.03
+        }
+    );
+    let plain = material(&s, "plain");
+    assert_eq!(coat(plain.bsdf), Coat::NONE);
+    assert!(!has_note(plain, "coat"), "{:?}", plain.notes);
+    let glass = material(&s, "glass");
+    assert!(glass.bsdf.transmits());
+    assert!(has_note(glass, "Pc ignored"), "{:?}", glass.notes);
+    let textured = material(&s, "textured");
+    assert!(textured.pbr.is_some());
+    let want = Coat {
+        weight: 1.0,
+        roughness: 0.1,
+    };
+    assert_eq!(coat(s.bsdf_at(textured, LEFT)), want);
+    assert_eq!(coat(s.bsdf_at(textured, RIGHT)), want);
+}
+
+/// Sheen and anisotropy are not rendered: a note and a warning each, none when zero (Blender
+/// writes `Ps 0`, `aniso 0` for every material).
+#[test]
+fn ps_and_aniso_are_notes_and_warnings() {
+    let mtl = "\
+newmtl velvet
+Kd 0.5 0.5 0.5
+Pr 0.5
+Ps 0.5
+aniso 0.4
+anisor 0.25
+
+newmtl zero
+Kd 0.5 0.5 0.5
+Pr 0.5
+Ps 0
+Pc 0
+Pcr 0.03
+aniso 0
+anisor 0
+";
+    let p = write("sheen", &obj_with_materials(&["velvet", "zero"]), Some(mtl));
+    let s = load(&p);
+    let v = material(&s, "velvet");
+    assert!(has_note(v, "Ps 0.5 (sheen) not rendered"), "{:?}", v.notes);
+    assert!(
+        has_note(v, "aniso 0.4 (anisotropy, rotation anisor 0.25)"),
+        "{:?}",
+        v.notes
+    );
+    assert!(
+        has_warning(&s, "material 'velvet': Ps 0.5"),
+        "{:?}",
+        s.warnings
+    );
+    assert!(
+        has_warning(&s, "material 'velvet': aniso 0.4"),
+        "{:?}",
+        s.warnings
+    );
+    let z = material(&s, "zero");
+    assert!(z.notes.is_empty(), "{:?}", z.notes);
+    assert!(!has_warning(&s, "'zero'"), "{:?}", s.warnings);
+}
+
+/// `map_Bump -bm s` (Blender's Normal Map node, strength s) and `norm` are tangent-space
+/// normal maps, read as data, on meshes given MikkTSpace tangents. A grey `bump` is a height
+/// map (not rendered); a mesh without texture coordinates gets no map; `bump` beside `norm` is
+/// the height map.
+#[test]
+fn bump_and_norm_are_normal_maps_with_tangents() {
+    use snell::scene::texture::Encoding;
+    let mtl = "\
+newmtl mapped
+Kd 0.5 0.5 0.5
+Pr 0.5
+map_Bump -bm 0.7 n.png
+
+newmtl height
+Kd 0.5 0.5 0.5
+bump h.png
+
+newmtl nouv_only
+Kd 0.5 0.5 0.5
+bump -bm 2 n2.png
+
+newmtl both
+Kd 0.5 0.5 0.5
+norm n.png
+bump h.png
+";
+    let p = write_maps(
+        "normal-maps",
+        &["mapped", "height", "nouv_only", "both"],
+        mtl,
+        &[
+            ("n.png", flat_normals()),
+            ("n2.png", flat_normals()),
+            ("h.png", png(2, 2, |x, _| image::Luma([x as u8 * 200]))),
+        ],
+    );
+    let s = load(&p);
+    let mapped = material(&s, "mapped");
+    let n = mapped.textures.normal.expect("map_Bump bound");
+    assert_eq!(n.scale, 0.7);
+    assert_eq!(s.textures[n.r.texture as usize].encoding, Encoding::Linear);
+    // Data: 128/255 stored, not decoded.
+    assert_eq!(s.textures[n.r.texture as usize].texels[0].x, 128.0 / 255.0);
+    assert!(has_note(mapped, "strength 0.7"), "{:?}", mapped.notes);
+    let mesh = |name: &str| s.meshes.iter().find(|m| m.name == name).unwrap();
+    let q = mesh("obj_mapped");
+    assert_eq!(q.tangents.len(), q.positions.len());
+    // u runs along +x: so does the tangent, and the bitangent (v up the image) along +y.
+    for t in &q.tangents {
+        assert!(
+            (t.truncate() - Vec3::X).length() < 1e-5 && t.w == 1.0,
+            "{t}"
+        );
+    }
+    assert!(mesh("obj_height").tangents.is_empty());
+
+    let height = material(&s, "height");
+    assert!(height.textures.normal.is_none());
+    assert!(
+        has_note(height, "grey image, a height map"),
+        "{:?}",
+        height.notes
+    );
+    let nouv = material(&s, "nouv_only");
+    assert!(nouv.textures.normal.is_none());
+    assert!(has_note(nouv, "not applied"), "{:?}", nouv.notes);
+    assert!(
+        has_warning(&s, "'obj_nouv_only' (no texture coordinates)"),
+        "{:?}",
+        s.warnings
+    );
+    // An image nothing samples is not kept: n.png once (as data), nothing else.
+    assert_eq!(
+        s.textures.len(),
+        1,
+        "{:?}",
+        s.textures.iter().map(|t| &t.name).collect::<Vec<_>>()
+    );
+    let both = material(&s, "both");
+    assert_eq!(both.textures.normal.map(|n| n.scale), Some(1.0));
+    assert!(
+        has_note(both, "bump 'h.png' not rendered"),
+        "{:?}",
+        both.notes
+    );
+}
+
+/// A material as Blender 5.0.1's OBJ exporter writes it (`export_pbr_extensions`) when images
+/// give the colour, roughness, metalness, alpha and normal: no `Pr`/`Pm`/`d`, and an `illum 6`
+/// that says glass to a classic reader. It is read as the Principled material it was.
+#[test]
+fn blenders_pbr_export_with_every_map() {
+    use snell::scene::{Channel, Coat};
+    let mtl = "\
+# Blender 5.0.1 MTL File: 'None'
+# www.blender.org
+
+newmtl M
+Ks 0.500000 0.500000 0.500000
+Ke 0.000000 0.000000 0.000000
+Ni 1.500000
+illum 6
+Ps 0.500000
+Pc 1.200000
+Pcr 0.200000
+aniso 0.400000
+anisor 0.250000
+map_Kd col.png
+map_Pm metal.png
+map_Pr rough.png
+map_d alpha.png
+map_Bump -bm 0.700000 nrm.png
+";
+    let p = write_maps(
+        "blender-export",
+        &["M"],
+        mtl,
+        &[
+            ("col.png", png(2, 1, |_, _| image::Rgb([200, 100, 50]))),
+            ("metal.png", grey2(255, 0)),
+            ("rough.png", grey2(128, 64)),
+            ("alpha.png", grey2(255, 0)),
+            ("nrm.png", flat_normals()),
+        ],
+    );
+    let s = load(&p);
+    let m = material(&s, "M");
+    assert!(!m.bsdf.transmits(), "{:?}", m.bsdf);
+    let t = &m.textures;
+    assert!(t.base_color.is_some() && t.normal.is_some());
+    assert_eq!(t.roughness.unwrap().channel, Channel::R);
+    assert_eq!(t.metallic.unwrap().channel, Channel::R);
+    assert_eq!(t.alpha.unwrap().channel, Channel::R);
+    assert_eq!(t.normal.unwrap().scale, 0.7);
+    assert_eq!(s.opacity_at(m, RIGHT), 0.0);
+    let want = Coat {
+        weight: 0.3,
+        roughness: 0.2,
+    };
+    match s.bsdf_at(m, LEFT) {
+        Bsdf::Conductor {
+            roughness, coat, ..
+        } => {
+            assert_eq!(roughness, 128.0 / 255.0);
+            assert!((coat.weight - want.weight).abs() < 1e-6 && coat.roughness == want.roughness);
+        }
+        b => panic!("{b:?}"),
+    }
+    assert!(matches!(s.bsdf_at(m, RIGHT), Bsdf::Layered { .. }));
+    assert!(
+        has_note(m, "sheen") && has_note(m, "anisotropy"),
+        "{:?}",
+        m.notes
+    );
+    assert!(!has_warning(&s, "looks like glass"), "{:?}", s.warnings);
+}
+
+/// A missing, unreadable or badly optioned map names the library, the line and the material.
+#[test]
+fn bad_maps_name_the_material_and_line() {
+    let obj = quads_obj(&["a"]);
+    let cases: [(&str, &[&str]); 4] = [
+        (
+            "newmtl a\nKd 1 1 1\nmap_Pr gone.png\n",
+            &[
+                "scene.mtl: line 3",
+                "gone.png",
+                "not found",
+                "material 'a' map_Pr",
+            ],
+        ),
+        (
+            "newmtl a\nKd 1 1 1\nmap_d broken.png\n",
+            &[
+                "scene.mtl: line 3",
+                "broken.png",
+                "unreadable",
+                "material 'a' map_d",
+            ],
+        ),
+        (
+            "newmtl a\nmap_Bump -bm x n.png\n",
+            &["scene.mtl: line 2: material 'a' map_Bump: option -bm"],
+        ),
+        (
+            "newmtl a\nKd 1 1 1\n\nnorm -o 1 nan n.png\n",
+            &["scene.mtl: line 4: material 'a' norm: option -o"],
+        ),
+    ];
+    for (i, (mtl, needles)) in cases.iter().enumerate() {
+        let p = write(&format!("bad-map-{i}"), &obj, Some(mtl));
+        let dir = p.parent().unwrap();
+        std::fs::write(dir.join("broken.png"), b"\x89PNG\r\n\x1a\nbroken").unwrap();
+        std::fs::write(dir.join("n.png"), flat_normals()).unwrap();
+        let e = obj::load(&p, &LoadOptions::default()).unwrap_err();
+        let msg = e.to_string();
+        assert!(e.is_bad_input(), "{msg}");
+        for n in *needles {
+            assert!(msg.contains(n), "case {i}: '{n}' not in: {msg}");
+        }
+    }
+}
+
+/// Mangled libraries with every map statement load or fail cleanly: never a panic.
+#[test]
+fn mangled_map_statements_never_panic() {
+    let obj = quads_obj(&["m"]);
+    let mtl = "newmtl m\nKd 0.5 0.5 0.5\nKs 0.5\nPr 0.5\nPm 0.2\nPc 1\nPcr 0.1\nPs 0.2\n\
+               aniso 0.1\nanisor 0\nd 0.5\nmap_Kd -o 0 0 -s 2 2 c.png\nmap_Pr -imfchan g c.png\n\
+               map_Pm g.png\nmap_d -imfchan m c.png\nmap_Bump -bm 0.5 -clamp on n.png\n\
+               norm n.png\n";
+    let pieces = [
+        "", " ", "-", "-bm", "-imfchan", "-o", "-s", "0", "-9", "1e40", "nan", "#", "\t", "map_d",
+        "norm", "bump", "Pc", "Pr", "map_Pm", "\n", "é", "x.png",
+    ];
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move |n: usize| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % n as u64) as usize
+    };
+    let dir = temp_dir("mangled-maps");
+    std::fs::write(dir.join("scene.obj"), &obj).unwrap();
+    std::fs::write(
+        dir.join("c.png"),
+        png(2, 2, |x, _| image::Rgba([200, 100, 0, x as u8 * 255])),
+    )
+    .unwrap();
+    std::fs::write(dir.join("g.png"), grey2(0, 255)).unwrap();
+    std::fs::write(dir.join("n.png"), flat_normals()).unwrap();
+    let mut loaded = 0;
+    for round in 0..300 {
+        let mut t = mtl.to_string();
+        for _ in 0..3 {
+            let cuts: Vec<usize> = (0..=t.len()).filter(|&i| t.is_char_boundary(i)).collect();
+            let a = cuts[next(cuts.len())];
+            let b = cuts[next(cuts.len())].max(a).min(a + 6);
+            let b = if t.is_char_boundary(b) { b } else { a };
+            t.replace_range(a..b, pieces[next(pieces.len())]);
+        }
+        std::fs::write(dir.join("scene.mtl"), &t).unwrap();
+        let r =
+            std::panic::catch_unwind(|| obj::load(&dir.join("scene.obj"), &LoadOptions::default()));
+        match r {
+            Ok(Ok(_)) => loaded += 1,
+            Ok(Err(e)) => assert!(e.to_string().contains("scene."), "round {round}: {e}"),
+            Err(_) => panic!("round {round} panicked on:\n{t}"),
+        }
+    }
+    assert!(loaded > 0);
+}
+
+/// A `map_d` cut-out lets light through: a black card over an emitter, its left half cut out
+/// by the map, shows the emitter's radiance on the left and black on the right.
+#[test]
+fn a_map_d_cut_out_lets_light_through() {
+    use snell::render::{self, IntegratorKind, RenderOptions, Setup};
+    use snell::scene::Camera;
+    let mtl = "newmtl card\nKd 0 0 0\nmap_d cut.png\n\nnewmtl lamp\nKd 0 0 0\nKe 1 0.5 0.25\n";
+    let obj = "mtllib scene.mtl\n\
+               v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n\
+               vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n\
+               usemtl card\nf 1/1 2/2 3/3 4/4\n\
+               v -5 -5 -3\nv 5 -5 -3\nv 5 5 -3\nv -5 5 -3\n\
+               usemtl lamp\nf 5 6 7 8\n";
+    let p = write("cut-out", obj, Some(mtl));
+    // Alpha 0 on the left half of the card, 1 on the right.
+    let cut = png(16, 1, |x, _| image::Luma([if x < 8 { 0 } else { 255 }]));
+    std::fs::write(p.parent().unwrap().join("cut.png"), cut).unwrap();
+    let scene = load(&p);
+    let off = scene.world_offset.as_vec3();
+    // 4×4 pixels over x, y in [−0.5, 0.5] at the card (z = −1).
+    let yfov = 2.0 * 0.5f32.atan();
+    let camera =
+        Camera::look_at("c", -off, Vec3::new(0.0, 0.0, -1.0) - off, Vec3::Y, yfov).unwrap();
+    let setup = Setup {
+        scene,
+        camera,
+        width: 4,
+        height: 4,
+        spp: 16,
+        integrator: IntegratorKind::Path,
+        max_depth: IntegratorKind::Path.default_max_depth(),
+        seed: 1,
+        sampler: Default::default(),
+    };
+    let (film, _) = render::render(&setup, &RenderOptions::default()).unwrap();
+    let pixel = |x: u32, y: u32| {
+        let p = film.beauty[(y * film.width() + x) as usize];
+        Vec3::new(p[0], p[1], p[2])
+    };
+    for y in 0..4 {
+        // Column 0 sees the card's u in [0.25, 0.375] (cut out), column 3 u in [0.625, 0.75].
+        assert!(
+            close(pixel(0, y), Vec3::new(1.0, 0.5, 0.25)),
+            "{}",
+            pixel(0, y)
+        );
+        assert!(close(pixel(3, y), Vec3::ZERO), "{}", pixel(3, y));
+    }
+}

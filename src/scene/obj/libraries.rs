@@ -17,9 +17,13 @@ pub(super) struct MtlLibs<'r> {
     pub(super) warnings: Vec<String>,
     /// The first fatal problem; tobj is told the load failed and the error is returned after.
     pub(super) error: Option<Error>,
-    /// The `map_Kd` images, decoded while checking (`None`: a format snell does not read),
-    /// by path, for `diffuse_texture` to take.
+    /// The images materials sample (`map_Kd`, `map_Pr`, `map_Bump`…: `parse::is_sampled`),
+    /// decoded while checking (`None`: a format snell does not read), by path, for
+    /// `textures::Images` to take.
     pub(super) textures: HashMap<PathBuf, Option<Texture>>,
+    /// Every texture statement of the libraries read, with the library's path: where each
+    /// material's maps were written, for messages.
+    pub(super) statements: Vec<(PathBuf, MtlTexture)>,
 }
 
 impl MtlLibs<'_> {
@@ -81,6 +85,8 @@ impl MtlLibs<'_> {
             self.error = Some(e);
             return fail;
         }
+        self.statements
+            .extend(scan.textures.into_iter().map(|t| (path.clone(), t)));
         let mut reader = scan.text.as_bytes();
         let result = tobj::load_mtl_buf(&mut reader);
         if let Err(e) = &result {
@@ -92,8 +98,8 @@ impl MtlLibs<'_> {
 
 impl MtlLibs<'_> {
     /// Reads and decodes each texture a library names (once per file), so that a missing or
-    /// corrupt one is reported with its line now. The `map_Kd` images, which are rendered, are
-    /// kept in [`MtlLibs::textures`]; the others (`bump`, `map_Ks`, …) are only checked.
+    /// corrupt one is reported with its line and material now. The images a material samples
+    /// are kept in [`MtlLibs::textures`]; the others (`map_Ks`, `disp`, …) are only checked.
     fn check_textures(&mut self, mtl: &Path, textures: &[MtlTexture]) -> Result<()> {
         let dir = mtl.parent().unwrap_or(Path::new(""));
         let sampled: HashSet<&str> = textures
@@ -103,13 +109,18 @@ impl MtlLibs<'_> {
             .collect();
         let mut seen = HashSet::new();
         for MtlTexture {
-            file: name, line, ..
+            file: name,
+            line,
+            material,
+            key,
+            ..
         } in textures
         {
             if !seen.insert(name.as_str()) {
                 continue;
             }
             let at = format!("line {line}");
+            let of = format!("(material '{material}' {key})");
             let path = dir.join(name.replace('\\', "/"));
             if self.textures.contains_key(&path) {
                 // Decoded for another library that names it too.
@@ -121,14 +132,14 @@ impl MtlLibs<'_> {
                     return Err(Error::bad(
                         mtl,
                         at,
-                        format!("texture file '{}' not found", path.display()),
+                        format!("texture file '{}' not found {of}", path.display()),
                     ))
                 }
                 Err(e) => {
                     return Err(Error::bad(
                         mtl,
                         at,
-                        format!("texture file '{}': {e}", path.display()),
+                        format!("texture file '{}': {e} {of}", path.display()),
                     ))
                 }
             };
@@ -149,7 +160,7 @@ impl MtlLibs<'_> {
                     return Err(Error::bad(
                         mtl,
                         at,
-                        format!("texture file '{}': {e}", path.display()),
+                        format!("texture file '{}': {e} {of}", path.display()),
                     ))
                 }
             }

@@ -3,8 +3,9 @@
 //!
 //! `tobj` only ever sees text the checking pass (`parse`) has validated and rewritten, so that
 //! errors name their line. The material libraries are read by `libraries`, mapped onto
-//! [`Material`]s by `materials` (see `map_material`) with their `map_Kd` bound by `textures`;
-//! `geometry` turns tobj's models into meshes. OBJ has no cameras or lights.
+//! [`Material`]s by `materials` (see `map_material`) with their maps (`map_Kd`, `map_Pr`,
+//! `map_Pm`, `map_d`, normal maps) bound by `textures`; `geometry` turns tobj's models into
+//! meshes, with MikkTSpace tangents under a normal map. OBJ has no cameras or lights.
 
 mod geometry;
 mod libraries;
@@ -15,7 +16,7 @@ mod textures;
 use std::cell::RefCell;
 use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 use glam::DMat4;
@@ -24,10 +25,11 @@ use geometry::{convert_mesh, has_vn};
 use libraries::MtlLibs;
 use materials::map_material;
 use parse::scan_obj;
-use textures::diffuse_texture;
+use textures::{parse_map, set_slot, Images, Map, Slot, Statements};
 
 use super::builder::{SceneBuilder, SphereHint};
-use super::{LoadOptions, Material, Scene};
+use super::tangents::{self, TangentError};
+use super::{Alpha, LoadOptions, Material, Scene};
 use crate::{Error, Result};
 
 /// Loads an `.obj` file with the `.mtl` libraries it names.
@@ -73,6 +75,7 @@ fn load_with(
         warnings: Vec::new(),
         error: None,
         textures: HashMap::new(),
+        statements: Vec::new(),
     });
     let mut reader = scan.text.as_bytes();
     let loaded = tobj::load_obj_buf(&mut reader, &tobj::GPU_LOAD_OPTIONS, |name| {
@@ -81,7 +84,8 @@ fn load_with(
     let MtlLibs {
         warnings: lib_warnings,
         error,
-        textures: mut decoded,
+        textures: decoded,
+        statements,
         ..
     } = libs.into_inner();
     if let Some(e) = error {
@@ -112,23 +116,36 @@ fn load_with(
         ));
     }
 
+    // Materials first (their maps parsed, their images resolved), then the meshes, which get
+    // tangents where their material has a normal map; only then are the maps bound, so that an
+    // image no mesh can use is not kept.
+    let statements = Statements::new(statements);
+    let mut images = Images::new(decoded, read);
     let mut warnings = Vec::new();
-    let mut images: HashMap<PathBuf, u32> = HashMap::new();
+    let mut mapped: Vec<(Material, Vec<Map>)> = Vec::new();
     for m in &materials {
-        let mut mapped = map_material(m, &mut warnings);
-        mapped.two_sided_emission = builder.options().two_sided_emitters;
-        if let Some(spec) = &m.diffuse_texture {
-            mapped.textures.base_color = diffuse_texture(
-                path,
-                dir,
-                &m.name,
-                spec,
-                &mut images,
-                &mut decoded,
-                &mut builder,
-            )?;
+        let (mut mat, requests) = map_material(m, &mut warnings);
+        mat.two_sided_emission = builder.options().two_sided_emitters;
+        let mut maps = Vec::new();
+        for req in &requests {
+            let mut map = parse_map(path, dir, &m.name, req, &statements, &mut builder)?;
+            if !images.resolve(&mut map, &mut builder)? {
+                continue;
+            }
+            // A normal map is never grey (a flat normal is (0.5, 0.5, 1)): a grey `bump` is the
+            // classic height map, which snell does not render.
+            if map.slot == Slot::Normal && map.grey {
+                let t = format!(
+                    "{} is a grey image, a height map: bump mapping is not rendered",
+                    map.what
+                );
+                warnings.push(format!("material '{}': {t}", m.name));
+                mat.notes.push(t);
+                continue;
+            }
+            maps.push(map);
         }
-        builder.add_material(mapped);
+        mapped.push((mat, maps));
     }
     for w in warnings.drain(..) {
         builder.warn(w);
@@ -138,9 +155,14 @@ fn load_with(
     for m in &models {
         *name_count.entry(m.name.as_str()).or_insert(0) += 1;
     }
-    let mut default_material = None;
+    let default_material = mapped.len() as u32;
+    let mut needs_default = false;
     let mut name_seen: HashMap<&str, usize> = HashMap::new();
     let mut no_normals = 0usize;
+    let mut meshes = Vec::new();
+    // Per material: meshes that got tangents for its normal map, and those that could not.
+    let mut tangent_meshes = vec![0usize; mapped.len()];
+    let mut untangented: Vec<Vec<String>> = vec![Vec::new(); mapped.len()];
     for model in &models {
         let k = name_seen.entry(model.name.as_str()).or_insert(0);
         *k += 1;
@@ -149,25 +171,99 @@ fn load_with(
         } else {
             model.name.clone()
         };
-        let material = match model.mesh.material_id.filter(|&i| i < materials.len()) {
+        let index = model.mesh.material_id.filter(|&i| i < mapped.len());
+        let material = match index {
             Some(i) => i as u32,
-            None => *default_material
-                .get_or_insert_with(|| builder.add_material(Material::default_grey())),
+            None => {
+                needs_default = true;
+                default_material
+            }
         };
-        if let Some(mesh) = convert_mesh(&model.mesh, &name, material, &mut warnings) {
+        if let Some((mut mesh, centre)) = convert_mesh(&model.mesh, &name, material, &mut warnings)
+        {
             if !has_vn(&model.mesh) {
                 no_normals += 1;
             }
-            // Positions are stored relative to the mesh centre and placed by a translation, so
-            // coordinates far from the origin keep what precision the parser gave them.
-            let centre = mesh.1;
-            builder.add_mesh(
-                Arc::new(mesh.0),
-                DMat4::from_translation(centre),
-                name,
-                SphereHint::Detect,
-            );
+            let normal_mapped =
+                index.is_some_and(|i| mapped[i].1.iter().any(|m| m.slot == Slot::Normal));
+            if let (Some(i), true) = (index, normal_mapped) {
+                // Blender bakes and reads normal maps in MikkTSpace; OBJ carries no tangents.
+                match tangents::generate(&mut mesh) {
+                    Ok(()) => tangent_meshes[i] += 1,
+                    Err(why) => {
+                        let why = match why {
+                            TangentError::NoUvs => "no texture coordinates",
+                            TangentError::NoNormals => "no vn normals",
+                            TangentError::Failed => "no tangent frame (MikkTSpace)",
+                        };
+                        untangented[i].push(format!("'{name}' ({why})"));
+                    }
+                }
+            }
+            meshes.push((mesh, centre, name));
         }
+    }
+
+    for (i, (mat, maps)) in mapped.iter_mut().enumerate() {
+        if let Some(k) = maps.iter().position(|m| m.slot == Slot::Normal) {
+            let missed = &untangented[i];
+            if !missed.is_empty() {
+                let what = &maps[k].what;
+                let t = if tangent_meshes[i] == 0 {
+                    format!(
+                        "{what} not applied: no mesh using it has texture coordinates and vn \
+                         normals"
+                    )
+                } else {
+                    format!(
+                        "{what} not applied on {} of {} meshes",
+                        missed.len(),
+                        missed.len() + tangent_meshes[i]
+                    )
+                };
+                mat.notes.push(t);
+                warnings.push(format!(
+                    "material '{}': {what} not applied on mesh(es) {}",
+                    mat.name,
+                    list_some(missed)
+                ));
+            }
+            if tangent_meshes[i] == 0 {
+                maps.remove(k);
+            }
+        }
+        // Every use of every image is counted before any is bound (`Images::bind`).
+        for map in maps.iter() {
+            images.plan(map);
+        }
+    }
+    for (mut mat, maps) in mapped {
+        for map in &maps {
+            if let Some(r) = images.bind(map, &mut builder) {
+                set_slot(&mut mat.textures, map, r);
+                if let Some(note) = describe(map, &mat) {
+                    mat.notes.push(note);
+                }
+            }
+        }
+        // The factors suffice unless a data map makes the model vary.
+        if mat.textures.roughness.is_none() && mat.textures.metallic.is_none() {
+            mat.pbr = None;
+        }
+        builder.add_material(mat);
+    }
+    if needs_default {
+        builder.add_material(Material::default_grey());
+    }
+    for (mesh, centre, name) in meshes {
+        // Positions are stored relative to the mesh centre and placed by a translation, so
+        // coordinates far from the origin keep what precision the parser gave them.
+        builder.add_mesh(
+            Arc::new(mesh),
+            DMat4::from_translation(centre),
+            name,
+            SphereHint::Detect,
+        );
     }
     if no_normals > 0 {
         warnings.push(format!(
@@ -196,4 +292,36 @@ fn list_some(items: &[String]) -> String {
         let _ = write!(s, " and {} more", items.len() - 5);
     }
     s
+}
+
+/// What a bound map does, for `snell info` (the slot line names the image and channel).
+fn describe(map: &Map, m: &Material) -> Option<String> {
+    let what = &map.what;
+    let factor = |f: Option<f32>| f.map_or(String::new(), |f| format!("{f} × "));
+    Some(match map.slot {
+        Slot::BaseColor => return None,
+        Slot::Roughness => format!(
+            "roughness {}{what} (data), the model chosen per hit",
+            factor(m.pbr.map(|p| p.roughness))
+        ),
+        Slot::Metallic => format!(
+            "metalness {}{what} (data), per hit: a metal from 0.5 on, else a non-metal",
+            factor(m.pbr.map(|p| p.metallic))
+        ),
+        Slot::Alpha => {
+            let d = match m.alpha {
+                Alpha::Blend { factor } | Alpha::Mask { factor, .. } => Some(factor),
+                Alpha::Opaque => None,
+            };
+            format!(
+                "coverage {}{what} channel {:?} (data)",
+                factor(d),
+                map.channel
+            )
+        }
+        Slot::Normal => format!(
+            "{what}: tangent-space normal map (data, MikkTSpace tangents) of strength {}",
+            map.strength
+        ),
+    })
 }

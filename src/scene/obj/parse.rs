@@ -325,7 +325,11 @@ pub(super) struct MtlTexture {
     /// The file name: the statement's last token.
     pub(super) file: String,
     pub(super) line: usize,
-    /// A `map_Kd`, which snell renders (the others are only checked).
+    /// The material it belongs to.
+    pub(super) material: String,
+    /// The statement's keyword as written (`map_Kd`, `bump`…).
+    pub(super) key: String,
+    /// A map snell renders (the others are only checked): see [`is_sampled`].
     pub(super) sampled: bool,
 }
 
@@ -335,12 +339,33 @@ fn is_texture_statement(key: &str) -> bool {
     k.starts_with("map_") || matches!(k.as_str(), "bump" | "disp" | "decal" | "refl" | "norm")
 }
 
+/// The texture statements whose image a material samples: colour, roughness, metalness,
+/// coverage and the normal map (`map_Bump`/`bump` as Blender writes it, or `norm`).
+pub(super) fn is_sampled(key: &str) -> bool {
+    matches!(
+        key.to_ascii_lowercase().as_str(),
+        "map_kd" | "map_pr" | "map_pm" | "map_d" | "map_bump" | "bump" | "norm"
+    )
+}
+
+/// The statements tobj stores in one field count as one map: `map_Bump`, `map_bump` and
+/// `bump` all set its `normal_texture`, the last one winning.
+pub(super) fn map_class(key: &str) -> String {
+    let k = key.to_ascii_lowercase();
+    if k == "map_bump" {
+        "bump".to_owned()
+    } else {
+        k
+    }
+}
+
 pub(super) fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
     let mut out = String::with_capacity(text.len() + 64);
     let mut warnings = Vec::new();
     let mut textures = Vec::new();
     let mut before_newmtl = Skipped::default();
     let mut in_material = false;
+    let mut material = String::new();
     for (i, raw) in text.lines().enumerate() {
         let n = i + 1;
         let at = || format!("line {n}");
@@ -353,6 +378,7 @@ pub(super) fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
                     return Err(Error::bad(file, at(), "'newmtl' without a name"));
                 }
                 in_material = true;
+                material = name.to_owned();
                 let _ = writeln!(out, "newmtl {name}");
                 continue;
             }
@@ -388,7 +414,9 @@ pub(super) fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
                 }
                 continue;
             }
-            "Ns" | "Ni" | "d" | "Tr" | "Pr" | "Pm" | "illum" => {
+            // Blender's PBR extension writes one number for each of Ps, Pc, Pcr, aniso, anisor.
+            "Ns" | "Ni" | "d" | "Tr" | "Pr" | "Pm" | "Ps" | "Pc" | "Pcr" | "aniso" | "anisor"
+            | "illum" => {
                 if t.len() != 1 {
                     return Err(Error::bad(
                         file,
@@ -422,7 +450,9 @@ pub(super) fn scan_mtl(file: &Path, text: &str) -> Result<MtlScan> {
                 Some(f) => textures.push(MtlTexture {
                     file: f.to_string(),
                     line: n,
-                    sampled: k.eq_ignore_ascii_case("map_Kd"),
+                    material: material.clone(),
+                    key: k.to_owned(),
+                    sampled: is_sampled(k),
                 }),
                 None => {
                     return Err(Error::bad(file, at(), format!("'{k}' without a file name")));
