@@ -1,4 +1,5 @@
-//! `snell export-mitsuba`: a [`Setup`] as a Mitsuba 3 scene (`scene.xml` + binary PLY meshes).
+//! `snell export-mitsuba`: a [`Setup`] as a Mitsuba 3 scene (`scene.xml` + binary PLY meshes +
+//! the images textured materials read).
 //!
 //! The export describes exactly what snell renders, so that Mitsuba's image is a reference
 //! for snell's: the same camera, film (box filter, float32), materials, lights and integrator.
@@ -9,6 +10,13 @@
 //! - Diffuse → `diffuse`; Mirror → `conductor` with `material="none"`; both wrapped in
 //!   `twosided` when the material is double-sided (Mitsuba's BSDFs are black from the back,
 //!   as snell's one-sided materials are). Dielectric → `dielectric` (two-sided by nature).
+//! - Textures → `bitmap` textures of images written under `textures/` (`images.rs`):
+//!   base colour, emission, roughness, clear coat and its roughness; a glTF material whose
+//!   metalness or transmission texture crosses snell's switch at 0.5 → `blendbsdf` of the two
+//!   models, weighted by a 0/1 image of the switch. Normal map → `normalmap`; alpha MASK and
+//!   BLEND → `mask` (with `volpath`, whose shadow rays pass it as snell's do). Texture
+//!   coordinates are written as snell keeps them (v down the image), which is also how
+//!   Mitsuba's `bitmap` reads them (its `ply` does not flip v); a texture transform → `to_uv`.
 //! - Emission → an `area` emitter on the shape, which emits from its front side only. A
 //!   double-sided emitting mesh (snell emits from both sides) gets a reversed copy just behind
 //!   it with its own emitter.
@@ -16,17 +24,23 @@
 //!   Mitsuba's spot falls off linearly in angle between `beam_width` and `cutoff_angle`, which is
 //!   snell's model. A non-black background → `constant` emitter.
 //! - `path` → Mitsuba's `path` with the same `max_depth` (path segments from the camera:
-//!   1 = emitters seen directly, 2 = direct light) and `rr_depth` 5. Whitted → the
-//!   `snell_whitted` integrator that `scripts/mitsuba_render.py` registers.
+//!   1 = emitters seen directly, 2 = direct light) and `rr_depth` 5 (`volpath` with the same
+//!   rule when a material is partly covered). Whitted → the `snell_whitted` integrator that
+//!   `scripts/mitsuba_render.py` registers.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use glam::{Vec2, Vec3};
 
+use super::images::{self, DataMap, Images};
 use crate::output::atomic_write;
 use crate::render::{IntegratorKind, Setup};
-use crate::scene::{Bsdf, Coat, GgxMode, Light, Material, Mesh};
+use crate::scene::texture::{Channel, Filter, Wrap};
+use crate::scene::{
+    Alpha, Bsdf, ChannelRef, Coat, GgxMode, Light, Material, Mesh, Pbr, Scene, TextureRef,
+    SMOOTH_ROUGHNESS,
+};
 use crate::{Error, Result};
 
 /// Russian roulette start depth written for `path`, equal to snell's (Mitsuba's default).
@@ -36,14 +50,9 @@ pub const RR_DEPTH: u32 = 5;
 pub fn export_limits(setup: &Setup) -> Vec<String> {
     let mut out = Vec::new();
     let scene = &setup.scene;
-    for m in &scene.materials {
-        if !m.textures.is_empty() {
-            out.push(format!(
-                "material '{}' is textured; textures are not exported: Mitsuba renders the \
-                 material's constant factors",
-                m.name
-            ));
-        }
+    // Materials with 8-bit colour textures: one line for all.
+    let mut encoded = Vec::new();
+    for (i, m) in scene.materials.iter().enumerate() {
         if m.absorption != Vec3::ZERO {
             out.push(format!(
                 "material '{}' absorbs inside (KHR_materials_volume): not exported, Mitsuba \
@@ -51,31 +60,33 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
                 m.name
             ));
         }
-        if m.alpha != crate::scene::Alpha::Opaque {
-            out.push(format!(
-                "material '{}' is partly covered (alpha): not exported, Mitsuba renders it \
-                 opaque",
-                m.name
-            ));
+        out.extend(texture_limits(setup, i, m));
+        if filters_encoded(scene, m) {
+            encoded.push(format!("'{}'", m.name));
         }
-        let rough = matches!(
-            m.bsdf,
-            Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. }
-        );
+        let models = models(scene, m).unwrap_or_else(|_| vec![m.bsdf]);
+        let rough = models.iter().any(|b| {
+            matches!(
+                b,
+                Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. }
+            )
+        });
         if rough {
-            let ms = matches!(
-                m.bsdf,
-                Bsdf::Conductor {
-                    ggx: GgxMode::Multiscatter,
-                    ..
-                } | Bsdf::RoughDielectric {
-                    ggx: GgxMode::Multiscatter,
-                    ..
-                } | Bsdf::Layered {
-                    ggx: GgxMode::Multiscatter,
-                    ..
-                }
-            );
+            let ms = models.iter().any(|b| {
+                matches!(
+                    b,
+                    Bsdf::Conductor {
+                        ggx: GgxMode::Multiscatter,
+                        ..
+                    } | Bsdf::RoughDielectric {
+                        ggx: GgxMode::Multiscatter,
+                        ..
+                    } | Bsdf::Layered {
+                        ggx: GgxMode::Multiscatter,
+                        ..
+                    }
+                )
+            });
             out.push(format!(
                 "material '{}' is rough GGX: Mitsuba's masking is separable where snell's is \
                  height-correlated{}",
@@ -89,35 +100,137 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
             ));
         }
     }
+    if !encoded.is_empty() {
+        let n = encoded.len();
+        let mut names = encoded[..n.min(4)].join(", ");
+        if n > 4 {
+            let _ = write!(names, " and {} more", n - 4);
+        }
+        out.push(format!(
+            "8-bit colour textures (material{} {names}) are filtered before sRGB decoding in \
+             snell, as in Cycles, and after it in Mitsuba: where a texture is magnified, texels \
+             of different colours blend differently",
+            if n > 1 { "s" } else { "" }
+        ));
+    }
     out
 }
 
-/// Writes `dir/scene.xml` and `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`).
+/// Whether `m` has a bilinearly filtered 8-bit (sRGB-encoded) colour texture.
+fn filters_encoded(scene: &Scene, m: &Material) -> bool {
+    [m.textures.base_color, m.textures.emission]
+        .iter()
+        .flatten()
+        .any(|r| {
+            r.filter == Filter::Bilinear
+                && scene
+                    .textures
+                    .get(r.texture as usize)
+                    .is_some_and(|t| t.encoding == crate::scene::texture::Encoding::Srgb)
+        })
+}
+
+/// What of material `i`'s textures and coverage Mitsuba renders differently, one line each.
+fn texture_limits(setup: &Setup, i: usize, m: &Material) -> Vec<String> {
+    let scene = &setup.scene;
+    let t = &m.textures;
+    let name = &m.name;
+    let mut out = Vec::new();
+    if m.pbr.is_some() {
+        if t.specular.is_some() {
+            out.push(format!(
+                "material '{name}': its specular texture is not exported (Mitsuba's principled \
+                 takes one specular level): Mitsuba renders the factor"
+            ));
+        }
+        if t.specular_color.is_some() {
+            out.push(format!(
+                "material '{name}': its specular colour texture is not exported (Mitsuba's \
+                 principled has none)"
+            ));
+        }
+    }
+    if t.coat_normal.is_some() {
+        out.push(format!(
+            "material '{name}': its clear-coat normal texture is not exported (Mitsuba's \
+             principled coat follows the base's normal)"
+        ));
+    }
+    for (slot, r, _) in t.slots() {
+        if r.wrap[0] != r.wrap[1] {
+            out.push(format!(
+                "material '{name}': the {slot} texture wraps u and v differently; Mitsuba's \
+                 bitmap has one wrap mode: u's ({:?}) is used",
+                r.wrap[0]
+            ));
+        }
+    }
+    if t.normal.is_some() {
+        let mirrored: usize = scene
+            .meshes
+            .iter()
+            .filter(|mesh| mesh.material as usize == i)
+            .map(|mesh| mesh.tangents.iter().filter(|t| t.w < 0.0).count())
+            .sum();
+        if mirrored > 0 {
+            out.push(format!(
+                "material '{name}': {mirrored} vertices have mirrored texture coordinates \
+                 (tangent w = -1); Mitsuba's normalmap takes the bitangent as n × dp/du, so there \
+                 the map's y (green) bends the other way"
+            ));
+        }
+    }
+    if m.alpha != Alpha::Opaque {
+        if m.is_emissive() {
+            out.push(format!(
+                "material '{name}' emits and is partly covered: Mitsuba's area emitter also \
+                 emits where the mask lets light through"
+            ));
+        }
+        if setup.integrator == IntegratorKind::Whitted {
+            out.push(format!(
+                "material '{name}' is partly covered: the Whitted integrator for Mitsuba \
+                 (scripts/snell_whitted.py) stops shadow rays at it"
+            ));
+        }
+    }
+    out
+}
+
+/// Writes `dir/scene.xml`, `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`) and
+/// the images textured materials read (`dir/textures/`).
 ///
-/// Every file is written atomically; `dir` and `dir/meshes` are created when missing.
+/// Every file is written atomically, `scene.xml` last; `dir`, `dir/meshes` and `dir/textures`
+/// are created when missing.
 pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
-    let xml = export_xml_string(setup)?;
+    let (xml, images) = build(setup)?;
     let mesh_dir = dir.join("meshes");
     std::fs::create_dir_all(&mesh_dir).map_err(|e| Error::io(&mesh_dir, e))?;
+    let mut files = Vec::new();
     for (i, mesh) in setup.scene.meshes.iter().enumerate() {
-        let mut files = vec![(mesh_file_name(i), ply_bytes(mesh)?)];
+        files.push((format!("meshes/{}", mesh_file_name(i)), ply_bytes(mesh)?));
         if emits_both_sides(&setup.scene, mesh) {
             files.push((
-                back_file_name(i),
+                format!("meshes/{}", back_file_name(i)),
                 ply_bytes(&back_copy(&setup.scene, mesh))?,
             ));
         }
-        for (name, bytes) in files {
-            let path = mesh_dir.join(name);
-            atomic_write(&path, |tmp| {
-                std::fs::write(tmp, &bytes).map_err(|e| Error::io(&path, e))
-            })?;
-        }
     }
-    let path = dir.join("scene.xml");
-    atomic_write(&path, |tmp| {
-        std::fs::write(tmp, xml.as_bytes()).map_err(|e| Error::io(&path, e))
-    })
+    if !images.list.is_empty() {
+        let tex_dir = dir.join(images::DIR);
+        std::fs::create_dir_all(&tex_dir).map_err(|e| Error::io(&tex_dir, e))?;
+    }
+    for img in &images.list {
+        files.push((img.file.clone(), img.encode()?));
+    }
+    files.push(("scene.xml".into(), xml.into_bytes()));
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        atomic_write(&path, |tmp| {
+            std::fs::write(tmp, &bytes).map_err(|e| Error::io(&path, e))
+        })?;
+    }
+    Ok(())
 }
 
 fn mesh_file_name(i: usize) -> String {
@@ -130,7 +243,7 @@ fn back_file_name(i: usize) -> String {
 
 /// Whether a mesh is a double-sided emitter, which Mitsuba's one-sided `area` emitter cannot
 /// express on one shape.
-fn emits_both_sides(scene: &crate::scene::Scene, mesh: &Mesh) -> bool {
+fn emits_both_sides(scene: &Scene, mesh: &Mesh) -> bool {
     scene
         .materials
         .get(mesh.material as usize)
@@ -141,7 +254,7 @@ fn emits_both_sides(scene: &crate::scene::Scene, mesh: &Mesh) -> bool {
 /// winding (and normals) reversed, moved behind the surface by a distance far below any
 /// feature of the scene (1e-6 of its size), so that rays from the front meet the original
 /// first and rays from the back meet this copy first.
-fn back_copy(scene: &crate::scene::Scene, mesh: &Mesh) -> Mesh {
+fn back_copy(scene: &Scene, mesh: &Mesh) -> Mesh {
     let size = scene.bounds().map_or(1.0, |(lo, hi)| {
         (hi - lo).max_element().max(f32::MIN_POSITIVE)
     });
@@ -170,11 +283,64 @@ fn back_copy(scene: &crate::scene::Scene, mesh: &Mesh) -> Mesh {
     }
 }
 
-/// The `scene.xml` text of [`export`]; meshes are referenced as `meshes/mesh_N.ply`.
+/// The `scene.xml` text of [`export`]; meshes are referenced as `meshes/mesh_N.ply`, images
+/// as `textures/…` (not written by this function).
 pub fn export_xml_string(setup: &Setup) -> Result<String> {
+    build(setup).map(|(xml, _)| xml)
+}
+
+/// How a material appears on one shape. snell reads textures at a hit's texture coordinates,
+/// which spheres and meshes without UVs do not have (they read every texture at (0, 0)), and
+/// bends normals only where a mesh has tangents; Mitsuba's spheres have coordinates of their
+/// own, so each case gets its own element.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Form {
+    /// Everything the material has.
+    Full,
+    /// Without its normal map (UVs but no tangents).
+    Unbent,
+    /// As at texture coordinates (0, 0): constants, no texture.
+    AtOrigin,
+}
+
+const FORMS: [Form; 3] = [Form::Full, Form::Unbent, Form::AtOrigin];
+
+/// The form `m` takes on a shape with (or without) texture coordinates and tangents: the
+/// simplest element that renders as snell does there.
+fn form_of(m: &Material, uvs: bool, tangents: bool) -> Form {
+    if m.textures.is_empty() {
+        Form::Full
+    } else if !uvs {
+        Form::AtOrigin
+    } else if m.textures.normal.is_some() && !tangents {
+        Form::Unbent
+    } else {
+        Form::Full
+    }
+}
+
+fn material_id(i: u32, form: Form) -> String {
+    match form {
+        Form::Full => format!("mat_{i}"),
+        Form::Unbent => format!("mat_{i}_unbent"),
+        Form::AtOrigin => format!("mat_{i}_uv0"),
+    }
+}
+
+/// What the XML writer carries along: the scene and the images its materials read.
+struct Ctx<'a> {
+    scene: &'a Scene,
+    images: Images,
+}
+
+fn build(setup: &Setup) -> Result<(String, Images)> {
     let mut x = Xml::default();
     let scene = &setup.scene;
     check_finite(setup)?;
+    let mut cx = Ctx {
+        scene,
+        images: Images::default(),
+    };
 
     x.line("<?xml version=\"1.0\" encoding=\"utf-8\"?>");
     x.comment(&format!(
@@ -187,21 +353,59 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
     integrator(&mut x, setup);
     sensor(&mut x, setup);
 
+    // ---- which form of each material the shapes use ----
+    // Untextured materials are all written (the file lists the scene's materials); a
+    // textured one only in the forms shapes use, so that no image is written for nothing.
+    let mut used: Vec<[bool; 3]> = scene
+        .materials
+        .iter()
+        .map(|m| [m.textures.is_empty(), false, false])
+        .collect();
+    let mut uses = |index: u32, what: &str, uvs: bool, tangents: bool| -> Result<Form> {
+        let m = material_of(scene, index, what)?;
+        let form = form_of(m, uvs, tangents);
+        used[index as usize][form as usize] = true;
+        Ok(form)
+    };
+    let mut mesh_forms = Vec::new();
+    for (i, mesh) in scene.meshes.iter().enumerate() {
+        let what = format!("mesh {i}");
+        let uvs = !mesh.uvs.is_empty();
+        let front = uses(mesh.material, &what, uvs, !mesh.tangents.is_empty())?;
+        // The back copy carries no tangents (see `back_copy`).
+        let back = emits_both_sides(scene, mesh)
+            .then(|| uses(mesh.material, &what, uvs, false))
+            .transpose()?;
+        mesh_forms.push((front, back));
+    }
+    let mut sphere_forms = Vec::new();
+    for (i, s) in scene.spheres.iter().enumerate() {
+        sphere_forms.push(uses(s.material, &format!("sphere {i}"), false, false)?);
+    }
+
     // ---- materials, referenced by id ----
     for (i, m) in scene.materials.iter().enumerate() {
-        material(&mut x, i, m);
+        for form in FORMS {
+            if used[i][form as usize] {
+                material(&mut x, &mut cx, i as u32, m, form)?;
+            }
+        }
     }
 
     // ---- shapes ----
     for (i, mesh) in scene.meshes.iter().enumerate() {
         let m = material_of(scene, mesh.material, &format!("mesh {i}"))?;
+        let (front, back) = mesh_forms[i];
         x.comment(&format!("mesh {i}: {}", mesh.name));
-        ply_shape(&mut x, &mesh_file_name(i), mesh, m);
-        if emits_both_sides(scene, mesh) {
+        ply_shape(&mut x, &mut cx, &mesh_file_name(i), mesh, m, front)?;
+        if let Some(back) = back {
             x.comment(&format!(
                 "mesh {i}, back side: snell's double-sided emitter also emits backwards"
             ));
-            ply_shape(&mut x, &back_file_name(i), mesh, m);
+            if back != front {
+                x.comment("the copy has no tangents: its side is not normal-mapped");
+            }
+            ply_shape(&mut x, &mut cx, &back_file_name(i), mesh, m, back)?;
         }
     }
     for (i, s) in scene.spheres.iter().enumerate() {
@@ -210,8 +414,11 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
         x.open("<shape type=\"sphere\">");
         x.line(&format!("<point name=\"center\" {}/>", xyz(s.center)));
         x.param("float", "radius", s.radius);
-        x.line(&format!("<ref id=\"mat_{}\"/>", s.material));
-        area_emitter(&mut x, m);
+        x.line(&format!(
+            "<ref id=\"{}\"/>",
+            material_id(s.material, sphere_forms[i])
+        ));
+        area_emitter(&mut x, &mut cx, m, sphere_forms[i])?;
         x.close("</shape>");
     }
 
@@ -226,7 +433,7 @@ pub fn export_xml_string(setup: &Setup) -> Result<String> {
     }
 
     x.close("</scene>");
-    Ok(x.out)
+    Ok((x.out, cx.images))
 }
 
 fn check_finite(setup: &Setup) -> Result<()> {
@@ -256,10 +463,17 @@ fn check_finite(setup: &Setup) -> Result<()> {
             return bad(format!("sphere {i} '{}'", s.name));
         }
     }
+    // Every texture a material reads exists and is whole: the constant forms evaluate
+    // snell's own lookups, which index without checking.
+    for m in &scene.materials {
+        for (_, r, _) in m.textures.slots() {
+            images::texture(scene, r.texture)?;
+        }
+    }
     Ok(())
 }
 
-fn material_of<'a>(scene: &'a crate::scene::Scene, index: u32, what: &str) -> Result<&'a Material> {
+fn material_of<'a>(scene: &'a Scene, index: u32, what: &str) -> Result<&'a Material> {
     scene.materials.get(index as usize).ok_or_else(|| {
         Error::bad(
             &scene.source,
@@ -272,7 +486,25 @@ fn material_of<'a>(scene: &'a crate::scene::Scene, index: u32, what: &str) -> Re
 fn integrator(x: &mut Xml, setup: &Setup) {
     // Mitsuba reads -1 as "unlimited"; snell's depth is a u32.
     let depth = i32::try_from(setup.max_depth).unwrap_or(-1);
+    let covered = setup
+        .scene
+        .materials
+        .iter()
+        .any(|m| m.alpha != Alpha::Opaque);
     match setup.integrator {
+        IntegratorKind::Path if covered => {
+            x.comment(
+                "snell --integrator path in a scene with partly covered surfaces: Mitsuba's \
+                 volpath, which on surfaces is its path tracer but lets shadow rays through \
+                 `mask` BSDFs (path stops them) and counts no bounce for passing one, as snell. \
+                 Its Russian roulette starts one bounce later than path's for the same rr_depth \
+                 (depth > rr_depth, path's depth >= rr_depth): rr_depth is one less.",
+            );
+            x.open("<integrator type=\"volpath\">");
+            x.param("integer", "max_depth", depth);
+            x.param("integer", "rr_depth", RR_DEPTH - 1);
+            x.close("</integrator>");
+        }
         IntegratorKind::Path => {
             x.comment(
                 "snell --integrator path: Mitsuba's path tracer with the same depth convention \
@@ -339,46 +571,490 @@ fn sensor(x: &mut Xml, setup: &Setup) {
     x.close("</sensor>");
 }
 
-/// Mitsuba refuses reflectances outside [0, 1]; snell's loaders produce none, but a clamped
-/// value keeps the file loadable and the comment says what changed.
-fn reflectance(x: &mut Xml, name: &str, v: Vec3) {
-    let c = v.clamp(Vec3::ZERO, Vec3::ONE);
-    if c != v {
-        x.comment(&format!(
-            "{name} ({}, {}, {}) clamped to [0, 1]",
-            v.x, v.y, v.z
-        ));
-    }
-    x.rgb(name, c);
+/// A parameter as Mitsuba gets it: a constant, or a `bitmap` of an image of the export.
+#[derive(Clone, Debug, PartialEq)]
+enum Value<T> {
+    Const(T),
+    Map(Bitmap),
 }
 
-fn material(x: &mut Xml, i: usize, m: &Material) {
-    x.comment(&format!("material {i}: {}", m.name));
-    let id = format!("mat_{i}");
-    // Mitsuba's diffuse and conductor are black from the back: a double-sided material wraps
-    // them in `twosided`, which then carries the id. The dielectric is two-sided by nature.
-    let twosided = m.double_sided && !m.bsdf.transmits();
-    if twosided {
-        x.open(&open_bsdf("twosided", Some(&id)));
+/// A `bitmap` texture: the image file, how to look it up (the snell texture reference's wrap,
+/// filter and uv transform) and whether its values are data (`raw`, no sRGB decoding).
+#[derive(Clone, Debug, PartialEq)]
+struct Bitmap {
+    file: String,
+    r: TextureRef,
+    raw: bool,
+}
+
+fn bitmap(x: &mut Xml, name: &str, b: &Bitmap) {
+    x.open(&format!("<texture type=\"bitmap\" name=\"{name}\">"));
+    x.param("string", "filename", &b.file);
+    if b.raw {
+        x.param("boolean", "raw", true);
     }
-    let bsdf_id = (!twosided).then_some(id.as_str());
-    match m.bsdf {
+    if b.r.filter == Filter::Nearest {
+        x.param("string", "filter_type", "nearest");
+    }
+    match b.r.wrap[0] {
+        Wrap::Repeat => {}
+        Wrap::ClampToEdge => x.param("string", "wrap_mode", "clamp"),
+        Wrap::MirroredRepeat => x.param("string", "wrap_mode", "mirror"),
+    }
+    if b.r.transform != TextureRef::IDENTITY {
+        // The same affine map as snell's, applied to the same (v-down) coordinates.
+        // (+ 0.0 writes -0 as 0.)
+        let [a, c] = b.r.transform.map(|row| row + Vec3::ZERO);
+        x.open("<transform name=\"to_uv\">");
+        x.line(&format!(
+            "<matrix value=\"{} {} {} {} {} {} 0 0 1\"/>",
+            a.x, a.y, a.z, c.x, c.y, c.z
+        ));
+        x.close("</transform>");
+    }
+    x.close("</texture>");
+}
+
+/// Mitsuba refuses reflectances outside [0, 1]; snell's loaders produce none, but a clamped
+/// value keeps the file loadable and the comment says what changed. (Baked images are clamped
+/// as they are written.)
+fn reflectance(x: &mut Xml, name: &str, v: &Value<Vec3>) {
+    match v {
+        Value::Const(v) => {
+            let c = v.clamp(Vec3::ZERO, Vec3::ONE);
+            if c != *v {
+                x.comment(&format!(
+                    "{name} ({}, {}, {}) clamped to [0, 1]",
+                    v.x, v.y, v.z
+                ));
+            }
+            x.rgb(name, c);
+        }
+        Value::Map(b) => bitmap(x, name, b),
+    }
+}
+
+fn float(x: &mut Xml, name: &str, v: &Value<f32>) {
+    match v {
+        Value::Const(v) => x.param("float", name, v),
+        Value::Map(b) => bitmap(x, name, b),
+    }
+}
+
+/// The attributes of a BSDF element: its id when it is the material's outermost element, its
+/// name when it is one of a `blendbsdf`'s two (which Mitsuba orders by name).
+#[derive(Clone, Copy, Default)]
+struct Attrs<'a> {
+    id: Option<&'a str>,
+    name: Option<&'a str>,
+}
+
+impl<'a> Attrs<'a> {
+    fn id(id: &'a str) -> Self {
+        Attrs {
+            id: Some(id),
+            name: None,
+        }
+    }
+}
+
+fn open_bsdf(kind: &str, a: Attrs) -> String {
+    let mut s = format!("<bsdf type=\"{kind}\"");
+    if let Some(id) = a.id {
+        let _ = write!(s, " id=\"{id}\"");
+    }
+    if let Some(name) = a.name {
+        let _ = write!(s, " name=\"{name}\"");
+    }
+    s.push('>');
+    s
+}
+
+/// A material as `form`: from the outside in, `mask` (coverage), `normalmap`, then the model
+/// (a `blendbsdf` where a texture switches it), the outermost element carrying the id.
+fn material(x: &mut Xml, cx: &mut Ctx, i: u32, m: &Material, form: Form) -> Result<()> {
+    let id = material_id(i, form);
+    x.comment(&format!("material {i}: {}", m.name));
+    let constant;
+    let m = match form {
+        Form::AtOrigin => {
+            x.comment(
+                "for shapes without texture coordinates (spheres, meshes without UVs), where \
+                 snell reads every texture at (0, 0): the material's values there",
+            );
+            constant = at_origin(cx.scene, m);
+            &constant
+        }
+        Form::Unbent => {
+            x.comment("for meshes without tangents, which snell does not normal-map");
+            m
+        }
+        Form::Full => m,
+    };
+    let mut attrs = Attrs::id(&id);
+    let mut closes = 0;
+    if let Some(opacity) = opacity(cx, m)? {
+        match m.alpha {
+            Alpha::Mask { cutoff, .. } => x.comment(&format!(
+                "alpha MASK (cut-off {cutoff}): snell passes the surface where alpha < cut-off; \
+                 Mitsuba's mask blends by opacity, here 0/1 where snell's filtered alpha falls \
+                 below or reaches the cut-off"
+            )),
+            _ => {
+                x.comment("alpha BLEND: light passes with probability 1 - alpha in both renderers")
+            }
+        }
+        x.open(&open_bsdf("mask", attrs));
+        float(x, "opacity", &opacity);
+        attrs = Attrs::default();
+        closes += 1;
+    }
+    if let (Form::Full, Some(n)) = (form, m.textures.normal) {
+        let file = cx.images.normal(cx.scene, &n.r, n.scale)?;
+        x.comment(&format!(
+            "normal map{}: tangent frame from dp/du (per triangle) where snell interpolates the \
+             mesh's tangents, the same on flat UV layouts. Invalid bent normals: Mitsuba flips \
+             them (flip_invalid_normals), snell corrects them as Cycles does; the two differ \
+             only where a bent normal turns the view's reflection below the surface.",
+            if n.scale != 1.0 {
+                format!(" (strength {} applied to the written image)", n.scale)
+            } else {
+                String::new()
+            }
+        ));
+        x.open(&open_bsdf("normalmap", attrs));
+        bitmap(
+            x,
+            "normalmap",
+            &Bitmap {
+                file,
+                r: n.r,
+                raw: true,
+            },
+        );
+        // Mitsuba's default darkens light grazing the bent surface (a shadow-terminator
+        // term) that snell has not.
+        x.param("boolean", "use_shadowing_function", false);
+        attrs = Attrs::default();
+        closes += 1;
+    }
+    model(x, cx, m, attrs)?;
+    for _ in 0..closes {
+        x.close("</bsdf>");
+    }
+    Ok(())
+}
+
+/// `m` as snell renders it at texture coordinates (0, 0), without textures. The caller has
+/// checked the texture references ([`check_finite`]).
+fn at_origin(scene: &Scene, m: &Material) -> Material {
+    let uv = Vec2::ZERO;
+    let a = scene.opacity_at(m, uv);
+    Material {
+        bsdf: scene.bsdf_at(m, uv),
+        emission: scene.emission_at(m, uv),
+        alpha: if a >= 1.0 {
+            Alpha::Opaque
+        } else {
+            Alpha::Blend { factor: a }
+        },
+        textures: Default::default(),
+        pbr: None,
+        ..m.clone()
+    }
+}
+
+/// The `mask` opacity of `m`, `None` when it is opaque everywhere. snell's alpha is the factor
+/// times the base-colour texture's alpha.
+fn opacity(cx: &mut Ctx, m: &Material) -> Result<Option<Value<f32>>> {
+    let texture = m.textures.base_color.filter(|r| {
+        cx.scene
+            .textures
+            .get(r.texture as usize)
+            .is_some_and(|t| t.alphas.is_some())
+    });
+    Ok(match (m.alpha, texture) {
+        (Alpha::Opaque, _) => None,
+        (Alpha::Mask { factor, cutoff }, None) => (factor < cutoff).then_some(Value::Const(0.0)),
+        (Alpha::Blend { factor }, None) => {
+            (factor < 1.0).then_some(Value::Const(factor.clamp(0.0, 1.0)))
+        }
+        (Alpha::Mask { factor, cutoff }, Some(r)) => {
+            let c = ChannelRef {
+                r,
+                channel: Channel::A,
+            };
+            let file = cx.images.cutoff(cx.scene, &c, factor, cutoff)?;
+            Some(Value::Map(Bitmap { file, r, raw: true }))
+        }
+        (Alpha::Blend { factor }, Some(r)) => {
+            let file = cx.images.opacity(cx.scene, &r, factor)?;
+            Some(Value::Map(Bitmap { file, r, raw: true }))
+        }
+    })
+}
+
+/// Which sides of snell's switches at 0.5 a glTF material shows: glass or not
+/// (transmission), metal or not (metalness), each the factor times its texture.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Sides {
+    glass: bool,
+    opaque: bool,
+    metal: bool,
+    dielectric: bool,
+}
+
+fn sides(scene: &Scene, m: &Material, p: &Pbr) -> Result<Sides> {
+    let side = |c: Option<ChannelRef>, f: f32| -> Result<(bool, bool)> {
+        Ok(match c {
+            Some(c) => images::sides(images::texture(scene, c.r.texture)?, c.channel, f, 0.5),
+            None => (f >= 0.5, f < 0.5),
+        })
+    };
+    let (glass, opaque) = side(m.textures.transmission, p.transmission)?;
+    let (metal, dielectric) = side(m.textures.metallic, p.metallic)?;
+    Ok(Sides {
+        glass,
+        opaque,
+        metal,
+        dielectric,
+    })
+}
+
+/// The factors of one side of the switches (`Pbr::model` compares with 0.5 only).
+fn side_of(p: &Pbr, glass: bool, metal: bool) -> Pbr {
+    Pbr {
+        transmission: if glass { 1.0 } else { 0.0 },
+        metallic: if metal { 1.0 } else { 0.0 },
+        ..*p
+    }
+}
+
+/// The models `m` shows somewhere on its surface.
+fn models(scene: &Scene, m: &Material) -> Result<Vec<Bsdf>> {
+    let Some(p) = &m.pbr else {
+        return Ok(vec![m.bsdf]);
+    };
+    let s = sides(scene, m, p)?;
+    let mut out = Vec::new();
+    if s.glass {
+        out.push(side_of(p, true, false).model());
+    }
+    if s.opaque && s.dielectric {
+        out.push(side_of(p, false, false).model());
+    }
+    if s.opaque && s.metal {
+        out.push(side_of(p, false, true).model());
+    }
+    Ok(out)
+}
+
+/// The model of `m`: one BSDF, or where a texture switches between glass and not, or metal and
+/// not, a `blendbsdf` of both weighted by a 0/1 image of the switch.
+fn model(x: &mut Xml, cx: &mut Ctx, m: &Material, attrs: Attrs) -> Result<()> {
+    let Some(p) = m.pbr else {
+        return leaf(x, cx, m, m.bsdf, None, attrs);
+    };
+    let s = sides(cx.scene, m, &p)?;
+    let opaque = |x: &mut Xml, cx: &mut Ctx, attrs: Attrs| -> Result<()> {
+        match (s.dielectric, s.metal, m.textures.metallic) {
+            (true, true, Some(c)) => {
+                let weight = cx.images.cutoff(cx.scene, &c, p.metallic, 0.5)?;
+                x.comment(
+                    "snell renders a metal where metalness (factor × texture) reaches 0.5, \
+                     else a non-metal: Mitsuba blends the two by a 0/1 image of that switch",
+                );
+                blend(
+                    x,
+                    cx,
+                    m,
+                    &p,
+                    attrs,
+                    c.r,
+                    weight,
+                    [(false, false), (false, true)],
+                )
+            }
+            (_, metal, _) => leaf(x, cx, m, side_of(&p, false, metal).model(), Some(&p), attrs),
+        }
+    };
+    match (s.opaque, s.glass, m.textures.transmission) {
+        (true, true, Some(c)) => {
+            let weight = cx.images.cutoff(cx.scene, &c, p.transmission, 0.5)?;
+            x.comment(
+                "snell renders glass where transmission (factor × texture) reaches 0.5, else \
+                 the opaque model: Mitsuba blends the two by a 0/1 image of that switch",
+            );
+            x.open(&open_bsdf("blendbsdf", attrs));
+            bitmap(
+                x,
+                "weight",
+                &Bitmap {
+                    file: weight,
+                    r: c.r,
+                    raw: true,
+                },
+            );
+            opaque(x, cx, named("bsdf_0"))?;
+            let glass = side_of(&p, true, false).model();
+            leaf(x, cx, m, glass, Some(&p), named("bsdf_1"))?;
+            x.close("</bsdf>");
+            Ok(())
+        }
+        (_, true, _) => leaf(x, cx, m, side_of(&p, true, false).model(), Some(&p), attrs),
+        _ => opaque(x, cx, attrs),
+    }
+}
+
+fn named(name: &str) -> Attrs<'_> {
+    Attrs {
+        id: None,
+        name: Some(name),
+    }
+}
+
+/// A `blendbsdf` by `weight` (an image read through `r`) of the two sides (glass, metal) of
+/// the switches: weight 0 shows the first, 1 the second.
+#[allow(clippy::too_many_arguments)]
+fn blend(
+    x: &mut Xml,
+    cx: &mut Ctx,
+    m: &Material,
+    p: &Pbr,
+    attrs: Attrs,
+    r: TextureRef,
+    weight: String,
+    sides: [(bool, bool); 2],
+) -> Result<()> {
+    x.open(&open_bsdf("blendbsdf", attrs));
+    bitmap(
+        x,
+        "weight",
+        &Bitmap {
+            file: weight,
+            r,
+            raw: true,
+        },
+    );
+    for (k, (glass, metal)) in sides.into_iter().enumerate() {
+        let name = format!("bsdf_{k}");
+        leaf(
+            x,
+            cx,
+            m,
+            side_of(p, glass, metal).model(),
+            Some(p),
+            named(&name),
+        )?;
+    }
+    x.close("</bsdf>");
+    Ok(())
+}
+
+/// The textured parameters of one model of `m`; `p` is `Some` for a glTF material whose data
+/// textures snell reads (its factors).
+struct Params {
+    colour: Option<Value<Vec3>>,
+    roughness: Option<Value<f32>>,
+    alpha: Option<Value<f32>>,
+    coat: Option<Value<f32>>,
+    coat_gloss: Option<Value<f32>>,
+}
+
+fn params(cx: &mut Ctx, m: &Material, b: &Bsdf, p: Option<&Pbr>) -> Result<Params> {
+    let t = &m.textures;
+    let colour = match t.base_color {
+        Some(r) => {
+            let factor = crate::integrator::albedo_of(b);
+            let file = cx.images.colour(cx.scene, &r, factor, true)?;
+            Some(Value::Map(Bitmap {
+                file,
+                r,
+                raw: false,
+            }))
+        }
+        None => None,
+    };
+    let mut data = |c: Option<ChannelRef>, map: DataMap| -> Result<Option<Value<f32>>> {
+        match (c, p) {
+            (Some(c), Some(_)) => {
+                let file = cx.images.data(cx.scene, &c, map)?;
+                Ok(Some(Value::Map(Bitmap {
+                    file,
+                    r: c.r,
+                    raw: true,
+                })))
+            }
+            _ => Ok(None),
+        }
+    };
+    let (fr, coat) = p.map_or((0.0, Coat::NONE), |p| (p.roughness, p.coat));
+    let rough = matches!(b, Bsdf::Conductor { .. } | Bsdf::Layered { .. });
+    let roughness = if rough {
+        data(t.roughness, DataMap::ScaleMin(fr, SMOOTH_ROUGHNESS))?
+    } else {
+        None
+    };
+    let alpha = if matches!(b, Bsdf::RoughDielectric { .. }) {
+        data(t.roughness, DataMap::Squared(fr, SMOOTH_ROUGHNESS))?
+    } else {
+        None
+    };
+    let coated = rough && coat.is_some();
+    let (coat_w, coat_gloss) = if coated {
+        (
+            data(t.coat, DataMap::Scale(coat.weight))?,
+            data(t.coat_roughness, DataMap::CoatGloss(coat.roughness))?,
+        )
+    } else {
+        (None, None)
+    };
+    Ok(Params {
+        colour,
+        roughness,
+        alpha,
+        coat: coat_w,
+        coat_gloss,
+    })
+}
+
+/// One model as a Mitsuba BSDF, in `twosided` when the material is double-sided and the model
+/// opaque; its textured parameters as bitmaps.
+fn leaf(
+    x: &mut Xml,
+    cx: &mut Ctx,
+    m: &Material,
+    b: Bsdf,
+    p: Option<&Pbr>,
+    attrs: Attrs,
+) -> Result<()> {
+    let tp = params(cx, m, &b, p)?;
+    // Mitsuba's diffuse and conductor are black from the back: a double-sided material wraps
+    // them in `twosided`, which then carries the attributes. The dielectric is two-sided by
+    // nature.
+    let twosided = m.double_sided && !b.transmits();
+    if twosided {
+        x.open(&open_bsdf("twosided", attrs));
+    }
+    let attrs = if twosided { Attrs::default() } else { attrs };
+    let colour = |v: Vec3| tp.colour.clone().unwrap_or(Value::Const(v));
+    match b {
         Bsdf::Diffuse { albedo } => {
-            x.open(&open_bsdf("diffuse", bsdf_id));
-            reflectance(x, "reflectance", albedo);
+            x.open(&open_bsdf("diffuse", attrs));
+            reflectance(x, "reflectance", &colour(albedo));
         }
         Bsdf::Mirror { color } => {
-            x.open(&open_bsdf("conductor", bsdf_id));
+            x.open(&open_bsdf("conductor", attrs));
             x.param("string", "material", "none");
-            reflectance(x, "specular_reflectance", color);
+            reflectance(x, "specular_reflectance", &colour(color));
         }
         Bsdf::Dielectric { ior, tint } => {
             // Mitsuba applies specular_transmittance at every refraction (entering and
             // leaving), and scales transmitted radiance by η² as snell does.
-            x.open(&open_bsdf("dielectric", bsdf_id));
+            x.open(&open_bsdf("dielectric", attrs));
             x.param("float", "int_ior", ior);
             x.param("float", "ext_ior", "1.0");
-            reflectance(x, "specular_transmittance", tint);
+            reflectance(x, "specular_transmittance", &colour(tint));
         }
         Bsdf::Conductor {
             f0,
@@ -389,11 +1065,15 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             // Mitsuba's `roughconductor` has no Schlick Fresnel; its `principled` at metallic 1
             // is GGX (α = roughness²) with Schlick's Fresnel of the base colour, as snell.
             ggx_comment(x, ggx);
-            x.open(&open_bsdf("principled", bsdf_id));
-            reflectance(x, "base_color", f0);
+            x.open(&open_bsdf("principled", attrs));
+            reflectance(x, "base_color", &colour(f0));
             x.param("float", "metallic", "1.0");
-            x.param("float", "roughness", roughness);
-            clearcoat(x, coat);
+            float(
+                x,
+                "roughness",
+                tp.roughness.as_ref().unwrap_or(&Value::Const(roughness)),
+            );
+            clearcoat(x, coat, &tp);
         }
         Bsdf::RoughDielectric {
             ior,
@@ -402,12 +1082,24 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             ggx,
         } => {
             ggx_comment(x, ggx);
-            x.open(&open_bsdf("roughdielectric", bsdf_id));
+            if tp.alpha.is_some() {
+                x.comment(
+                    "alpha = roughness² baked texel by texel (snell squares the filtered \
+                     roughness)",
+                );
+            }
+            x.open(&open_bsdf("roughdielectric", attrs));
             x.param("string", "distribution", "ggx");
-            x.param("float", "alpha", roughness * roughness);
+            float(
+                x,
+                "alpha",
+                tp.alpha
+                    .as_ref()
+                    .unwrap_or(&Value::Const(roughness * roughness)),
+            );
             x.param("float", "int_ior", ior);
             x.param("float", "ext_ior", "1.0");
-            reflectance(x, "specular_transmittance", tint);
+            reflectance(x, "specular_transmittance", &colour(tint));
         }
         Bsdf::Layered {
             base,
@@ -434,33 +1126,43 @@ fn material(x: &mut Xml, i: usize, m: &Material) {
             } else {
                 crate::bsdf::energy::ior_from_f0(crate::bsdf::energy::f0_from_ior(ior) * specular)
             };
-            x.open(&open_bsdf("principled", bsdf_id));
-            reflectance(x, "base_color", base);
+            x.open(&open_bsdf("principled", attrs));
+            reflectance(x, "base_color", &colour(base));
             x.param("float", "metallic", "0.0");
-            x.param("float", "roughness", roughness);
+            float(
+                x,
+                "roughness",
+                tp.roughness.as_ref().unwrap_or(&Value::Const(roughness)),
+            );
             x.param("float", "eta", eta.max(1.0 + 1e-4));
-            clearcoat(x, coat);
+            clearcoat(x, coat, &tp);
         }
     }
     x.close("</bsdf>");
     if twosided {
         x.close("</bsdf>");
     }
+    Ok(())
 }
 
 /// A clear coat as `principled`'s: Disney's GTR1 coat, whose gloss maps α = lerp(0.1, 0.001,
 /// gloss); an approximation of snell's GGX coat, said in the XML.
-fn clearcoat(x: &mut Xml, c: Coat) {
+fn clearcoat(x: &mut Xml, c: Coat, tp: &Params) {
     if !c.is_some() {
         return;
     }
     x.comment("clear coat: Mitsuba's principled coat is Disney's (GTR1), snell's a GGX layer");
-    let alpha = c.roughness * c.roughness;
-    x.param("float", "clearcoat", c.weight);
-    x.param(
-        "float",
+    float(
+        x,
+        "clearcoat",
+        tp.coat.as_ref().unwrap_or(&Value::Const(c.weight)),
+    );
+    float(
+        x,
         "clearcoat_gloss",
-        ((0.1 - alpha) / 0.099).clamp(0.0, 1.0),
+        tp.coat_gloss
+            .as_ref()
+            .unwrap_or(&Value::Const(images::coat_gloss(c.roughness))),
     );
 }
 
@@ -479,35 +1181,61 @@ fn ggx_comment(x: &mut Xml, mode: GgxMode) {
     }
 }
 
-/// A `ply` shape reading `meshes/FILE` with `mesh`'s material and, if it emits, its emitter.
-fn ply_shape(x: &mut Xml, file: &str, mesh: &Mesh, m: &Material) {
+/// A `ply` shape reading `meshes/FILE` with `mesh`'s material (as `form`) and, if it emits,
+/// its emitter.
+fn ply_shape(
+    x: &mut Xml,
+    cx: &mut Ctx,
+    file: &str,
+    mesh: &Mesh,
+    m: &Material,
+    form: Form,
+) -> Result<()> {
     x.open("<shape type=\"ply\">");
     x.param("string", "filename", format!("meshes/{file}"));
     // With vertex normals Mitsuba interpolates them, as snell does; without, both shade
     // with the triangle's own normal.
     x.param("boolean", "face_normals", mesh.normals.is_empty());
-    x.line(&format!("<ref id=\"mat_{}\"/>", mesh.material));
-    area_emitter(x, m);
+    x.line(&format!(
+        "<ref id=\"{}\"/>",
+        material_id(mesh.material, form)
+    ));
+    area_emitter(x, cx, m, form)?;
     x.close("</shape>");
+    Ok(())
 }
 
-fn open_bsdf(kind: &str, id: Option<&str>) -> String {
-    match id {
-        Some(id) => format!("<bsdf type=\"{kind}\" id=\"{id}\">"),
-        None => format!("<bsdf type=\"{kind}\">"),
-    }
-}
-
-fn area_emitter(x: &mut Xml, m: &Material) {
+fn area_emitter(x: &mut Xml, cx: &mut Ctx, m: &Material, form: Form) -> Result<()> {
     if !m.is_emissive() {
-        return;
+        return Ok(());
     }
     // Mitsuba's area emitter radiates from the front side (the side the triangle winding or
     // the sphere's outward normal faces) only, as snell's one-sided emitters; a double-sided
     // mesh gets a second, reversed shape just behind it (`back_copy`).
     x.open("<emitter type=\"area\">");
-    x.rgb("radiance", m.emission.max(Vec3::ZERO));
+    match (form, m.textures.emission) {
+        (Form::AtOrigin, _) | (_, None) => {
+            let e = match form {
+                Form::AtOrigin => cx.scene.emission_at(m, Vec2::ZERO),
+                _ => m.emission,
+            };
+            x.rgb("radiance", e.max(Vec3::ZERO));
+        }
+        (_, Some(r)) => {
+            let file = cx.images.colour(cx.scene, &r, m.emission, false)?;
+            bitmap(
+                x,
+                "radiance",
+                &Bitmap {
+                    file,
+                    r,
+                    raw: false,
+                },
+            );
+        }
+    }
     x.close("</emitter>");
+    Ok(())
 }
 
 fn punctual(x: &mut Xml, light: &Light) {
@@ -968,6 +1696,225 @@ mod tests {
         assert!(ply_bytes(&s.scene.meshes[0]).is_err());
         let mut s = setup(IntegratorKind::Path);
         s.scene.spheres[0].material = 42;
+        assert!(export_xml_string(&s).is_err());
+    }
+
+    /// The setup's scene with three textured materials: a diffuse card (colour texture with a
+    /// transform, clamped, nearest; BLEND alpha from it), a glTF metal/non-metal with a
+    /// roughness texture and a normal map, and glass whose transmission texture switches it off.
+    fn textured() -> Setup {
+        use crate::scene::texture::Encoding;
+        use crate::scene::{MaterialTextures, NormalMap, Texture};
+        let mut s = setup(IntegratorKind::Path);
+        let tex = |name: &str, alphas: Option<Vec<f32>>, f: fn(usize) -> Vec3| Texture {
+            name: name.into(),
+            width: 2,
+            height: 2,
+            texels: (0..4).map(f).collect(),
+            encoding: Encoding::Srgb,
+            average: Vec3::splat(0.5),
+            alphas,
+        };
+        s.scene.textures = vec![
+            tex("card", Some(vec![1.0, 0.0, 0.5, 1.0]), |k| {
+                Vec3::splat(k as f32 / 3.0)
+            }),
+            // Data: G roughness, B metalness (two texels metal), R transmission.
+            Texture {
+                encoding: Encoding::Linear,
+                ..tex("data", None, |k| {
+                    Vec3::new((k % 2) as f32, 0.5, (k / 2) as f32)
+                })
+            },
+            Texture {
+                encoding: Encoding::Linear,
+                ..tex("normal", None, |_| Vec3::new(0.6, 0.5, 0.9))
+            },
+        ];
+        let r = TextureRef::new;
+        let card = &mut s.scene.materials[0];
+        card.textures.base_color = Some(TextureRef {
+            wrap: [Wrap::ClampToEdge; 2],
+            filter: Filter::Nearest,
+            ..r(0).with_transform(Vec2::new(0.5, 0.0), 0.0, Vec2::new(2.0, 1.0))
+        });
+        card.alpha = Alpha::Blend { factor: 0.8 };
+        let pbr = |metallic, transmission| Pbr {
+            base: Vec3::new(0.9, 0.8, 0.7),
+            metallic,
+            roughness: 0.6,
+            ior: 1.5,
+            transmission,
+            specular: 1.0,
+            specular_color: Vec3::ONE,
+            coat: Coat::NONE,
+            ggx: GgxMode::Single,
+        };
+        let data = |channel| Some(ChannelRef { r: r(1), channel });
+        let metal = pbr(1.0, 0.0);
+        s.scene.materials[1] = Material {
+            name: "metal".into(),
+            bsdf: metal.model(),
+            pbr: Some(metal),
+            textures: MaterialTextures {
+                roughness: data(Channel::G),
+                metallic: data(Channel::B),
+                normal: Some(NormalMap {
+                    r: r(2),
+                    scale: 0.5,
+                }),
+                ..Default::default()
+            },
+            ..s.scene.materials[1].clone()
+        };
+        let glass = pbr(0.0, 1.0);
+        s.scene.materials[2] = Material {
+            name: "glass".into(),
+            bsdf: glass.model(),
+            pbr: Some(glass),
+            textures: MaterialTextures {
+                roughness: data(Channel::G),
+                transmission: data(Channel::R),
+                ..Default::default()
+            },
+            ..s.scene.materials[2].clone()
+        };
+        // The floor is the card; copies of it in the metal (with tangents and without) and in
+        // the glass.
+        let mut bent = s.scene.meshes[0].clone();
+        bent.material = 1;
+        bent.tangents = vec![glam::Vec4::new(1.0, 0.0, 0.0, 1.0); 3];
+        let mut unbent = bent.clone();
+        unbent.tangents.clear();
+        let mut glass_mesh = s.scene.meshes[0].clone();
+        glass_mesh.material = 2;
+        s.scene.meshes.push(bent);
+        s.scene.meshes.push(unbent);
+        s.scene.meshes.push(glass_mesh);
+        s
+    }
+
+    #[test]
+    fn textures_become_bitmaps_masks_normal_maps_and_blends() {
+        let s = textured();
+        let (xml, images) = build(&s).unwrap();
+        // The card: colour bitmap with its lookup, BLEND opacity from its alpha.
+        assert!(xml.contains("<bsdf type=\"mask\" id=\"mat_0\">"));
+        assert!(xml.contains("<texture type=\"bitmap\" name=\"opacity\">"));
+        assert!(xml.contains("<texture type=\"bitmap\" name=\"reflectance\">"));
+        assert!(xml.contains("<string name=\"filter_type\" value=\"nearest\"/>"));
+        assert!(xml.contains("<string name=\"wrap_mode\" value=\"clamp\"/>"));
+        assert!(xml.contains("<matrix value=\"2 0 0.5 0 1 0 0 0 1\"/>"));
+        // Partly covered: volpath, with path's roulette rule.
+        assert!(xml.contains("<integrator type=\"volpath\">"));
+        assert!(xml.contains("<integer name=\"rr_depth\" value=\"4\"/>"));
+        // The metal: normal-mapped where the mesh has tangents, a blend of the non-metal and
+        // the metal by a 0/1 image, roughness from the texture.
+        assert!(xml.contains("<bsdf type=\"normalmap\" id=\"mat_1\">"));
+        assert!(xml.contains("<boolean name=\"use_shadowing_function\" value=\"false\"/>"));
+        assert!(xml.contains("id=\"mat_1_unbent\""));
+        assert!(xml.contains("<ref id=\"mat_1_unbent\"/>"));
+        assert!(xml.matches("<bsdf type=\"blendbsdf\"").count() >= 3);
+        assert!(xml.contains("name=\"bsdf_0\"") && xml.contains("name=\"bsdf_1\""));
+        assert!(xml.contains("<texture type=\"bitmap\" name=\"roughness\">"));
+        // The mirror ball is a sphere: the metal as at uv (0, 0), where the repeat wrap
+        // blends all four texels to a metalness of 0.5: one constant metal.
+        assert!(xml.contains("<ref id=\"mat_1_uv0\"/>"));
+        let uv0 = &xml[xml.find("id=\"mat_1_uv0\"").unwrap()..];
+        let uv0 = &uv0[..uv0.find("<!-- material").unwrap_or(uv0.len())];
+        assert!(
+            uv0.contains("<float name=\"metallic\" value=\"1.0\"/>"),
+            "{uv0}"
+        );
+        assert!(
+            !uv0.contains("bitmap") && !uv0.contains("blendbsdf"),
+            "{uv0}"
+        );
+        // The glass: switched off by its transmission texture (a blend with a rough
+        // dielectric whose α is baked); on its sphere only as at uv (0, 0).
+        let glass = &xml[xml.find("<bsdf type=\"blendbsdf\" id=\"mat_2\">").unwrap()..];
+        let glass = &glass[..glass.find("<!-- material").unwrap()];
+        assert!(
+            glass.contains("<texture type=\"bitmap\" name=\"alpha\">"),
+            "{glass}"
+        );
+        assert!(xml.contains("<ref id=\"mat_2_uv0\"/>"));
+        // Every bitmap names an image the export writes.
+        for line in xml.lines().filter(|l| l.contains("value=\"textures/")) {
+            let file = line
+                .split("value=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            assert!(images.list.iter().any(|i| i.file == file), "{file}");
+        }
+        for tag in ["bsdf", "texture", "transform"] {
+            let opened = xml.matches(&format!("<{tag} ")).count();
+            let closed = xml.matches(&format!("</{tag}>")).count();
+            assert_eq!(opened, closed, "{tag}");
+        }
+        // Said on stderr: only the GGX masking. (The card's 8-bit texture is looked up
+        // nearest, where filtering before or after decoding is the same.)
+        let limits = export_limits(&s);
+        assert_eq!(limits.len(), 2, "{limits:?}");
+        assert!(limits.iter().all(|l| l.contains("rough GGX")), "{limits:?}");
+    }
+
+    #[test]
+    fn export_writes_the_images() {
+        let dir = std::env::temp_dir().join(format!("snell-mi-tex-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let s = textured();
+        export(&s, &dir).unwrap();
+        let xml = std::fs::read_to_string(dir.join("scene.xml")).unwrap();
+        let mut n = 0;
+        for line in xml.lines().filter(|l| l.contains("value=\"textures/")) {
+            let file = line
+                .split("value=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            assert!(dir.join(file).is_file(), "{file}");
+            n += 1;
+        }
+        assert!(n >= 4, "{n}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn limits_say_what_textures_do_not_carry() {
+        let mut s = textured();
+        let m = &mut s.scene.materials[1];
+        m.textures.specular = m.textures.roughness;
+        m.textures.coat_normal = m.textures.normal;
+        s.scene.meshes[2].tangents[0].w = -1.0;
+        s.scene.materials[0].emission = Vec3::ONE;
+        if let Some(r) = &mut s.scene.materials[0].textures.base_color {
+            r.filter = Filter::Bilinear;
+        }
+        let limits = export_limits(&s).join("\n");
+        assert!(
+            limits.contains("8-bit colour textures (material 'white -- wall')"),
+            "{limits}"
+        );
+        assert!(
+            limits.contains("specular texture is not exported"),
+            "{limits}"
+        );
+        assert!(limits.contains("clear-coat normal"), "{limits}");
+        assert!(limits.contains("1 vertices have mirrored"), "{limits}");
+        assert!(limits.contains("emits and is partly covered"), "{limits}");
+        s.integrator = IntegratorKind::Whitted;
+        assert!(export_limits(&s).join("\n").contains("snell_whitted.py"));
+        // A texture that is not there is an error, not a panic.
+        s.scene.materials[1].textures.metallic = Some(ChannelRef {
+            r: TextureRef::new(9),
+            channel: Channel::B,
+        });
         assert!(export_xml_string(&s).is_err());
     }
 }

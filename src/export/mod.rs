@@ -1,2 +1,3 @@
 //! Scene export to other renderers.
+mod images;
 pub mod mitsuba;
