@@ -25,7 +25,11 @@ use glam::{Vec2, Vec3};
 use snell::bsdf::microfacet::Ggx;
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
 use snell::render::{IntegratorKind, RenderOptions, Setup};
-use snell::scene::{Bsdf, Camera, GgxMode, Light, Material, Mesh, Scene, Sphere, SpotLight};
+use snell::scene::texture::{linear_to_srgb, srgb_to_linear, Channel, Encoding};
+use snell::scene::{
+    Alpha, Bsdf, Camera, ChannelRef, Coat, GgxMode, Light, Material, MaterialTextures, Mesh,
+    NormalMap, Pbr, Scene, Sphere, SpotLight, Texture, TextureRef,
+};
 
 #[path = "support/scratch.rs"]
 mod scratch;
@@ -917,4 +921,406 @@ fn rough_spheres_05() {
 #[test]
 fn rough_spheres_08() {
     rough_spheres(ROUGHNESS[3]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Textured materials as Blender exports them (glTF PBR): snell `--ggx single` against Mitsuba
+// on its own export, which writes the textures as `bitmap`s, the normal map as `normalmap` and
+// the alpha cut-out as `mask`. Judged by the rough spheres' criteria (brightness within 1 %,
+// 8×8 block error below 2 %), not the z-test: the GGX masking, the switch between models at a
+// texel's edge and, for steeper bumps than these, the correction of invalid bent normals differ
+// slightly between the renderers (`normal_map_tilt_sweep` measures the last).
+
+/// Samples per pixel of the textured scenes: enough for a block error well below 2 %.
+const TEXTURED_SPP: u32 = 256;
+/// The steepest bent normal of the normal-mapped plane, in degrees from the plane's normal.
+const NORMAL_TILT: f32 = 20.0;
+
+/// A texture of `w`×`h` texels from `f(u, v)` at texel centres (v down the image), stored as
+/// snell stores a decoded image: sRGB-encoded 8-bit values for a colour image, 8-bit values
+/// as data otherwise; `alpha` gives the alpha channel (8-bit).
+fn texture(
+    name: &str,
+    (w, h): (u32, u32),
+    srgb: bool,
+    f: impl Fn(f32, f32) -> Vec3,
+    alpha: Option<&dyn Fn(f32, f32) -> f32>,
+) -> Texture {
+    let byte = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() / 255.0;
+    let at = |k: u32| {
+        let (i, j) = (k % w, k / w);
+        ((i as f32 + 0.5) / w as f32, (j as f32 + 0.5) / h as f32)
+    };
+    let texels: Vec<Vec3> = (0..w * h)
+        .map(|k| {
+            let (u, v) = at(k);
+            let c = f(u, v);
+            let c = if srgb { c.map(linear_to_srgb) } else { c };
+            c.map(byte)
+        })
+        .collect();
+    let alphas = alpha.map(|a| {
+        (0..w * h)
+            .map(|k| {
+                let (u, v) = at(k);
+                byte(a(u, v))
+            })
+            .collect()
+    });
+    let encoding = if srgb {
+        Encoding::Srgb
+    } else {
+        Encoding::Linear
+    };
+    let sum: Vec3 = texels
+        .iter()
+        .map(|c| if srgb { c.map(srgb_to_linear) } else { *c })
+        .sum();
+    Texture {
+        name: name.into(),
+        width: w,
+        height: h,
+        average: sum / (w * h) as f32,
+        texels,
+        encoding,
+        alphas,
+    }
+}
+
+/// A tangent-space normal map of Gaussian bumps and dents of varied sizes on a 4×4 grid (no
+/// symmetry in u or v, so that a flipped axis shows), x along +u, y up the image; the steepest
+/// slope (the tangent of the most tilted normal) is `slope`.
+fn bump_map(size: u32, slope: f32) -> Texture {
+    // (centre u, centre v, σ, signed height), heights scaled below to the tilt.
+    let mut bumps = Vec::new();
+    for j in 0..4 {
+        for i in 0..4 {
+            let k = (i * 7 + j * 3) % 5;
+            let sigma = 0.025 + 0.008 * k as f32;
+            let sign = if (i + 2 * j) % 3 == 0 { -1.0 } else { 1.0 };
+            let u = (i as f32 + 0.5 + 0.15 * (j as f32 - 1.5)) / 4.0;
+            let v = (j as f32 + 0.5) / 4.0;
+            bumps.push((u, v, sigma, sign));
+        }
+    }
+    // A Gaussian's steepest slope is height/σ · e^(-1/2): each bump's height gives `slope`.
+    let gradient = |u: f32, v: f32| {
+        let mut g = Vec2::ZERO;
+        for &(cu, cv, s, sign) in &bumps {
+            let height = sign * slope * s * 0.5f32.exp();
+            let d = Vec2::new(u - cu, v - cv);
+            let e = (-d.length_squared() / (2.0 * s * s)).exp();
+            g += -d / (s * s) * height * e;
+        }
+        g
+    };
+    texture(
+        "bumps",
+        (size, size),
+        false,
+        |u, v| {
+            // Height h(u, v): n ∝ (−∂h/∂u, ∂h/∂v, 1), since tangent y runs up the image (−v).
+            let g = gradient(u, v);
+            let n = Vec3::new(-g.x, g.y, 1.0).normalize();
+            (n + Vec3::ONE) * 0.5
+        },
+        None,
+    )
+}
+
+/// The normal map's strength (glTF `normalTexture.scale`) in [`normal_mapped_setup`].
+const NORMAL_SCALE: f32 = 0.8;
+
+/// A diffuse or metal plane, glTF PBR style: base-colour texture, metallic-roughness texture
+/// (a metal disc on a non-metal whose specular factor is 0, i.e. Lambertian; roughness varying
+/// across u) and a bump normal map of strength [`NORMAL_SCALE`] whose steepest bent normal
+/// leans `tilt` radians from the plane's, lit from the far left by a low point light.
+fn normal_mapped_setup(width: u32, height: u32, spp: u32, tilt: f32) -> Setup {
+    let mut plane = quad(
+        "plane",
+        Vec3::new(-2.0, 0.0, 2.0),
+        Vec3::new(4.0, 0.0, 0.0),
+        Vec3::new(0.0, 0.0, -4.0),
+        0,
+        true,
+    );
+    // v down the image = towards the camera: seen from above the image is not mirrored.
+    plane.uvs = vec![
+        Vec2::new(0.0, 1.0),
+        Vec2::new(1.0, 1.0),
+        Vec2::new(1.0, 0.0),
+        Vec2::new(0.0, 0.0),
+    ];
+    snell::scene::tangents::generate(&mut plane).unwrap();
+    let colour = texture(
+        "colour",
+        (128, 128),
+        true,
+        |u, v| Vec3::new(0.75 - 0.35 * u, 0.35 + 0.4 * v, 0.3 + 0.3 * u * v),
+        None,
+    );
+    let metal_rough = texture(
+        "metal-rough",
+        (128, 128),
+        false,
+        |u, v| {
+            let metal = (Vec2::new(u, v) - Vec2::new(0.68, 0.38)).length() < 0.22;
+            Vec3::new(0.0, 0.3 + 0.5 * u, if metal { 1.0 } else { 0.0 })
+        },
+        None,
+    );
+    let normals = bump_map(256, tilt.tan() / NORMAL_SCALE);
+    let pbr = Pbr {
+        base: Vec3::ONE,
+        metallic: 1.0,
+        roughness: 1.0,
+        ior: 1.5,
+        transmission: 0.0,
+        specular: 0.0,
+        specular_color: Vec3::ONE,
+        coat: Coat::NONE,
+        ggx: GgxMode::Single,
+    };
+    let r = |i| TextureRef::new(i);
+    let mut m = material("bumpy", pbr.model(), Vec3::ZERO, true);
+    m.pbr = Some(pbr);
+    m.textures = MaterialTextures {
+        base_color: Some(r(0)),
+        roughness: Some(ChannelRef {
+            r: r(1),
+            channel: Channel::G,
+        }),
+        metallic: Some(ChannelRef {
+            r: r(1),
+            channel: Channel::B,
+        }),
+        normal: Some(NormalMap {
+            r: r(2),
+            scale: NORMAL_SCALE,
+        }),
+        ..Default::default()
+    };
+    let scene = Scene {
+        source: "normal-mapped plane (built in tests/mitsuba.rs)".into(),
+        materials: vec![m],
+        meshes: vec![plane],
+        textures: vec![colour, metal_rough, normals],
+        lights: vec![Light::Point {
+            position: Vec3::new(-6.0, 2.2, -6.0),
+            intensity: Vec3::new(500.0, 480.0, 450.0),
+        }],
+        background: Vec3::new(0.08, 0.08, 0.09),
+        ..Default::default()
+    };
+    // Looking down steeply: view rays meet the plane at 42.7° or more. A bent normal turns a
+    // view's reflection below the surface (where the renderers correct it differently) only
+    // if it leans by more than half the view's elevation, so bumps of up to 20° never do;
+    // `normal_map_tilt_sweep` measures steeper ones.
+    let camera = Camera::look_at(
+        "cam",
+        Vec3::new(0.0, 3.4, 1.2),
+        Vec3::new(0.0, 0.0, -0.2),
+        Vec3::Y,
+        40f32.to_radians(),
+    )
+    .unwrap();
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: IntegratorKind::Path,
+        max_depth: 16,
+        seed: 0,
+        sampler: Default::default(),
+    }
+}
+
+/// A leaf-shaped card cut out by its base-colour alpha (MASK), in front of a lit wall and
+/// floor: the wall is seen through the holes and the card's shadow falls on both.
+fn alpha_card_setup(width: u32, height: u32, spp: u32) -> Setup {
+    let diffuse = |r, g, b| Bsdf::Diffuse {
+        albedo: Vec3::new(r, g, b),
+    };
+    // A leaf: an ellipse tilted 30°, with two round holes, alpha blurred over about a texel
+    // as an anti-aliased image is.
+    let leaf = |u: f32, v: f32| {
+        let p = Vec2::new(u - 0.5, v - 0.5);
+        let (s, c) = 0.52f32.sin_cos();
+        let q = Vec2::new(c * p.x + s * p.y, -s * p.x + c * p.y);
+        let inside = 1.0 - ((q.x / 0.46).powi(2) + (q.y / 0.27).powi(2)).sqrt();
+        let hole = |cx: f32, cy: f32, r: f32| (Vec2::new(u, v) - Vec2::new(cx, cy)).length() - r;
+        let d = inside
+            .min(hole(0.4, 0.45, 0.07))
+            .min(hole(0.62, 0.58, 0.05));
+        (0.5 + d * 40.0).clamp(0.0, 1.0)
+    };
+    let colour = texture(
+        "leaf",
+        (64, 64),
+        true,
+        |u, v| Vec3::new(0.25 + 0.3 * u, 0.55 + 0.2 * v, 0.15),
+        Some(&leaf),
+    );
+    let mut card = material("leaf", diffuse(1.0, 1.0, 1.0), Vec3::ZERO, true);
+    card.textures.base_color = Some(TextureRef::new(0));
+    card.alpha = Alpha::Mask {
+        factor: 1.0,
+        cutoff: 0.5,
+    };
+    let mut card_mesh = quad(
+        "card",
+        Vec3::new(-0.7, 0.15, 0.4),
+        Vec3::new(1.4, 0.0, 0.0),
+        Vec3::new(0.0, 1.4, 0.0),
+        2,
+        true,
+    );
+    card_mesh.uvs = vec![
+        Vec2::new(0.0, 1.0),
+        Vec2::new(1.0, 1.0),
+        Vec2::new(1.0, 0.0),
+        Vec2::new(0.0, 0.0),
+    ];
+    let scene = Scene {
+        source: "alpha-masked card (built in tests/mitsuba.rs)".into(),
+        materials: vec![
+            material("wall", diffuse(0.7, 0.65, 0.6), Vec3::ZERO, true),
+            material("floor", diffuse(0.5, 0.55, 0.6), Vec3::ZERO, true),
+            card,
+        ],
+        meshes: vec![
+            quad(
+                "wall",
+                Vec3::new(-2.0, 0.0, -0.8),
+                Vec3::new(4.0, 0.0, 0.0),
+                Vec3::new(0.0, 2.5, 0.0),
+                0,
+                true,
+            ),
+            quad(
+                "floor",
+                Vec3::new(-2.0, 0.0, 2.5),
+                Vec3::new(4.0, 0.0, 0.0),
+                Vec3::new(0.0, 0.0, -3.3),
+                1,
+                true,
+            ),
+            card_mesh,
+        ],
+        textures: vec![colour],
+        lights: vec![Light::Point {
+            position: Vec3::new(1.0, 2.0, 2.4),
+            intensity: Vec3::new(9.0, 8.7, 8.2),
+        }],
+        background: Vec3::new(0.05, 0.05, 0.06),
+        ..Default::default()
+    };
+    let camera = Camera::look_at(
+        "cam",
+        Vec3::new(-0.4, 1.0, 3.4),
+        Vec3::new(0.0, 0.75, 0.0),
+        Vec3::Y,
+        40f32.to_radians(),
+    )
+    .unwrap();
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: IntegratorKind::Path,
+        max_depth: 16,
+        seed: 0,
+        sampler: Default::default(),
+    }
+}
+
+/// snell against Mitsuba on its own export of `setup`, with the rough spheres' criteria.
+fn textured(label: &str, setup: Setup, expect_in_xml: &[&str]) {
+    let _ = mitsuba_python();
+    eprintln!("{label}:");
+    let t = Instant::now();
+    let dir = work_dir(label);
+    let snell = snell_passes_in_process(&setup, 1, &dir);
+    let export = dir.join("export");
+    snell::export::mitsuba::export(&setup, &export).unwrap();
+    let xml = std::fs::read_to_string(export.join("scene.xml")).unwrap();
+    for s in expect_in_xml {
+        assert!(xml.contains(s), "{label}: the export has no {s}");
+    }
+    for w in snell::export::mitsuba::export_limits(&setup) {
+        eprintln!("{label}: export limit: {w}");
+    }
+    let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+    let a = agreement(label, &dir, &snell, &mitsuba);
+    let m = &a.metrics;
+    eprintln!("{label}: {:.1} s", t.elapsed().as_secs_f64());
+    assert_eq!(
+        (m.nonfinite_test, m.nonfinite_ref),
+        (0, 0),
+        "{label}: non-finite pixels"
+    );
+    assert!(
+        (m.brightness_ratio - 1.0).abs() <= ROUGH_BRIGHTNESS_TOL,
+        "{label}: brightness ratio {:.4}",
+        m.brightness_ratio
+    );
+    assert!(
+        m.block_rel_error <= ROUGH_BLOCK_TOL,
+        "{label}: 8×8 block error {:.4} (see heatmap.png)",
+        m.block_rel_error
+    );
+}
+
+#[test]
+fn normal_mapped_plane() {
+    let setup = normal_mapped_setup(160, 120, TEXTURED_SPP, NORMAL_TILT.to_radians());
+    // MikkTSpace on this layout: bitangent = +normal × tangent, the frame Mitsuba builds.
+    assert!(setup.scene.meshes[0].tangents.iter().all(|t| t.w > 0.0));
+    textured(
+        "normal_mapped_plane",
+        setup,
+        &[
+            "<bsdf type=\"normalmap\"",
+            "<bsdf type=\"blendbsdf\"",
+            "name=\"roughness\"",
+            "name=\"base_color\"",
+        ],
+    );
+}
+
+#[test]
+fn alpha_masked_card() {
+    textured(
+        "alpha_masked_card",
+        alpha_card_setup(128, 96, TEXTURED_SPP),
+        &[
+            "<integrator type=\"volpath\">",
+            "<bsdf type=\"mask\"",
+            "name=\"opacity\"",
+        ],
+    );
+}
+
+/// Not a check: how far the renderers part as the bumps steepen, through their treatments of
+/// bent normals that turn a view's reflection below the surface (Mitsuba flips them, snell
+/// corrects them as Cycles does). `cargo test --profile fast-test --test mitsuba
+/// normal_map_tilt_sweep -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn normal_map_tilt_sweep() {
+    let _ = mitsuba_python();
+    for tilt in [10.0f32, 20.0, 30.0, 40.0, 50.0] {
+        let label = format!("normal_map_tilt_{tilt}");
+        let setup = normal_mapped_setup(160, 120, TEXTURED_SPP, tilt.to_radians());
+        let dir = work_dir(&label);
+        let snell = snell_passes_in_process(&setup, 1, &dir);
+        let export = dir.join("export");
+        snell::export::mitsuba::export(&setup, &export).unwrap();
+        let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+        agreement(&label, &dir, &snell, &mitsuba);
+    }
 }
