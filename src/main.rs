@@ -101,7 +101,8 @@ struct SceneArgs {
     #[arg(long)]
     no_auto_spheres: bool,
     /// Rough (GGX) materials: multiscatter adds back the energy single scattering loses, as
-    /// Cycles' default "Multiscatter GGX"; single is plain GGX (Blender's "GGX", Mitsuba's ggx).
+    /// Cycles' default "Multiscatter GGX"; single is plain GGX (Blender's "GGX", Mitsuba's ggx),
+    /// except for clear coats, which Cycles compensates in both.
     #[arg(long, value_enum, default_value = "multiscatter")]
     ggx: GgxArg,
     /// OBJ emitters emit from both faces (default: from the front face only, by winding, as

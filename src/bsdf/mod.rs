@@ -108,6 +108,10 @@ enum Lobe {
 /// specular lobe alone), of coverage `weight`. The base below sees `below` = 1 − weight × the
 /// coat's albedo at wo (Cycles' `closure_layering_weight`), and is sampled with probability
 /// 1 − `p_coat`.
+///
+/// The coat is always energy-compensated, whatever `--ggx` says: Cycles' Principled sets its
+/// coat up with `bsdf_microfacet_setup_fresnel_dielectric`, which applies the multiscatter
+/// factor unconditionally, also when the distribution is "GGX".
 struct CoatLobe {
     layer: Layered,
     weight: f32,
@@ -117,14 +121,14 @@ struct CoatLobe {
 
 impl CoatLobe {
     #[inline]
-    fn new(c: Coat, ggx: GgxMode, mu: f32) -> CoatLobe {
+    fn new(c: Coat, mu: f32) -> CoatLobe {
         let layer = Layered::principled(
             Vec3::ZERO,
             1.5,
             1.0,
             Vec3::ONE,
             c.roughness.max(SMOOTH_ROUGHNESS),
-            ggx == GgxMode::Multiscatter,
+            true,
         );
         let weight = c.weight.clamp(0.0, 1.0);
         let e = weight * layer.layer_albedo(mu).max_element();
@@ -161,7 +165,7 @@ impl Rough {
                     f0,
                     ggx: Ggx::from_roughness(roughness),
                 };
-                (Lobe::Conductor(c, scale), (coat, ggx))
+                (Lobe::Conductor(c, scale), coat)
             }
             Bsdf::RoughDielectric {
                 ior,
@@ -175,7 +179,7 @@ impl Rough {
                     ggx: Ggx::from_roughness(roughness),
                     multiscatter: ggx == GgxMode::Multiscatter,
                 }),
-                (Coat::NONE, ggx),
+                Coat::NONE,
             ),
             Bsdf::Layered {
                 base,
@@ -194,16 +198,13 @@ impl Rough {
                     roughness,
                     ggx == GgxMode::Multiscatter,
                 )),
-                (coat, ggx),
+                coat,
             ),
             Bsdf::Diffuse { .. } | Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => {
                 unreachable!("not a rough model")
             }
         };
-        let coat = coat
-            .0
-            .is_some()
-            .then(|| CoatLobe::new(coat.0, coat.1, wo.z));
+        let coat = coat.is_some().then(|| CoatLobe::new(coat, wo.z));
         Rough { base, coat }
     }
 
