@@ -1,15 +1,19 @@
 //! Cycles' energy behaviour through the BSDF harness: the Multiscatter GGX compensation of a
 //! white metal (a furnace at 1), what single scattering loses (1 − E), the Principled
 //! dielectric layer over a diffuse base (χ² fit of its lobe mixture, furnaces with white and
-//! black bases, sample against eval, reciprocity of what is reciprocal), and the committed
-//! tables against independent Monte Carlo estimates.
+//! black bases, sample against eval, reciprocity of what is reciprocal), the clear coat over
+//! a layer and over a metal (χ² fit through `bsdf::sample`, furnaces, a coat over nothing
+//! against its table albedo), and the committed tables against independent Monte Carlo
+//! estimates.
 
 use glam::{Vec2, Vec3};
 use snell::bsdf::conductor::RoughConductor;
 use snell::bsdf::energy;
 use snell::bsdf::layered::Layered;
 use snell::bsdf::microfacet::Ggx;
-use snell::bsdf::BsdfSample;
+use snell::bsdf::{self, BsdfSample, Frame};
+use snell::sampling::cosine_local;
+use snell::scene::{Bsdf, Coat, GgxMode};
 
 #[path = "support/bsdf_harness.rs"]
 mod harness;
@@ -19,7 +23,41 @@ use harness::*;
 const ROUGHNESSES: [f32; 3] = [0.2, 0.5, 0.9];
 const WO_THETAS: [f32; 4] = [0.0, 30.0, 60.0, 85.0];
 /// χ² tests in this file, sharing the family-wise α = 0.01 by Šidák's correction.
-const CHI2_TESTS: usize = ROUGHNESSES.len() * WO_THETAS.len();
+const CHI2_TESTS: usize = ROUGHNESSES.len() * WO_THETAS.len() + COATED.len() * COAT_THETAS.len();
+
+/// The coated models of the coat tests: a red layer under a full coat and under half a coat,
+/// and gold under a full coat.
+const COATED: [(&str, Bsdf); 3] = [
+    ("layer under coat 0.2", coated_layer(1.0, 0.2)),
+    ("layer under half a coat 0.5", coated_layer(0.5, 0.5)),
+    (
+        "gold under coat 0.2",
+        Bsdf::Conductor {
+            f0: Vec3::new(1.0, 0.766, 0.336),
+            roughness: 0.35,
+            ggx: GgxMode::Multiscatter,
+            coat: Coat {
+                weight: 1.0,
+                roughness: 0.2,
+            },
+        },
+    ),
+];
+/// Outgoing polar angles of the coat tests.
+const COAT_THETAS: [f32; 3] = [0.0, 60.0, 85.0];
+
+/// A red Principled layer of roughness 0.5 under a coat.
+const fn coated_layer(weight: f32, roughness: f32) -> Bsdf {
+    Bsdf::Layered {
+        base: Vec3::new(0.8, 0.05, 0.04),
+        ior: 1.5,
+        specular: 1.0,
+        specular_color: Vec3::ONE,
+        roughness: 0.5,
+        ggx: GgxMode::Multiscatter,
+        coat: Coat { weight, roughness },
+    }
+}
 /// An azimuth for `wo` off the grid's cell boundaries.
 const WO_PHI: f32 = 0.7;
 
@@ -204,6 +242,113 @@ fn only_the_uncompensated_layer_is_reciprocal() {
                 "expected non-reciprocal: {l:?} {res:?}"
             );
         }
+    }
+}
+
+/// The local frame (normal +z) seen from `wo`.
+fn frame(wo: Vec3) -> Frame {
+    Frame {
+        wo,
+        ns: Vec3::Z,
+        ng: Vec3::Z,
+        front: true,
+    }
+}
+
+#[test]
+fn coated_sampling_fits_its_pdf() {
+    for (a, (name, b)) in COATED.iter().enumerate() {
+        for (k, &theta) in COAT_THETAS.iter().enumerate() {
+            let f = frame(dir(theta, WO_PHI));
+            let res = chi2_test(
+                |u2, u1| {
+                    bsdf::sample(b, &f, u1, u2, cosine_local(u2)).map(|s| (s.wi, s.pdf, s.delta))
+                },
+                |w| bsdf::eval(b, &f, w).1,
+                &Chi2Config {
+                    // The coat's narrow lobe, pressed against the horizon at 85°.
+                    quad: 48,
+                    theta_res: if theta > 80.0 { 60 } else { 20 },
+                    phi_res: if theta > 80.0 { 80 } else { 40 },
+                    tests: CHI2_TESTS,
+                    seed: 500 + 10 * a as u64 + k as u64,
+                    ..Default::default()
+                },
+            );
+            let ctx = format!("{name}, θo {theta}°:\n{res}");
+            println!("{ctx}");
+            assert!(res.passed, "{ctx}");
+            assert!(res.pdf_integral <= 1.0 + 2e-3, "{ctx}");
+        }
+    }
+}
+
+#[test]
+fn coated_furnaces_sample_against_eval() {
+    let mut report = String::new();
+    for (a, r) in [0.05f32, 0.2, 0.6].into_iter().enumerate() {
+        for (k, theta) in [0.0f32, 30.0, 60.0, 85.0].into_iter().enumerate() {
+            let f = frame(dir(theta, WO_PHI));
+            let seed = 2000 + 10 * a as u64 + k as u64;
+            let coat = Coat {
+                weight: 1.0,
+                roughness: r,
+            };
+            // The coat's own albedo, as Cycles estimates it (its lobe is always compensated).
+            let table = Layered::principled(Vec3::ZERO, 1.5, 1.0, Vec3::ONE, r, true)
+                .layer_albedo(f.wo.z)
+                .x as f64;
+            for (name, b, white) in [
+                // Over a white layer: at most what arrives (the layering's estimate is not
+                // exact, so a little more than 1 is allowed, as for the layer alone).
+                ("white layer", with_coat(Vec3::ONE, 1.0, coat), true),
+                // Over a layer that reflects nothing: the coat alone, its table albedo.
+                ("nothing", with_coat(Vec3::ZERO, 0.0, coat), false),
+            ] {
+                let sampler = |u2: Vec2, u1: f32| bsdf::sample(&b, &f, u1, u2, cosine_local(u2));
+                let fu = furnace(sampler, 200_000, seed);
+                let e = fu.energy.mean().x;
+                report += &format!("coat r {r:.2} θo {theta:2}° over {name}: {e:.4}");
+                assert!(fu.malformed == 0 && fu.delta == 0.0, "{fu}");
+                if white {
+                    report += "\n";
+                    assert!(e < 1.0 + 4.0 * fu.energy.stderr().x + 0.03, "{report}");
+                    assert!(e > 0.9, "{report}");
+                } else {
+                    report += &format!(" (table {table:.4})\n");
+                    let tol = 0.02 + 4.0 * fu.energy.stderr().x;
+                    assert!((e - table).abs() < tol, "{report}");
+                }
+                // The 0.05 coat is a spike (f·cos up to 9e5 at 85°) that 300² uniform strata
+                // cannot integrate; 2000² strata give 0.966–1.007 against furnaces of
+                // 0.991–1.000 there.
+                if r >= 0.2 {
+                    let ei = eval_integral(|w| bsdf::eval(&b, &f, w).0, 300, seed + 5);
+                    assert!(
+                        ei.agrees(fu.weight_non_delta.mean(), 4.0, 3e-3),
+                        "coat r {r}, θo {theta}° over {name}: ∫eval = {ei}; {fu}"
+                    );
+                }
+                let m = sample_matches_eval(sampler, |w| bsdf::eval(&b, &f, w), 20_000, seed);
+                assert!(m.checked > 15_000, "{m:?}");
+                assert!(m.weight_rel < 1e-5 && m.pdf_rel < 1e-6, "{m:?}");
+            }
+        }
+    }
+    println!("coated furnaces:\n{report}");
+}
+
+/// A layer of roughness 0.5, base `base` and specular factor `specular` (0: no layer, the
+/// bare base) under `coat`.
+fn with_coat(base: Vec3, specular: f32, coat: Coat) -> Bsdf {
+    Bsdf::Layered {
+        base,
+        ior: 1.5,
+        specular,
+        specular_color: Vec3::ONE,
+        roughness: 0.5,
+        ggx: GgxMode::Multiscatter,
+        coat,
     }
 }
 

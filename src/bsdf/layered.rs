@@ -114,9 +114,14 @@ impl Layered {
 
     /// The probability of sampling the specular lobe from cos θo = `mu`: its share of the two
     /// lobes' albedos (as Cycles picks closures by their sample weights), so that each lobe is
-    /// drawn about as often as it contributes.
+    /// drawn about as often as it contributes. Without a layer (index 1) it is 0, as
+    /// [`Layered::eval`]'s pdf has no specular part then: a layer of factor 0 over a black
+    /// base reflects nothing, but under a clear coat its pdf weighs the coat's samples.
     #[inline]
     fn specular_probability(&self, mu: f32) -> f32 {
+        if self.ior == 1.0 {
+            return 0.0;
+        }
         let a_s = self.layer_albedo(mu).element_sum();
         let a_d = self.base.max(Vec3::ZERO).element_sum() * self.base_weight(mu);
         if a_s + a_d > 0.0 {
