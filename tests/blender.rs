@@ -123,19 +123,18 @@ fn pbr_models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("models/blender-pbr")
 }
 
-/// The per-object regions that agree within the 3 %: all but the clear coat, which
-/// is measured and printed (see docs/blender.md for the table).
-const PBR_REGIONS_WITHIN_3_PERCENT: &[&str] = &[
-    "default_principled",
-    "gold_rough_metal",
-    "metal_roughness_texture",
-    "rough_glass",
-    "tinted_glass_volume",
-    "normal_mapped",
-    "alpha_mask_leaf",
-    "floor",
-    "back_wall",
-];
+/// Every per-object region must agree within the 3 %.
+const PBR_REGION_TOLERANCE: f64 = 0.03;
+
+/// Regions compared with both images clamped per channel, and the clamp. The clear coat
+/// (α = 0.0009) holds the highlights of the point light and the sun: each covers about 1/40
+/// of a pixel and carries 5 % of the region's light, so at 256 spp a pixel's samples hit it a
+/// fraction of a time and the plain region mean is dominated by luck (sd 3.5 % over 32 seeds,
+/// 0.949–1.076; seed 0 gives 0.968, while snell at 65536 spp gives 0.993). Clamped at 2 (the
+/// rest of the reference's paint is below 1.1 but for one firefly of 1.9), which touches the
+/// reference's 2 highlight pixels and 0–5 of snell's, the mean varies by 0.2 % (0.989–1.000).
+/// The highlights themselves are checked converged in docs/blender.md.
+const PBR_CLAMPED_REGIONS: &[(&str, f32)] = &[("clearcoat_paint", 2.0)];
 
 #[test]
 fn pbr_gltf_export_matches_cycles() {
@@ -182,16 +181,34 @@ fn pbr_gltf_export_matches_cycles() {
     for (id, name) in legend["legend"].as_object().unwrap() {
         let id: u8 = id.parse().unwrap();
         let name = name.as_str().unwrap();
-        let (mut a, mut b) = (0.0f64, 0.0f64);
-        for (i, p) in mask.pixels().enumerate() {
-            if p[0] == id {
-                a += test[i].iter().map(|&c| c as f64).sum::<f64>();
-                b += reference[i].iter().map(|&c| c as f64).sum::<f64>();
+        let clamp = PBR_CLAMPED_REGIONS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|&(_, c)| c);
+        // snell over Cycles of the region's summed RGB, each channel clamped at `c`.
+        let sums = |c: f32| {
+            let (mut a, mut b) = (0.0f64, 0.0f64);
+            for (i, p) in mask.pixels().enumerate() {
+                if p[0] == id {
+                    a += test[i].iter().map(|&v| v.min(c) as f64).sum::<f64>();
+                    b += reference[i].iter().map(|&v| v.min(c) as f64).sum::<f64>();
+                }
             }
-        }
-        let ratio = a / b;
-        eprintln!("  {name}: snell / Cycles {ratio:.4}");
-        if PBR_REGIONS_WITHIN_3_PERCENT.contains(&name) && (ratio - 1.0).abs() > 0.03 {
+            a / b
+        };
+        let plain = sums(f32::INFINITY);
+        let ratio = match clamp {
+            Some(c) => {
+                let r = sums(c);
+                eprintln!("  {name}: snell / Cycles {plain:.4}, clamped at {c}: {r:.4}");
+                r
+            }
+            None => {
+                eprintln!("  {name}: snell / Cycles {plain:.4}");
+                plain
+            }
+        };
+        if (ratio - 1.0).abs() > PBR_REGION_TOLERANCE {
             failures.push(format!("{name} {ratio:.4}"));
         }
     }
