@@ -1,8 +1,8 @@
-//! The clear coat (`KHR_materials_clearcoat`, Cycles' Principled coat) through the statistical
-//! harness: over a non-metal and over a metal, with the coat sharing the shading normal and
-//! with a coat normal of its own (`Frame::nc`, from `clearcoatNormalTexture`). Sampling fits
-//! the pdf (χ²), `sample` agrees with `eval`, a white coated model conserves energy, and a
-//! tilted coat normal moves the coat's highlight and nothing else.
+//! The clear coat with a normal of its own (`Frame::nc`, from `clearcoatNormalTexture`)
+//! through the statistical harness, over a non-metal and over a metal (the coat that shares
+//! the shading normal is tested in `bsdf_layered.rs`). Sampling fits the pdf (χ²), `sample`
+//! agrees with `eval`, a white coated model conserves energy, and a tilted coat normal moves
+//! the coat's highlight and nothing else.
 
 use glam::{Vec2, Vec3};
 use snell::bsdf::{self, BsdfSample, Frame};
@@ -56,9 +56,9 @@ fn sampler(b: Bsdf, f: Frame) -> impl Fn(Vec2, f32) -> Option<BsdfSample> {
 
 #[test]
 fn coated_sampling_fits_its_pdf() {
-    let cases = 2 * 2 * WO_THETAS.len();
+    let cases = 2 * WO_THETAS.len();
     let mut k = 0;
-    for nc in [Vec3::Z, tilted()] {
+    for nc in [tilted()] {
         for (name, b) in models(0.3) {
             for &theta in &WO_THETAS {
                 let f = frame(dir(theta, WO_PHI), nc);
@@ -88,7 +88,7 @@ fn coated_sampling_fits_its_pdf() {
 #[test]
 fn coated_sample_agrees_with_eval_and_white_models_keep_their_energy() {
     let mut report = String::new();
-    for nc in [Vec3::Z, tilted()] {
+    for nc in [tilted()] {
         for coat_roughness in [0.03, 0.3] {
             for &theta in &WO_THETAS {
                 let wo = dir(theta, WO_PHI);

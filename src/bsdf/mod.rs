@@ -109,6 +109,10 @@ enum Lobe {
 /// coat's albedo at wo (Cycles' `closure_layering_weight`), and is sampled with probability
 /// 1 − `p_coat`. A coat with its own normal (`Frame::nc`) works in that normal's frame,
 /// `frame` = its (t, b, n) in the base's local frame.
+///
+/// The coat is always energy-compensated, whatever `--ggx` says: Cycles' Principled sets its
+/// coat up with `bsdf_microfacet_setup_fresnel_dielectric`, which applies the multiscatter
+/// factor unconditionally, also when the distribution is "GGX".
 struct CoatLobe {
     layer: Layered,
     weight: f32,
@@ -119,7 +123,7 @@ struct CoatLobe {
 
 impl CoatLobe {
     #[inline]
-    fn new(c: Coat, ggx: GgxMode, wo: Vec3, frame: Option<[Vec3; 3]>) -> CoatLobe {
+    fn new(c: Coat, wo: Vec3, frame: Option<[Vec3; 3]>) -> CoatLobe {
         let mu = to_frame(frame, wo).z;
         let layer = Layered::principled(
             Vec3::ZERO,
@@ -127,7 +131,7 @@ impl CoatLobe {
             1.0,
             Vec3::ONE,
             c.roughness.max(SMOOTH_ROUGHNESS),
-            ggx == GgxMode::Multiscatter,
+            true,
         );
         let weight = c.weight.clamp(0.0, 1.0);
         let e = weight * layer.layer_albedo(mu).max_element();
@@ -192,7 +196,7 @@ impl Rough {
                     f0,
                     ggx: Ggx::from_roughness(roughness),
                 };
-                (Lobe::Conductor(c, scale), (coat, ggx))
+                (Lobe::Conductor(c, scale), coat)
             }
             Bsdf::RoughDielectric {
                 ior,
@@ -206,7 +210,7 @@ impl Rough {
                     ggx: Ggx::from_roughness(roughness),
                     multiscatter: ggx == GgxMode::Multiscatter,
                 }),
-                (Coat::NONE, ggx),
+                Coat::NONE,
             ),
             Bsdf::Layered {
                 base,
@@ -225,19 +229,19 @@ impl Rough {
                     roughness,
                     ggx == GgxMode::Multiscatter,
                 )),
-                (coat, ggx),
+                coat,
             ),
             Bsdf::Diffuse { .. } | Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => {
                 unreachable!("not a rough model")
             }
         };
-        let coat = coat.0.is_some().then(|| {
+        let coat = coat.is_some().then(|| {
             let frame = (f.nc != f.ns).then(|| {
                 let n = f.to_local(tb, f.nc);
                 let (t, b) = crate::sampling::basis(n);
                 [t, b, n]
             });
-            CoatLobe::new(coat.0, coat.1, wo, frame)
+            CoatLobe::new(coat, wo, frame)
         });
         Rough { base, coat }
     }
