@@ -544,8 +544,13 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         );
     }
     if !a.quiet {
+        let env = if setup.scene.environment.is_black() {
+            String::new()
+        } else {
+            format!(", environment {}", setup.scene.environment.describe())
+        };
         eprintln!(
-            "{}×{}, {} spp, {}: {:.2} s (BVH {:.2} s), {:.2} M rays/s → {}",
+            "{}×{}, {} spp, {}{env}: {:.2} s (BVH {:.2} s), {:.2} M rays/s → {}",
             setup.width,
             setup.height,
             setup.spp,
