@@ -18,14 +18,7 @@ fn material(bsdf: Bsdf) -> Material {
     Material {
         name: "white".into(),
         bsdf,
-        emission: Vec3::ZERO,
-        double_sided: true,
-        two_sided_emission: true,
-        absorption: Vec3::ZERO,
-        alpha: Default::default(),
-        notes: vec![],
-        textures: Default::default(),
-        pbr: None,
+        ..Material::default_grey()
     }
 }
 
@@ -87,8 +80,9 @@ fn write_exr(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 
     .unwrap();
 }
 
-fn dir() -> PathBuf {
-    scratch::fresh("environment")
+/// A scratch directory of the test's own (tests run in parallel; each empties its own).
+fn dir(test: &str) -> PathBuf {
+    scratch::fresh(&format!("environment-{test}"))
 }
 
 #[test]
@@ -101,7 +95,7 @@ fn white_diffuse_sphere_in_a_uniform_environment_is_one_everywhere() {
     assert!((mean - 1.0).abs() < 3e-3 && worst < 0.05, "{mean} {worst}");
 
     // The same through a map file: uniform radiance 0.5 at strength 2.
-    let d = dir();
+    let d = dir("uniform");
     let file = d.join("uniform.exr");
     write_exr(&file, 32, 16, |_, _| [0.5; 3]);
     let map = EnvMap::load(&file, 2.0, 30.0).unwrap();
@@ -131,7 +125,7 @@ fn white_rough_metal_in_a_uniform_environment_keeps_its_energy_with_multiscatter
 #[test]
 fn a_map_lights_by_direction_and_turns_about_up() {
     // Bright upper half (+Y), dark lower half: a diffuse sphere is brighter on top.
-    let d = dir();
+    let d = dir("sky");
     let file = d.join("sky.exr");
     write_exr(
         &file,
@@ -163,7 +157,7 @@ fn a_map_lights_by_direction_and_turns_about_up() {
 
 #[test]
 fn bad_maps_are_clear_errors() {
-    let d = dir();
+    let d = dir("bad");
     let nan = d.join("nan.exr");
     write_exr(&nan, 8, 4, |x, y| {
         if (x, y) == (3, 2) {

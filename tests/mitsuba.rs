@@ -885,6 +885,12 @@ fn rough_spheres(roughness: f32) {
     snell::export::mitsuba::export(&setup, &export).unwrap();
     let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
     let a = agreement(&label, &dir, &snell, &mitsuba);
+    assert_rough_agree(&label, &a);
+}
+
+/// The rough-material criteria: no non-finite pixel, brightness within
+/// `ROUGH_BRIGHTNESS_TOL` and 8×8 block error within `ROUGH_BLOCK_TOL`.
+fn assert_rough_agree(label: &str, a: &Agreement) {
     let m = &a.metrics;
     assert_eq!(
         (m.nonfinite_test, m.nonfinite_ref),
@@ -1256,23 +1262,8 @@ fn textured(label: &str, setup: Setup, expect_in_xml: &[&str]) {
     }
     let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
     let a = agreement(label, &dir, &snell, &mitsuba);
-    let m = &a.metrics;
     eprintln!("{label}: {:.1} s", t.elapsed().as_secs_f64());
-    assert_eq!(
-        (m.nonfinite_test, m.nonfinite_ref),
-        (0, 0),
-        "{label}: non-finite pixels"
-    );
-    assert!(
-        (m.brightness_ratio - 1.0).abs() <= ROUGH_BRIGHTNESS_TOL,
-        "{label}: brightness ratio {:.4}",
-        m.brightness_ratio
-    );
-    assert!(
-        m.block_rel_error <= ROUGH_BLOCK_TOL,
-        "{label}: 8×8 block error {:.4} (see heatmap.png)",
-        m.block_rel_error
-    );
+    assert_rough_agree(label, &a);
 }
 
 #[test]

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use glam::{DMat4, Vec2, Vec3};
 use snell::accel::{Accel, Ray};
 use snell::scene::builder::{LocalMesh, SphereHint};
-use snell::scene::{Bsdf, LoadOptions, Material, Scene, SceneBuilder};
+use snell::scene::{LoadOptions, Material, Scene, SceneBuilder};
 
 /// A 2 × 2 plane in y = 0 facing +y, u along +x, tangents along +x, with a strong normal map:
 /// 32² texels of tangent-space normals tilted 60–80° in random azimuths (a rough bump pattern
@@ -38,19 +38,10 @@ pub fn normal_mapped_plane() -> Scene {
         average: Vec3::splat(0.5),
         alphas: None,
     });
+    // The default material is a grey (0.8) two-sided Lambertian.
     let mut m = Material {
         name: "bumped".into(),
-        bsdf: Bsdf::Diffuse {
-            albedo: Vec3::splat(0.8),
-        },
-        emission: Vec3::ZERO,
-        double_sided: true,
-        two_sided_emission: true,
-        absorption: Vec3::ZERO,
-        alpha: Default::default(),
-        notes: vec![],
-        textures: Default::default(),
-        pbr: None,
+        ..Material::default_grey()
     };
     m.textures.normal = Some(snell::scene::NormalMap {
         r: snell::scene::TextureRef::new(tex),
