@@ -733,6 +733,21 @@ const ROUGH_BLOCK_TOL: f64 = 0.02;
 /// found by BSDF sampling alone, and at 256 spp their noise moves the mean by 1 %.
 const ROUGH_SPP: u32 = 1024;
 
+/// A path-traced `Setup` of depth 16 and seed 0, as the rough and textured scenes render.
+fn path_setup(scene: Scene, camera: Camera, width: u32, height: u32, spp: u32) -> Setup {
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: IntegratorKind::Path,
+        max_depth: 16,
+        seed: 0,
+        sampler: Default::default(),
+    }
+}
+
 fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Setup {
     let diffuse = |r, g, b| Bsdf::Diffuse {
         albedo: Vec3::new(r, g, b),
@@ -831,17 +846,7 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
         40f32.to_radians(),
     )
     .unwrap();
-    Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
-        integrator: IntegratorKind::Path,
-        max_depth: 16,
-        seed: 0,
-        sampler: Default::default(),
-    }
+    path_setup(scene, camera, width, height, spp)
 }
 
 /// The albedo of a white GGX conductor lobe at `cos_o` under height-correlated and separable
@@ -1130,17 +1135,7 @@ fn normal_mapped_setup(width: u32, height: u32, spp: u32, tilt: f32) -> Setup {
         40f32.to_radians(),
     )
     .unwrap();
-    Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
-        integrator: IntegratorKind::Path,
-        max_depth: 16,
-        seed: 0,
-        sampler: Default::default(),
-    }
+    path_setup(scene, camera, width, height, spp)
 }
 
 /// A leaf-shaped card cut out by its base-colour alpha (MASK), in front of a lit wall and
@@ -1231,17 +1226,7 @@ fn alpha_card_setup(width: u32, height: u32, spp: u32) -> Setup {
         40f32.to_radians(),
     )
     .unwrap();
-    Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
-        integrator: IntegratorKind::Path,
-        max_depth: 16,
-        seed: 0,
-        sampler: Default::default(),
-    }
+    path_setup(scene, camera, width, height, spp)
 }
 
 /// snell against Mitsuba on its own export of `setup`, with the rough spheres' criteria.

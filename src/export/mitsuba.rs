@@ -1870,14 +1870,7 @@ mod tests {
         );
         assert!(xml.contains("<ref id=\"mat_2_uv0\"/>"));
         // Every bitmap names an image the export writes.
-        for line in xml.lines().filter(|l| l.contains("value=\"textures/")) {
-            let file = line
-                .split("value=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap();
+        for file in texture_files(&xml) {
             assert!(images.list.iter().any(|i| i.file == file), "{file}");
         }
         for tag in ["bsdf", "texture", "transform"] {
@@ -1892,6 +1885,15 @@ mod tests {
         assert!(limits.iter().all(|l| l.contains("rough GGX")), "{limits:?}");
     }
 
+    /// The `textures/…` files the XML names, in order.
+    fn texture_files(xml: &str) -> Vec<&str> {
+        xml.lines()
+            .filter_map(|l| l.split("value=\"").nth(1))
+            .filter_map(|v| v.split('"').next())
+            .filter(|f| f.starts_with("textures/"))
+            .collect()
+    }
+
     #[test]
     fn export_writes_the_images() {
         let dir = std::env::temp_dir().join(format!("snell-mi-tex-{}", std::process::id()));
@@ -1900,14 +1902,7 @@ mod tests {
         export(&s, &dir).unwrap();
         let xml = std::fs::read_to_string(dir.join("scene.xml")).unwrap();
         let mut n = 0;
-        for line in xml.lines().filter(|l| l.contains("value=\"textures/")) {
-            let file = line
-                .split("value=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap();
+        for file in texture_files(&xml) {
             assert!(dir.join(file).is_file(), "{file}");
             n += 1;
         }
