@@ -189,3 +189,18 @@ fn bad_maps_are_clear_errors() {
     assert!(EnvMap::load(&missing, 1.0, 0.0).is_err());
     assert!(EnvMap::load(&nan, -1.0, 0.0).is_err(), "negative strength");
 }
+
+/// EXR and HDR are read for the environment only: as a material texture an EXR stays
+/// unsupported (a warning, the factor alone), as glTF allows PNG and JPEG.
+#[test]
+fn float_images_are_not_material_textures() {
+    let d = dir("texture");
+    let file = d.join("t.exr");
+    write_exr(&file, 4, 2, |_, _| [0.5; 3]);
+    let bytes = std::fs::read(&file).unwrap();
+    let got = snell::scene::texture::load_texture("t.exr", "t.exr", None, &bytes).unwrap();
+    assert!(
+        matches!(got, snell::scene::texture::ImageCheck::Unsupported(ref f) if f == "OpenExr"),
+        "{got:?}"
+    );
+}

@@ -283,7 +283,9 @@ fn decode(
     let Some(format) = format else {
         return Err("not an image in any known format".into());
     };
-    if !format.reading_enabled() {
+    // EXR and Radiance HDR are read for environment maps only (`scene::environment`): a
+    // material texture in them stays unsupported, as glTF allows PNG and JPEG alone.
+    if !format.reading_enabled() || matches!(format, ImageFormat::OpenExr | ImageFormat::Hdr) {
         return Ok(ImageCheck::Unsupported(format!("{format:?}")));
     }
     let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
@@ -319,14 +321,6 @@ impl Texture {
                     .map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0)
                     .collect(),
                 Encoding::Srgb,
-            ),
-            // Float images (EXR, Radiance HDR) hold linear values already.
-            image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_) => (
-                img.to_rgb32f()
-                    .pixels()
-                    .map(|p| Vec3::new(p[0], p[1], p[2]))
-                    .collect(),
-                Encoding::Linear,
             ),
             _ => (
                 img.to_rgb32f()
