@@ -1,6 +1,8 @@
 //! Writes the built-in scenes into `models/` (or the directory given as the first argument):
 //! `room.gltf`/`room.bin` (the default scene, point light), `room-emissive.gltf`/`.bin` (lit by
-//! an emissive ceiling quad) and `room.obj`/`room.mtl` (the point-light room as OBJ).
+//! an emissive ceiling quad), `room.obj`/`room.mtl` (the point-light room as OBJ), and
+//! `room-sky.gltf`/`.bin` (the room without its ceiling) with `sky.hdr`, the sky that lights
+//! it.
 //!
 //! `cargo run --example gen_models` — the output is byte-identical on every run. The geometry
 //! is described in `models/README.md`.
@@ -57,6 +59,24 @@ const FOV_DEG: f64 = 40.0;
 const EMITTER_SIZE: f64 = 0.5;
 const EMITTER_Y: f64 = 1.999;
 const EMITTER_STRENGTH: f64 = 15.0;
+/// `sky.hdr`: size, the direction towards the sun (snell's Y-up world: above, from the front
+/// left of the open room), its angular radius and the irradiance it gives a surface facing it.
+const SKY_WIDTH: u32 = 512;
+const SKY_HEIGHT: u32 = 256;
+const SUN_TOWARDS: [f32; 3] = [-0.5, 0.75, 0.45];
+const SUN_RADIUS_DEG: f32 = 1.5;
+const SUN_IRRADIANCE: f32 = 3.0;
+
+/// How a variant of the room is lit.
+#[derive(Clone, Copy, PartialEq)]
+enum Lighting {
+    /// `room`: the point light.
+    Point,
+    /// `room-emissive`: the emissive quad under the ceiling.
+    Emissive,
+    /// `room-sky`: no ceiling and no light in the file; `--env sky.hdr` lights it.
+    Sky,
+}
 
 /// The five walls of the 2 m room (floor y = 0, ceiling y = 2, x and z from −1 to 1, open
 /// towards +z), each facing into the room: (name, material, geometry).
@@ -201,9 +221,9 @@ fn material(name: &str, base: [f64; 3], metallic: f64, roughness: f64) -> Value 
     })
 }
 
-/// The glTF JSON and binary buffer of the room; `emissive` selects the variant lit by the
-/// ceiling quad instead of the point light. `bin_name` is the buffer's URI.
-fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
+/// The glTF JSON and binary buffer of the room variant lit by `lighting`. `bin_name` is the
+/// buffer's URI.
+fn room_gltf(lighting: Lighting, bin_name: &str) -> (String, Vec<u8>) {
     let mut materials = vec![
         material("white", [0.75; 3], 0.0, 1.0),
         material("red", [0.63, 0.065, 0.05], 0.0, 1.0),
@@ -230,6 +250,9 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
     let mut meshes = Vec::new();
     let mut nodes = Vec::new();
     for (name, mat, g) in walls() {
+        if lighting == Lighting::Sky && name == "ceiling" {
+            continue;
+        }
         let prim = buffers.primitive(&g, material_index(mat, &materials));
         meshes.push(json!({ "name": name, "primitives": [prim] }));
         nodes.push(json!({ "name": name, "mesh": meshes.len() - 1 }));
@@ -260,7 +283,7 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
         "KHR_materials_transmission",
     ];
     let mut root = json!({});
-    if emissive {
+    if lighting == Lighting::Emissive {
         let mut light = material("light", [0.0; 3], 0.0, 1.0);
         light["emissiveFactor"] = json!([1.0, 1.0, 1.0]);
         // One-sided: the quad lights the room below it, not the ceiling just above it (a
@@ -275,7 +298,7 @@ fn room_gltf(emissive: bool, bin_name: &str) -> (String, Vec<u8>) {
         meshes.push(json!({ "name": "light", "primitives": [prim] }));
         nodes.push(json!({ "name": "light", "mesh": meshes.len() - 1 }));
         extensions_used.push("KHR_materials_emissive_strength");
-    } else {
+    } else if lighting == Lighting::Point {
         root["extensions"] = json!({
             "KHR_lights_punctual": { "lights": [{
                 "name": "point",
@@ -410,14 +433,90 @@ fn main() -> std::io::Result<()> {
         println!("wrote {} ({} bytes)", p.display(), bytes.len());
         Ok(())
     };
-    for (stem, emissive) in [("room", false), ("room-emissive", true)] {
+    for (stem, lighting) in [
+        ("room", Lighting::Point),
+        ("room-emissive", Lighting::Emissive),
+        ("room-sky", Lighting::Sky),
+    ] {
         let bin = format!("{stem}.bin");
-        let (json, data) = room_gltf(emissive, &bin);
+        let (json, data) = room_gltf(lighting, &bin);
         write(&format!("{stem}.gltf"), json.as_bytes())?;
         write(&bin, &data)?;
     }
     let (obj, mtl) = room_obj();
     write("room.obj", obj.as_bytes())?;
     write("room.mtl", mtl.as_bytes())?;
+    write("sky.hdr", &sky_hdr())?;
     Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// The sky
+// ---------------------------------------------------------------------------------------------
+
+/// Radiance of the sky towards unit direction `d` (Y up), without the sun's disc: a
+/// gradient from a pale horizon to a blue zenith, a glow around the sun, a dark ground.
+fn sky(d: Vec3, sun: Vec3) -> Vec3 {
+    let horizon = Vec3::new(0.55, 0.6, 0.65);
+    let zenith = Vec3::new(0.12, 0.25, 0.55);
+    let ground = Vec3::new(0.09, 0.08, 0.07);
+    let up = d.y.max(0.0).sqrt();
+    let air = horizon.lerp(zenith, up);
+    // Over the last degree above the horizon the sky fades into the ground, so that no
+    // texel row jumps.
+    let above = (d.y / 0.02).clamp(0.0, 1.0);
+    let glow =
+        Vec3::new(1.0, 0.85, 0.6) * 1.5 * (-(d.dot(sun).clamp(-1.0, 1.0).acos()) / 0.15).exp();
+    ground.lerp(air + glow, above)
+}
+
+/// `sky.hdr`: the sky with a small, very bright sun, as a lat-long Radiance HDR placed as
+/// snell places an environment map (`scene::EnvMap::direction`). The sun's disc is
+/// supersampled 8 × 8 per texel, so that its edge is anti-aliased the same on every run.
+fn sky_hdr() -> Vec<u8> {
+    use snell::scene::EnvMap;
+    let place = EnvMap {
+        name: String::new(),
+        width: SKY_WIDTH,
+        height: SKY_HEIGHT,
+        texels: Vec::new(),
+        strength: 1.0,
+        rotation: 0.0,
+    };
+    let sun = Vec3::from(SUN_TOWARDS).normalize();
+    let cos_r = SUN_RADIUS_DEG.to_radians().cos();
+    let solid_angle = std::f32::consts::TAU * (1.0 - cos_r);
+    let sun_radiance = Vec3::new(1.0, 0.92, 0.8) * (SUN_IRRADIANCE / solid_angle);
+    const SUB: u32 = 8;
+    let mut pixels = Vec::with_capacity((SKY_WIDTH * SKY_HEIGHT) as usize);
+    for j in 0..SKY_HEIGHT {
+        for i in 0..SKY_WIDTH {
+            let at = |di: f32, dj: f32| {
+                let uv = glam::Vec2::new(
+                    (i as f32 + di) / SKY_WIDTH as f32,
+                    (j as f32 + dj) / SKY_HEIGHT as f32,
+                );
+                place.direction(uv).0
+            };
+            let centre = at(0.5, 0.5);
+            let mut c = sky(centre, sun);
+            // Only texels near the sun can hold part of its disc.
+            if centre.dot(sun) > (SUN_RADIUS_DEG + 2.0).to_radians().cos() {
+                let mut inside = 0;
+                for a in 0..SUB {
+                    for b in 0..SUB {
+                        let d = at((a as f32 + 0.5) / SUB as f32, (b as f32 + 0.5) / SUB as f32);
+                        inside += u32::from(d.dot(sun) >= cos_r);
+                    }
+                }
+                c += sun_radiance * (inside as f32 / (SUB * SUB) as f32);
+            }
+            pixels.push(image::Rgb(c.to_array()));
+        }
+    }
+    let mut out = Vec::new();
+    image::codecs::hdr::HdrEncoder::new(&mut out)
+        .encode(&pixels, SKY_WIDTH as usize, SKY_HEIGHT as usize)
+        .expect("encoding into memory cannot fail");
+    out
 }

@@ -85,7 +85,7 @@ impl Hasher {
 }
 
 /// The fingerprint of everything in `scene` that the image depends on: geometry, materials,
-/// textures, lights, background and the world offset. Names, notes and warnings are left
+/// textures, lights, environment, film transparency and the world offset. Names, notes and warnings are left
 /// out; so are the file's cameras (the camera rendered has [`camera`]).
 pub fn scene(scene: &Scene) -> u64 {
     let mut h = Hasher::new("snell.scene 1");
@@ -104,6 +104,10 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.vec3(*t);
             }
         }
+    }
+    // Only when set, so that every other scene keeps the fingerprint it had before the flag.
+    if scene.film_transparent {
+        h.str("film transparent");
     }
     h.len(scene.meshes.len());
     for m in &scene.meshes {

@@ -177,6 +177,11 @@ struct ViewArgs {
         allow_hyphen_values = true
     )]
     env_rotate: f32,
+    /// Camera rays that see only the environment leave RGB 0 and alpha 0 (Blender's Film ▸
+    /// Transparent), for compositing over a backplate; the environment still lights the scene
+    /// and shows in reflections and refractions.
+    #[arg(long)]
+    film_transparent: bool,
 }
 
 #[derive(Args)]
@@ -255,7 +260,7 @@ struct BenchArgs {
     /// Worker threads for snell.
     #[arg(long)]
     threads: Option<usize>,
-    /// Only these sections: render, traversal, scaling, simd (comma-separated).
+    /// Only these sections: render, traversal, scaling, env, simd (comma-separated).
     #[arg(long)]
     only: Option<String>,
     /// Another snell build (e.g. target-cpu=native) whose speed to compare.
@@ -494,6 +499,7 @@ fn setup_options(v: &ViewArgs) -> SetupOptions {
             strength: v.env_strength,
             rotate_deg: v.env_rotate,
         }),
+        film_transparent: v.film_transparent,
     }
 }
 
@@ -525,6 +531,13 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         interrupt: Some(interrupt_flag(a.scene.log_level)),
         ..Default::default()
     };
+    // Before the render, not after it: a long render must not end in "No such file or
+    // directory". Missing folders are made, as Blender makes those of its output path.
+    for out in std::iter::once(&a.output).chain(a.png.as_ref()) {
+        if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| snell::Error::io(dir, e))?;
+        }
+    }
     let (film, stats) = snell::render::render(&setup, &opts)?;
     if stats.interrupted {
         eprintln!(
@@ -731,6 +744,7 @@ fn main() -> ExitCode {
                     env: None,
                     env_strength: 1.0,
                     env_rotate: 0.0,
+                    film_transparent: false,
                 },
                 output: PathBuf::from("render.exr"),
                 png: Some(PathBuf::from("render.png")),

@@ -281,7 +281,7 @@ const FIELDS: [Field; 6] = [
     (
         ATTR_SCENE,
         "scene (the scene file or what it loads, --scene, --point-light, --background, \
-         --light-units, --no-auto-spheres)",
+         --env, --film-transparent, --light-units, --no-auto-spheres)",
         |p| p.scene.map(|v| format!("{v:016x}")),
     ),
 ];

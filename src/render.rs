@@ -75,6 +75,8 @@ pub struct SetupOptions {
     pub background: Option<Vec3>,
     /// An environment map (`--env`), which replaces any background.
     pub env: Option<EnvOptions>,
+    /// `--film-transparent` ([`Scene::film_transparent`]).
+    pub film_transparent: bool,
 }
 
 /// `--env FILE --env-strength S --env-rotate DEG`.
@@ -116,6 +118,7 @@ pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
         let map = crate::scene::EnvMap::load(&e.file, e.strength, e.rotate_deg)?;
         scene.environment = crate::scene::Environment::Map(std::sync::Arc::new(map));
     }
+    scene.film_transparent = o.film_transparent;
     if !scene.has_light() {
         return Err(Error::Usage(format!(
             "{}: the scene has no light and nothing emits: add one with --point-light X,Y,Z,W_PER_SR, \
@@ -273,6 +276,10 @@ pub struct RenderOptions {
     /// for renders that write none of them (`--aov none`; the benchmark, since Mitsuba renders
     /// the beauty alone). Their fixed-point sums cost about 5 % of the emissive room's time.
     pub beauty_only: bool,
+    /// The path tracer reaches the environment by BSDF sampling alone, never sampling it as
+    /// a light: the same image in expectation, the estimator that multiple importance
+    /// sampling is measured against (`docs/environment.md`). Off by default.
+    pub env_bsdf_only: bool,
 }
 
 /// What a render measured.
@@ -356,6 +363,9 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     let build_seconds = t_build.elapsed().as_secs_f64();
     let mut ctx = Context::new(&accel, setup.integrator, setup.max_depth);
     ctx.offset = opts.offset;
+    if opts.env_bsdf_only {
+        ctx.lights = crate::light::LightSet::with(&setup.scene, true, false);
+    }
     let raygen = RayGen::new(&setup.camera, setup.width, setup.height);
 
     let mut tiles = Vec::new();

@@ -204,3 +204,53 @@ fn float_images_are_not_material_textures() {
         "{got:?}"
     );
 }
+
+/// `--film-transparent`: camera rays that see only the environment leave RGB 0 and alpha 0,
+/// while the environment still lights the sphere and shows in a mirror, in both integrators.
+#[test]
+fn a_transparent_film_hides_the_environment_from_camera_rays_only() {
+    let env = Environment::Constant(Vec3::new(0.5, 0.25, 1.0));
+    let white = Bsdf::Diffuse { albedo: Vec3::ONE };
+    let mirror = Bsdf::Mirror { color: Vec3::ONE };
+    for kind in [IntegratorKind::Path, IntegratorKind::Whitted] {
+        for (bsdf, what) in [(white, "white"), (mirror, "mirror")] {
+            let mut s = sphere(bsdf, env.clone());
+            s.integrator = kind;
+            s.max_depth = kind.default_max_depth();
+            let (shown, _) = render::render(&s, &RenderOptions::default()).unwrap();
+            s.scene.film_transparent = true;
+            let (film, _) = render::render(&s, &RenderOptions::default()).unwrap();
+            let w = film.width();
+            let px = |f: &snell::film::Film, x: u32, y: u32| f.beauty[(y * w + x) as usize];
+            // A corner sees only the environment; the centre sees the sphere.
+            assert_eq!(px(&film, 0, 0), [0.0; 4], "{kind:?} {what}: corner");
+            assert_eq!(px(&shown, 0, 0), [0.5, 0.25, 1.0, 0.0], "{kind:?} {what}");
+            let (c, c0) = (px(&film, 12, 12), px(&shown, 12, 12));
+            assert_eq!(c[3], 1.0, "{kind:?} {what}: the sphere is opaque");
+            // The sphere's pixels are what they were: the same sample streams, and the
+            // environment still reaches them after a bounce.
+            assert_eq!(c, c0, "{kind:?} {what}: centre");
+            if what == "mirror" || kind == IntegratorKind::Path {
+                assert!(c[2] > 0.5, "{kind:?} {what}: lit by the environment, {c:?}");
+            }
+        }
+    }
+}
+
+#[path = "support/env_mis.rs"]
+mod env_mis;
+
+/// The variance check on the sky room: a sun of 1.5° radius gives most of the light,
+/// which BSDF sampling alone rarely finds. MIS with the environment sampled as a light has at
+/// least 10× lower relMSE at the same spp (measured: see `docs/environment.md`).
+#[test]
+fn sampling_the_environment_beats_bsdf_sampling_alone_tenfold() {
+    let size = 48;
+    let reference = env_mis::render_rgb(&env_mis::sky_room(size, 1024, 1), false);
+    let (mis, bsdf) = env_mis::rel_mse_pair(size, 16, &reference);
+    println!(
+        "16 spp: relMSE {mis:.3e} with MIS, {bsdf:.3e} with BSDF sampling alone ({:.1}×)",
+        bsdf / mis
+    );
+    assert!(bsdf > 10.0 * mis, "MIS {mis:.3e} vs BSDF alone {bsdf:.3e}");
+}

@@ -12,9 +12,11 @@
 //!    preset (`traversal`);
 //! 4. renders a scaling series (1e3 … 1e6 triangles) and measures resident memory in fresh
 //!    child processes (`scaling`, `memory`);
-//! 5. compares the portable and the dispatched kernels, and `--native-exe`, in speed probes run
+//! 5. loads an 8192 × 4096 environment map and builds its sampling tables in a fresh child
+//!    process, measuring time and resident memory (`envmap`);
+//! 6. compares the portable and the dispatched kernels, and `--native-exe`, in speed probes run
 //!    as child processes (`probe`);
-//! 6. writes `OUT/bench.csv` (+ `traversal.csv`, `presets.csv`, `scaling.csv`: `csv`), PNG
+//! 7. writes `OUT/bench.csv` (+ `traversal.csv`, `presets.csv`, `scaling.csv`: `csv`), PNG
 //!    charts and `OUT/summary.md` with medians, ratios and PASS/MISS per target (`summary`).
 //!
 //! Timings are medians of `runs` repetitions; comparisons are ratios of medians taken in the
@@ -22,6 +24,7 @@
 
 mod baseline;
 mod csv;
+mod envmap;
 mod host;
 mod ladder;
 pub mod memory;
@@ -60,7 +63,7 @@ pub struct BenchOptions {
     pub runs: Option<u32>,
     /// Worker threads for snell (default: all cores). Mitsuba uses all cores.
     pub threads: Option<usize>,
-    /// Only these sections (comma-separated: `render`, `traversal`, `scaling`, `simd`);
+    /// Only these sections (comma-separated: `render`, `traversal`, `scaling`, `env`, `simd`);
     /// default all.
     pub only: Option<String>,
     /// Arguments that make this executable call [`run`] again, for the memory probes run in
@@ -181,11 +184,12 @@ pub(crate) struct Results {
     /// The kernels forced to the portable copy, and as dispatched at run time (x86-64-v3 or
     /// v4 where the CPU has it), with the copy that was dispatched.
     pub simd: Option<(SpeedProbe, SpeedProbe, simd::Level)>,
+    pub env: Option<envmap::EnvProbe>,
     pub notes: Vec<String>,
 }
 
 /// The sections `--only` accepts.
-const SECTIONS: [&str; 4] = ["render", "traversal", "scaling", "simd"];
+const SECTIONS: [&str; 5] = ["render", "traversal", "scaling", "env", "simd"];
 
 /// Runs the benchmark; see [`BenchOptions`] and the module docs.
 pub fn run(opts: &BenchOptions) -> Result<()> {
@@ -194,6 +198,9 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
         let spec = spec.to_string_lossy().to_string();
         if let Some(rest) = spec.strip_prefix("speed:") {
             return probe::speed_probe_main(rest);
+        }
+        if let Some(file) = spec.strip_prefix("env:") {
+            return envmap::probe_main(file);
         }
         return memory::probe_main(&spec);
     }
@@ -267,6 +274,27 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
         let t = Instant::now();
         res.scaling = scaling::bench_scaling(&cfg, opts, &heavy)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
+    }
+
+    if wants("env") {
+        let w = if cfg.quick { 2048 } else { 8192 };
+        eprintln!(
+            "\nenvironment map: {w} × {} EXR, load and sampling tables",
+            w / 2
+        );
+        let file = out.join(format!("env-{w}.exr"));
+        envmap::write_map(&file, w)?;
+        let p = envmap::measure(&host::current_exe()?, &probe::probe_args(opts), &file)?;
+        let _ = std::fs::remove_file(&file);
+        eprintln!(
+            "  load {:.2} s + tables {:.2} s; peak {:.0} MB, steady {:.0} MB (texels + tables {:.0} MB)",
+            p.load_seconds,
+            p.table_seconds,
+            p.peak() as f64 / 1e6,
+            p.steady() as f64 / 1e6,
+            p.allowed() as f64 / 1e6
+        );
+        res.env = Some(p);
     }
 
     if wants("simd") {

@@ -194,7 +194,24 @@ fn texture_limits(setup: &Setup, i: usize, m: &Material) -> Vec<String> {
             ));
         }
     }
+    if scene.film_transparent && !transparent_film(setup) {
+        out.push(
+            "--film-transparent: Mitsuba's only way to leave the background out of camera \
+             rays, hide_emitters, would also hide the emitting surfaces (and snell_whitted has \
+             none), so the export shows the environment"
+                .into(),
+        );
+    }
     out
+}
+
+/// Whether the export renders snell's `--film-transparent`: as the path tracer's
+/// `hide_emitters`, which hides every emitter camera rays see, so only when the environment
+/// is the only one.
+fn transparent_film(setup: &Setup) -> bool {
+    setup.scene.film_transparent
+        && setup.integrator == IntegratorKind::Path
+        && !setup.scene.materials.iter().any(|m| m.is_emissive())
 }
 
 /// Writes `dir/scene.xml`, `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`) and
@@ -533,6 +550,7 @@ fn integrator(x: &mut Xml, setup: &Setup) {
             x.open("<integrator type=\"volpath\">");
             x.param("integer", "max_depth", depth);
             x.param("integer", "rr_depth", RR_DEPTH - 1);
+            hide_background(x, setup);
             x.close("</integrator>");
         }
         IntegratorKind::Path => {
@@ -543,6 +561,7 @@ fn integrator(x: &mut Xml, setup: &Setup) {
             x.open("<integrator type=\"path\">");
             x.param("integer", "max_depth", depth);
             x.param("integer", "rr_depth", RR_DEPTH);
+            hide_background(x, setup);
             x.close("</integrator>");
         }
         IntegratorKind::Whitted => {
@@ -558,6 +577,14 @@ fn integrator(x: &mut Xml, setup: &Setup) {
             x.param("integer", "max_depth", depth);
             x.close("</integrator>");
         }
+    }
+}
+
+/// snell's `--film-transparent` as Mitsuba's `hide_emitters` (see [`transparent_film`]).
+fn hide_background(x: &mut Xml, setup: &Setup) {
+    if transparent_film(setup) {
+        x.comment("--film-transparent: camera rays that see only the environment are black");
+        x.param("boolean", "hide_emitters", "true");
     }
 }
 
@@ -595,7 +622,13 @@ fn sensor(x: &mut Xml, setup: &Setup) {
     x.param("integer", "width", setup.width);
     x.param("integer", "height", setup.height);
     x.line("<rfilter type=\"box\"/>");
-    x.param("string", "pixel_format", "rgb");
+    // An alpha channel when it carries the transparent film's coverage.
+    let format = if transparent_film(setup) {
+        "rgba"
+    } else {
+        "rgb"
+    };
+    x.param("string", "pixel_format", format);
     x.param("string", "component_format", "float32");
     x.close("</film>");
     x.close("</sensor>");

@@ -44,7 +44,9 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
 
         // ---- intersect; escaped rays see the environment ----
         let Some(hit) = ctx.intersect::<I>(&ray) else {
-            l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+            if depth > 0 || !ctx.scene.film_transparent {
+                l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+            }
             break;
         };
         if ctx.has_media && sigma != Vec3::ZERO {

@@ -122,6 +122,11 @@ fn shade<I: Isa>(
         sigma,
     } = br;
     let Some(hit) = ctx.intersect::<I>(&ray) else {
+        // The camera ray (the only branch that fills `first`) sees no environment on a
+        // transparent film.
+        if first.is_some() && ctx.scene.film_transparent {
+            return Vec3::ZERO;
+        }
         return ctx.scene.environment.radiance(ray.d);
     };
     // Beer–Lambert along the ray: it scales this surface's radiance and every child branch.

@@ -35,6 +35,14 @@ impl EnvSampler {
         }
     }
 
+    /// Bytes the sampling tables take (none for a constant).
+    pub fn memory_bytes(&self) -> usize {
+        match self {
+            EnvSampler::Constant => 0,
+            EnvSampler::Map(d) => d.memory_bytes(),
+        }
+    }
+
     /// A direction towards the environment and its solid-angle pdf.
     #[inline]
     pub fn sample(&self, env: &Environment, u: Vec2) -> Option<(Vec3, f32)> {

@@ -74,8 +74,14 @@ fn luminance(c: Vec3) -> f32 {
 }
 
 impl LightSet {
-    /// Collects the emitters of `scene`. With `include_punctual = false` only area lights.
+    /// Collects the emitters of `scene`. With `include_punctual = false` only area lights
+    /// (and not the environment).
     pub fn new(scene: &Scene, include_punctual: bool) -> Self {
+        Self::with(scene, include_punctual, include_punctual)
+    }
+
+    /// The emitters of `scene`, with or without the punctual lights and the environment.
+    pub fn with(scene: &Scene, include_punctual: bool, include_env: bool) -> Self {
         let scene_radius = scene
             .bounds()
             .map_or(1.0, |(lo, hi)| (hi - lo).length() * 0.5);
@@ -146,7 +152,7 @@ impl LightSet {
         }
         // The environment lights the scene's bounding disc with irradiance up to π × its mean
         // radiance, as a directional light does.
-        let env_index = (include_punctual && !scene.environment.is_black()).then(|| {
+        let env_index = (include_env && !scene.environment.is_black()).then(|| {
             let mean = match &scene.environment {
                 crate::scene::Environment::Constant(c) => luminance(*c),
                 crate::scene::Environment::Map(m) => {

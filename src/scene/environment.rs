@@ -107,32 +107,26 @@ impl EnvMap {
                 ))
             }
         };
-        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
-        let mut reader = image::ImageReader::with_format(std::io::BufReader::new(file), format);
-        // A map's float32 RGB copy may be large (8192 × 4096 is 400 MB); the default limit
-        // (512 MiB per allocation) would refuse the decoder's RGBA buffer of such a map.
-        reader.no_limits();
-        let img = reader
-            .decode()
-            .map_err(|e| bad(format!("unreadable {format:?} image: {e}")))?;
-        let (width, height) = (img.width(), img.height());
+        // Decoded straight into the texel array, which is all the map keeps: the peak while
+        // loading stays near the map's float32 RGB size (`snell bench --only env`).
+        let (width, height, mut texels) = match format {
+            image::ImageFormat::OpenExr => read_exr(path)?,
+            _ => read_hdr(path)?,
+        };
         if width < 2 || height < 1 {
             return Err(bad(format!(
                 "{width}×{height} is too small for a lat-long map"
             )));
         }
-        let rgb = img.into_rgb32f();
-        let mut texels = Vec::with_capacity(width as usize * height as usize);
-        for (i, p) in rgb.pixels().enumerate() {
-            let v = Vec3::new(p[0], p[1], p[2]);
-            if !v.is_finite() || v.min_element() < 0.0 {
+        for (i, t) in texels.iter_mut().enumerate() {
+            if !t.is_finite() || t.min_element() < 0.0 {
                 let (x, y) = (i as u32 % width, i as u32 / width);
                 return Err(bad(format!(
                     "texel ({x}, {y}) is {:?}: radiance must be finite and not negative",
-                    v.to_array()
+                    t.to_array()
                 )));
             }
-            texels.push(v * strength);
+            *t *= strength;
         }
         Ok(EnvMap {
             name: path.file_name().map_or_else(
@@ -194,6 +188,57 @@ impl EnvMap {
         let bottom = at(i, j + 1).lerp(at(i + 1, j + 1), fx);
         top.lerp(bottom, fy)
     }
+}
+
+/// The first RGB(A) layer of an EXR as linear texels, row by row from the top.
+fn read_exr(path: &Path) -> Result<(u32, u32, Vec<Vec3>)> {
+    let image = exr::prelude::read_first_rgba_layer_from_file(
+        path,
+        |size, _| (size.width(), vec![Vec3::ZERO; size.area()]),
+        |(w, px): &mut (usize, Vec<Vec3>), pos, (r, g, b, _): (f32, f32, f32, f32)| {
+            px[pos.y() * *w + pos.x()] = Vec3::new(r, g, b);
+        },
+    )
+    .map_err(|e| match e {
+        exr::error::Error::Io(io) => Error::io(path, io),
+        other => Error::bad(path, "environment map", format!("unreadable EXR: {other}")),
+    })?;
+    let size = image.layer_data.size;
+    let (w, h) = (size.width(), size.height());
+    let too_large = || Error::bad(path, "environment map", format!("{w}×{h} is too large"));
+    Ok((
+        u32::try_from(w).map_err(|_| too_large())?,
+        u32::try_from(h).map_err(|_| too_large())?,
+        image.layer_data.channel_data.pixels.1,
+    ))
+}
+
+/// A Radiance `.hdr` as linear texels, decoded into the texel array itself.
+fn read_hdr(path: &Path) -> Result<(u32, u32, Vec<Vec3>)> {
+    use image::ImageDecoder;
+    let bad = |e: image::ImageError| {
+        Error::bad(
+            path,
+            "environment map",
+            format!("unreadable Hdr image: {e}"),
+        )
+    };
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let decoder =
+        image::codecs::hdr::HdrDecoder::new(std::io::BufReader::new(file)).map_err(bad)?;
+    let (w, h) = decoder.dimensions();
+    if decoder.color_type() != image::ColorType::Rgb32F {
+        return Err(Error::bad(
+            path,
+            "environment map",
+            "not an RGB float image",
+        ));
+    }
+    let mut texels = vec![Vec3::ZERO; w as usize * h as usize];
+    decoder
+        .read_image(bytemuck::cast_slice_mut(&mut texels))
+        .map_err(bad)?;
+    Ok((w, h, texels))
 }
 
 #[cfg(test)]

@@ -38,6 +38,10 @@ pub struct Scene {
     pub cameras: Vec<Camera>,
     /// What rays that leave the scene see (black by default).
     pub environment: Environment,
+    /// Blender's Film ▸ Transparent (`--film-transparent`): camera rays that see only the
+    /// environment bring back nothing (RGB 0, alpha 0); the environment still lights the
+    /// scene and still shows in reflections and refractions.
+    pub film_transparent: bool,
     /// The f64 world position that (0,0,0) of this scene stands for.
     pub world_offset: DVec3,
     /// Where the scene came from, for messages.

@@ -1,6 +1,7 @@
 //! `OUT/summary.md` and the PNG charts: a header (date, machine, load, notes), one section per
 //! part of the bench that ran, each adding its PASS/MISS targets, and the targets table last.
 
+mod envmap;
 mod ladder;
 mod scaling;
 mod traversal;
@@ -74,6 +75,7 @@ pub fn write_outputs(
     ladder::section(&mut s, out, res, cfg)?;
     traversal::section(&mut s, out, res, cfg)?;
     scaling::section(&mut s, out, res, cfg)?;
+    envmap::section(&mut s, res);
     dispatch_sections(&mut s.md, res, cfg);
     targets_table(&mut s, opts);
     write_text(&out.join("summary.md"), &s.md)?;
