@@ -6,7 +6,8 @@
 //! image in a Blender world once the scene is exported to Y-up glTF (Blender (x, y, z) → glTF
 //! (x, z, −y)): the image's centre looks along +X, its top row is +Y, and u grows from +X
 //! towards +Z. `--env-rotate` turns the map about +Y as a Z rotation of Blender's Mapping node
-//! turns the world (`docs/environment.md`).
+//! turns the world (`docs/environment.md`). `tests/blender_env.rs` holds this placement and the
+//! sign of the turn to Cycles' renders of a one-hot map (`models/blender-env/`).
 
 use std::path::Path;
 use std::sync::Arc;
