@@ -254,3 +254,31 @@ fn sampling_the_environment_beats_bsdf_sampling_alone_tenfold() {
     );
     assert!(bsdf > 10.0 * mis, "MIS {mis:.3e} vs BSDF alone {bsdf:.3e}");
 }
+
+/// The flag end to end: the sky room with `--film-transparent` shows black sky above the back
+/// wall, the lit room below it, and the render summary names the environment.
+#[test]
+fn film_transparent_from_the_command_line() {
+    let d = dir("cli");
+    let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+    let out = d.join("nested/folder/sky.exr");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_snell"))
+        .arg("render")
+        .arg(models.join("room-sky.gltf"))
+        .arg("--env")
+        .arg(models.join("sky.hdr"))
+        .args(["--film-transparent", "--width", "32", "--spp", "8", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("environment 'sky.hdr'"), "{stderr}");
+    let (w, _, px) = snell::compare::read_rgb_exr(&out).unwrap();
+    // The middle of the top row sees only the sky (its ends, the tops of the side walls);
+    // the middle row sees the room.
+    let sky = &px[8..(w - 8) as usize];
+    assert!(sky.iter().all(|p| *p == [0.0; 3]), "{sky:?}");
+    let mid = &px[(16 * w) as usize..(17 * w) as usize];
+    assert!(mid.iter().all(|p| p.iter().sum::<f32>() > 0.0), "{mid:?}");
+}

@@ -1637,6 +1637,31 @@ mod tests {
         assert!(whitted.contains("scripts/mitsuba_render.py"));
     }
 
+    /// `--film-transparent` is Mitsuba's `hide_emitters` with an alpha channel, but only when
+    /// the environment is the one emitter camera rays could see; otherwise a limit says so.
+    #[test]
+    fn a_transparent_film_hides_emitters_only_where_that_means_the_same() {
+        let mut s = setup(IntegratorKind::Path);
+        s.scene.film_transparent = true;
+        let has_emitter = export_xml_string(&s).unwrap();
+        assert!(!has_emitter.contains("hide_emitters"));
+        assert!(has_emitter.contains("<string name=\"pixel_format\" value=\"rgb\"/>"));
+        assert!(export_limits(&s)
+            .iter()
+            .any(|l| l.contains("--film-transparent")));
+        for m in &mut s.scene.materials {
+            m.emission = Vec3::ZERO;
+        }
+        let xml = export_xml_string(&s).unwrap();
+        assert!(xml.contains("<boolean name=\"hide_emitters\" value=\"true\"/>"));
+        assert!(xml.contains("<string name=\"pixel_format\" value=\"rgba\"/>"));
+        assert!(!export_limits(&s)
+            .iter()
+            .any(|l| l.contains("--film-transparent")));
+        s.scene.film_transparent = false;
+        assert!(!export_xml_string(&s).unwrap().contains("hide_emitters"));
+    }
+
     #[test]
     fn a_double_sided_emitter_gets_a_reversed_copy_just_behind_it() {
         let mut s = setup(IntegratorKind::Path);
