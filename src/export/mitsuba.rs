@@ -226,9 +226,10 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
     if let Environment::Map(m) = &setup.scene.environment {
         // The texels already carry the strength: the emitter's scale stays 1.
         let path = dir.join(ENV_FILE);
+        let rows = mitsuba_env_rows(m);
         atomic_write(&path, |tmp| {
-            exr::prelude::write_rgb_file(tmp, m.width as usize, m.height as usize, |x, y| {
-                let t = m.texels[y * m.width as usize + x];
+            exr::prelude::write_rgb_file(tmp, m.width as usize, rows.len(), |x, y| {
+                let t = rows[y][x];
                 (t.x, t.y, t.z)
             })
             .map_err(|e| Error::io(&path, std::io::Error::other(e.to_string())))
@@ -246,6 +247,32 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
 
 /// The environment map's file next to `scene.xml`.
 const ENV_FILE: &str = "envmap.exr";
+
+/// The rows of `envmap.exr`: snell's map resampled so that Mitsuba's lookup of it is snell's.
+///
+/// Both interpolate bilinearly and place column i at u = (i + ½)/w, but Mitsuba's `envmap`
+/// places row r of an h-row image at v = r/(h − 1) (the first and last rows on the poles),
+/// snell row j at (j + ½)/h. Written as is, a map would shift by up to half a texel towards
+/// the poles (a sun at 35° elevation by a fifth of a texel). 2h + 1 rows at v = r/(2h) hold
+/// snell's lookup exactly: the odd rows are its texels, the even rows the midpoints between
+/// them (its lookup is linear there), the first and last copy the polar rows (its lookup is
+/// constant between a pole and the first texel centre).
+fn mitsuba_env_rows(m: &crate::scene::EnvMap) -> Vec<Vec<Vec3>> {
+    let (w, h) = (m.width as usize, m.height as usize);
+    let row = |j: usize| &m.texels[j * w..(j + 1) * w];
+    (0..=2 * h)
+        .map(|r| {
+            if r % 2 == 1 {
+                row(r / 2).to_vec()
+            } else if r == 0 || r == 2 * h {
+                row(r / 2 - usize::from(r == 2 * h)).to_vec()
+            } else {
+                let (a, b) = (row(r / 2 - 1), row(r / 2));
+                a.iter().zip(b).map(|(a, b)| (*a + *b) * 0.5).collect()
+            }
+        })
+        .collect()
+}
 
 fn mesh_file_name(i: usize) -> String {
     format!("mesh_{i}.ply")
@@ -1941,5 +1968,49 @@ mod tests {
             channel: Channel::B,
         });
         assert!(export_xml_string(&s).is_err());
+    }
+
+    #[test]
+    fn mitsuba_reads_the_exported_map_as_snell_reads_its_own() {
+        let (w, h) = (6u32, 5u32);
+        let m = crate::scene::EnvMap {
+            name: "m".into(),
+            width: w,
+            height: h,
+            texels: (0..w * h)
+                .map(|i| Vec3::new((i * 7 % 11) as f32, (i % 3) as f32, i as f32))
+                .collect(),
+            strength: 1.0,
+            rotation: 0.0,
+        };
+        let rows = mitsuba_env_rows(&m);
+        assert_eq!(
+            (rows.len(), rows[0].len()),
+            (2 * h as usize + 1, w as usize)
+        );
+        // Mitsuba's `envmap` lookup (eval_spectrum): the image gains a copy of its first
+        // column on the right, u moves back half a texel and wraps, then row r sits at
+        // v = r/(rows − 1).
+        let mitsuba = |u: f32, v: f32| {
+            let (cols, n) = (w as usize + 1, rows.len());
+            let at = |i: usize, j: usize| rows[j][i % w as usize];
+            let mut u = u - 0.5 / w as f32;
+            u -= u.floor();
+            let (x, y) = (u * (cols - 1) as f32, v * (n - 1) as f32);
+            let (i, j) = ((x as usize).min(cols - 2), (y as usize).min(n - 2));
+            let (fx, fy) = (x - i as f32, y - j as f32);
+            let top = at(i, j).lerp(at(i + 1, j), fx);
+            top.lerp(at(i, j + 1).lerp(at(i + 1, j + 1), fx), fy)
+        };
+        for a in 0..=40 {
+            for b in 0..=40 {
+                let (u, v) = (a as f32 / 40.0, b as f32 / 40.0);
+                let (ours, theirs) = (m.lookup(Vec2::new(u, v)), mitsuba(u, v));
+                assert!(
+                    (ours - theirs).abs().max_element() < 1e-4,
+                    "({u}, {v}): {ours} vs {theirs}"
+                );
+            }
+        }
     }
 }
