@@ -1,7 +1,13 @@
 //! Importance sampling of the environment map: a piecewise-constant 2D distribution over the
-//! map's texels, proportional to luminance × sin θ (the solid angle a texel spans), built once
-//! per render. Rows are picked by their marginal, then a texel within the row; the point
-//! inside the texel is uniform in (u, v).
+//! map's texel cells, proportional to the mean luminance of the bilinear lookup over each cell
+//! × sin θ (the solid angle a cell spans), built once per render. Rows are picked by their
+//! marginal, then a cell within the row; the point inside the cell is uniform in (u, v).
+//!
+//! The lookup interpolates between texel centres, so a cell's radiance also draws on its eight
+//! neighbours: weighing cells by their own texel alone gives the half-texel rim around a sun
+//! zero pdf and leaves it to BSDF samples (fireflies on diffuse surfaces: 3 % block noise
+//! where Mitsuba, whose sampling follows its bilinear lookup, has 1 %, at 256 spp in
+//! `tests/mitsuba_env.rs`).
 //!
 //! A constant environment is sampled uniformly over the sphere.
 
@@ -62,9 +68,45 @@ fn luminance(c: Vec3) -> f32 {
     c.dot(Vec3::new(0.2126, 0.7152, 0.0722))
 }
 
+/// Weights of the texels before, at and after a cell along one axis in the mean of the
+/// bilinear lookup over that cell (∫ of the tent between neighbouring texel centres).
+const CELL_MEAN: [f32; 3] = [0.125, 0.75, 0.125];
+
+/// The mean luminance of [`EnvMap::lookup`] over each texel's cell (u wraps, v clamps, as
+/// the lookup does), written into `out` (w × h). Separable: across each row into `out`, then
+/// down the columns keeping two unfiltered rows, so that a large map costs no second table.
+fn cell_luminance(m: &EnvMap, out: &mut [f32]) {
+    let (w, h) = (m.width as usize, m.height as usize);
+    for j in 0..h {
+        let texel = |i: usize| luminance(m.texels[j * w + i % w]);
+        for i in 0..w {
+            out[j * w + i] = (0..3).map(|a| CELL_MEAN[a] * texel(i + w + a - 1)).sum();
+        }
+    }
+    // Unfiltered rows j − 1 (clamped) and j.
+    let mut above = out[..w].to_vec();
+    let mut here = vec![0.0f32; w];
+    for j in 0..h {
+        here.copy_from_slice(&out[j * w..(j + 1) * w]);
+        for i in 0..w {
+            let below = if j + 1 < h {
+                out[(j + 1) * w + i]
+            } else {
+                here[i]
+            };
+            out[j * w + i] =
+                CELL_MEAN[0] * above[i] + CELL_MEAN[1] * here[i] + CELL_MEAN[2] * below;
+        }
+        std::mem::swap(&mut above, &mut here);
+    }
+}
+
 impl MapDistribution {
     fn new(m: &EnvMap) -> MapDistribution {
         let (w, h) = (m.width as usize, m.height as usize);
+        // Cell luminances first; turned into the pdf below.
+        let mut pdf_uv = vec![0.0f32; w * h];
+        cell_luminance(m, &mut pdf_uv);
         let mut col_cdf = vec![0.0f32; w * h];
         let mut row_weight = vec![0.0f64; h];
         for j in 0..h {
@@ -72,7 +114,7 @@ impl MapDistribution {
             let mut acc = 0.0f64;
             let row = &mut col_cdf[j * w..(j + 1) * w];
             for (i, c) in row.iter_mut().enumerate() {
-                acc += luminance(m.texels[j * w + i]) as f64 * sin_theta;
+                acc += pdf_uv[j * w + i] as f64 * sin_theta;
                 *c = acc as f32;
             }
             row_weight[j] = acc;
@@ -89,7 +131,6 @@ impl MapDistribution {
         }
         let total: f64 = row_weight.iter().sum();
         let mut row_cdf = vec![0.0f32; h];
-        let mut pdf_uv = vec![0.0f32; w * h];
         let mut acc = 0.0f64;
         for j in 0..h {
             acc += row_weight[j];
@@ -101,11 +142,11 @@ impl MapDistribution {
             let sin_theta = (((j as f64 + 0.5) / h as f64) * std::f64::consts::PI).sin();
             for i in 0..w {
                 let wt = if total > 0.0 {
-                    luminance(m.texels[j * w + i]) as f64 * sin_theta / total
+                    pdf_uv[j * w + i] as f64 * sin_theta / total
                 } else {
                     1.0 / (w * h) as f64
                 };
-                // Density in (u, v): the texel's probability over its area 1/(w·h).
+                // Density in (u, v): the cell's probability over its area 1/(w·h).
                 pdf_uv[j * w + i] = (wt * (w * h) as f64) as f32;
             }
         }
@@ -191,6 +232,13 @@ mod tests {
         }))
     }
 
+    fn env_uv(env: &Environment, d: Vec3) -> Vec2 {
+        match env {
+            Environment::Map(m) => m.uv(d),
+            Environment::Constant(_) => unreachable!(),
+        }
+    }
+
     #[test]
     fn samples_carry_the_pdf_that_pdf_reports_and_the_pdf_integrates_to_one() {
         let env = sun_map();
@@ -201,10 +249,13 @@ mod tests {
             let (d, p) = s.sample(&env, rng.next_2d()).unwrap();
             let q = s.pdf(&env, d);
             assert!((p - q).abs() <= 2e-3 * p.max(q), "{p} vs {q} at {d}");
-            hot += (env.radiance(d).x > 100.0) as u32;
+            // The cell of `d`, and whether the lookup blends the hot texel into it.
+            let uv = Vec2::new(env_uv(&env, d).x * 64.0, env_uv(&env, d).y * 32.0);
+            hot += ((uv.x as i32 - 40).abs() <= 1 && (uv.y as i32 - 9).abs() <= 1) as u32;
         }
-        // The hot texel holds most of the luminance × sin θ: most samples land on or next to it.
-        assert!(hot > 15_000, "{hot}");
+        // The hot texel holds most of the luminance × sin θ: most samples land where the
+        // lookup blends it in (its cell and its eight neighbours).
+        assert!(hot > 19_000, "{hot}");
         // ∫ pdf dω over the sphere = 1: the midpoint rule in (u, v), 4 × 4 points per texel
         // (dω = 2π² sin θ du dv).
         let Environment::Map(m) = &env else {
@@ -221,6 +272,62 @@ mod tests {
         }
         let integral = sum * 2.0 * std::f64::consts::PI.powi(2) / (nu * nv) as f64;
         assert!((integral - 1.0).abs() < 1e-3, "{integral}");
+    }
+
+    #[test]
+    fn cells_weigh_the_mean_of_the_lookup_and_every_lit_direction_can_be_sampled() {
+        // Hot texels at a corner (the u wrap and the v clamp) and inside.
+        let (w, h) = (8usize, 4usize);
+        let mut texels = vec![Vec3::ZERO; w * h];
+        texels[0] = Vec3::splat(3.0);
+        texels[2 * w + 5] = Vec3::new(1.0, 4.0, 0.5);
+        let m = EnvMap {
+            name: "two".into(),
+            width: w as u32,
+            height: h as u32,
+            texels,
+            strength: 1.0,
+            rotation: 0.3,
+        };
+        let mut cells = vec![0.0f32; w * h];
+        cell_luminance(&m, &mut cells);
+        // The midpoint rule on 16 × 16 points per cell is exact for the lookup, which is
+        // bilinear on each quarter of a cell.
+        let n = 16;
+        for j in 0..h {
+            for i in 0..w {
+                let mut sum = 0.0f32;
+                for b in 0..n {
+                    for a in 0..n {
+                        let uv = Vec2::new(
+                            (i as f32 + (a as f32 + 0.5) / n as f32) / w as f32,
+                            (j as f32 + (b as f32 + 0.5) / n as f32) / h as f32,
+                        );
+                        sum += luminance(m.lookup(uv));
+                    }
+                }
+                let mean = sum / (n * n) as f32;
+                let got = cells[j * w + i];
+                assert!(
+                    (got - mean).abs() < 1e-4,
+                    "cell ({i}, {j}): {got} vs {mean}"
+                );
+            }
+        }
+        let env = Environment::Map(Arc::new(m));
+        let s = EnvSampler::new(&env);
+        let Environment::Map(m) = &env else {
+            unreachable!()
+        };
+        for b in 0..64 {
+            for a in 0..128 {
+                let uv = Vec2::new((a as f32 + 0.5) / 128.0, (b as f32 + 0.5) / 64.0);
+                let (d, _) = m.direction(uv);
+                if luminance(env.radiance(d)) > 0.0 {
+                    assert!(s.pdf(&env, d) > 0.0, "lit but never sampled at {uv}");
+                }
+            }
+        }
     }
 
     #[test]
