@@ -246,8 +246,9 @@ fn env_orientation_mirror_sphere() {
             "turn {rot}°: the emitter's rotation is not 90 − {rot}"
         );
         if rot == 0.0 {
-            // The map goes over with the strength baked in, its rows resampled for Mitsuba's
-            // row placement (odd rows are snell's texels; `export::mitsuba` has the why).
+            // The map goes over as read, the strength as the emitter's `scale`, its rows
+            // resampled for Mitsuba's row placement (odd rows are snell's texels;
+            // `export::mitsuba` has the why).
             let (ew, eh, ex) = snell::compare::read_rgb_exr(export.join("envmap.exr")).unwrap();
             assert_eq!((ew as usize, eh as usize), (w, 2 * h + 1));
             for (y, x) in [
@@ -255,13 +256,19 @@ fn env_orientation_mirror_sphere() {
                 (BLOB_AT.1 + 1, BLOB_AT.0 + 1),
                 (3, 7),
             ] {
-                let want = if blob(x, y) {
-                    BLOB_RADIANCE * ORIENT_STRENGTH
-                } else {
-                    0.0
-                };
-                assert_eq!(ex[(2 * y + 1) * w + x], [want; 3], "texel ({x}, {y})");
+                let want = if blob(x, y) { BLOB_RADIANCE } else { 0.0 };
+                let got = ex[(2 * y + 1) * w + x];
+                assert!(
+                    got.iter().all(|c| (c - want).abs() <= 1e-6 * want),
+                    "texel ({x}, {y}): {got:?}, want {want}"
+                );
             }
+            assert!(
+                text.contains(&format!(
+                    "<float name=\"scale\" value=\"{ORIENT_STRENGTH}\"/>"
+                )),
+                "the emitter's scale is not the strength"
+            );
         }
         let m_out = dir.join(format!("mitsuba_{rot}.exr"));
         run(
@@ -294,7 +301,7 @@ fn env_orientation_mirror_sphere() {
             "turn {rot}°: the blob is at {cs} in snell's image, the reflection law puts it at \
              {want}"
         );
-        // The same light arrives (strength baked into the export once): the blob's flux
+        // The same light arrives (the strength applied once, as the emitter's scale): the blob's flux
         // through the mirror matches, up to Mitsuba's noise.
         assert!(
             (es / em - 1.0).abs() < 0.05,

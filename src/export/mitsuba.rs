@@ -241,12 +241,13 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
         files.push((img.file.clone(), img.encode()?));
     }
     if let Environment::Map(m) = &setup.scene.environment {
-        // The texels already carry the strength: the emitter's scale stays 1.
+        // The file holds the map as read, the emitter's `scale` the strength (`env_scale`).
         let path = dir.join(ENV_FILE);
         let rows = mitsuba_env_rows(m);
+        let unscale = 1.0 / env_scale(m);
         atomic_write(&path, |tmp| {
             exr::prelude::write_rgb_file(tmp, m.width as usize, rows.len(), |x, y| {
-                let t = rows[y][x];
+                let t = rows[y][x] * unscale;
                 (t.x, t.y, t.z)
             })
             .map_err(|e| Error::io(&path, std::io::Error::other(e.to_string())))
@@ -264,6 +265,16 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
 
 /// The environment map's file next to `scene.xml`.
 const ENV_FILE: &str = "envmap.exr";
+
+/// The `envmap` emitter's `scale`: the strength, which snell's texels carry and the written
+/// file does not (a strength of 0 leaves black texels at scale 1).
+fn env_scale(m: &crate::scene::EnvMap) -> f32 {
+    if m.strength > 0.0 {
+        m.strength
+    } else {
+        1.0
+    }
+}
 
 /// The rows of `envmap.exr`: snell's map resampled so that Mitsuba's lookup of it is snell's.
 ///
@@ -496,6 +507,7 @@ fn build(setup: &Setup) -> Result<(String, Images)> {
             // image centre looks along +Z, snell's along +X); snell's own turn follows.
             x.open("<emitter type=\"envmap\">");
             x.line(&format!("<string name=\"filename\" value=\"{ENV_FILE}\"/>"));
+            x.param("float", "scale", env_scale(m));
             x.open("<transform name=\"to_world\">");
             x.line(&format!(
                 "<rotate y=\"1\" angle=\"{}\"/>",
