@@ -158,6 +158,18 @@ struct ViewArgs {
     /// Add a point light X,Y,Z,I or X,Y,Z,R,G,B in W/sr (repeatable).
     #[arg(long, value_parser = parse_point_light, allow_hyphen_values = true)]
     point_light: Vec<(DVec3, Vec3)>,
+    #[command(flatten)]
+    env: EnvArgs,
+    /// Camera rays that see only the environment leave RGB 0 and alpha 0 (Blender's Film ▸
+    /// Transparent), for compositing over a backplate; the environment still lights the scene
+    /// and shows in reflections and refractions.
+    #[arg(long)]
+    film_transparent: bool,
+}
+
+/// The environment (`render`, `export-mitsuba` and `info`).
+#[derive(Args, Clone)]
+struct EnvArgs {
     /// Constant environment radiance R,G,B (also a light for the path tracer).
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     background: Option<Vec3>,
@@ -177,11 +189,17 @@ struct ViewArgs {
         allow_hyphen_values = true
     )]
     env_rotate: f32,
-    /// Camera rays that see only the environment leave RGB 0 and alpha 0 (Blender's Film ▸
-    /// Transparent), for compositing over a backplate; the environment still lights the scene
-    /// and shows in reflections and refractions.
-    #[arg(long)]
-    film_transparent: bool,
+}
+
+impl EnvArgs {
+    fn options(&self) -> (Option<Vec3>, Option<snell::render::EnvOptions>) {
+        let env = self.env.as_ref().map(|file| snell::render::EnvOptions {
+            file: file.clone(),
+            strength: self.env_strength,
+            rotate_deg: self.env_rotate,
+        });
+        (self.background, env)
+    }
 }
 
 #[derive(Args)]
@@ -224,6 +242,8 @@ struct RenderArgs {
 struct InfoArgs {
     #[command(flatten)]
     scene: SceneArgs,
+    #[command(flatten)]
+    env: EnvArgs,
 }
 
 #[derive(Args)]
@@ -493,12 +513,8 @@ fn setup_options(v: &ViewArgs) -> SetupOptions {
         up: v.up,
         fov: v.fov,
         point_lights: v.point_light.clone(),
-        background: v.background,
-        env: v.env.as_ref().map(|file| snell::render::EnvOptions {
-            file: file.clone(),
-            strength: v.env_strength,
-            rotate_deg: v.env_rotate,
-        }),
+        background: v.env.options().0,
+        env: v.env.options().1,
         film_transparent: v.film_transparent,
     }
 }
@@ -636,6 +652,8 @@ fn cmd_info(a: &InfoArgs) -> anyhow::Result<()> {
     if a.scene.log_level < LogLevel::Warn {
         scene.warnings.clear();
     }
+    let (background, env) = a.env.options();
+    snell::render::apply_environment(&mut scene, background, env.as_ref())?;
     print!("{}", snell::scene::info::describe(&scene));
     Ok(())
 }
@@ -740,10 +758,12 @@ fn main() -> ExitCode {
                     up: None,
                     fov: None,
                     point_light: Vec::new(),
-                    background: None,
-                    env: None,
-                    env_strength: 1.0,
-                    env_rotate: 0.0,
+                    env: EnvArgs {
+                        background: None,
+                        env: None,
+                        env_strength: 1.0,
+                        env_rotate: 0.0,
+                    },
                     film_transparent: false,
                 },
                 output: PathBuf::from("render.exr"),

@@ -102,6 +102,23 @@ const BYTES_PER_PIXEL: u64 =
 /// Largest film snell agrees to allocate.
 const MAX_FILM_BYTES: u64 = 8 << 30;
 
+/// Gives `scene` the environment of `--background` or `--env` (a map replaces a background;
+/// with neither the scene keeps its own, black for every file snell reads).
+pub fn apply_environment(
+    scene: &mut Scene,
+    background: Option<Vec3>,
+    env: Option<&EnvOptions>,
+) -> Result<()> {
+    if let Some(bg) = background {
+        scene.environment = crate::scene::Environment::Constant(bg);
+    }
+    if let Some(e) = env {
+        let map = crate::scene::EnvMap::load(&e.file, e.strength, e.rotate_deg)?;
+        scene.environment = crate::scene::Environment::Map(std::sync::Arc::new(map));
+    }
+    Ok(())
+}
+
 /// Resolves camera, size and lights for `scene` from the options.
 pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
     let off = scene.world_offset;
@@ -111,13 +128,7 @@ pub fn resolve(mut scene: Scene, o: &SetupOptions) -> Result<Setup> {
             intensity: *i,
         });
     }
-    if let Some(bg) = o.background {
-        scene.environment = crate::scene::Environment::Constant(bg);
-    }
-    if let Some(e) = &o.env {
-        let map = crate::scene::EnvMap::load(&e.file, e.strength, e.rotate_deg)?;
-        scene.environment = crate::scene::Environment::Map(std::sync::Arc::new(map));
-    }
+    apply_environment(&mut scene, o.background, o.env.as_ref())?;
     scene.film_transparent = o.film_transparent;
     if !scene.has_light() {
         return Err(Error::Usage(format!(

@@ -274,6 +274,24 @@ fn film_transparent_from_the_command_line() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
     assert!(stderr.contains("environment 'sky.hdr'"), "{stderr}");
+    // `snell info` names the environment it is given, and says how to give one.
+    let info = |extra: &[&str]| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_snell"))
+            .arg("info")
+            .arg(models.join("room-sky.gltf"))
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success());
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let sky = models.join("sky.hdr");
+    let named = info(&["--env", sky.to_str().unwrap(), "--env-rotate", "30"]);
+    assert!(
+        named.contains("environment: 'sky.hdr' (512×256, strength 1, rotation 30.0°)"),
+        "{named}"
+    );
+    assert!(info(&[]).contains("environment: none (glTF and OBJ carry none: --env"));
     let (w, _, px) = snell::compare::read_rgb_exr(&out).unwrap();
     // The middle of the top row sees only the sky (its ends, the tops of the side walls);
     // the middle row sees the room.

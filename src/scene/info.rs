@@ -83,7 +83,12 @@ pub fn describe(s: &Scene) -> String {
         };
         let _ = writeln!(o, "  [{i}] {line}");
     }
-    if !s.environment.is_black() {
+    if s.environment.is_black() {
+        let _ = writeln!(
+            o,
+            "environment: none (glTF and OBJ carry none: --env FILE.exr|.hdr or --background R,G,B)"
+        );
+    } else {
         let _ = writeln!(o, "environment: {}", s.environment.describe());
     }
     let _ = writeln!(o, "materials: {}", s.materials.len());
