@@ -31,12 +31,15 @@ import argparse
 import math
 import os
 import sys
-import time
 
 import bpy
 import numpy as np
 import OpenEXR
 from mathutils import Vector
+
+# The settings every Cycles reference under models/ shares (models/blender_common.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import blender_common  # noqa: E402
 
 MAP_W, MAP_H = 256, 128
 WIDTH, HEIGHT = 320, 240
@@ -162,17 +165,8 @@ def world(scene, map_path, strength, rotation_deg):
     return w
 
 
-def new_scene():
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    scene = bpy.context.scene
-    scene.render.resolution_x = WIDTH
-    scene.render.resolution_y = HEIGHT
-    scene.render.resolution_percentage = 100
-    return scene
-
-
 def orient_scene(out, name, rotation_deg):
-    scene = new_scene()
+    scene = blender_common.new_scene(WIDTH, HEIGHT)
     mirror = principled("mirror", (1.0, 1.0, 1.0), Metallic=1.0, Roughness=0.0)
     sphere("mirror_sphere", mirror, (0, 0, 0), 1.0)
     az, el = (math.radians(a) for a in ORIENT_CAMERAS[name])
@@ -184,7 +178,7 @@ def orient_scene(out, name, rotation_deg):
 
 
 def agree_scene(out):
-    scene = new_scene()
+    scene = blender_common.new_scene(WIDTH, HEIGHT)
     # Lambertian ground and sphere (Specular IOR Level 0, roughness 1), as in models/blender.
     ground = principled("ground", (0.5, 0.5, 0.5), Roughness=1.0, **{"Specular IOR Level": 0.0})
     diffuse = principled("diffuse", (0.8, 0.8, 0.8), Roughness=1.0, **{"Specular IOR Level": 0.0})
@@ -210,51 +204,10 @@ def export(out, name):
 
 
 # ---------------------------------------------------------------- Cycles
-def setup_cycles(scene, samples, seed):
-    scene.render.engine = "CYCLES"
-    cy = scene.cycles
-    cy.device = "CPU"
-    cy.samples = samples
-    cy.use_adaptive_sampling = False
-    cy.use_denoising = False
-    cy.sample_clamp_direct = 0.0
-    cy.sample_clamp_indirect = 0.0
-    cy.blur_glossy = 0.0
-    cy.caustics_reflective = True
-    cy.caustics_refractive = True
-    cy.max_bounces = 16
-    cy.diffuse_bounces = 16
-    cy.glossy_bounces = 16
-    cy.transmission_bounces = 16
-    cy.volume_bounces = 16
-    cy.transparent_max_bounces = 16
-    cy.pixel_filter_type = "BOX"
-    cy.filter_width = 1.0
-    cy.seed = seed
-    cy.use_animated_seed = False
-    for o in scene.objects:
-        if hasattr(o, "shadow_terminator_geometry_offset"):
-            o.shadow_terminator_geometry_offset = 0.0
-    scene.view_settings.view_transform = "Standard"
-    scene.view_settings.look = "None"
-    scene.view_settings.exposure = 0.0
-    scene.view_settings.gamma = 1.0
-    scene.render.film_transparent = False
-
-
 def render(scene, path, samples, seed):
-    setup_cycles(scene, samples, seed)
-    s = scene.render.image_settings
-    s.media_type = "IMAGE"
-    s.file_format = "OPEN_EXR"
-    s.color_depth = "32"
-    s.color_mode = "RGBA"
-    s.exr_codec = "ZIP"
-    scene.render.filepath = path
-    t0 = time.time()
-    bpy.ops.render.render(write_still=True)
-    print(f"RENDER {os.path.basename(path)}: {samples} spp seed {seed}: "
-          f"{time.time() - t0:.1f} s")
+    blender_common.setup_cycles(scene, samples, seed)
+    dt = blender_common.render_exr(scene, path)
+    print(f"RENDER {os.path.basename(path)}: {samples} spp seed {seed}: {dt:.1f} s")
 
 
 def main():

@@ -23,12 +23,15 @@ import json
 import math
 import os
 import sys
-import time
 import zlib
 import struct
 
 import bpy
 import numpy as np
+
+# The settings every Cycles reference under models/ shares (models/blender_common.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import blender_common  # noqa: E402
 
 WIDTH, HEIGHT = 320, 240
 
@@ -228,8 +231,7 @@ def materials(out):
 
 # ---------------------------------------------------------------- scene
 def build(out):
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    scene = bpy.context.scene
+    scene = blender_common.new_scene(WIDTH, HEIGHT)
     mats = materials(out)
 
     def finish(o, idx, name):
@@ -281,14 +283,7 @@ def build(out):
     cam.data.lens = 40
     scene.camera = cam
 
-    world = bpy.data.worlds.new("black")
-    world.use_nodes = True
-    world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
-    scene.world = world
-
-    scene.render.resolution_x = WIDTH
-    scene.render.resolution_y = HEIGHT
-    scene.render.resolution_percentage = 100
+    blender_common.black_world(scene)
     return scene
 
 
@@ -301,50 +296,9 @@ def export(out):
 
 
 # ---------------------------------------------------------------- Cycles
-def setup_cycles(scene, samples, seed):
-    scene.render.engine = "CYCLES"
-    cy = scene.cycles
-    cy.device = "CPU"
-    cy.samples = samples
-    cy.use_adaptive_sampling = False
-    cy.use_denoising = False
-    cy.sample_clamp_direct = 0.0
-    cy.sample_clamp_indirect = 0.0
-    cy.blur_glossy = 0.0
-    cy.caustics_reflective = True
-    cy.caustics_refractive = True
-    cy.max_bounces = 16
-    cy.diffuse_bounces = 16
-    cy.glossy_bounces = 16
-    cy.transmission_bounces = 16
-    cy.volume_bounces = 16
-    cy.transparent_max_bounces = 16
-    cy.pixel_filter_type = "BOX"
-    cy.filter_width = 1.0
-    cy.seed = seed
-    cy.use_animated_seed = False
-    for o in scene.objects:
-        if hasattr(o, "shadow_terminator_geometry_offset"):
-            o.shadow_terminator_geometry_offset = 0.0
-    scene.view_settings.view_transform = "Standard"
-    scene.view_settings.look = "None"
-    scene.view_settings.exposure = 0.0
-    scene.view_settings.gamma = 1.0
-    scene.render.film_transparent = False
-
-
 def render_cycles(scene, out, samples, seed, name):
-    setup_cycles(scene, samples, seed)
-    s = scene.render.image_settings
-    s.media_type = "IMAGE"
-    s.file_format = "OPEN_EXR"
-    s.color_depth = "32"
-    s.color_mode = "RGBA"
-    s.exr_codec = "ZIP"
-    scene.render.filepath = os.path.join(out, name)
-    t0 = time.time()
-    bpy.ops.render.render(write_still=True)
-    dt = time.time() - t0
+    blender_common.setup_cycles(scene, samples, seed)
+    dt = blender_common.render_exr(scene, os.path.join(out, name))
     print(f"RENDER {name}: {samples} spp seed {seed}: {dt:.1f} s")
     return dt
 
@@ -367,7 +321,7 @@ def render_mask(scene, out, samples=16):
     """Cycles' IndexOB pass (object pass_index of the camera ray's first opaque hit; the leaf's
     cut-out texels, alpha < the view layer's 0.5 alpha threshold, pass through) → mask.png."""
     import OpenEXR
-    setup_cycles(scene, samples, 1)
+    blender_common.setup_cycles(scene, samples, 1)
     vl = scene.view_layers[0]
     vl.use_pass_object_index = True
     s = scene.render.image_settings

@@ -21,6 +21,10 @@ import sys
 
 import bpy
 
+# The settings every Cycles reference under models/ shares (models/blender_common.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import blender_common  # noqa: E402
+
 WIDTH, HEIGHT = 320, 240
 
 
@@ -68,8 +72,7 @@ def plane(name, size, location, rotation, material):
 
 
 def build(out):
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    scene = bpy.context.scene
+    scene = blender_common.new_scene(WIDTH, HEIGHT)
 
     # ---- materials: what a Blender user sets for diffuse, mirror, glass and a lamp ----
     # Diffuse surfaces: Specular IOR Level 0 (exported as KHR_materials_specular factor 0),
@@ -134,14 +137,7 @@ def build(out):
     cam.data.lens = 35
     scene.camera = cam
 
-    world = bpy.data.worlds.new("black")
-    world.use_nodes = True
-    world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
-    scene.world = world
-
-    scene.render.resolution_x = WIDTH
-    scene.render.resolution_y = HEIGHT
-    scene.render.resolution_percentage = 100
+    blender_common.black_world(scene)
     return scene
 
 
@@ -156,42 +152,8 @@ def export(out):
 
 
 def render_cycles(scene, out, samples, name="cycles.exr"):
-    scene.render.engine = "CYCLES"
-    cy = scene.cycles
-    cy.device = "CPU"
-    cy.samples = samples
-    cy.use_adaptive_sampling = False
-    cy.use_denoising = False
-    cy.sample_clamp_direct = 0.0
-    cy.sample_clamp_indirect = 0.0
-    cy.blur_glossy = 0.0
-    cy.caustics_reflective = True
-    cy.caustics_refractive = True
-    # snell's path tracer: max depth 16 path segments for every kind of bounce.
-    cy.max_bounces = 16
-    cy.diffuse_bounces = 16
-    cy.glossy_bounces = 16
-    cy.transmission_bounces = 16
-    cy.transparent_max_bounces = 16
-    cy.pixel_filter_type = "BOX"
-    cy.filter_width = 1.0
-    cy.seed = 1
-    # Cycles moves shadow-ray origins of smooth meshes off the surface by default; snell's
-    # terminator fix is a different one, so the reference renders the plain geometry.
-    for o in scene.objects:
-        if hasattr(o, "shadow_terminator_geometry_offset"):
-            o.shadow_terminator_geometry_offset = 0.0
-    scene.view_settings.view_transform = "Standard"
-    scene.view_settings.look = "None"
-    scene.view_settings.exposure = 0.0
-    scene.view_settings.gamma = 1.0
-    scene.render.film_transparent = False
-    scene.render.image_settings.file_format = "OPEN_EXR"
-    scene.render.image_settings.color_depth = "32"
-    scene.render.image_settings.color_mode = "RGBA"
-    scene.render.image_settings.exr_codec = "ZIP"
-    scene.render.filepath = os.path.join(out, name)
-    bpy.ops.render.render(write_still=True)
+    blender_common.setup_cycles(scene, samples, 1)
+    blender_common.render_exr(scene, os.path.join(out, name))
 
 
 def render_obj_reference(scene, out, samples):
