@@ -11,8 +11,12 @@ use snell::scene::{Bsdf, Camera, EnvMap, Environment, GgxMode, Material, Scene};
 
 #[path = "support/geometry.rs"]
 mod geometry;
+#[path = "support/images.rs"]
+mod images;
 #[path = "support/scratch.rs"]
 mod scratch;
+
+use images::write_exr;
 
 fn material(bsdf: Bsdf) -> Material {
     Material {
@@ -69,15 +73,6 @@ fn sphere_pixels(s: &Setup, target: f32) -> (f32, f32) {
         }
     }
     (sum / n as f32, worst)
-}
-
-/// An equirectangular map of `w`×`h` texels from `f(x, y)`, written as EXR.
-fn write_exr(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 3] + Sync) {
-    exr::prelude::write_rgb_file(path, w, h, |x, y| {
-        let v = f(x, y);
-        (v[0], v[1], v[2])
-    })
-    .unwrap();
 }
 
 /// A scratch directory of the test's own (tests run in parallel; each empties its own).

@@ -18,21 +18,15 @@ use glam::{DVec3, Vec2, Vec3};
 use snell::render::{IntegratorKind, Setup};
 use snell::scene::{Bsdf, Camera, EnvMap, Environment, Material, Mesh, Scene, Sphere};
 
+#[path = "support/images.rs"]
+mod images;
 #[path = "support/mitsuba.rs"]
 mod mitsuba;
 #[path = "support/scratch.rs"]
 mod scratch;
 
+use images::write_exr;
 use mitsuba::*;
-
-/// An equirectangular map of `w`×`h` texels from `f(x, y)`, written as EXR.
-fn write_exr(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 3] + Sync) {
-    exr::prelude::write_rgb_file(path, w, h, |x, y| {
-        let v = f(x, y);
-        (v[0], v[1], v[2])
-    })
-    .unwrap();
-}
 
 /// An sRGB PNG of `img` scaled by `exposure`, for looking at.
 fn preview(img: &Image, exposure: f32, path: &Path) {
