@@ -11,6 +11,8 @@ use std::process::Command;
 
 use snell::compare::{compare_files, Metrics};
 
+#[path = "support/metrics.rs"]
+mod metrics;
 #[path = "support/scratch.rs"]
 mod scratch;
 
@@ -54,22 +56,16 @@ fn against_cycles(file: &str, reference: &str, spp: u32, flags: &[&str]) -> Metr
         (320, 240),
         "{file}: output size follows the camera"
     );
-    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0));
     m
 }
 
+/// The thresholds against Cycles: mean brightness within 2 %, 8×8-block error 2 %.
+const BRIGHTNESS_TOL: f64 = 0.02;
+const BLOCK_TOL: f64 = 0.02;
+
 fn assert_matches_cycles(file: &str, reference: &str, flags: &[&str]) {
     let m = against_cycles(file, reference, 256, flags);
-    assert!(
-        (m.brightness_ratio - 1.0).abs() < 0.02,
-        "{file}: mean brightness {:.4} of Cycles'",
-        m.brightness_ratio
-    );
-    assert!(
-        m.block_rel_error < 0.02,
-        "{file}: 8×8-block relative error {:.4} against Cycles",
-        m.block_rel_error
-    );
+    metrics::assert_within(file, &m, BRIGHTNESS_TOL, BLOCK_TOL);
 }
 
 #[test]
@@ -155,17 +151,7 @@ fn pbr_gltf_export_matches_cycles() {
         "blender-pbr at 256 spp vs Cycles: brightness ratio {:.4}, block error {:.4}",
         m.brightness_ratio, m.block_rel_error
     );
-    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0));
-    assert!(
-        (m.brightness_ratio - 1.0).abs() < 0.02,
-        "mean brightness {:.4} of Cycles'",
-        m.brightness_ratio
-    );
-    assert!(
-        m.block_rel_error < 0.02,
-        "8×8-block relative error {:.4} against Cycles",
-        m.block_rel_error
-    );
+    metrics::assert_within("blender-pbr", &m, BRIGHTNESS_TOL, BLOCK_TOL);
 
     // Per object: mean brightness over the object's pixels.
     let (w, h, test) = snell::compare::read_rgb_exr(&out).unwrap();

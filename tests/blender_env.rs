@@ -14,6 +14,8 @@ use std::process::Command;
 
 use snell::compare::{compare_files, read_rgb_exr};
 
+#[path = "support/metrics.rs"]
+mod metrics;
 #[path = "support/scratch.rs"]
 mod scratch;
 
@@ -152,15 +154,6 @@ fn sky_lit_spheres_match_cycles() {
         "agree at 256 spp vs Cycles: brightness ratio {:.4}, block error {:.4}, relMSE {:.3e}",
         m.brightness_ratio, m.block_rel_error, m.rel_mse
     );
-    assert_eq!((m.nonfinite_test, m.nonfinite_ref), (0, 0));
-    assert!(
-        (m.brightness_ratio - 1.0).abs() < 0.02,
-        "mean brightness {:.4} of Cycles'",
-        m.brightness_ratio
-    );
-    assert!(
-        m.block_rel_error < 0.02,
-        "8×8-block relative error {:.4} against Cycles",
-        m.block_rel_error
-    );
+    // The thresholds: mean brightness within 2 %, 8×8-block error below 2 %.
+    metrics::assert_within("agree", &m, 0.02, 0.02);
 }

@@ -29,6 +29,8 @@ use snell::scene::{
     NormalMap, Pbr, Scene, Sphere, SpotLight, Texture, TextureRef,
 };
 
+#[path = "support/metrics.rs"]
+mod metrics;
 #[path = "support/mitsuba.rs"]
 mod mitsuba;
 #[path = "support/scratch.rs"]
@@ -596,22 +598,7 @@ fn rough_spheres(roughness: f32) {
 /// The rough-material criteria: no non-finite pixel, brightness within
 /// `ROUGH_BRIGHTNESS_TOL` and 8×8 block error within `ROUGH_BLOCK_TOL`.
 fn assert_rough_agree(label: &str, a: &Agreement) {
-    let m = &a.metrics;
-    assert_eq!(
-        (m.nonfinite_test, m.nonfinite_ref),
-        (0, 0),
-        "{label}: non-finite pixels"
-    );
-    assert!(
-        (m.brightness_ratio - 1.0).abs() <= ROUGH_BRIGHTNESS_TOL,
-        "{label}: brightness ratio {:.4}",
-        m.brightness_ratio
-    );
-    assert!(
-        m.block_rel_error <= ROUGH_BLOCK_TOL,
-        "{label}: 8×8 block error {:.4} (see heatmap.png)",
-        m.block_rel_error
-    );
+    metrics::assert_within(label, &a.metrics, ROUGH_BRIGHTNESS_TOL, ROUGH_BLOCK_TOL);
 }
 
 #[test]

@@ -20,6 +20,8 @@ use snell::scene::{Bsdf, Camera, EnvMap, Environment, Material, Mesh, Scene, Sph
 
 #[path = "support/images.rs"]
 mod images;
+#[path = "support/metrics.rs"]
+mod metrics;
 #[path = "support/mitsuba.rs"]
 mod mitsuba;
 #[path = "support/scratch.rs"]
@@ -468,13 +470,8 @@ fn env_agreement_spheres_under_a_sky() {
     let a = agreement(label, &dir, &snell, &mitsuba);
     preview(&snell.mean(), 0.3, &dir.join("snell.png"));
     preview(&mitsuba.mean(), 0.3, &dir.join("mitsuba.png"));
-    let m = &a.metrics;
     // The Mitsuba tests' block z-test (also brightness within 1 %, non-finite pixels), then
     // the block error.
     assert_agree(label, &a);
-    assert!(
-        m.block_rel_error <= SKY_BLOCK_TOL,
-        "{label}: 8×8 block error {:.4} (see heatmap.png)",
-        m.block_rel_error
-    );
+    metrics::assert_block_error(label, &a.metrics, SKY_BLOCK_TOL);
 }

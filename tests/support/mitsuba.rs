@@ -2,7 +2,7 @@
 //! renders by snell and by Mitsuba (through `snell export-mitsuba` and
 //! `scripts/mitsuba_render.py`) as K independent passes each, and their comparison (block
 //! z-test, the issue's metrics). Included with `#[path]`; the including crate also declares
-//! `mod scratch` (`support/scratch.rs`).
+//! `mod scratch` (`support/scratch.rs`) and `mod metrics` (`support/metrics.rs`).
 
 #![allow(dead_code)]
 
@@ -13,7 +13,7 @@ use std::time::Instant;
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
 use snell::render::{RenderOptions, Setup};
 
-use crate::scratch;
+use crate::{metrics, scratch};
 
 pub const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 pub const SNELL: &str = env!("CARGO_BIN_EXE_snell");
@@ -271,18 +271,8 @@ pub fn agreement(label: &str, dir: &Path, test: &Passes, reference: &Passes) -> 
 }
 
 pub fn assert_agree(label: &str, a: &Agreement) {
-    let m = &a.metrics;
-    assert_eq!(
-        (m.nonfinite_test, m.nonfinite_ref),
-        (0, 0),
-        "{label}: non-finite pixels"
-    );
-    assert!(
-        (m.brightness_ratio - 1.0).abs() <= BRIGHTNESS_TOL,
-        "{label}: mean brightness ratio {:.4}, off by more than {:.0}%",
-        m.brightness_ratio,
-        BRIGHTNESS_TOL * 100.0
-    );
+    metrics::assert_finite(label, &a.metrics);
+    metrics::assert_brightness(label, &a.metrics, BRIGHTNESS_TOL);
     assert!(
         a.z2_mean <= Z2_MEAN_MAX,
         "{label}: block z² mean {:.3} > {Z2_MEAN_MAX}: the images differ by more than noise \
