@@ -25,8 +25,8 @@ use snell::bsdf::microfacet::Ggx;
 use snell::render::{IntegratorKind, Setup};
 use snell::scene::texture::{linear_to_srgb, srgb_to_linear, Channel, Encoding};
 use snell::scene::{
-    Alpha, Bsdf, Camera, ChannelRef, Coat, GgxMode, Light, Material, MaterialTextures, Mesh,
-    NormalMap, Pbr, Scene, Sphere, SpotLight, Texture, TextureRef,
+    Alpha, Bsdf, ChannelRef, Coat, GgxMode, Light, Material, MaterialTextures, Mesh, NormalMap,
+    Pbr, Scene, Sphere, SpotLight, Texture, TextureRef,
 };
 
 #[path = "support/metrics.rs"]
@@ -351,24 +351,11 @@ fn every_feature_setup(integrator: IntegratorKind, width: u32, height: u32, spp:
         environment: snell::scene::Environment::Constant(Vec3::new(0.05, 0.06, 0.08)),
         ..Default::default()
     };
-    let camera = Camera::look_at(
-        "cam",
-        Vec3::new(0.3, 1.2, 4.0),
-        Vec3::new(0.0, 0.6, 0.0),
-        Vec3::Y,
-        45f32.to_radians(),
-    )
-    .unwrap();
+    let camera = camera(Vec3::new(0.3, 1.2, 4.0), Vec3::new(0.0, 0.6, 0.0), 45.0);
     Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
         integrator,
         max_depth: integrator.default_max_depth(),
-        seed: 0,
-        sampler: Default::default(),
+        ..path_setup(scene, camera, width, height, spp)
     }
 }
 
@@ -377,9 +364,7 @@ fn every_feature(label: &str, setup: Setup) {
     eprintln!("{label}:");
     let dir = work_dir(label);
     let snell = snell_passes_in_process(&setup, 1, &dir);
-    let export = dir.join("export");
-    snell::export::mitsuba::export(&setup, &export).unwrap();
-    let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+    let mitsuba = mitsuba_passes_of_export(&setup, setup.spp, &dir);
     let a = agreement(label, &dir, &snell, &mitsuba);
     assert_agree(label, &a);
 }
@@ -434,21 +419,6 @@ const ROUGH_BLOCK_TOL: f64 = 0.02;
 /// Samples per pixel of each renderer: caustics through the smoothest glass onto the floor are
 /// found by BSDF sampling alone, and at 256 spp their noise moves the mean by 1 %.
 const ROUGH_SPP: u32 = 1024;
-
-/// A path-traced `Setup` of depth 16 and seed 0, as the rough and textured scenes render.
-fn path_setup(scene: Scene, camera: Camera, width: u32, height: u32, spp: u32) -> Setup {
-    Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
-        integrator: IntegratorKind::Path,
-        max_depth: 16,
-        seed: 0,
-        sampler: Default::default(),
-    }
-}
 
 fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Setup {
     let diffuse = |r, g, b| Bsdf::Diffuse {
@@ -540,14 +510,7 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
         environment: snell::scene::Environment::Constant(Vec3::new(0.1, 0.1, 0.12)),
         ..Default::default()
     };
-    let camera = Camera::look_at(
-        "cam",
-        Vec3::new(0.0, 1.0, 3.5),
-        Vec3::new(0.0, 0.5, 0.0),
-        Vec3::Y,
-        40f32.to_radians(),
-    )
-    .unwrap();
+    let camera = camera(Vec3::new(0.0, 1.0, 3.5), Vec3::new(0.0, 0.5, 0.0), 40.0);
     path_setup(scene, camera, width, height, spp)
 }
 
@@ -588,9 +551,7 @@ fn rough_spheres(roughness: f32) {
     let setup = rough_spheres_setup(roughness, 128, 96, ROUGH_SPP);
     let dir = work_dir(&label);
     let snell = snell_passes_in_process(&setup, 1, &dir);
-    let export = dir.join("export");
-    snell::export::mitsuba::export(&setup, &export).unwrap();
-    let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+    let mitsuba = mitsuba_passes_of_export(&setup, setup.spp, &dir);
     let a = agreement(&label, &dir, &snell, &mitsuba);
     assert_rough_agree(&label, &a);
 }
@@ -814,14 +775,7 @@ fn normal_mapped_setup(width: u32, height: u32, spp: u32, tilt: f32) -> Setup {
     // view's reflection below the surface (where the renderers correct it differently) only
     // if it leans by more than half the view's elevation, so bumps of up to 20° never do;
     // `normal_map_tilt_sweep` measures steeper ones.
-    let camera = Camera::look_at(
-        "cam",
-        Vec3::new(0.0, 3.4, 1.2),
-        Vec3::new(0.0, 0.0, -0.2),
-        Vec3::Y,
-        40f32.to_radians(),
-    )
-    .unwrap();
+    let camera = camera(Vec3::new(0.0, 3.4, 1.2), Vec3::new(0.0, 0.0, -0.2), 40.0);
     path_setup(scene, camera, width, height, spp)
 }
 
@@ -905,14 +859,7 @@ fn alpha_card_setup(width: u32, height: u32, spp: u32) -> Setup {
         environment: snell::scene::Environment::Constant(Vec3::new(0.05, 0.05, 0.06)),
         ..Default::default()
     };
-    let camera = Camera::look_at(
-        "cam",
-        Vec3::new(-0.4, 1.0, 3.4),
-        Vec3::new(0.0, 0.75, 0.0),
-        Vec3::Y,
-        40f32.to_radians(),
-    )
-    .unwrap();
+    let camera = camera(Vec3::new(-0.4, 1.0, 3.4), Vec3::new(0.0, 0.75, 0.0), 40.0);
     path_setup(scene, camera, width, height, spp)
 }
 
@@ -923,16 +870,14 @@ fn textured(label: &str, setup: Setup, expect_in_xml: &[&str]) {
     let t = Instant::now();
     let dir = work_dir(label);
     let snell = snell_passes_in_process(&setup, 1, &dir);
-    let export = dir.join("export");
-    snell::export::mitsuba::export(&setup, &export).unwrap();
-    let xml = std::fs::read_to_string(export.join("scene.xml")).unwrap();
+    let mitsuba = mitsuba_passes_of_export(&setup, setup.spp, &dir);
+    let xml = std::fs::read_to_string(dir.join("export/scene.xml")).unwrap();
     for s in expect_in_xml {
         assert!(xml.contains(s), "{label}: the export has no {s}");
     }
     for w in snell::export::mitsuba::export_limits(&setup) {
         eprintln!("{label}: export limit: {w}");
     }
-    let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
     let a = agreement(label, &dir, &snell, &mitsuba);
     eprintln!("{label}: {:.1} s", t.elapsed().as_secs_f64());
     assert_rough_agree(label, &a);
@@ -981,9 +926,7 @@ fn normal_map_tilt_sweep() {
         let setup = normal_mapped_setup(160, 120, TEXTURED_SPP, tilt.to_radians());
         let dir = work_dir(&label);
         let snell = snell_passes_in_process(&setup, 1, &dir);
-        let export = dir.join("export");
-        snell::export::mitsuba::export(&setup, &export).unwrap();
-        let mitsuba = mitsuba_passes(&export.join("scene.xml"), setup.spp, 1, &[], &dir);
+        let mitsuba = mitsuba_passes_of_export(&setup, setup.spp, &dir);
         agreement(&label, &dir, &snell, &mitsuba);
     }
 }

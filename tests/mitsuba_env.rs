@@ -15,7 +15,7 @@ use std::process::Command;
 use std::sync::Arc;
 
 use glam::{DVec3, Vec2, Vec3};
-use snell::render::{IntegratorKind, Setup};
+use snell::render::Setup;
 use snell::scene::{Bsdf, Camera, EnvMap, Environment, Material, Mesh, Scene, Sphere};
 
 #[path = "support/images.rs"]
@@ -159,14 +159,7 @@ fn expected_highlight(rotate_deg: f32) -> Vec2 {
 }
 
 fn orientation_camera() -> Camera {
-    Camera::look_at(
-        "cam",
-        ORIENT_FROM,
-        Vec3::ZERO,
-        Vec3::Y,
-        ORIENT_FOV_DEG.to_radians(),
-    )
-    .unwrap()
+    camera(ORIENT_FROM, Vec3::ZERO, ORIENT_FOV_DEG)
 }
 
 #[test]
@@ -432,25 +425,8 @@ fn sky_setup(env: EnvMap, width: u32, height: u32, spp: u32) -> Setup {
         environment: Environment::Map(Arc::new(env)),
         ..Default::default()
     };
-    let camera = Camera::look_at(
-        "cam",
-        Vec3::new(0.3, 1.4, 3.4),
-        Vec3::new(0.0, 0.45, 0.0),
-        Vec3::Y,
-        40f32.to_radians(),
-    )
-    .unwrap();
-    Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
-        integrator: IntegratorKind::Path,
-        max_depth: 16,
-        seed: 0,
-        sampler: Default::default(),
-    }
+    let camera = camera(Vec3::new(0.3, 1.4, 3.4), Vec3::new(0.0, 0.45, 0.0), 40.0);
+    path_setup(scene, camera, width, height, spp)
 }
 
 #[test]
@@ -464,9 +440,7 @@ fn env_agreement_spheres_under_a_sky() {
     let env = EnvMap::load(&file, SKY_STRENGTH, SKY_ROTATE_DEG).unwrap();
     let setup = sky_setup(env, 128, 96, SKY_SPP);
     let snell = snell_passes_in_process(&setup, 1, &dir);
-    let export = dir.join("export");
-    snell::export::mitsuba::export(&setup, &export).unwrap();
-    let mitsuba = mitsuba_passes(&export.join("scene.xml"), SKY_REFERENCE_SPP, 1, &[], &dir);
+    let mitsuba = mitsuba_passes_of_export(&setup, SKY_REFERENCE_SPP, &dir);
     let a = agreement(label, &dir, &snell, &mitsuba);
     preview(&snell.mean(), 0.3, &dir.join("snell.png"));
     preview(&mitsuba.mean(), 0.3, &dir.join("mitsuba.png"));

@@ -10,8 +10,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use glam::Vec3;
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
-use snell::render::{RenderOptions, Setup};
+use snell::render::{IntegratorKind, RenderOptions, Setup};
+use snell::scene::{Camera, Scene};
 
 use crate::{metrics, scratch};
 
@@ -305,4 +307,33 @@ pub fn snell_passes_in_process(setup: &Setup, seed0: u64, dir: &Path) -> Passes 
         })
         .collect();
     Passes { images }
+}
+
+/// Mitsuba's passes of snell's own export of `setup` (written to `dir/export/scene.xml`), at
+/// `spp` samples per pixel in all.
+pub fn mitsuba_passes_of_export(setup: &Setup, spp: u32, dir: &Path) -> Passes {
+    let export = dir.join("export");
+    snell::export::mitsuba::export(setup, &export).unwrap();
+    mitsuba_passes(&export.join("scene.xml"), spp, 1, &[], dir)
+}
+
+/// The camera of the scenes built in code: named `cam`, Y up, at `from` looking at `at`, with
+/// a field of view of `fov_deg` degrees.
+pub fn camera(from: Vec3, at: Vec3, fov_deg: f32) -> Camera {
+    Camera::look_at("cam", from, at, Vec3::Y, fov_deg.to_radians()).unwrap()
+}
+
+/// A path-traced `Setup` of depth 16 and seed 0, as the scenes built in code render.
+pub fn path_setup(scene: Scene, camera: Camera, width: u32, height: u32, spp: u32) -> Setup {
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: IntegratorKind::Path,
+        max_depth: 16,
+        seed: 0,
+        sampler: Default::default(),
+    }
 }
