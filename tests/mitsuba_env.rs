@@ -15,24 +15,20 @@ use std::process::Command;
 use std::sync::Arc;
 
 use glam::{DVec3, Vec2, Vec3};
-use snell::render::{IntegratorKind, Setup};
+use snell::render::Setup;
 use snell::scene::{Bsdf, Camera, EnvMap, Environment, Material, Mesh, Scene, Sphere};
 
+#[path = "support/images.rs"]
+mod images;
+#[path = "support/metrics.rs"]
+mod metrics;
 #[path = "support/mitsuba.rs"]
 mod mitsuba;
 #[path = "support/scratch.rs"]
 mod scratch;
 
+use images::write_exr;
 use mitsuba::*;
-
-/// An equirectangular map of `w`×`h` texels from `f(x, y)`, written as EXR.
-fn write_exr(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 3] + Sync) {
-    exr::prelude::write_rgb_file(path, w, h, |x, y| {
-        let v = f(x, y);
-        (v[0], v[1], v[2])
-    })
-    .unwrap();
-}
 
 /// An sRGB PNG of `img` scaled by `exposure`, for looking at.
 fn preview(img: &Image, exposure: f32, path: &Path) {
@@ -163,14 +159,7 @@ fn expected_highlight(rotate_deg: f32) -> Vec2 {
 }
 
 fn orientation_camera() -> Camera {
-    Camera::look_at(
-        "cam",
-        ORIENT_FROM,
-        Vec3::ZERO,
-        Vec3::Y,
-        ORIENT_FOV_DEG.to_radians(),
-    )
-    .unwrap()
+    camera(ORIENT_FROM, Vec3::ZERO, ORIENT_FOV_DEG)
 }
 
 #[test]
@@ -443,25 +432,8 @@ fn sky_setup(env: EnvMap, width: u32, height: u32, spp: u32) -> Setup {
         environment: Environment::Map(Arc::new(env)),
         ..Default::default()
     };
-    let camera = Camera::look_at(
-        "cam",
-        Vec3::new(0.3, 1.4, 3.4),
-        Vec3::new(0.0, 0.45, 0.0),
-        Vec3::Y,
-        40f32.to_radians(),
-    )
-    .unwrap();
-    Setup {
-        scene,
-        camera,
-        width,
-        height,
-        spp,
-        integrator: IntegratorKind::Path,
-        max_depth: 16,
-        seed: 0,
-        sampler: Default::default(),
-    }
+    let camera = camera(Vec3::new(0.3, 1.4, 3.4), Vec3::new(0.0, 0.45, 0.0), 40.0);
+    path_setup(scene, camera, width, height, spp)
 }
 
 #[test]
@@ -475,19 +447,12 @@ fn env_agreement_spheres_under_a_sky() {
     let env = EnvMap::load(&file, SKY_STRENGTH, SKY_ROTATE_DEG).unwrap();
     let setup = sky_setup(env, 128, 96, SKY_SPP);
     let snell = snell_passes_in_process(&setup, 1, &dir);
-    let export = dir.join("export");
-    snell::export::mitsuba::export(&setup, &export).unwrap();
-    let mitsuba = mitsuba_passes(&export.join("scene.xml"), SKY_REFERENCE_SPP, 1, &[], &dir);
+    let mitsuba = mitsuba_passes_of_export(&setup, SKY_REFERENCE_SPP, &dir);
     let a = agreement(label, &dir, &snell, &mitsuba);
     preview(&snell.mean(), 0.3, &dir.join("snell.png"));
     preview(&mitsuba.mean(), 0.3, &dir.join("mitsuba.png"));
-    let m = &a.metrics;
     // The Mitsuba tests' block z-test (also brightness within 1 %, non-finite pixels), then
     // the block error.
     assert_agree(label, &a);
-    assert!(
-        m.block_rel_error <= SKY_BLOCK_TOL,
-        "{label}: 8×8 block error {:.4} (see heatmap.png)",
-        m.block_rel_error
-    );
+    metrics::assert_block_error(label, &a.metrics, SKY_BLOCK_TOL);
 }

@@ -2,7 +2,7 @@
 //! renders by snell and by Mitsuba (through `snell export-mitsuba` and
 //! `scripts/mitsuba_render.py`) as K independent passes each, and their comparison (block
 //! z-test, the issue's metrics). Included with `#[path]`; the including crate also declares
-//! `mod scratch` (`support/scratch.rs`).
+//! `mod scratch` (`support/scratch.rs`) and `mod metrics` (`support/metrics.rs`).
 
 #![allow(dead_code)]
 
@@ -10,10 +10,12 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use glam::Vec3;
 use snell::compare::{compare, read_rgb_exr, write_heatmap, Metrics};
-use snell::render::{RenderOptions, Setup};
+use snell::render::{IntegratorKind, RenderOptions, Setup};
+use snell::scene::{Camera, Scene};
 
-use crate::scratch;
+use crate::{metrics, scratch};
 
 pub const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 pub const SNELL: &str = env!("CARGO_BIN_EXE_snell");
@@ -271,18 +273,8 @@ pub fn agreement(label: &str, dir: &Path, test: &Passes, reference: &Passes) -> 
 }
 
 pub fn assert_agree(label: &str, a: &Agreement) {
-    let m = &a.metrics;
-    assert_eq!(
-        (m.nonfinite_test, m.nonfinite_ref),
-        (0, 0),
-        "{label}: non-finite pixels"
-    );
-    assert!(
-        (m.brightness_ratio - 1.0).abs() <= BRIGHTNESS_TOL,
-        "{label}: mean brightness ratio {:.4}, off by more than {:.0}%",
-        m.brightness_ratio,
-        BRIGHTNESS_TOL * 100.0
-    );
+    metrics::assert_finite(label, &a.metrics);
+    metrics::assert_brightness(label, &a.metrics, BRIGHTNESS_TOL);
     assert!(
         a.z2_mean <= Z2_MEAN_MAX,
         "{label}: block z² mean {:.3} > {Z2_MEAN_MAX}: the images differ by more than noise \
@@ -315,4 +307,33 @@ pub fn snell_passes_in_process(setup: &Setup, seed0: u64, dir: &Path) -> Passes 
         })
         .collect();
     Passes { images }
+}
+
+/// Mitsuba's passes of snell's own export of `setup` (written to `dir/export/scene.xml`), at
+/// `spp` samples per pixel in all.
+pub fn mitsuba_passes_of_export(setup: &Setup, spp: u32, dir: &Path) -> Passes {
+    let export = dir.join("export");
+    snell::export::mitsuba::export(setup, &export).unwrap();
+    mitsuba_passes(&export.join("scene.xml"), spp, 1, &[], dir)
+}
+
+/// The camera of the scenes built in code: named `cam`, Y up, at `from` looking at `at`, with
+/// a field of view of `fov_deg` degrees.
+pub fn camera(from: Vec3, at: Vec3, fov_deg: f32) -> Camera {
+    Camera::look_at("cam", from, at, Vec3::Y, fov_deg.to_radians()).unwrap()
+}
+
+/// A path-traced `Setup` of depth 16 and seed 0, as the scenes built in code render.
+pub fn path_setup(scene: Scene, camera: Camera, width: u32, height: u32, spp: u32) -> Setup {
+    Setup {
+        scene,
+        camera,
+        width,
+        height,
+        spp,
+        integrator: IntegratorKind::Path,
+        max_depth: 16,
+        seed: 0,
+        sampler: Default::default(),
+    }
 }
