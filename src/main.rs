@@ -62,6 +62,16 @@ enum SamplerArg {
     Independent,
 }
 
+#[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
+enum ProgressArg {
+    /// A progress bar (hidden when stderr is not a terminal, or with --quiet).
+    Bar,
+    /// JSON lines on stderr, for programs that run snell: {"event":"progress","done":D,
+    /// "total":T,"spp_done":S,"spp":N} (done and total in pixel samples), then
+    /// {"event":"done",...} once the EXR is written. Printed with --quiet too.
+    Json,
+}
+
 #[derive(Copy, Clone, ValueEnum)]
 enum GgxArg {
     Multiscatter,
@@ -218,6 +228,9 @@ struct RenderArgs {
     /// No progress bar and no summary line. Warnings still print (see --log-level).
     #[arg(long, short)]
     quiet: bool,
+    /// Progress on stderr: a bar for people, or JSON lines for programs.
+    #[arg(long, value_enum, default_value = "bar")]
+    progress: ProgressArg,
 }
 
 #[derive(Args)]
@@ -522,7 +535,11 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
     }
     let opts = RenderOptions {
         threads: a.threads,
-        progress: !a.quiet,
+        progress: match (a.progress, a.quiet) {
+            (ProgressArg::Json, _) => snell::render::Progress::Json,
+            (ProgressArg::Bar, false) => snell::render::Progress::Bar,
+            (ProgressArg::Bar, true) => snell::render::Progress::Hidden,
+        },
         window,
         sample_range: a.sample_range,
         keep_sums: a.sample_range.is_some(),
@@ -549,6 +566,20 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
     snell::output::exr::write_exr(&a.output, &film, a.aov, a.half)?;
     if let Some(png) = &a.png {
         snell::output::png::write_png(png, &film)?;
+    }
+    if a.progress == ProgressArg::Json {
+        // After the EXR is written: a host may read it as soon as it sees this line.
+        let done = serde_json::json!({
+            "event": "done",
+            "output": a.output,
+            "spp_done": film.spp,
+            "spp": a.sample_range.map_or(setup.spp, |(s0, s1)| s1 - s0),
+            "interrupted": stats.interrupted,
+            "width": setup.width,
+            "height": setup.height,
+            "seconds": stats.render_seconds,
+        });
+        eprintln!("{done}");
     }
     if stats.dropped_samples > 0 && a.scene.log_level >= LogLevel::Warn {
         eprintln!(
@@ -755,6 +786,7 @@ fn main() -> ExitCode {
                 tile: None,
                 sample_range: None,
                 quiet: false,
+                progress: ProgressArg::Bar,
             };
             cmd_render(&args).map(|_| ExitCode::SUCCESS)
         }

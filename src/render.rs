@@ -5,7 +5,7 @@
 //! does not depend on the thread count, the tile order, the window or how the sample range is
 //! split.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -254,13 +254,38 @@ pub fn tile_window(width: u32, height: u32, i: u32, n: u32) -> Result<[u32; 4]> 
     Ok([0, y0, width, y1])
 }
 
+/// Progress reporting on stderr.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Progress {
+    #[default]
+    Hidden,
+    /// A progress bar (hidden anyway when stderr is not a terminal).
+    Bar,
+    /// One JSON object per line, for programs that run snell (the Blender add-on):
+    /// `{"event":"progress","done":D,"total":T,"spp_done":S,"spp":N}` with `done` and `total`
+    /// in pixel samples, at most every [`JSON_PROGRESS_INTERVAL`] and after every sample pass.
+    Json,
+}
+
+/// Lines often enough for a smooth bar in a host program, rarely enough not to flood its pipe.
+pub const JSON_PROGRESS_INTERVAL: std::time::Duration = std::time::Duration::from_millis(250);
+
+/// Writes one `progress` line (whole, so that lines from two threads never interleave).
+fn json_progress(done: u64, total: u64, spp_done: u32, spp: u32) {
+    use std::io::Write;
+    let line = format!(
+        "{{\"event\":\"progress\",\"done\":{done},\"total\":{total},\"spp_done\":{spp_done},\"spp\":{spp}}}\n"
+    );
+    let _ = std::io::stderr().lock().write_all(line.as_bytes());
+}
+
 /// How to run a render (not what it shows).
 #[derive(Clone, Debug, Default)]
 pub struct RenderOptions {
     /// Worker threads; `None` = all cores.
     pub threads: Option<usize>,
-    /// Show a progress bar on stderr (hidden anyway when stderr is not a terminal).
-    pub progress: bool,
+    /// What to show on stderr while rendering.
+    pub progress: Progress,
     pub offset: RayOffset,
     pub triangle_test: TriangleTest,
     /// Render only this window `[x0, y0, x1, y1)` of the image.
@@ -376,7 +401,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     }
     let total = (s1 - s0) as u64;
     let pixels = ((x1 - x0) * (y1 - y0)) as u64;
-    let bar = if opts.progress {
+    let bar = if opts.progress == Progress::Bar {
         let b = indicatif::ProgressBar::new(total * pixels);
         b.set_style(
             indicatif::ProgressStyle::with_template(
@@ -389,6 +414,12 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
     } else {
         indicatif::ProgressBar::hidden()
     };
+    let json = opts.progress == Progress::Json;
+    let json_done = AtomicU64::new(0);
+    let json_last = std::sync::Mutex::new(Instant::now());
+    if json {
+        json_progress(0, total * pixels, 0, s1 - s0);
+    }
 
     // ---- sample passes over the whole window: an interrupt stops between passes ----
     // Fixed-point sums are associative, so the pass size changes nothing.
@@ -436,12 +467,31 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                         layers,
                         acc,
                     });
-                    bar.inc(acc.len() as u64 * (b - a) as u64);
+                    let work = acc.len() as u64 * (b - a) as u64;
+                    bar.inc(work);
+                    if json {
+                        let d = json_done.fetch_add(work, Ordering::Relaxed) + work;
+                        // try_lock: a worker never waits for another's line.
+                        if let Ok(mut last) = json_last.try_lock() {
+                            if last.elapsed() >= JSON_PROGRESS_INTERVAL {
+                                *last = Instant::now();
+                                json_progress(d, total * pixels, a - s0, s1 - s0);
+                            }
+                        }
+                    }
                     dropped
                 })
                 .sum::<u64>()
         });
         done = b;
+        if json {
+            json_progress(
+                json_done.load(Ordering::Relaxed),
+                total * pixels,
+                done - s0,
+                s1 - s0,
+            );
+        }
     }
     let rays: u64 = pool
         .broadcast(|_| crate::accel::take_ray_count())
