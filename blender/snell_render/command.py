@@ -1,0 +1,170 @@
+"""From a Blender scene to a `snell render` command line: the glTF export, the world, the
+image size and the engine's settings. No rendering here."""
+
+import math
+import os
+import subprocess
+
+import bpy
+
+# snell versions before the JSON progress mode cannot report progress or be cancelled cleanly.
+REQUIRED_FLAG = "--progress"
+REQUIRED_VALUE = "json"
+
+
+class SnellError(Exception):
+    """A problem the user can fix; its text goes to Blender's report area as is."""
+
+
+def check_executable(exe):
+    """Raises SnellError unless `exe` runs and knows `--progress json`."""
+    if not exe:
+        raise SnellError("snell executable not found: install it (cargo install --path . in the "
+                         "snell repository) or set its path in the add-on's preferences")
+    if not os.path.isfile(exe):
+        raise SnellError(f"snell executable not found at '{exe}': fix the path in "
+                         "Preferences ▸ Add-ons ▸ snell")
+    try:
+        out = subprocess.run([exe, "render", "--help"], capture_output=True, text=True,
+                             timeout=30)
+    except (OSError, subprocess.SubprocessError) as e:
+        raise SnellError(f"cannot run snell at '{exe}': {e}") from None
+    text = out.stdout + out.stderr
+    if out.returncode != 0 or REQUIRED_FLAG not in text or REQUIRED_VALUE not in text:
+        raise SnellError(f"'{exe}' is too old or not snell: it has no `render --progress json`; "
+                         "install a newer snell")
+
+
+def export_gltf(scene, directory):
+    """The stock exporter with what snell needs (the exporter's defaults drop cameras and
+    punctual lights). Returns the .gltf path."""
+    path = os.path.join(os.path.abspath(directory), "scene.gltf")
+    # Absolute paths: a relative one put the .bin elsewhere.
+    bpy.ops.export_scene.gltf(
+        filepath=path,
+        export_format="GLTF_SEPARATE",
+        use_active_scene=True,
+        export_cameras=True,
+        export_lights=True,
+        export_extras=True,
+        export_tangents=True,
+        export_apply=True,
+        export_yup=True,
+        export_import_convert_lighting_mode="SPEC",
+    )
+    if not os.path.isfile(path):
+        raise SnellError(f"the glTF exporter wrote no file at {path}")
+    return path
+
+
+def world_args(world, directory, warnings):
+    """`--env IMAGE --env-strength S --env-rotate DEG` for an Environment Texture world (with
+    an optional Mapping node's Z rotation), `--background R,G,B` for a constant colour."""
+    if world is None:
+        return []
+    nt = world.node_tree
+    if nt is None:
+        c = world.color
+        return _background(c, 1.0)
+    out = next((n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputWorld"
+                and n.is_active_output), None) or next(
+        (n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputWorld"), None)
+    if out is None or not out.inputs["Surface"].is_linked:
+        return []
+    bg = out.inputs["Surface"].links[0].from_node
+    if bg.bl_idname != "ShaderNodeBackground":
+        warnings.append(f"world: '{bg.name}' ({bg.bl_idname}) is not a Background node: "
+                        "rendered black")
+        return []
+    strength_in = bg.inputs["Strength"]
+    strength = strength_in.default_value
+    if strength_in.is_linked:
+        warnings.append("world: a linked Background Strength is not supported: 1 used")
+        strength = 1.0
+    color_in = bg.inputs["Color"]
+    if not color_in.is_linked:
+        return _background(color_in.default_value, strength)
+    tex = color_in.links[0].from_node
+    if tex.bl_idname != "ShaderNodeTexEnvironment" or tex.image is None:
+        warnings.append(f"world: '{tex.name}' ({tex.bl_idname}) feeding the Background is not "
+                        "an Environment Texture with an image: rendered black")
+        return []
+    if tex.projection != "EQUIRECTANGULAR":
+        warnings.append(f"world: {tex.projection} projection is not supported: read as "
+                        "equirectangular")
+    image = _image_file(tex.image, directory, warnings)
+    args = ["--env", image, "--env-strength", _num(strength)]
+    rotate = _mapping_z_degrees(tex, warnings)
+    if rotate:
+        args += ["--env-rotate", _num(rotate)]
+    return args
+
+
+def _background(c, strength):
+    rgb = [c[0] * strength, c[1] * strength, c[2] * strength]
+    if max(rgb) <= 0.0:
+        return []
+    return ["--background", ",".join(_num(v) for v in rgb)]
+
+
+def _mapping_z_degrees(tex, warnings):
+    vec = tex.inputs["Vector"]
+    if not vec.is_linked:
+        return 0.0
+    m = vec.links[0].from_node
+    if m.bl_idname != "ShaderNodeMapping":
+        warnings.append(f"world: '{m.name}' before the Environment Texture is not a Mapping "
+                        "node: ignored")
+        return 0.0
+    rot = m.inputs["Rotation"].default_value
+    if abs(rot[0]) > 1e-6 or abs(rot[1]) > 1e-6:
+        warnings.append("world: Mapping X/Y rotation is not supported: only Z is used")
+    z = math.degrees(rot[2])
+    # A Texture-type Mapping applies the inverse transform.
+    return -z if m.vector_type == "TEXTURE" else z
+
+
+def _image_file(image, directory, warnings):
+    path = bpy.path.abspath(image.filepath, library=image.library) if image.filepath else ""
+    if path and os.path.isfile(path) and not image.packed_file:
+        return os.path.abspath(path)
+    # Packed or generated: written out for snell as float EXR.
+    out = os.path.join(directory, "world.exr")
+    copy = image.copy()
+    try:
+        copy.filepath_raw = out
+        copy.file_format = "OPEN_EXR"
+        copy.save()
+    finally:
+        bpy.data.images.remove(copy)
+    return out
+
+
+def _num(v):
+    return repr(float(v))
+
+
+def image_size(render):
+    pct = render.resolution_percentage
+    return (max(1, int(render.resolution_x * pct / 100)),
+            max(1, int(render.resolution_y * pct / 100)))
+
+
+def render_args(scene, gltf, exr, directory, warnings):
+    """The whole argument list after the executable."""
+    s = scene.snell
+    w, h = image_size(scene.render)
+    args = ["render", gltf, "-o", exr, "--width", str(w), "--height", str(h),
+            "--spp", str(s.samples), "--integrator", s.integrator, "--seed", str(s.seed),
+            "--ggx", s.ggx, "--progress", "json", "--quiet"]
+    if s.max_depth > 0:
+        args += ["--max-depth", str(s.max_depth)]
+    if s.threads > 0:
+        args += ["--threads", str(s.threads)]
+    if scene.camera is not None and scene.camera.type == "CAMERA":
+        # snell names a glTF camera after the camera (data) the exporter names it after.
+        args += ["--camera", scene.camera.data.name]
+    args += world_args(scene.world, directory, warnings)
+    if scene.render.film_transparent:
+        args.append("--film-transparent")
+    return args

@@ -1,0 +1,222 @@
+"""The render engine: export, run snell with JSON progress, load its EXR into the result."""
+
+import json
+import os
+import queue
+import shutil
+import signal
+import subprocess
+import tempfile
+import threading
+import time
+
+import bpy
+import numpy as np
+
+from . import command, props
+
+# What the last render ran, for tests and bug reports: {"dir", "argv", "exr", "cancelled",
+# "passes" (the render result's passes filled)}.
+# With the environment variable SNELL_ADDON_KEEP=DIR the export and the EXR are written into
+# DIR and kept; otherwise into a temporary directory that is removed after the render.
+LAST_RUN = {}
+# The last error reported to Blender (the same text as in the report area), or None.
+LAST_ERROR = None
+
+# Cancellation is checked this often while snell runs.
+POLL_SECONDS = 0.05
+
+
+class SnellRenderEngine(bpy.types.RenderEngine):
+    bl_idname = "SNELL"
+    bl_label = "snell"
+    bl_use_preview = False
+    bl_use_postprocess = True
+
+    def update_render_passes(self, scene=None, renderlayer=None):
+        # The passes snell fills, so that the compositor offers their sockets.
+        self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
+        self.register_pass(scene, renderlayer, "Depth", 1, "Z", "VALUE")
+        self.register_pass(scene, renderlayer, "Normal", 3, "XYZ", "VECTOR")
+        self.register_pass(scene, renderlayer, "Albedo", 3, "RGB", "COLOR")
+
+    def render(self, depsgraph):
+        global LAST_ERROR
+        LAST_ERROR = None
+        try:
+            self._render(depsgraph)
+        except command.SnellError as e:
+            LAST_ERROR = str(e)
+            self.report({"ERROR"}, str(e))
+
+    def _render(self, depsgraph):
+        scene = depsgraph.scene
+        exe = props.find_executable(props.executable_setting(bpy.context))
+        command.check_executable(exe)
+        if scene.camera is None:
+            raise command.SnellError("the scene has no active camera")
+
+        keep = os.environ.get("SNELL_ADDON_KEEP")
+        if keep:
+            directory = os.path.abspath(keep)
+            os.makedirs(directory, exist_ok=True)
+        else:
+            directory = tempfile.mkdtemp(prefix="snell-")
+        try:
+            self.update_stats("snell", "exporting glTF")
+            gltf = command.export_gltf(scene, directory)
+            exr = os.path.join(directory, "render.exr")
+            if os.path.exists(exr):
+                os.remove(exr)
+            warnings = []
+            argv = [exe] + command.render_args(scene, gltf, exr, directory, warnings)
+            for w in warnings:
+                self.report({"WARNING"}, w)
+            LAST_RUN.clear()
+            LAST_RUN.update(dir=directory, argv=argv, exr=exr, cancelled=False)
+            cancelled, log = self._run(argv)
+            LAST_RUN["cancelled"] = cancelled
+            if cancelled and not os.path.isfile(exr):
+                return
+            if not os.path.isfile(exr):
+                tail = "; ".join(log[-3:]) or "no message"
+                raise command.SnellError(f"snell wrote no image ({tail})")
+            self._load(scene, exr)
+            for line in log:
+                if line.startswith("warning: "):
+                    self.report({"WARNING"}, "snell: " + line[len("warning: "):])
+        finally:
+            if not keep:
+                shutil.rmtree(directory, ignore_errors=True)
+
+    def _run(self, argv):
+        """Runs snell, showing its progress; Esc sends SIGTERM, after which snell finishes
+        its sample pass and writes the partial EXR. Returns (cancelled, non-JSON stderr lines)."""
+        self.update_stats("snell", "rendering")
+        proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                text=True, bufsize=1)
+        lines = queue.Queue()
+
+        def read():
+            for line in proc.stderr:
+                lines.put(line.rstrip("\n"))
+
+        reader = threading.Thread(target=read, daemon=True)
+        reader.start()
+        log, cancelled, signalled = [], False, False
+        self._started = False
+        while True:
+            running = proc.poll() is None
+            if running and not cancelled and self.should_stop():
+                cancelled = True
+                self.update_stats("snell", "cancelled: writing the samples taken")
+            while True:
+                try:
+                    line = lines.get_nowait()
+                except queue.Empty:
+                    break
+                self._line(line, log)
+            # snell catches SIGTERM once it has loaded the scene, just before its first
+            # progress line; a signal sent earlier would end it without an image.
+            if cancelled and not signalled and running and self._started:
+                proc.send_signal(signal.SIGTERM)
+                signalled = True
+            if not running:
+                break
+            time.sleep(POLL_SECONDS)
+        reader.join(timeout=5)
+        while not lines.empty():
+            self._line(lines.get_nowait(), log)
+        if proc.returncode != 0 and not cancelled:
+            tail = "; ".join(log[-3:]) or f"exit code {proc.returncode}"
+            raise command.SnellError(f"snell failed: {tail}")
+        return cancelled, log
+
+    def should_stop(self):
+        """Esc pressed (a separate method so that the headless test can press it)."""
+        return self.test_break()
+
+    def _line(self, line, log):
+        if line.startswith("{"):
+            try:
+                ev = json.loads(line)
+            except ValueError:
+                ev = None
+            if isinstance(ev, dict):
+                self._started = True
+                if ev.get("event") == "progress" and ev.get("total"):
+                    self.update_progress(ev["done"] / ev["total"])
+                    self.update_stats("snell", f"{ev.get('spp_done', 0)}/{ev.get('spp', 0)} "
+                                      "samples")
+                return
+        if line.strip():
+            log.append(line.strip())
+
+    def _load(self, scene, exr):
+        layers = read_exr(exr)
+        rgba = layers["Combined"]
+        h, w = rgba.shape[:2]
+        for name, arr in layers.items():
+            if name != "Combined":
+                self.add_pass(name, arr.shape[2], _CHAN_IDS[name])
+        result = self.begin_result(0, 0, w, h)
+        try:
+            layer = result.layers[0]
+            filled = []
+            for name, arr in layers.items():
+                p = layer.passes.find_by_name(name, "") if hasattr(
+                    layer.passes, "find_by_name") else None
+                if p is None:
+                    p = next((q for q in layer.passes if q.name == name), None)
+                if p is None:
+                    continue
+                # EXR rows run top to bottom, Blender's from the bottom up.
+                p.rect.foreach_set(np.ascontiguousarray(arr[::-1], np.float32).ravel())
+                filled.append(name)
+            LAST_RUN["passes"] = filled
+        finally:
+            self.end_result(result)
+
+
+_CHAN_IDS = {"Depth": "Z", "Normal": "XYZ", "Albedo": "RGB"}
+
+
+def read_exr(path):
+    """{"Combined": h×w×4, "Depth": h×w×1, "Normal": h×w×3 (Blender's Z-up world frame),
+    "Albedo": h×w×3} from snell's EXR. Uses the OpenEXR module when present, else OpenImageIO
+    (which Blender bundles)."""
+    chans = _read_channels(path)
+    out = {"Combined": np.stack([chans[c] for c in ("R", "G", "B", "A")], -1)}
+    if "depth.Z" in chans:
+        out["Depth"] = chans["depth.Z"][..., None]
+    if all(f"normal.{c}" in chans for c in "XYZ"):
+        # glTF's Y-up frame back to Blender's Z-up one: Blender (x, y, z) = glTF (x, −z, y).
+        x, y, z = (chans[f"normal.{c}"] for c in "XYZ")
+        out["Normal"] = np.stack([x, -z, y], -1)
+    if all(f"albedo.{c}" in chans for c in "RGB"):
+        out["Albedo"] = np.stack([chans[f"albedo.{c}"] for c in "RGB"], -1)
+    return out
+
+
+def _read_channels(path):
+    try:
+        import OpenEXR
+    except ImportError:
+        OpenEXR = None
+    if OpenEXR is not None:
+        chans = {}
+        with OpenEXR.File(path, separate_channels=True) as f:
+            for name, c in f.channels().items():
+                chans[name] = np.asarray(c.pixels, np.float32)
+        return chans
+    import OpenImageIO as oiio
+    inp = oiio.ImageInput.open(path)
+    if inp is None:
+        raise command.SnellError(f"cannot read {path}: {oiio.geterror()}")
+    try:
+        spec = inp.spec()
+        data = inp.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)
+    finally:
+        inp.close()
+    return {name: np.asarray(data[..., i], np.float32)
+            for i, name in enumerate(spec.channelnames)}
