@@ -1,0 +1,263 @@
+"""Headless test of the Blender add-on (blender/snell_render), run by tests/blender_addon.rs:
+
+    PYTHON tests/blender_addon.py SNELL_BIN [SCRATCH_DIR] [--zip target/snell-blender.zip]
+
+with a Python that has Blender 5 as a module (`pip install bpy`), numpy and OpenEXR.
+Registers the add-on from the repository's blender/ folder (or, with --zip, installs the
+packaged extension as Install from Disk does), builds a box room (default
+Principled materials, a point light, an HDRI world made here), renders it with engine SNELL
+through bpy.ops.render.render and checks that
+  (a) the render result equals the CLI render of the add-on's own export, bit for bit;
+  (b) the passes Depth and Normal are present in the result;
+  (c) a wrong executable path gives the documented error and no traceback.
+Exits non-zero with a message on the first failure.
+"""
+
+import importlib
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import bpy
+import numpy as np
+import OpenEXR
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+W, H = 64, 48
+SPP = 8
+SEED = 7
+
+
+def fail(msg):
+    print(f"FAIL: {msg}", flush=True)
+    sys.exit(1)
+
+
+def write_exr(path, rgb):
+    hdr = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    with OpenEXR.File(hdr, {"RGB": np.ascontiguousarray(rgb, dtype=np.float32)}) as f:
+        f.write(path)
+
+
+def read_channels(path):
+    with OpenEXR.File(path, separate_channels=True) as f:
+        return {k: np.asarray(v.pixels, np.float32) for k, v in f.channels().items()}
+
+
+def rgba(chans, prefix=""):
+    return np.stack([chans[prefix + c] for c in "RGBA"], -1)
+
+
+def hdri(path):
+    """A 64 × 32 sky: blue above, brown below, a bright patch off every axis."""
+    j, i = np.mgrid[0:32, 0:64]
+    m = np.where((j < 16)[..., None], [0.3, 0.5, 1.0], [0.2, 0.15, 0.1]).astype(np.float32)
+    m[6:9, 20:23] = 40.0
+    write_exr(path, m)
+
+
+def build_scene(scratch):
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    mat = bpy.data.materials.new("default")  # default Principled
+    if mat.node_tree is None:
+        mat.use_nodes = True
+    # A box room 4 × 4 × 3 seen from inside, open towards the camera so the HDRI shows.
+    for name, loc, rot, size in [
+        ("floor", (0, 0, 0), (0, 0, 0), 4),
+        ("ceiling", (0, 0, 3), (math.pi, 0, 0), 4),
+        ("back", (0, 2, 1.5), (math.pi / 2, 0, 0), 4),
+        ("left", (-2, 0, 1.5), (0, math.pi / 2, 0), 4),
+    ]:
+        bpy.ops.mesh.primitive_plane_add(size=size, location=loc, rotation=rot)
+        o = bpy.context.object
+        o.name = name
+        o.data.materials.append(mat)
+    bpy.ops.mesh.primitive_cube_add(size=0.8, location=(0.5, 0.6, 0.4))
+    bpy.context.object.data.materials.append(mat)
+    bpy.ops.object.light_add(type="POINT", location=(0.0, 0.0, 2.5))
+    light = bpy.context.object
+    light.data.energy = 200.0
+    light.data.shadow_soft_size = 0.0
+    bpy.ops.object.camera_add(location=(1.2, -3.5, 1.6), rotation=(math.radians(80), 0,
+                                                                     math.radians(15)))
+    scene.camera = bpy.context.object
+    # World: Environment Texture turned by a Mapping node, Background strength 1.5.
+    env_path = os.path.join(scratch, "sky.exr")
+    hdri(env_path)
+    w = bpy.data.worlds.new("sky")
+    if w.node_tree is None:
+        w.use_nodes = True
+    nt = w.node_tree
+    bg = nt.nodes["Background"]
+    bg.inputs["Strength"].default_value = 1.5
+    env = nt.nodes.new("ShaderNodeTexEnvironment")
+    env.image = bpy.data.images.load(env_path)
+    mapping = nt.nodes.new("ShaderNodeMapping")
+    mapping.inputs["Rotation"].default_value[2] = math.radians(30.0)
+    coords = nt.nodes.new("ShaderNodeTexCoord")
+    nt.links.new(coords.outputs["Generated"], mapping.inputs["Vector"])
+    nt.links.new(mapping.outputs["Vector"], env.inputs["Vector"])
+    nt.links.new(env.outputs["Color"], bg.inputs["Color"])
+    scene.world = w
+
+    r = scene.render
+    r.resolution_x, r.resolution_y, r.resolution_percentage = W * 2, H * 2, 50
+    # Multilayer: every pass of the render result is written, named View Layer.Pass.Channel.
+    if hasattr(r.image_settings, "media_type"):  # Blender 5 chooses the kind first
+        r.image_settings.media_type = "MULTI_LAYER_IMAGE"
+    r.image_settings.file_format = "OPEN_EXR_MULTILAYER"
+    r.image_settings.color_depth = "32"
+    r.image_settings.exr_codec = "ZIP"
+    return scene
+
+
+ZIP = None
+
+
+def main():
+    global ZIP
+    args = sys.argv[1:]
+    if "--zip" in args:
+        i = args.index("--zip")
+        ZIP = os.path.abspath(args[i + 1])
+        del args[i:i + 2]
+    if not args:
+        fail("usage: blender_addon.py SNELL_BIN [SCRATCH_DIR] [--zip snell-blender.zip]")
+    snell = os.path.abspath(args[0])
+    scratch = os.path.abspath(args[1]) if len(args) > 1 else tempfile.mkdtemp()
+    os.makedirs(scratch, exist_ok=True)
+
+    # Factory settings first: reading them unregisters add-ons and resets the preferences.
+    scene = build_scene(scratch)
+    if ZIP:
+        # The packaged extension, installed as Install from Disk does, into the user
+        # repository (BLENDER_USER_RESOURCES points it into the test's scratch directory).
+        r = bpy.ops.extensions.package_install_files(filepath=ZIP, repo="user_default",
+                                                     enable_on_install=True)
+        if r != {"FINISHED"}:
+            fail(f"installing {ZIP} failed: {r}")
+        module = "bl_ext.user_default.snell"
+    else:
+        sys.path.insert(0, os.path.join(REPO, "blender"))
+        import addon_utils
+        addon_utils.enable("snell_render", default_set=True, handle_error=None)
+        module = "snell_render"
+    engine = importlib.import_module(module + ".engine")
+    addon = bpy.context.preferences.addons.get(module)
+    if addon is None:
+        fail(f"the add-on did not register ({module})")
+    print("registered", module, "from", engine.__file__)
+    scene.render.engine = "SNELL"
+    scene.snell.samples = SPP
+    scene.snell.seed = SEED
+    addon.preferences.executable = snell
+
+    keep = os.path.join(scratch, "addon-run")
+    os.environ["SNELL_ADDON_KEEP"] = keep
+    out = os.path.join(scratch, "blender_result.exr")
+    scene.render.filepath = out
+    bpy.ops.render.render(write_still=True)
+    if engine.LAST_ERROR:
+        fail(f"render reported an error: {engine.LAST_ERROR}")
+    run = dict(engine.LAST_RUN)
+    print("add-on ran:", " ".join(run["argv"]))
+    for flag in ("--env", "--env-strength", "--env-rotate", "--camera", "--progress"):
+        if flag not in run["argv"]:
+            fail(f"the command line lacks {flag}: {run['argv']}")
+    if not os.path.isfile(out):
+        fail(f"Blender wrote no render result at {out}")
+
+    # (a) the CLI on the add-on's own export, same flags and seed, another output.
+    cli_exr = os.path.join(scratch, "cli.exr")
+    argv = list(run["argv"])
+    argv[argv.index("-o") + 1] = cli_exr
+    argv.remove("--progress")
+    argv.remove("json")
+    p = subprocess.run(argv, capture_output=True, text=True)
+    if p.returncode != 0:
+        fail(f"the CLI render failed: {p.stderr}")
+    result = read_channels(out)
+    combined = [k for k in result if k.endswith(".Combined.R")]
+    if len(combined) != 1:
+        fail(f"no single Combined pass in Blender's result: {sorted(result)}")
+    layer = combined[0][: -len("Combined.R")]
+    a, b = rgba(result, layer + "Combined."), rgba(read_channels(cli_exr))
+    if a.shape != b.shape:
+        fail(f"sizes differ: Blender {a.shape}, CLI {b.shape}")
+    if a.shape[:2] != (H, W):
+        fail(f"resolution × percentage not honoured: {a.shape[:2]} != {(H, W)}")
+    if not np.array_equal(a, b):
+        d = np.abs(a - b)
+        fail(f"Blender's result differs from the CLI render: max |Δ| {d.max()}, "
+             f"{int((d > 0).any(-1).sum())} pixels")
+    if not a[..., :3].mean() > 0:
+        fail("the render is black")
+    print(f"OK bit-identical to the CLI render ({W}×{H}, {SPP} spp, seed {SEED}), "
+          f"mean {a[..., :3].mean():.4f}")
+
+    # (b) snell's layers as passes of the render result. Blender 5 saves only Combined in a
+    # multilayer EXR written by render(write_still=True), Cycles' passes too: the passes are
+    # checked as the engine filled them.
+    want = ["Combined", "Depth", "Normal", "Albedo"]
+    if sorted(run.get("passes", [])) != sorted(want):
+        fail(f"passes filled {run.get('passes')}, expected {want}")
+    layers = engine.read_exr(run["exr"])
+    cli = read_channels(cli_exr)
+    if not np.array_equal(layers["Depth"][..., 0], cli["depth.Z"]):
+        fail("the Depth pass is not snell's depth layer")
+    # snell's normals are in glTF's Y-up frame: Blender (x, y, z) = glTF (x, −z, y).
+    if not np.array_equal(layers["Normal"][..., 1], -cli["normal.Z"]):
+        fail("the Normal pass is not snell's normal layer in Blender's frame")
+    print("OK passes", run["passes"])
+
+    # (d) Esc: should_stop (test_break) answers yes from the start; snell gets SIGTERM, finishes its
+    # current sample pass and the partial EXR is loaded.
+    scene.snell.samples = 4096
+    engine.SnellRenderEngine.should_stop = lambda self: True
+    try:
+        bpy.ops.render.render()
+    finally:
+        engine.SnellRenderEngine.should_stop = lambda self: self.test_break()
+    part = dict(engine.LAST_RUN)
+    if not part.get("cancelled") or engine.LAST_ERROR:
+        fail(f"cancel: not cancelled or an error: {part.get('cancelled')}, {engine.LAST_ERROR}")
+    with OpenEXR.File(part["exr"]) as f:
+        spp = int(f.header()["snell.spp"])
+    if not 0 < spp < 4096 or part.get("passes", [])[:1] != ["Combined"]:
+        fail(f"cancel: expected a partial image loaded, got {spp} spp, passes {part.get('passes')}")
+    print(f"OK cancel: partial image of {spp} of 4096 spp loaded")
+    scene.snell.samples = SPP
+
+    # (c) a wrong executable: the documented error, no traceback.
+    addon.preferences.executable = os.path.join(scratch, "no-such-snell")
+    want = "snell executable not found at"
+    # An operator that reports an error raises RuntimeError with the report's text in a
+    # script; in Blender's window the text goes to the report area.
+    try:
+        bpy.ops.render.render()
+        raised = ""
+    except RuntimeError as e:
+        raised = str(e)
+    if want not in raised or "Traceback" in raised:
+        fail(f"wrong path: expected the error '{want}…', got {raised!r}")
+    if not engine.LAST_ERROR or want not in engine.LAST_ERROR:
+        fail(f"wrong path: expected an error with '{want}', got {engine.LAST_ERROR!r}")
+    print("OK wrong path:", engine.LAST_ERROR)
+
+    # A program that is not a snell with `--progress json` (here `true`): "too old".
+    addon.preferences.executable = "/bin/true"
+    try:
+        bpy.ops.render.render()
+    except RuntimeError:
+        pass
+    if not engine.LAST_ERROR or "too old" not in engine.LAST_ERROR:
+        fail(f"old executable: expected 'too old', got {engine.LAST_ERROR!r}")
+    print("OK old executable:", engine.LAST_ERROR)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
