@@ -9,7 +9,9 @@ Principled materials, a point light, an HDRI world made here), renders it with e
 through bpy.ops.render.render and checks that
   (a) the render result equals the CLI render of the add-on's own export, bit for bit;
   (b) the passes Depth and Normal are present in the result;
-  (c) a wrong executable path gives the documented error and no traceback.
+  (c) a wrong executable path gives the documented error and no traceback;
+  (d) Esc (test_break) ends snell with SIGTERM and its partial image is loaded;
+  (e) Render Animation of 3 frames with a moving cube gives 3 different images.
 Exits non-zero with a message on the first failure.
 """
 
@@ -256,6 +258,29 @@ def main():
     if not engine.LAST_ERROR or "too old" not in engine.LAST_ERROR:
         fail(f"old executable: expected 'too old', got {engine.LAST_ERROR!r}")
     print("OK old executable:", engine.LAST_ERROR)
+
+    # (e) Render Animation, 3 frames of a moving cube: 3 different images, each exported at
+    # its own frame (a stale export would repeat one position).
+    addon.preferences.executable = snell
+    cube = bpy.data.objects["Cube"]
+    for f, x in ((1, -0.8), (2, 0.0), (3, 0.8)):
+        cube.location.x = x
+        cube.keyframe_insert("location", frame=f)
+    scene.frame_start, scene.frame_end = 1, 3
+    scene.render.filepath = os.path.join(scratch, "frame_")
+    bpy.ops.render.render(animation=True)
+    frames = []
+    for f in (1, 2, 3):
+        path = os.path.join(scratch, f"frame_{f:04d}.exr")
+        if not os.path.isfile(path):
+            fail(f"animation: no {path}")
+        ch = read_channels(path)
+        key = next(k for k in ch if k.endswith("Combined.R"))
+        frames.append(rgba(ch, key[: -len("R")]))
+    for i, j in ((0, 1), (1, 2), (0, 2)):
+        if np.array_equal(frames[i], frames[j]):
+            fail(f"animation: frames {i + 1} and {j + 1} are the same image")
+    print("OK animation: 3 different frames")
     print("PASS")
 
 

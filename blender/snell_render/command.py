@@ -49,6 +49,10 @@ def export_gltf(scene, directory):
         export_extras=True,
         export_tangents=True,
         export_apply=True,
+        # The frame being rendered, as it stands: otherwise the nodes carry the rest pose
+        # (the first keyframe), and snell renders no glTF animation.
+        export_animations=False,
+        export_current_frame=True,
         export_yup=True,
         export_import_convert_lighting_mode="SPEC",
     )

@@ -64,6 +64,12 @@ class SnellRenderEngine(bpy.types.RenderEngine):
             directory = tempfile.mkdtemp(prefix="snell-")
         try:
             self.update_stats("snell", "exporting glTF")
+            # The exporter reads the scene through the view layer's depsgraph, which Render
+            # Animation does not evaluate at the frame it renders (the render has its own):
+            # frame_set evaluates it (measured: without it a frame exported its predecessor's
+            # or the last keyframe's state).
+            frame = depsgraph.scene.frame_current
+            bpy.context.scene.frame_set(frame)
             gltf = command.export_gltf(scene, directory)
             exr = os.path.join(directory, "render.exr")
             if os.path.exists(exr):
