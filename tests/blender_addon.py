@@ -206,10 +206,19 @@ def main():
     want = ["Combined", "Depth", "Normal", "Albedo"]
     if sorted(run.get("passes", [])) != sorted(want):
         fail(f"passes filled {run.get('passes')}, expected {want}")
-    layers = engine.read_exr(run["exr"])
+    command = importlib.import_module(engine.__name__.rsplit(".", 1)[0] + ".command")
+    yfov = command.camera_yfov(os.path.join(run["dir"], "scene.gltf"), scene.camera.data.name)
+    if yfov is None:
+        fail("no perspective camera named after the active camera in the export")
+    layers = engine.read_exr(run["exr"], yfov)
     cli = read_channels(cli_exr)
-    if not np.array_equal(layers["Depth"][..., 0], cli["depth.Z"]):
-        fail("the Depth pass is not snell's depth layer")
+    # Blender's depth runs along the view axis: snell's ray length times the cosine to it,
+    # 1 at the centre, less towards the corners; no hit is Cycles' 1e10.
+    z, t = layers["Depth"][..., 0], cli["depth.Z"]
+    hit = np.isfinite(t)
+    ratio = z[hit] / t[hit]
+    if not (hit.any() and ratio.max() <= 1 and ratio.min() > 0.8 and (z[~hit] == 1e10).all()):
+        fail(f"the Depth pass is not snell's depth along the view axis: {ratio.min()}..{ratio.max()}")
     # snell's normals are in glTF's Y-up frame: Blender (x, y, z) = glTF (x, −z, y).
     if not np.array_equal(layers["Normal"][..., 1], -cli["normal.Z"]):
         fail("the Normal pass is not snell's normal layer in Blender's frame")

@@ -1,6 +1,7 @@
 """From a Blender scene to a `snell render` command line: the glTF export, the world, the
 image size and the engine's settings. No rendering here."""
 
+import json
 import math
 import os
 import subprocess
@@ -146,6 +147,19 @@ def _image_file(image, directory, warnings):
 
 def _num(v):
     return repr(float(v))
+
+
+def camera_yfov(gltf, name):
+    """The vertical field of view (radians) of the exported camera snell renders, or None."""
+    try:
+        with open(gltf) as f:
+            cams = json.load(f).get("cameras", [])
+    except (OSError, ValueError):
+        return None
+    for c in cams:
+        if c.get("name") == name and c.get("type") == "perspective":
+            return c["perspective"]["yfov"]
+    return None
 
 
 def image_size(render):

@@ -87,7 +87,7 @@ class SnellRenderEngine(bpy.types.RenderEngine):
             if not os.path.isfile(exr):
                 tail = "; ".join(log[-3:]) or "no message"
                 raise command.SnellError(f"snell wrote no image ({tail})")
-            self._load(scene, exr)
+            self._load(exr, command.camera_yfov(gltf, scene.camera.data.name))
             for line in log:
                 if line.startswith("warning: "):
                     self.report({"WARNING"}, "snell: " + line[len("warning: "):])
@@ -158,8 +158,8 @@ class SnellRenderEngine(bpy.types.RenderEngine):
         if line.strip():
             log.append(line.strip())
 
-    def _load(self, scene, exr):
-        layers = read_exr(exr)
+    def _load(self, exr, yfov):
+        layers = read_exr(exr, yfov)
         rgba = layers["Combined"]
         h, w = rgba.shape[:2]
         for name, arr in layers.items():
@@ -187,14 +187,22 @@ class SnellRenderEngine(bpy.types.RenderEngine):
 _CHAN_IDS = {"Depth": "Z", "Normal": "XYZ", "Albedo": "RGB"}
 
 
-def read_exr(path):
+# Cycles' Depth where a camera ray hits nothing.
+NO_HIT_DEPTH = 1e10
+
+
+def read_exr(path, yfov=None):
     """{"Combined": h×w×4, "Depth": h×w×1, "Normal": h×w×3 (Blender's Z-up world frame),
     "Albedo": h×w×3} from snell's EXR. Uses the OpenEXR module when present, else OpenImageIO
-    (which Blender bundles)."""
+    (which Blender bundles). With the camera's vertical field of view `yfov` (radians) the
+    depth becomes Blender's: along the view axis, not along the ray."""
     chans = _read_channels(path)
     out = {"Combined": np.stack([chans[c] for c in ("R", "G", "B", "A")], -1)}
     if "depth.Z" in chans:
-        out["Depth"] = chans["depth.Z"][..., None]
+        d = chans["depth.Z"].astype(np.float64)
+        if yfov is not None:
+            d = d * _view_axis_cosine(d.shape, yfov)
+        out["Depth"] = np.where(np.isfinite(d), d, NO_HIT_DEPTH).astype(np.float32)[..., None]
     if all(f"normal.{c}" in chans for c in "XYZ"):
         # glTF's Y-up frame back to Blender's Z-up one: Blender (x, y, z) = glTF (x, −z, y).
         x, y, z = (chans[f"normal.{c}"] for c in "XYZ")
@@ -202,6 +210,16 @@ def read_exr(path):
     if all(f"albedo.{c}" in chans for c in "RGB"):
         out["Albedo"] = np.stack([chans[f"albedo.{c}"] for c in "RGB"], -1)
     return out
+
+
+def _view_axis_cosine(shape, yfov):
+    """Per pixel centre, the cosine between snell's camera ray and the view axis (its film is
+    the glTF camera's: tan(yfov/2) up, the same times width/height across)."""
+    h, w = shape
+    ty = np.tan(yfov / 2)
+    a = ((np.arange(w) + 0.5) * 2 / w - 1) * ty * w / h
+    b = (1 - (np.arange(h) + 0.5) * 2 / h) * ty
+    return 1 / np.sqrt(1 + a[None, :] ** 2 + b[:, None] ** 2)
 
 
 def _read_channels(path):
