@@ -11,7 +11,9 @@ through bpy.ops.render.render and checks that
   (b) the passes Depth and Normal are present in the result;
   (c) a wrong executable path gives the documented error and no traceback;
   (d) Esc (test_break) ends snell with SIGTERM and its partial image is loaded;
-  (e) Render Animation of 3 frames with a moving cube gives 3 different images.
+  (e) Render Animation of 3 frames with a moving cube gives 3 different images;
+  (f) the render border becomes --crop, with and without Crop to Render Region, and Film ▸
+      Transparent --film-transparent.
 Exits non-zero with a message on the first failure.
 """
 
@@ -268,9 +270,39 @@ def main():
         fail(f"old executable: expected 'too old', got {engine.LAST_ERROR!r}")
     print("OK old executable:", engine.LAST_ERROR)
 
+    # (f) the render border, cropped and not: snell renders the window (--crop), which lands
+    # at its place; and Film ▸ Transparent becomes the flag (what it renders is snell's own
+    # test; this camera sees no sky).
+    addon.preferences.executable = snell
+    r = scene.render
+    r.use_border = True
+    r.border_min_x, r.border_max_x, r.border_min_y, r.border_max_y = 0.25, 0.75, 0.125, 0.5
+    r.film_transparent = True
+    for crop in (True, False):
+        r.use_crop_to_border = crop
+        r.filepath = os.path.join(scratch, f"border_{crop}.exr")
+        bpy.ops.render.render(write_still=True)
+        argv = engine.LAST_RUN["argv"]
+        if "--crop" not in argv or "--film-transparent" not in argv:
+            fail(f"border: no --crop or --film-transparent in {argv}")
+        x0, y0, x1, y1 = map(int, argv[argv.index("--crop") + 1].split(","))
+        if (x0, y0, x1, y1) != (W // 4, H // 2, 3 * W // 4, H - H // 8):
+            fail(f"border: --crop {x0},{y0},{x1},{y1}")
+        ch = read_channels(r.filepath)
+        key = next(k for k in ch if k.endswith("Combined.R"))
+        img = rgba(ch, key[: -len("R")])
+        part = rgba(read_channels(engine.LAST_RUN["exr"]))
+        got = img if crop else img[y0:y1, x0:x1]
+        if not np.array_equal(got, part):
+            fail(f"border (crop to border {crop}): the window is not snell's crop")
+        if not crop and (img[:y0].any() or img[y1:].any()):
+            fail("border: pixels outside the border are not empty")
+    r.use_border = False
+    r.film_transparent = False
+    print("OK border (cropped and in place) and film transparent")
+
     # (e) Render Animation, 3 frames of a moving cube: 3 different images, each exported at
     # its own frame (a stale export would repeat one position).
-    addon.preferences.executable = snell
     cube = bpy.data.objects["Cube"]
     for f, x in ((1, -0.8), (2, 0.0), (3, 0.8)):
         cube.location.x = x

@@ -168,6 +168,21 @@ def image_size(render):
             max(1, int(render.resolution_y * pct / 100)))
 
 
+def border_window(render):
+    """The render border as snell's --crop X0,Y0,X1,Y1 (pixels, top-left origin, half-open),
+    or None without one. Blender's border runs from the bottom left, in fractions."""
+    if not render.use_border:
+        return None
+    w, h = image_size(render)
+    x0, x1 = round(render.border_min_x * w), round(render.border_max_x * w)
+    y0, y1 = h - round(render.border_max_y * h), h - round(render.border_min_y * h)
+    x0, x1 = max(0, min(x0, w)), max(0, min(x1, w))
+    y0, y1 = max(0, min(y0, h)), max(0, min(y1, h))
+    if x1 <= x0 or y1 <= y0:
+        return None
+    return (x0, y0, x1, y1)
+
+
 def render_args(scene, gltf, exr, directory, warnings):
     """The whole argument list after the executable."""
     s = scene.snell
@@ -185,4 +200,7 @@ def render_args(scene, gltf, exr, directory, warnings):
     args += world_args(scene.world, directory, warnings)
     if scene.render.film_transparent:
         args.append("--film-transparent")
+    crop = border_window(scene.render)
+    if crop:
+        args += ["--crop", ",".join(str(v) for v in crop)]
     return args

@@ -87,7 +87,8 @@ class SnellRenderEngine(bpy.types.RenderEngine):
             if not os.path.isfile(exr):
                 tail = "; ".join(log[-3:]) or "no message"
                 raise command.SnellError(f"snell wrote no image ({tail})")
-            self._load(exr, command.camera_yfov(gltf, scene.camera.data.name))
+            self._load(exr, command.camera_yfov(gltf, scene.camera.data.name),
+                       command.image_size(scene.render), command.border_window(scene.render))
             for line in log:
                 if line.startswith("warning: "):
                     self.report({"WARNING"}, "snell: " + line[len("warning: "):])
@@ -158,8 +159,8 @@ class SnellRenderEngine(bpy.types.RenderEngine):
         if line.strip():
             log.append(line.strip())
 
-    def _load(self, exr, yfov):
-        layers = read_exr(exr, yfov)
+    def _load(self, exr, yfov, size, window):
+        layers = read_exr(exr, yfov, size, window)
         rgba = layers["Combined"]
         h, w = rgba.shape[:2]
         for name, arr in layers.items():
@@ -191,17 +192,18 @@ _CHAN_IDS = {"Depth": "Z", "Normal": "XYZ", "Albedo": "RGB"}
 NO_HIT_DEPTH = 1e10
 
 
-def read_exr(path, yfov=None):
+def read_exr(path, yfov=None, size=None, window=None):
     """{"Combined": h×w×4, "Depth": h×w×1, "Normal": h×w×3 (Blender's Z-up world frame),
     "Albedo": h×w×3} from snell's EXR. Uses the OpenEXR module when present, else OpenImageIO
     (which Blender bundles). With the camera's vertical field of view `yfov` (radians) the
-    depth becomes Blender's: along the view axis, not along the ray."""
+    depth becomes Blender's: along the view axis, not along the ray (`size`, the whole image's
+    width and height, and `window`, snell's --crop, place a cropped image in it)."""
     chans = _read_channels(path)
     out = {"Combined": np.stack([chans[c] for c in ("R", "G", "B", "A")], -1)}
     if "depth.Z" in chans:
         d = chans["depth.Z"].astype(np.float64)
         if yfov is not None:
-            d = d * _view_axis_cosine(d.shape, yfov)
+            d = d * _view_axis_cosine(d.shape, yfov, size, window)
         out["Depth"] = np.where(np.isfinite(d), d, NO_HIT_DEPTH).astype(np.float32)[..., None]
     if all(f"normal.{c}" in chans for c in "XYZ"):
         # glTF's Y-up frame back to Blender's Z-up one: Blender (x, y, z) = glTF (x, −z, y).
@@ -212,13 +214,15 @@ def read_exr(path, yfov=None):
     return out
 
 
-def _view_axis_cosine(shape, yfov):
+def _view_axis_cosine(shape, yfov, size=None, window=None):
     """Per pixel centre, the cosine between snell's camera ray and the view axis (its film is
     the glTF camera's: tan(yfov/2) up, the same times width/height across)."""
     h, w = shape
+    fw, fh = size or (w, h)
+    x0, y0 = window[:2] if window else (0, 0)
     ty = np.tan(yfov / 2)
-    a = ((np.arange(w) + 0.5) * 2 / w - 1) * ty * w / h
-    b = (1 - (np.arange(h) + 0.5) * 2 / h) * ty
+    a = ((x0 + np.arange(w) + 0.5) * 2 / fw - 1) * ty * fw / fh
+    b = (1 - (y0 + np.arange(h) + 0.5) * 2 / fh) * ty
     return 1 / np.sqrt(1 + a[None, :] ** 2 + b[:, None] ** 2)
 
 
