@@ -13,7 +13,8 @@ through bpy.ops.render.render and checks that
   (d) Esc (test_break) ends snell with SIGTERM and its partial image is loaded;
   (e) Render Animation of 3 frames with a moving cube gives 3 different images;
   (f) the render border becomes --crop, with and without Crop to Render Region, and Film ▸
-      Transparent --film-transparent.
+      Transparent --film-transparent;
+  (g) an area light (the exporter drops them) is reported as not rendered.
 Exits non-zero with a message on the first failure.
 """
 
@@ -300,6 +301,17 @@ def main():
     r.use_border = False
     r.film_transparent = False
     print("OK border (cropped and in place) and film transparent")
+
+    # (g) what the export drops is reported: an area light.
+    bpy.ops.object.light_add(type="AREA", location=(0.0, 0.0, 2.9))
+    area = bpy.context.object
+    area.name = "panel"
+    bpy.ops.render.render()
+    want = "area light 'panel'"
+    if not any(want in w for w in engine.LAST_RUN.get("warnings", [])):
+        fail(f"no warning about the area light: {engine.LAST_RUN.get('warnings')}")
+    bpy.data.objects.remove(area)
+    print("OK unsupported features reported:", engine.LAST_RUN["warnings"])
 
     # (e) Render Animation, 3 frames of a moving cube: 3 different images, each exported at
     # its own frame (a stale export would repeat one position).

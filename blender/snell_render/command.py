@@ -162,6 +162,38 @@ def camera_yfov(gltf, name):
     return None
 
 
+def unsupported(scene):
+    """What the export or snell drops, one line each, with what snell renders instead."""
+    out = []
+    for o in scene.objects:
+        if o.hide_render:
+            continue
+        if o.type == "LIGHT" and o.data.type == "AREA":
+            out.append(f"area light '{o.name}': the glTF exporter drops area lights; not "
+                       "rendered")
+        ll = getattr(o, "light_linking", None)
+        if ll is not None and (ll.receiver_collection or ll.blocker_collection):
+            out.append(f"'{o.name}': light linking is not supported; every light lights "
+                       "everything")
+    for m in {s.material for o in scene.objects if not o.hide_render
+              for s in getattr(o, "material_slots", []) if s.material}:
+        nt = m.node_tree
+        if nt is None:
+            continue
+        for n in nt.nodes:
+            if n.bl_idname == "ShaderNodeOutputMaterial" and n.inputs["Volume"].is_linked:
+                out.append(f"material '{m.name}': volume shaders are not exported; the "
+                           "surface alone is rendered")
+                break
+    w = scene.world
+    if w is not None and w.node_tree is not None:
+        for n in w.node_tree.nodes:
+            if n.bl_idname == "ShaderNodeOutputWorld" and n.inputs["Volume"].is_linked:
+                out.append("world: a volume is not supported; not rendered")
+                break
+    return out
+
+
 def image_size(render):
     pct = render.resolution_percentage
     return (max(1, int(render.resolution_x * pct / 100)),
@@ -197,6 +229,7 @@ def render_args(scene, gltf, exr, directory, warnings):
     if scene.camera is not None and scene.camera.type == "CAMERA":
         # snell names a glTF camera after the camera (data) the exporter names it after.
         args += ["--camera", scene.camera.data.name]
+    warnings += unsupported(scene)
     args += world_args(scene.world, directory, warnings)
     if scene.render.film_transparent:
         args.append("--film-transparent")

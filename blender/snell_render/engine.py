@@ -16,7 +16,7 @@ import numpy as np
 from . import command, props
 
 # What the last render ran, for tests and bug reports: {"dir", "argv", "exr", "cancelled",
-# "passes" (the render result's passes filled)}.
+# "warnings" (reported before the render), "passes" (the render result's passes filled)}.
 # With the environment variable SNELL_ADDON_KEEP=DIR the export and the EXR are written into
 # DIR and kept; otherwise into a temporary directory that is removed after the render.
 LAST_RUN = {}
@@ -79,7 +79,8 @@ class SnellRenderEngine(bpy.types.RenderEngine):
             for w in warnings:
                 self.report({"WARNING"}, w)
             LAST_RUN.clear()
-            LAST_RUN.update(dir=directory, argv=argv, exr=exr, cancelled=False)
+            LAST_RUN.update(dir=directory, argv=argv, exr=exr, cancelled=False,
+                            warnings=list(warnings))
             cancelled, log = self._run(argv)
             LAST_RUN["cancelled"] = cancelled
             if cancelled and not os.path.isfile(exr):
