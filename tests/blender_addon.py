@@ -14,11 +14,12 @@ through bpy.ops.render.render and checks that
   (e) Render Animation of 3 frames with a moving cube gives 3 different images;
   (f) the render border becomes --crop, with and without Crop to Render Region, and Film ▸
       Transparent --film-transparent;
-  (g) an area light (the exporter drops them) is reported as not rendered.
+  (g) an area light (the exporter drops them) is rendered as an emitter as bright as Cycles'.
 Exits non-zero with a message on the first failure.
 """
 
 import importlib
+import json
 import math
 import os
 import subprocess
@@ -302,17 +303,6 @@ def main():
     r.film_transparent = False
     print("OK border (cropped and in place) and film transparent")
 
-    # (g) what the export drops is reported: an area light.
-    bpy.ops.object.light_add(type="AREA", location=(0.0, 0.0, 2.9))
-    area = bpy.context.object
-    area.name = "panel"
-    bpy.ops.render.render()
-    want = "area light 'panel'"
-    if not any(want in w for w in engine.LAST_RUN.get("warnings", [])):
-        fail(f"no warning about the area light: {engine.LAST_RUN.get('warnings')}")
-    bpy.data.objects.remove(area)
-    print("OK unsupported features reported:", engine.LAST_RUN["warnings"])
-
     # (e) Render Animation, 3 frames of a moving cube: 3 different images, each exported at
     # its own frame (a stale export would repeat one position).
     cube = bpy.data.objects["Cube"]
@@ -334,6 +324,53 @@ def main():
         if np.array_equal(frames[i], frames[j]):
             fail(f"animation: frames {i + 1} and {j + 1} are the same image")
     print("OK animation: 3 different frames")
+
+    # (g) an area light (the exporter drops them) becomes a one-sided emitter of its shape with
+    # Cycles' radiance P / (π A); lit by it alone on an open floor, snell's image is as bright
+    # as Cycles' in this process (measured 1.0000 at 128 × 96, 128 spp, rectangle and
+    # ellipse). In a closed room the emitter's body blocks light that passes through a Cycles
+    # light: 0.983 in this room.
+    for n in ("Point", "ceiling", "back", "left"):
+        bpy.data.objects.remove(bpy.data.objects[n])
+    world = scene.world
+    scene.world = None
+    bpy.ops.object.light_add(type="AREA", location=(0.3, 0.2, 2.6), rotation=(0.3, 0.2, 0))
+    area = bpy.context.object
+    area.name = "panel"
+    area.data.energy, area.data.shape = 150.0, "RECTANGLE"
+    area.data.size, area.data.size_y = 0.8, 0.4
+    area.scale = (1.2, 1.0, 1.0)
+    r = scene.render
+    r.image_settings.media_type = "IMAGE"
+    r.image_settings.file_format = "OPEN_EXR"
+    r.image_settings.color_depth = "32"
+    scene.snell.samples = 64
+    r.filepath = os.path.join(scratch, "area_snell.exr")
+    bpy.ops.render.render(write_still=True)
+    if engine.LAST_ERROR or engine.LAST_RUN.get("warnings"):
+        fail(f"area light: {engine.LAST_ERROR} {engine.LAST_RUN.get('warnings')}")
+    with open(os.path.join(engine.LAST_RUN["dir"], "scene.gltf")) as f:
+        mats = [m for m in json.load(f)["materials"] if m["name"] == "panel (area light)"]
+    want = 150.0 / (math.pi * 0.8 * 1.2 * 0.4)
+    got = mats[0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] if mats \
+        else None
+    if got is None or abs(got - want) > 1e-4 * want or mats[0]["doubleSided"]:
+        fail(f"area light: emitter {mats}, expected one-sided radiance {want}")
+    r.engine = "CYCLES"
+    c = scene.cycles
+    c.device, c.samples, c.use_denoising, c.use_adaptive_sampling = "CPU", 64, False, False
+    c.sample_clamp_direct = c.sample_clamp_indirect = 0.0
+    c.pixel_filter_type, c.filter_width = "BOX", 1.0
+    r.filepath = os.path.join(scratch, "area_cycles.exr")
+    bpy.ops.render.render(write_still=True)
+    a = rgba(read_channels(os.path.join(scratch, "area_snell.exr")))[..., :3].mean()
+    b = rgba(read_channels(os.path.join(scratch, "area_cycles.exr")))[..., :3].mean()
+    if not abs(a / b - 1) < 0.02:
+        fail(f"area light: snell / Cycles mean brightness {a / b:.4f}, not within 2 %")
+    print(f"OK area light: emitter radiance {got:.3f}, snell / Cycles mean {a / b:.4f}")
+    r.engine = "SNELL"
+    scene.world = world
+
     print("PASS")
 
 

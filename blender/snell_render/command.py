@@ -4,6 +4,7 @@ image size and the engine's settings. No rendering here."""
 import json
 import math
 import os
+import struct
 import subprocess
 
 import bpy
@@ -162,15 +163,118 @@ def camera_yfov(gltf, name):
     return None
 
 
+def add_area_lights(gltf, scene):
+    """Appends each visible area light to the export as a one-sided emitter of its shape
+    (square, rectangle, disk, ellipse) and size, emitting along the light's −Z with Cycles'
+    radiance for it: power P over area A is L = P / (π A) per unit colour. The stock exporter
+    drops area lights. Returns the names added."""
+    lights = [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "AREA"
+              and not o.hide_render]
+    if not lights:
+        return []
+    with open(gltf) as f:
+        doc = json.load(f)
+    blob = bytearray()
+    names = []
+    # All the lights' data goes into one new buffer, area_lights.bin beside the export.
+    buf = len(doc.setdefault("buffers", []))
+    for o in lights:
+        d = o.data
+        sx = d.size
+        sy = d.size if d.shape in ("SQUARE", "DISK") else d.size_y
+        if d.shape in ("DISK", "ELLIPSE"):
+            n = 64
+            local = [(0.0, 0.0)] + [(0.5 * sx * math.cos(2 * math.pi * k / n),
+                                     0.5 * sy * math.sin(2 * math.pi * k / n)) for k in range(n)]
+            # Clockwise seen from +Z: the front face (counter-clockwise) looks down −Z.
+            tris = [(0, k % n + 1, (k + 1) % n + 1)[::-1] for k in range(n)]
+        else:
+            local = [(-0.5 * sx, -0.5 * sy), (0.5 * sx, -0.5 * sy), (0.5 * sx, 0.5 * sy),
+                     (-0.5 * sx, 0.5 * sy)]
+            tris = [(0, 2, 1), (0, 3, 2)]
+        m = o.matrix_world
+        world = [m @ _vec(x, y) for x, y in local]
+        if m.determinant() < 0:
+            tris = [t[::-1] for t in tris]
+        area = sum(((world[b] - world[a]).cross(world[c] - world[a])).length / 2
+                   for a, b, c in tris)
+        if area <= 0:
+            continue
+        radiance = [c * d.energy / (math.pi * area) for c in d.color]
+        peak = max(radiance)
+        if peak <= 0:
+            continue
+        normal = (m.to_3x3() @ _vec(0, 0, -1.0)).normalized()
+        # Blender (x, y, z) → glTF (x, z, −y), as the exporter writes.
+        pos = [(v.x, v.z, -v.y) for v in world]
+        nrm = (normal.x, normal.z, -normal.y)
+        off_p = len(blob)
+        for p in pos:
+            blob += struct.pack("<3f", *p)
+        off_n = len(blob)
+        for _ in pos:
+            blob += struct.pack("<3f", *nrm)
+        off_i = len(blob)
+        for t in tris:
+            blob += struct.pack("<3I", *t)
+        views = doc.setdefault("bufferViews", [])
+        acc = doc.setdefault("accessors", [])
+        base_v, base_a = len(views), len(acc)
+        views += [{"buffer": buf, "byteOffset": off_p, "byteLength": off_n - off_p},
+                  {"buffer": buf, "byteOffset": off_n, "byteLength": off_i - off_n},
+                  {"buffer": buf, "byteOffset": off_i, "byteLength": 12 * len(tris)}]
+        lo = [min(p[i] for p in pos) for i in range(3)]
+        hi = [max(p[i] for p in pos) for i in range(3)]
+        acc += [{"bufferView": base_v, "componentType": 5126, "count": len(pos),
+                 "type": "VEC3", "min": lo, "max": hi},
+                {"bufferView": base_v + 1, "componentType": 5126, "count": len(pos),
+                 "type": "VEC3"},
+                {"bufferView": base_v + 2, "componentType": 5125, "count": 3 * len(tris),
+                 "type": "SCALAR"}]
+        mats = doc.setdefault("materials", [])
+        mats.append({"name": f"{o.name} (area light)", "doubleSided": False,
+                     "pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1],
+                                              "metallicFactor": 0},
+                     "emissiveFactor": [c / peak for c in radiance],
+                     "extensions": {"KHR_materials_emissive_strength":
+                                    {"emissiveStrength": peak}}})
+        meshes = doc.setdefault("meshes", [])
+        meshes.append({"name": o.name, "primitives": [{
+            "attributes": {"POSITION": base_a, "NORMAL": base_a + 1},
+            "indices": base_a + 2, "material": len(mats) - 1}]})
+        nodes = doc.setdefault("nodes", [])
+        nodes.append({"name": o.name, "mesh": len(meshes) - 1})
+        sc = doc["scenes"][doc.get("scene", 0)]
+        sc.setdefault("nodes", []).append(len(nodes) - 1)
+        names.append(o.name)
+    if not names:
+        return []
+    bin_name = "area_lights.bin"
+    doc["buffers"].append({"uri": bin_name, "byteLength": len(blob)})
+    with open(os.path.join(os.path.dirname(gltf), bin_name), "wb") as f:
+        f.write(blob)
+    used = doc.setdefault("extensionsUsed", [])
+    if "KHR_materials_emissive_strength" not in used:
+        used.append("KHR_materials_emissive_strength")
+    with open(gltf, "w") as f:
+        json.dump(doc, f)
+    return names
+
+
+def _vec(x, y, z=0.0):
+    from mathutils import Vector
+    return Vector((x, y, z))
+
+
 def unsupported(scene):
     """What the export or snell drops, one line each, with what snell renders instead."""
     out = []
     for o in scene.objects:
         if o.hide_render:
             continue
-        if o.type == "LIGHT" and o.data.type == "AREA":
-            out.append(f"area light '{o.name}': the glTF exporter drops area lights; not "
-                       "rendered")
+        if o.type == "LIGHT" and o.data.type == "AREA" and o.data.spread < math.pi - 1e-4:
+            out.append(f"area light '{o.name}': spread {math.degrees(o.data.spread):.0f}° is "
+                       "not supported; it emits over the whole hemisphere (180°)")
         ll = getattr(o, "light_linking", None)
         if ll is not None and (ll.receiver_collection or ll.blocker_collection):
             out.append(f"'{o.name}': light linking is not supported; every light lights "

@@ -71,6 +71,7 @@ class SnellRenderEngine(bpy.types.RenderEngine):
             frame = depsgraph.scene.frame_current
             bpy.context.scene.frame_set(frame)
             gltf = command.export_gltf(scene, directory)
+            command.add_area_lights(gltf, scene)
             exr = os.path.join(directory, "render.exr")
             if os.path.exists(exr):
                 os.remove(exr)
