@@ -2,7 +2,8 @@
 # The project's test command (README): `bash scripts/test.sh [extra cargo test arguments]`.
 #
 # Makes sure Mitsuba 3 is available for the agreement tests (tests/mitsuba.rs) in a virtual
-# environment `.venv` at the repository root, then runs the whole test suite. The first run
+# environment `.venv` at the repository root, and Blender 5 as a Python module for the add-on's
+# tests in `.venv-bpy`, then runs the whole test suite. The first run
 # installs the pinned Mitsuba from PyPI; later runs only check the installed version.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -33,6 +34,38 @@ if ! have_mitsuba; then
     }
     have_mitsuba || { echo "test.sh: mitsuba $MITSUBA_VERSION still not importable" >&2; exit 1; }
 fi
+
+# Blender 5 as a Python module runs the add-on's headless tests (tests/blender_addon.rs) in a
+# virtual environment of its own, `.venv-bpy`: bpy pins numpy below 2, which Mitsuba's venv has.
+# About 1 GB on disk, installed once; bpy 5.0 wheels exist for CPython 3.11 only.
+BPY_VERSION=5.0.1
+BPY_VENV=.venv-bpy
+BPY="$BPY_VENV/bin/python"
+
+have_bpy() {
+    "$BPY" - "$BPY_VERSION" <<'PYEOF' >/dev/null 2>&1
+import sys
+import bpy, numpy, OpenEXR
+sys.exit(0 if bpy.app.version_string == sys.argv[1] else 1)
+PYEOF
+}
+
+if ! have_bpy; then
+    echo "test.sh: installing bpy==$BPY_VERSION (Blender as a Python module, ~820 MB) and OpenEXR into $BPY_VENV" >&2
+    if [ ! -x "$BPY" ]; then
+        python3 -m venv "$BPY_VENV" || {
+            echo "test.sh: 'python3 -m venv' failed (Debian: apt-get install python3-venv)" >&2
+            exit 1
+        }
+    fi
+    "$BPY" -m pip install --quiet --disable-pip-version-check "bpy==$BPY_VERSION" OpenEXR || {
+        echo "test.sh: pip install bpy==$BPY_VERSION failed: it needs CPython 3.11 ($("$BPY" --version 2>&1)); if $BPY_VENV is stale, remove it and run again" >&2
+        exit 1
+    }
+    have_bpy || { echo "test.sh: bpy $BPY_VERSION still not importable from $BPY" >&2; exit 1; }
+fi
+SNELL_BPY_PYTHON="$PWD/$BPY"
+export SNELL_BPY_PYTHON
 
 # GNU parallel runs the farm recipe (scripts/farm-parallel.sh) in tests/farm.rs, which fails
 # without it. Installed from the Debian archive when missing and we may (root or sudo).
