@@ -114,7 +114,9 @@ fn normals_at(scene: &Scene, o: Vec3, d: Vec3) -> (Vec3, Vec3, Vec3) {
         .as_ref()
         .expect("a normal-mapped material");
     let raw = bent_normal(scene, map, &hit).unwrap_or(hit.ns);
-    (hit.ns, raw, normal_mapped(&ctx, m, hit, d.normalize()).0.ns)
+    let mut bent = hit;
+    normal_mapped(&ctx, m, &mut bent, d.normalize());
+    (hit.ns, raw, bent.ns)
 }
 
 #[test]

@@ -214,41 +214,43 @@ impl<'a> Context<'a> {
 /// along `d`, and the clear coat's own bent normal if it has one: the one call the integrators
 /// make per hit, right after looking up the material, so that the BSDF frame, the light
 /// samples and the first-hit normal all see the bent normal. Without a normal texture it is
-/// one branch and returns `hit` unchanged.
+/// one branch and leaves `hit` unchanged.
 ///
 /// Bent normals are made valid for the view ([`crate::bsdf::valid_normal`]: Cycles' rule),
 /// so a strong map at grazing angles neither turns pixels black nor leaks light.
+///
+/// `hit` is bent in place rather than passed through by value: moving the 100-byte `Hit` in
+/// and out cost scenes without normal maps 3 % of their instructions (callgrind on `snell
+/// render models/room-emissive.gltf --width 96 --height 96 --spp 32 --threads 1 --max-depth 8`).
 #[inline(always)]
-pub fn normal_mapped(ctx: &Context, m: &Material, hit: Hit, d: Vec3) -> (Hit, Option<Vec3>) {
+pub fn normal_mapped(ctx: &Context, m: &Material, hit: &mut Hit, d: Vec3) -> Option<Vec3> {
     if ctx.has_normal_maps && (m.textures.normal.is_some() || m.textures.coat_normal.is_some()) {
         bend(ctx.scene, m, hit, d)
     } else {
-        (hit, None)
+        None
     }
 }
 
 /// [`normal_mapped`]'s work, out of line: the render loop keeps only the branch on a flag of
 /// the scene's.
 #[inline(never)]
-fn bend(scene: &Scene, m: &Material, mut hit: Hit, d: Vec3) -> (Hit, Option<Vec3>) {
+fn bend(scene: &Scene, m: &Material, hit: &mut Hit, d: Vec3) -> Option<Vec3> {
     // Correct on the incident side, as the BSDF frame will see it, and store it on ng's side
     // again (`Hit::ns`'s convention; `frame` turns both towards the ray).
-    let s = if hit.front { 1.0 } else { -1.0 };
-    let valid = |n: Vec3| crate::bsdf::valid_normal(n * s, hit.ng * s, -d) * s;
+    let (s, ng) = (if hit.front { 1.0 } else { -1.0 }, hit.ng);
+    let valid = |n: Vec3| crate::bsdf::valid_normal(n * s, ng * s, -d) * s;
     // Both maps bend the interpolated normal.
     let coat = m.textures.coat_normal.as_ref();
-    let nc = coat
-        .and_then(|map| bent_normal(scene, map, &hit))
-        .map(valid);
+    let nc = coat.and_then(|map| bent_normal(scene, map, hit)).map(valid);
     if let Some(n) = m
         .textures
         .normal
         .as_ref()
-        .and_then(|map| bent_normal(scene, map, &hit))
+        .and_then(|map| bent_normal(scene, map, hit))
     {
         hit.ns = valid(n);
     }
-    (hit, nc)
+    nc
 }
 
 /// The normal map's shading normal at `hit`, taken as it is (on `hit.ns`'s side of the

@@ -43,7 +43,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         let cosine = cosine_local(u2);
 
         // ---- intersect; escaped rays see the environment ----
-        let Some(hit) = ctx.intersect::<I>(&ray) else {
+        let Some(mut hit) = ctx.intersect::<I>(&ray) else {
             l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
             break;
         };
@@ -51,7 +51,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
             throughput *= (-sigma * hit.t).exp();
         }
         let m = ctx.material(&hit);
-        let (hit, coat_normal) = super::normal_mapped(ctx, m, hit, ray.d);
+        let coat_normal = super::normal_mapped(ctx, m, &mut hit, ray.d);
         let b = ctx.scene.bsdf_at(m, hit.uv);
         if depth == 0 {
             first_hit(&mut res, &hit, &b);

@@ -121,7 +121,7 @@ fn shade<I: Isa>(
         throughput,
         sigma,
     } = br;
-    let Some(hit) = ctx.intersect::<I>(&ray) else {
+    let Some(mut hit) = ctx.intersect::<I>(&ray) else {
         return ctx.scene.environment.radiance(ray.d);
     };
     // Beer–Lambert along the ray: it scales this surface's radiance and every child branch.
@@ -132,7 +132,7 @@ fn shade<I: Isa>(
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
-    let (hit, coat_normal) = super::normal_mapped(ctx, m, hit, ray.d);
+    let coat_normal = super::normal_mapped(ctx, m, &mut hit, ray.d);
     let b = ctx.scene.bsdf_at(m, hit.uv);
     if let Some(res) = first {
         first_hit(res, &hit, &b);
