@@ -115,7 +115,7 @@ fn normals_at(scene: &Scene, o: Vec3, d: Vec3) -> (Vec3, Vec3, Vec3) {
         .expect("a normal-mapped material");
     let raw = bent_normal(scene, map, &hit).unwrap_or(hit.ns);
     let mut bent = hit;
-    normal_mapped(&ctx, m, &mut bent, d.normalize());
+    normal_mapped(&ctx, ctx.features, m, &mut bent, d.normalize());
     (hit.ns, raw, bent.ns)
 }
 

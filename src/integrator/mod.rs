@@ -72,14 +72,52 @@ pub struct Context<'a> {
     pub lights: LightSet,
     /// Only area emitters (Whitted handles punctual lights deterministically).
     pub area_lights: LightSet,
-    /// Whether some material is partly transparent (`scene::Alpha`): only then do queries
-    /// test what they hit for coverage.
-    has_alpha: bool,
-    /// Whether some material absorbs inside (`Material::absorption`): only then do paths
-    /// track the medium they travel in.
-    pub(crate) has_media: bool,
-    /// Whether some material has a normal map.
-    has_normal_maps: bool,
+    /// What beyond opaque, untextured surfaces under a black sky the scene has.
+    pub features: Features,
+}
+
+/// The features of a scene that cost the integrators a check at every hit: each is set when
+/// some material (or the environment) has it, and only then does the check's work run. The
+/// per-hit functions take them as an argument, which the path loop's copy for scenes that have
+/// none passes as the constant [`Features::NONE`], so that its checks fold away.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Features {
+    /// Some material is partly transparent (`scene::Alpha`): only then do queries test what
+    /// they hit for coverage.
+    pub alpha: bool,
+    /// Some material absorbs inside (`Material::absorption`): only then do paths track the
+    /// medium they travel in.
+    pub media: bool,
+    /// Some material has a normal map.
+    pub normal_maps: bool,
+    /// Some material's BSDF varies over its surface (a texture or PBR factors mapped per hit:
+    /// [`Scene::bsdf_at`]).
+    pub textured: bool,
+    /// The environment is not black.
+    pub environment: bool,
+}
+
+impl Features {
+    /// A scene of opaque, untextured, non-absorbing materials under a black sky.
+    pub const NONE: Features = Features {
+        alpha: false,
+        media: false,
+        normal_maps: false,
+        textured: false,
+        environment: false,
+    };
+
+    /// What `scene` has.
+    pub fn of(scene: &Scene) -> Features {
+        let any = |f: fn(&Material) -> bool| scene.materials.iter().any(f);
+        Features {
+            alpha: any(|m| m.alpha != Alpha::Opaque),
+            media: any(|m| m.absorption != Vec3::ZERO),
+            normal_maps: any(|m| m.textures.normal.is_some() || m.textures.coat_normal.is_some()),
+            textured: any(|m| m.pbr.is_some() || m.textures.base_color.is_some()),
+            environment: !scene.environment.is_black(),
+        }
+    }
 }
 
 /// The most partly covered surfaces one query passes before it takes the next as opaque
@@ -99,12 +137,7 @@ impl<'a> Context<'a> {
             offset: RayOffset::ErrorBounds,
             lights: LightSet::new(scene, true),
             area_lights: LightSet::new(scene, false),
-            has_alpha: scene.materials.iter().any(|m| m.alpha != Alpha::Opaque),
-            has_normal_maps: scene
-                .materials
-                .iter()
-                .any(|m| m.textures.normal.is_some() || m.textures.coat_normal.is_some()),
-            has_media: scene.materials.iter().any(|m| m.absorption != Vec3::ZERO),
+            features: Features::of(scene),
         }
     }
 
@@ -113,18 +146,26 @@ impl<'a> Context<'a> {
     pub fn sample<I: Isa>(&self, ray: Ray, sampler: &mut Sampler) -> SampleResult {
         match self.kind {
             IntegratorKind::Whitted => whitted::sample::<I>(self, ray, sampler),
-            IntegratorKind::Path => path::sample::<I>(self, ray, sampler),
+            // The path loop is compiled twice: for scenes without any of the features, with
+            // their checks folded away (they cost the emissive room 2.6 % of its instructions
+            // and the point-lit room 2.7 %: callgrind on `snell render models/room-emissive.gltf
+            // --width 96 --height 96 --spp 32 --threads 1 --max-depth 8`), and for the rest.
+            IntegratorKind::Path if self.features == Features::NONE => {
+                path::sample::<I>(self, Features::NONE, ray, sampler)
+            }
+            IntegratorKind::Path => path::sample::<I>(self, self.features, ray, sampler),
         }
     }
 
     /// The closest hit along `ray` of a surface that is there: partly covered surfaces are
     /// passed with probability 1 − alpha.
     #[inline(always)]
-    pub(crate) fn intersect<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
-        if self.has_alpha {
-            return self.intersect_covered::<I>(ray);
+    pub(crate) fn intersect<I: Isa>(&self, feat: Features, ray: &Ray) -> Option<Hit> {
+        let mut hit = self.accel.intersect_in::<I>(ray)?;
+        if feat.alpha && !self.pass_uncovered::<I>(ray, &mut hit) {
+            return None;
         }
-        self.accel.intersect_in::<I>(ray)
+        Some(hit)
     }
 
     /// Whether `hit`, found along `ray`, is a surface the ray stops at.
@@ -134,16 +175,16 @@ impl<'a> Context<'a> {
         a >= 1.0 || (a > 0.0 && hash_ray(ray.o, ray.d) < a)
     }
 
-    /// [`Context::intersect`] in a scene with partly covered surfaces: `ray` continues past
-    /// those it passes. Out of line, so that opaque scenes' loop keeps only the branch (inlined,
-    /// it cost them 5 % more instructions: callgrind on the emissive room).
+    /// [`Context::intersect`] in a scene with partly covered surfaces: moves `hit`, the first
+    /// surface along `ray`, on past those that `ray` passes; false if it then leaves the scene.
+    /// Out of line, so that opaque scenes' loop keeps only the branch (inlined, it cost them
+    /// 5 % more instructions: callgrind on the emissive room).
     #[inline(never)]
-    fn intersect_covered<I: Isa>(&self, ray: &Ray) -> Option<Hit> {
+    fn pass_uncovered<I: Isa>(&self, ray: &Ray, hit: &mut Hit) -> bool {
         let mut ray = *ray;
-        let mut hit = self.accel.intersect_in::<I>(&ray)?;
         let mut travelled = 0.0;
         for _ in 0..MAX_ALPHA_LAYERS {
-            if self.stops(&ray, &hit) {
+            if self.stops(&ray, hit) {
                 break;
             }
             travelled += hit.t;
@@ -152,10 +193,13 @@ impl<'a> Context<'a> {
                 tmax,
                 ..hit.spawn(ray.d, self.offset)
             };
-            hit = self.accel.intersect_in::<I>(&ray)?;
+            match self.accel.intersect_in::<I>(&ray) {
+                Some(h) => *hit = h,
+                None => return false,
+            }
         }
         hit.t += travelled;
-        Some(hit)
+        true
     }
 
     #[inline]
@@ -163,12 +207,28 @@ impl<'a> Context<'a> {
         &self.scene.materials[hit.material as usize]
     }
 
+    /// [`Scene::bsdf_at`], which is `m.bsdf` in a scene without textured models.
+    #[inline(always)]
+    pub(crate) fn bsdf_at(&self, feat: Features, m: &Material, uv: glam::Vec2) -> Bsdf {
+        if feat.textured {
+            self.scene.bsdf_at(m, uv)
+        } else {
+            m.bsdf
+        }
+    }
+
     /// Whether a shadow ray from `hit` towards the light sample (point `target`, or direction
     /// `wi` alone for a distant light; `wi` is the unit direction from `hit.p`) reaches it.
     /// (Always inlined, so that it is part of each copy of the render loop, see `crate::simd`.)
     #[inline(always)]
-    pub(crate) fn visible<I: Isa>(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
-        if self.has_alpha {
+    pub(crate) fn visible<I: Isa>(
+        &self,
+        feat: Features,
+        hit: &Hit,
+        target: Option<Vec3>,
+        wi: Vec3,
+    ) -> bool {
+        if feat.alpha {
             return self.visible_covered::<I>(hit, target, wi);
         }
         match target {
@@ -181,7 +241,7 @@ impl<'a> Context<'a> {
     }
 
     /// [`Context::visible`] in a scene with partly covered surfaces: the shadow ray passes
-    /// them as camera rays do. Out of line as [`Context::intersect_covered`].
+    /// them as camera rays do. Out of line as [`Context::pass_uncovered`].
     #[inline(never)]
     fn visible_covered<I: Isa>(&self, hit: &Hit, target: Option<Vec3>, wi: Vec3) -> bool {
         let mut ray = match target {
@@ -223,8 +283,14 @@ impl<'a> Context<'a> {
 /// and out cost scenes without normal maps 3 % of their instructions (callgrind on `snell
 /// render models/room-emissive.gltf --width 96 --height 96 --spp 32 --threads 1 --max-depth 8`).
 #[inline(always)]
-pub fn normal_mapped(ctx: &Context, m: &Material, hit: &mut Hit, d: Vec3) -> Option<Vec3> {
-    if ctx.has_normal_maps && (m.textures.normal.is_some() || m.textures.coat_normal.is_some()) {
+pub fn normal_mapped(
+    ctx: &Context,
+    feat: Features,
+    m: &Material,
+    hit: &mut Hit,
+    d: Vec3,
+) -> Option<Vec3> {
+    if feat.normal_maps && (m.textures.normal.is_some() || m.textures.coat_normal.is_some()) {
         bend(ctx.scene, m, hit, d)
     } else {
         None

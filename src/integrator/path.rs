@@ -5,15 +5,22 @@
 
 use glam::Vec3;
 
-use super::{first_hit, frame, mis, scatters_from, Context, SampleResult};
+use super::{first_hit, frame, mis, scatters_from, Context, Features, SampleResult};
 use crate::accel::Ray;
 use crate::bsdf;
 use crate::sampling::{cosine_local, Sampler};
 use crate::simd::Isa;
 
-/// One camera sample. (Always inlined: see `render::accumulate`.)
+/// One camera sample in a scene with the features `feat` (a constant where the caller knows
+/// them, so that the checks of absent ones fold away). (Always inlined: see
+/// `render::accumulate`.)
 #[inline(always)]
-pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResult {
+pub fn sample<I: Isa>(
+    ctx: &Context,
+    feat: Features,
+    mut ray: Ray,
+    sampler: &mut Sampler,
+) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
@@ -43,16 +50,18 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         let cosine = cosine_local(u2);
 
         // ---- intersect; escaped rays see the environment ----
-        let Some(mut hit) = ctx.intersect::<I>(&ray) else {
-            l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+        let Some(mut hit) = ctx.intersect::<I>(feat, &ray) else {
+            if feat.environment {
+                l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+            }
             break;
         };
-        if ctx.has_media && sigma != Vec3::ZERO {
+        if feat.media && sigma != Vec3::ZERO {
             throughput *= (-sigma * hit.t).exp();
         }
         let m = ctx.material(&hit);
-        let coat_normal = super::normal_mapped(ctx, m, &mut hit, ray.d);
-        let b = ctx.scene.bsdf_at(m, hit.uv);
+        let coat_normal = super::normal_mapped(ctx, feat, m, &mut hit, ray.d);
+        let b = ctx.bsdf_at(feat, m, hit.uv);
         if depth == 0 {
             first_hit(&mut res, &hit, &b);
         }
@@ -81,7 +90,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         if !is_delta && !ctx.lights.is_empty() {
             if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u_light, u2_light) {
                 let (fc, pdf_b) = bsdf::eval(&b, &f, ls.wi);
-                if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                if fc.max_element() > 0.0 && ctx.visible::<I>(feat, &hit, ls.target, ls.wi) {
                     let w = if ls.pdf == 0.0 {
                         1.0
                     } else {
@@ -97,7 +106,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         };
         throughput *= bs.weight;
         eta *= bs.eta;
-        if ctx.has_media && bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
+        if feat.media && bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
             // Transmitted: into the material's medium through a front face, out of it through
             // a back face.
             sigma = if hit.front { m.absorption } else { Vec3::ZERO };
@@ -123,15 +132,12 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
     res
 }
 
-/// What a ray that leaves the scene along `d` brings back from the environment, MIS-weighted
-/// against light sampling unless it was a camera ray or followed a delta lobe. Out of line: it
-/// runs once per path.
+/// What a ray that leaves the scene along `d` brings back from the environment (not black),
+/// MIS-weighted against light sampling unless it was a camera ray or followed a delta lobe.
+/// Out of line: it runs once per path.
 #[inline(never)]
 fn escaped(ctx: &Context, d: Vec3, unweighted: bool, prev_pdf: f32) -> Vec3 {
     let env = &ctx.scene.environment;
-    if env.is_black() {
-        return Vec3::ZERO;
-    }
     let w = if unweighted {
         1.0
     } else {

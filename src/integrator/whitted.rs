@@ -121,7 +121,7 @@ fn shade<I: Isa>(
         throughput,
         sigma,
     } = br;
-    let Some(mut hit) = ctx.intersect::<I>(&ray) else {
+    let Some(mut hit) = ctx.intersect::<I>(ctx.features, &ray) else {
         return ctx.scene.environment.radiance(ray.d);
     };
     // Beer–Lambert along the ray: it scales this surface's radiance and every child branch.
@@ -132,8 +132,8 @@ fn shade<I: Isa>(
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
-    let coat_normal = super::normal_mapped(ctx, m, &mut hit, ray.d);
-    let b = ctx.scene.bsdf_at(m, hit.uv);
+    let coat_normal = super::normal_mapped(ctx, ctx.features, m, &mut hit, ray.d);
+    let b = ctx.bsdf_at(ctx.features, m, hit.uv);
     if let Some(res) = first {
         first_hit(res, &hit, &b);
     }
@@ -160,7 +160,8 @@ fn shade<I: Isa>(
                     continue;
                 };
                 let (fc, _) = bsdf::eval(&b, &f, ls.wi);
-                if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                if fc.max_element() > 0.0 && ctx.visible::<I>(ctx.features, &hit, ls.target, ls.wi)
+                {
                     l += fc * ls.weight;
                 }
             }
@@ -171,7 +172,9 @@ fn shade<I: Isa>(
                     .sample(ctx.scene, hit.p, u, sampler.next_2d())
                 {
                     let (fc, _) = bsdf::eval(&b, &f, ls.wi);
-                    if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                    if fc.max_element() > 0.0
+                        && ctx.visible::<I>(ctx.features, &hit, ls.target, ls.wi)
+                    {
                         l += fc * ls.weight;
                     }
                 }

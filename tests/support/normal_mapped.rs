@@ -112,7 +112,7 @@ pub fn invalid_normal_fractions(scene: &Scene, elev_deg: f32, rays: usize) -> (f
         let raw = bent_normal(scene, map, &hit).expect("the plane is normal-mapped");
         naive += invalid(raw) as usize;
         let mut bent = hit;
-        normal_mapped(&ctx, m, &mut bent, ray.d);
+        normal_mapped(&ctx, ctx.features, m, &mut bent, ray.d);
         let fixed = bent.ns;
         snell_bad += (invalid(fixed) || (fixed.length() - 1.0).abs() > 1e-5) as usize;
     }
