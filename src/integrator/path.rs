@@ -41,13 +41,15 @@ pub fn sample<I: Isa>(
         // every material so that each keeps its place in the stream: the first bounce's are
         // Sobol' requests (`sampling::SOBOL_REQUESTS`), stratified across a pixel's samples
         // only if every sample uses them for the same thing. They are drawn before the
-        // intersection, which consumes none (the stream's order is unchanged), so that the
-        // diffuse direction's square roots and sine and cosine overlap it. ----
+        // intersection, which consumes none (the stream's order is unchanged). The diffuse
+        // direction is made from `u2` only after it: made before, it and `u2` (which the rough
+        // lobes take) were both held across the traversal, for 1.3 % more instructions
+        // (callgrind on the emissive room, as in `Context::sample`) and no gain in wall time
+        // (`farm-bench -n 9` on the emissive room, 256², 64 spp: 0.99×). ----
         let u_light = sampler.next_f32();
         let u2_light = sampler.next_2d();
         let u1 = sampler.next_f32();
         let u2 = sampler.next_2d();
-        let cosine = cosine_local(u2);
 
         // ---- intersect; escaped rays see the environment ----
         let Some(mut hit) = ctx.intersect::<I>(feat, &ray) else {
@@ -84,7 +86,7 @@ pub fn sample<I: Isa>(
         // ---- BSDF sampling, before the light sample that it does not depend on: the next
         // ray's serial chain (sample, spawn, intersect) then starts while the shadow ray's
         // square roots and divisions are still in flight ----
-        let bs = bsdf::sample(&b, &f, u1, u2, cosine);
+        let bs = bsdf::sample(&b, &f, u1, u2, cosine_local(u2));
 
         // ---- next-event estimation ----
         if !is_delta && !ctx.lights.is_empty() {
