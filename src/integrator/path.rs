@@ -5,15 +5,22 @@
 
 use glam::Vec3;
 
-use super::{first_hit, frame, mis, scatters_from, Context, SampleResult};
+use super::{first_hit, frame, mis, scatters_from, Context, Features, SampleResult};
 use crate::accel::Ray;
 use crate::bsdf;
 use crate::sampling::{cosine_local, Sampler};
 use crate::simd::Isa;
 
-/// One camera sample. (Always inlined: see `render::accumulate`.)
+/// One camera sample in a scene with the features `feat` (a constant where the caller knows
+/// them, so that the checks of absent ones fold away). (Always inlined: see
+/// `render::accumulate`.)
 #[inline(always)]
-pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> SampleResult {
+pub fn sample<I: Isa>(
+    ctx: &Context,
+    feat: Features,
+    mut ray: Ray,
+    sampler: &mut Sampler,
+) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
@@ -34,27 +41,29 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         // every material so that each keeps its place in the stream: the first bounce's are
         // Sobol' requests (`sampling::SOBOL_REQUESTS`), stratified across a pixel's samples
         // only if every sample uses them for the same thing. They are drawn before the
-        // intersection, which consumes none (the stream's order is unchanged), so that the
-        // diffuse direction's square roots and sine and cosine overlap it. ----
+        // intersection, which consumes none (the stream's order is unchanged). The diffuse
+        // direction is made from `u2` only after it: made before, it and `u2` (which the rough
+        // lobes take) were both held across the traversal, for 1.3 % more instructions
+        // (callgrind on the emissive room, as in `Context::sample`) and no gain in wall time
+        // (`farm-bench -n 9` on the emissive room, 256², 64 spp: 0.99×). ----
         let u_light = sampler.next_f32();
         let u2_light = sampler.next_2d();
         let u1 = sampler.next_f32();
         let u2 = sampler.next_2d();
-        let cosine = cosine_local(u2);
 
         // ---- intersect; escaped rays see the environment ----
-        let Some(hit) = ctx.intersect::<I>(&ray) else {
-            if depth > 0 || !ctx.scene.film_transparent {
+        let Some(mut hit) = ctx.intersect::<I>(feat, &ray) else {
+            if feat.environment && (depth > 0 || !ctx.scene.film_transparent) {
                 l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
             }
             break;
         };
-        if ctx.has_media && sigma != Vec3::ZERO {
+        if feat.media && sigma != Vec3::ZERO {
             throughput *= (-sigma * hit.t).exp();
         }
         let m = ctx.material(&hit);
-        let (hit, coat_normal) = super::normal_mapped(ctx, m, hit, ray.d);
-        let b = ctx.scene.bsdf_at(m, hit.uv);
+        let coat_normal = super::normal_mapped(ctx, feat, m, &mut hit, ray.d);
+        let b = ctx.bsdf_at(feat, m, hit.uv);
         if depth == 0 {
             first_hit(&mut res, &hit, &b);
         }
@@ -77,13 +86,13 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         // ---- BSDF sampling, before the light sample that it does not depend on: the next
         // ray's serial chain (sample, spawn, intersect) then starts while the shadow ray's
         // square roots and divisions are still in flight ----
-        let bs = bsdf::sample(&b, &f, u1, u2, cosine);
+        let bs = bsdf::sample(&b, &f, u1, u2, cosine_local(u2));
 
         // ---- next-event estimation ----
         if !is_delta && !ctx.lights.is_empty() {
             if let Some(ls) = ctx.lights.sample(ctx.scene, hit.p, u_light, u2_light) {
                 let (fc, pdf_b) = bsdf::eval(&b, &f, ls.wi);
-                if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                if fc.max_element() > 0.0 && ctx.visible::<I>(feat, &hit, ls.target, ls.wi) {
                     let w = if ls.pdf == 0.0 {
                         1.0
                     } else {
@@ -99,7 +108,7 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
         };
         throughput *= bs.weight;
         eta *= bs.eta;
-        if ctx.has_media && bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
+        if feat.media && bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
             // Transmitted: into the material's medium through a front face, out of it through
             // a back face.
             sigma = if hit.front { m.absorption } else { Vec3::ZERO };
@@ -125,15 +134,12 @@ pub fn sample<I: Isa>(ctx: &Context, mut ray: Ray, sampler: &mut Sampler) -> Sam
     res
 }
 
-/// What a ray that leaves the scene along `d` brings back from the environment, MIS-weighted
-/// against light sampling unless it was a camera ray or followed a delta lobe. Out of line: it
-/// runs once per path.
+/// What a ray that leaves the scene along `d` brings back from the environment (not black),
+/// MIS-weighted against light sampling unless it was a camera ray or followed a delta lobe.
+/// Out of line: it runs once per path.
 #[inline(never)]
 fn escaped(ctx: &Context, d: Vec3, unweighted: bool, prev_pdf: f32) -> Vec3 {
     let env = &ctx.scene.environment;
-    if env.is_black() {
-        return Vec3::ZERO;
-    }
     let w = if unweighted {
         1.0
     } else {

@@ -121,7 +121,7 @@ fn shade<I: Isa>(
         throughput,
         sigma,
     } = br;
-    let Some(hit) = ctx.intersect::<I>(&ray) else {
+    let Some(mut hit) = ctx.intersect::<I>(ctx.features, &ray) else {
         // The camera ray (the only branch that fills `first`) sees no environment on a
         // transparent film.
         if first.is_some() && ctx.scene.film_transparent {
@@ -137,8 +137,8 @@ fn shade<I: Isa>(
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
-    let (hit, coat_normal) = super::normal_mapped(ctx, m, hit, ray.d);
-    let b = ctx.scene.bsdf_at(m, hit.uv);
+    let coat_normal = super::normal_mapped(ctx, ctx.features, m, &mut hit, ray.d);
+    let b = ctx.bsdf_at(ctx.features, m, hit.uv);
     if let Some(res) = first {
         first_hit(res, &hit, &b);
     }
@@ -165,7 +165,8 @@ fn shade<I: Isa>(
                     continue;
                 };
                 let (fc, _) = bsdf::eval(&b, &f, ls.wi);
-                if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                if fc.max_element() > 0.0 && ctx.visible::<I>(ctx.features, &hit, ls.target, ls.wi)
+                {
                     l += fc * ls.weight;
                 }
             }
@@ -176,7 +177,9 @@ fn shade<I: Isa>(
                     .sample(ctx.scene, hit.p, u, sampler.next_2d())
                 {
                     let (fc, _) = bsdf::eval(&b, &f, ls.wi);
-                    if fc.max_element() > 0.0 && ctx.visible::<I>(&hit, ls.target, ls.wi) {
+                    if fc.max_element() > 0.0
+                        && ctx.visible::<I>(ctx.features, &hit, ls.target, ls.wi)
+                    {
                         l += fc * ls.weight;
                     }
                 }
