@@ -8,6 +8,27 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
+# ensure_venv VENV CHECK WHAT PACKAGE...: makes sure `VENV/bin/python` passes the check function
+# CHECK, else creates VENV if needed and pip-installs the packages into it. WHAT names them in
+# messages.
+ensure_venv() {
+    local venv=$1 check=$2 what=$3
+    shift 3
+    "$check" && return 0
+    echo "test.sh: installing $what into $venv" >&2
+    if [ ! -x "$venv/bin/python" ]; then
+        python3 -m venv "$venv" || {
+            echo "test.sh: 'python3 -m venv' failed (Debian: apt-get install python3-venv)" >&2
+            exit 1
+        }
+    fi
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "$@" || {
+        echo "test.sh: pip install $* failed ($("$venv/bin/python" --version 2>&1)); if $venv is stale, remove it and run again" >&2
+        exit 1
+    }
+    "$check" || { echo "test.sh: $what still not importable from $venv" >&2; exit 1; }
+}
+
 MITSUBA_VERSION=3.9.1
 VENV=.venv
 PY="$VENV/bin/python"
@@ -20,20 +41,7 @@ sys.exit(0 if mitsuba.__version__ == sys.argv[1] else 1)
 PYEOF
 }
 
-if ! have_mitsuba; then
-    echo "test.sh: installing mitsuba==$MITSUBA_VERSION and numpy into $VENV" >&2
-    if [ ! -x "$PY" ]; then
-        python3 -m venv "$VENV" || {
-            echo "test.sh: 'python3 -m venv' failed (Debian: apt-get install python3-venv)" >&2
-            exit 1
-        }
-    fi
-    "$PY" -m pip install --quiet --disable-pip-version-check "mitsuba==$MITSUBA_VERSION" numpy || {
-        echo "test.sh: pip install failed; if $VENV is stale, remove it and run again" >&2
-        exit 1
-    }
-    have_mitsuba || { echo "test.sh: mitsuba $MITSUBA_VERSION still not importable" >&2; exit 1; }
-fi
+ensure_venv "$VENV" have_mitsuba "mitsuba==$MITSUBA_VERSION and numpy" "mitsuba==$MITSUBA_VERSION" numpy
 
 # Blender 5 as a Python module runs the add-on's headless tests (tests/blender_addon.rs) in a
 # virtual environment of its own, `.venv-bpy`: bpy pins numpy below 2, which Mitsuba's venv has.
@@ -50,20 +58,8 @@ sys.exit(0 if bpy.app.version_string == sys.argv[1] else 1)
 PYEOF
 }
 
-if ! have_bpy; then
-    echo "test.sh: installing bpy==$BPY_VERSION (Blender as a Python module, ~820 MB) and OpenEXR into $BPY_VENV" >&2
-    if [ ! -x "$BPY" ]; then
-        python3 -m venv "$BPY_VENV" || {
-            echo "test.sh: 'python3 -m venv' failed (Debian: apt-get install python3-venv)" >&2
-            exit 1
-        }
-    fi
-    "$BPY" -m pip install --quiet --disable-pip-version-check "bpy==$BPY_VERSION" OpenEXR || {
-        echo "test.sh: pip install bpy==$BPY_VERSION failed: it needs CPython 3.11 ($("$BPY" --version 2>&1)); if $BPY_VENV is stale, remove it and run again" >&2
-        exit 1
-    }
-    have_bpy || { echo "test.sh: bpy $BPY_VERSION still not importable from $BPY" >&2; exit 1; }
-fi
+ensure_venv "$BPY_VENV" have_bpy "bpy==$BPY_VERSION (Blender as a Python module, ~820 MB; CPython 3.11) and OpenEXR" \
+    "bpy==$BPY_VERSION" OpenEXR
 SNELL_BPY_PYTHON="$PWD/$BPY"
 export SNELL_BPY_PYTHON
 
