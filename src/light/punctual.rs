@@ -65,17 +65,25 @@ fn towards(
     ))
 }
 
-/// Mitsuba's spot profile: 1 inside `inner`, linear in angle to 0 at `outer`.
+/// Cycles' spot profile (`spot_light_attenuation` in its kernel/light/spot.h): a smoothstep
+/// in the cosine, from 0 at `outer` to 1 at cos(outer) + (1 − cos(outer))·blend, where
+/// blend = 1 − inner/outer is Blender's Spot Blend as its glTF importer reads the cone (the
+/// exporter writes inner = outer·(1 − blend)). Full inside `inner` (1 − cos is convex), so it
+/// also honours the glTF cones of other tools; `inner == outer` is a hard edge.
 #[inline]
 pub fn spot_falloff(cos_theta: f32, inner: f32, outer: f32) -> f32 {
     let cos_outer = outer.cos();
     if cos_theta <= cos_outer {
         return 0.0;
     }
-    if cos_theta >= inner.cos() || outer <= inner {
+    let blend = 1.0 - inner / outer;
+    if !(blend > 0.0) {
         return 1.0;
     }
-    ((outer - cos_theta.clamp(-1.0, 1.0).acos()) / (outer - inner)).clamp(0.0, 1.0)
+    // 1 − cos(outer) as 2 sin²(outer/2): no cancellation for narrow cones.
+    let s = (0.5 * outer).sin();
+    let x = ((cos_theta - cos_outer) / (2.0 * s * s * blend)).min(1.0);
+    x * x * (3.0 - 2.0 * x)
 }
 
 #[cfg(test)]
@@ -83,11 +91,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn spot_profile_is_linear_in_angle() {
+    fn spot_profile_is_cycles_smoothstep_in_the_cosine() {
         let inner = 10f32.to_radians();
         let outer = 30f32.to_radians();
+        let blend = 1.0 - inner / outer;
+        let (co, top) = (outer.cos(), outer.cos() + (1.0 - outer.cos()) * blend);
         assert_eq!(spot_falloff(1.0, inner, outer), 1.0);
+        assert_eq!(spot_falloff(inner.cos(), inner, outer), 1.0);
+        assert_eq!(spot_falloff(top + 1e-6, inner, outer), 1.0);
         assert_eq!(spot_falloff(40f32.to_radians().cos(), inner, outer), 0.0);
-        assert!((spot_falloff(20f32.to_radians().cos(), inner, outer) - 0.5).abs() < 1e-4);
+        assert_eq!(spot_falloff(co, inner, outer), 0.0);
+        // Halfway through the band in the cosine: smoothstep(½) = ½; a quarter: 5/32.
+        let at = |t: f32| spot_falloff(co + t * (top - co), inner, outer);
+        assert!((at(0.5) - 0.5).abs() < 1e-3, "{}", at(0.5));
+        assert!((at(0.25) - 5.0 / 32.0).abs() < 1e-3, "{}", at(0.25));
+        // Equal cones: a hard edge.
+        assert_eq!(spot_falloff((outer - 1e-3).cos(), outer, outer), 1.0);
+        assert_eq!(spot_falloff((outer + 1e-3).cos(), outer, outer), 0.0);
     }
 }

@@ -406,7 +406,8 @@ pub enum Light {
 }
 
 /// A spot light along `direction` (unit): radiant intensity `intensity` [W/sr] inside `inner`
-/// (radians from the axis), falling off linearly in angle to zero at `outer` (Mitsuba's `spot`).
+/// (radians from the axis), falling off to zero at `outer` with Cycles' smoothstep blend
+/// (`light::spot_falloff`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpotLight {
     pub position: Vec3,
