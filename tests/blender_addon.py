@@ -14,7 +14,9 @@ through bpy.ops.render.render and checks that
   (e) Render Animation of 3 frames with a moving cube gives 3 different images;
   (f) the render border becomes --crop, with and without Crop to Render Region, and Film ▸
       Transparent --film-transparent;
-  (g) an area light (the exporter drops them) is rendered as an emitter as bright as Cycles'.
+  (g) an area light (the exporter drops them) is rendered as an emitter as bright as Cycles';
+  (h) the room with a point, an area and a spot light and the HDRI is as bright as Cycles'.
+With --zip only (a) and (b) run: the rest tests the same code.
 Exits non-zero with a message on the first failure.
 """
 
@@ -31,6 +33,8 @@ import numpy as np
 import OpenEXR
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(REPO, "models"))
+import blender_common  # noqa: E402  (the Cycles reference settings)
 W, H = 64, 48
 SPP = 8
 SEED = 7
@@ -121,6 +125,23 @@ def build_scene(scratch):
 
 
 ZIP = None
+# Samples per pixel of the whole-room comparison with Cycles (h).
+FULL_SPP = 128
+
+
+def add_spot():
+    """A 1 kW spot light with a soft blend, aimed down at the cube and the floor before it."""
+    from mathutils import Vector
+    at, target = Vector((-1.0, -0.8, 2.6)), Vector((0.3, 0.2, 0.0))
+    bpy.ops.object.light_add(type="SPOT", location=at)
+    spot = bpy.context.object
+    spot.name = "spot"
+    # A light shines along its local −Z.
+    spot.rotation_euler = (target - at).to_track_quat("-Z", "Y").to_euler()
+    d = spot.data
+    d.energy, d.spot_size, d.spot_blend, d.shadow_soft_size = 1000.0, math.radians(50), 0.5, 0.0
+    d.color = (1.0, 0.85, 0.6)
+    return spot
 
 
 def main():
@@ -227,6 +248,11 @@ def main():
     if not np.array_equal(layers["Normal"][..., 1], -cli["normal.Z"]):
         fail("the Normal pass is not snell's normal layer in Blender's frame")
     print("OK passes", run["passes"])
+    if ZIP:
+        # The packaged files are the source folder's: what follows tests the add-on's code,
+        # once, in the run on the source folder.
+        print("PASS")
+        return
 
     # (d) Esc: should_stop (test_break) answers yes from the start; snell gets SIGTERM, finishes its
     # current sample pass and the partial EXR is loaded.
@@ -330,8 +356,9 @@ def main():
     # as Cycles' in this process (measured 1.0000 at 128 × 96, 128 spp, rectangle and
     # ellipse). In a closed room the emitter's body blocks light that passes through a Cycles
     # light: 0.983 in this room.
-    for n in ("Point", "ceiling", "back", "left"):
-        bpy.data.objects.remove(bpy.data.objects[n])
+    room = ("Point", "ceiling", "back", "left")
+    for n in room:
+        bpy.data.objects[n].hide_render = True
     world = scene.world
     scene.world = None
     bpy.ops.object.light_add(type="AREA", location=(0.3, 0.2, 2.6), rotation=(0.3, 0.2, 0))
@@ -356,11 +383,11 @@ def main():
         else None
     if got is None or abs(got - want) > 1e-4 * want or mats[0]["doubleSided"]:
         fail(f"area light: emitter {mats}, expected one-sided radiance {want}")
-    r.engine = "CYCLES"
+    # The reference settings every Cycles render of the repository uses (no glossy blur, no
+    # clamping, snell's bounces: measured, the default Filter Glossy 1 alone made Cycles 2 %
+    # darker than snell in the room below).
+    blender_common.setup_cycles(scene, 64, SEED)
     c = scene.cycles
-    c.device, c.samples, c.use_denoising, c.use_adaptive_sampling = "CPU", 64, False, False
-    c.sample_clamp_direct = c.sample_clamp_indirect = 0.0
-    c.pixel_filter_type, c.filter_width = "BOX", 1.0
     r.filepath = os.path.join(scratch, "area_cycles.exr")
     bpy.ops.render.render(write_still=True)
     a = rgba(read_channels(os.path.join(scratch, "area_snell.exr")))[..., :3].mean()
@@ -370,6 +397,32 @@ def main():
     print(f"OK area light: emitter radiance {got:.3f}, snell / Cycles mean {a / b:.4f}")
     r.engine = "SNELL"
     scene.world = world
+
+    # (h) the whole room as the issue describes it: default Principled materials, a point
+    # light, the area light, a spot light with a soft blend and the HDRI world, rendered by
+    # snell through the add-on and by Cycles in this process: mean brightness within 2 %.
+    for n in room:
+        bpy.data.objects[n].hide_render = False
+    # Blender's lights do not block light and snell's area-light emitter does: the point
+    # light moves out from under the panel (docs/blender.md).
+    bpy.data.objects["Point"].location = (-1.2, 1.2, 2.2)
+    add_spot()
+    scene.snell.samples = c.samples = FULL_SPP
+    means = {}
+    for eng in ("SNELL", "CYCLES"):
+        r.engine = eng
+        r.filepath = os.path.join(scratch, f"room_{eng.lower()}.exr")
+        bpy.ops.render.render(write_still=True)
+        if eng == "SNELL" and (engine.LAST_ERROR or engine.LAST_RUN.get("warnings")):
+            fail(f"room: {engine.LAST_ERROR} {engine.LAST_RUN.get('warnings')}")
+        means[eng] = rgba(read_channels(r.filepath))[..., :3].reshape(-1, 3).mean(0)
+    ratio = means["SNELL"] / means["CYCLES"]
+    total = means["SNELL"].sum() / means["CYCLES"].sum()
+    print(f"room: snell / Cycles mean brightness {total:.4f} (R, G, B {np.round(ratio, 4)})")
+    if not abs(total - 1) < 0.02:
+        fail(f"room: snell / Cycles mean brightness {total:.4f}, not within 2 %")
+    print(f"OK room (point, area, spot, HDRI): snell / Cycles mean {total:.4f}")
+    r.engine = "SNELL"
 
     print("PASS")
 

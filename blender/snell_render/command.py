@@ -46,6 +46,9 @@ def export_gltf(scene, directory):
         filepath=path,
         export_format="GLTF_SEPARATE",
         use_active_scene=True,
+        # What F12 renders: objects hidden from renders stay out (the exporter's default
+        # exports them all).
+        use_renderable=True,
         export_cameras=True,
         export_lights=True,
         export_extras=True,
@@ -275,6 +278,15 @@ def unsupported(scene):
         if o.type == "LIGHT" and o.data.type == "AREA" and o.data.spread < math.pi - 1e-4:
             out.append(f"area light '{o.name}': spread {math.degrees(o.data.spread):.0f}° is "
                        "not supported; it emits over the whole hemisphere (180°)")
+        if o.type == "LIGHT" and o.data.type in ("POINT", "SPOT") and \
+                o.data.shadow_soft_size > 0:
+            # The exporter writes no radius; Blender's default is 0.1 m.
+            out.append(f"{o.data.type.lower()} light '{o.name}': radius "
+                       f"{o.data.shadow_soft_size:g} m is not exported; rendered as a point "
+                       "(radius 0, hard shadows)")
+        if o.type == "LIGHT" and o.data.type == "SUN" and o.data.angle > 1e-6:
+            out.append(f"sun '{o.name}': angle {math.degrees(o.data.angle):.2f}° is not "
+                       "exported; rendered as a distant point (hard shadows)")
         ll = getattr(o, "light_linking", None)
         if ll is not None and (ll.receiver_collection or ll.blocker_collection):
             out.append(f"'{o.name}': light linking is not supported; every light lights "
