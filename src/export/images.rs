@@ -9,7 +9,9 @@
 //! - cut-offs (metal or not, glass or not, alpha MASK): a 0/1 image of snell's own filtered
 //!   lookup compared with the cut-off, sampled at up to 8× the texture's resolution, so that
 //!   Mitsuba's bilinear blend between its texels narrows to a fraction of a source texel;
-//! - tangent-space normals with their scale applied, as float RGB (EXR, read `raw`).
+//! - tangent-space normals with their scale applied, as float RGB (EXR, read `raw`);
+//! - a soft spot light's profile, [`spot_falloff`] over the `spot` emitter's image plane, as a
+//!   float `Y` image (EXR, read `raw`): see [`Images::spot`].
 //!
 //! Baking commutes with bilinear filtering where the map is linear in the texel (factors,
 //! scales, BLEND opacity): those lookups are Mitsuba's exactly. Non-linear maps (α =
@@ -21,6 +23,7 @@ use std::io::Cursor;
 
 use glam::{Vec2, Vec3};
 
+use crate::light::spot_falloff;
 use crate::scene::texture::{srgb_to_linear, Channel, ChannelRef, Encoding, Filter, TextureRef};
 use crate::scene::{Scene, Texture};
 use crate::{Error, Result};
@@ -33,6 +36,12 @@ pub const DIR: &str = "textures";
 const CUTOFF_SIDE: u32 = 1024;
 /// Largest upsampling factor of a cut-off image.
 const CUTOFF_UPSAMPLING: u32 = 8;
+
+/// Side of a spot light's profile image. Mitsuba's bilinear lookup of it is within 0.003 %
+/// of snell's cone power and 0.003 of its profile for cones up to 89° ([`spot_error`],
+/// `tests::spot_profile_image`); a 90° cone maps the hemisphere onto the centre texels and
+/// cannot be read (`export_limits` says so).
+pub const SPOT_SIDE: u32 = 256;
 
 /// Texel values of one written image, rows from the top (v = 0) down, as snell's textures.
 #[derive(Clone, Debug, PartialEq)]
@@ -290,6 +299,21 @@ impl Images {
         })
     }
 
+    /// The profile of a spot light with cones `inner` < `outer` (radians) as the `texture` of
+    /// Mitsuba's `spot` emitter with `beam_width` = `cutoff_angle` = `outer`, whose own
+    /// falloff is then a hard edge at `outer` and leaves the profile to the image
+    /// ([`spot_profile`]). One image per distinct pair of cones.
+    pub fn spot(&mut self, inner: f32, outer: f32) -> Result<String> {
+        let key = format!("spot {} {}", inner.to_bits(), outer.to_bits());
+        self.get(key, "spot", || {
+            Ok((
+                SPOT_SIDE,
+                SPOT_SIDE,
+                Pixels::Y(spot_profile(inner, outer, SPOT_SIDE)),
+            ))
+        })
+    }
+
     /// A tangent-space normal map with x and y times `scale`, encoded (n + 1)/2 again.
     /// Mitsuba's `normalmap` has no strength: the scale is applied here. Where it pushes a
     /// component past ±1 the texel is divided by its largest component (the direction, all
@@ -310,6 +334,68 @@ impl Images {
             Ok((t.width, t.height, Pixels::Rgb(px)))
         })
     }
+}
+
+/// Mitsuba's `spot` looks its `texture` up at uv = ½ + ½·(x, y)/(z·tan(cutoff_angle)) for
+/// the direction (x, y, z) in its frame (z along the axis): the image is the plane z = 1
+/// seen through the cone, the cone's rim the circle inscribed in it. Texel (i, j) of a
+/// `side`² image (centre uv = ((i + ½)/side, (j + ½)/side), as Mitsuba's bilinear lookup
+/// places it) holds snell's [`spot_falloff`] of the direction through it, at tan θ =
+/// 2·|uv − ½|·tan(outer). The profile is radially symmetric about the image centre, so which
+/// way Mitsuba's u and v run does not matter; texels outside the rim hold 0.
+pub fn spot_profile(inner: f32, outer: f32, side: u32) -> Vec<f32> {
+    let tan_outer = outer.tan().abs();
+    let n = side as f32;
+    (0..side)
+        .flat_map(|j| (0..side).map(move |i| (i, j)))
+        .map(|(i, j)| {
+            let d = Vec2::new((i as f32 + 0.5) / n - 0.5, (j as f32 + 0.5) / n - 0.5);
+            let tan_theta = 2.0 * d.length() * tan_outer;
+            spot_falloff(1.0 / (1.0 + tan_theta * tan_theta).sqrt(), inner, outer)
+        })
+        .collect()
+}
+
+/// How far Mitsuba's reading of [`spot_profile`] is from snell's [`spot_falloff`], over
+/// directions of the cone spread evenly in solid angle (4·`side` cosines × 64 azimuths):
+/// the relative error of the cone's power (∫ profile dω) and the largest difference. Mitsuba's
+/// reading is its uv of the direction (in f32, as it computes it) and a bilinear lookup
+/// clamped at the border.
+pub fn spot_error(inner: f32, outer: f32, side: u32) -> (f64, f32) {
+    let img = spot_profile(inner, outer, side);
+    let texel = |i: i64, j: i64| {
+        let c = |k: i64| k.clamp(0, side as i64 - 1) as usize;
+        img[c(j) * side as usize + c(i)]
+    };
+    let lookup = |u: f32, v: f32| {
+        let (x, y) = (u * side as f32 - 0.5, v * side as f32 - 0.5);
+        let (i, j) = (x.floor(), y.floor());
+        let (fx, fy) = (x - i, y - j);
+        let (i, j) = (i as i64, j as i64);
+        let top = texel(i, j) * (1.0 - fx) + texel(i + 1, j) * fx;
+        let bottom = texel(i, j + 1) * (1.0 - fx) + texel(i + 1, j + 1) * fx;
+        top * (1.0 - fy) + bottom * fy
+    };
+    let tan_outer = outer.tan().abs();
+    let cos_outer = outer.cos() as f64;
+    let (k, m) = (4 * side, 64);
+    let (mut image, mut snell, mut worst) = (0.0f64, 0.0f64, 0.0f32);
+    for q in 0..k {
+        let c = cos_outer + (q as f64 + 0.5) / k as f64 * (1.0 - cos_outer);
+        let exact = spot_falloff(c as f32, inner, outer);
+        let sin = (1.0 - c * c).max(0.0).sqrt();
+        for p in 0..m {
+            let phi = std::f64::consts::TAU * (p as f64 + 0.5) / m as f64;
+            let (x, y, z) = ((sin * phi.cos()) as f32, (sin * phi.sin()) as f32, c as f32);
+            let u = 0.5 + 0.5 * x / (z * tan_outer);
+            let v = 0.5 + 0.5 * y / (z * tan_outer);
+            let tex = lookup(u, v);
+            worst = worst.max((tex - exact).abs());
+            image += tex as f64;
+            snell += exact as f64;
+        }
+    }
+    ((image - snell).abs() / snell, worst)
 }
 
 /// Texture `i` of `scene`, checked: the index in range and the texels (and alphas) as many
@@ -465,6 +551,49 @@ mod tests {
         };
         assert!((px[1].x - 0.5 * srgb_to_linear(85.0 / 255.0)).abs() < 1e-6);
         assert!(im.list.iter().all(|i| i.encode().is_ok()));
+    }
+
+    #[test]
+    fn spot_profile_image() {
+        // The image is snell's falloff at its texel centres: 1 at the centre, 0 at the rim.
+        let (inner, outer) = (0.25f32, 0.45f32);
+        let n = 16;
+        let img = spot_profile(inner, outer, n);
+        assert_eq!(img.len(), 256);
+        assert_eq!(img[8 * 16 + 8], 1.0);
+        // Beyond the rim (the inscribed circle): texels (0, 3) and (0, 0).
+        assert_eq!(img[3 * 16], 0.0);
+        assert_eq!(img[0], 0.0);
+        // Texel (14, 8), in the blend, is (6.5, 0.5) texels from the centre:
+        // tan θ = 2·|(6.5, 0.5)/16|·tan(outer).
+        let t = 2.0 * (Vec2::new(6.5, 0.5) / 16.0).length() * outer.tan();
+        let want = spot_falloff(1.0 / (1.0 + t * t).sqrt(), inner, outer);
+        assert!(want > 0.0 && want < 1.0, "{want}");
+        assert!((img[8 * 16 + 14] - want).abs() < 1e-6);
+        // Mitsuba's bilinear reading of the image keeps the cone's power (and every
+        // direction) close to snell's, up to wide cones; measured at SPOT_SIDE.
+        for (inner, outer, power_max) in [
+            (0.25f32, 0.45f32, 1e-4),
+            (10f32.to_radians(), 30f32.to_radians(), 1e-4),
+            (0.0, 45f32.to_radians(), 1e-4),
+            (50f32.to_radians(), 60f32.to_radians(), 1e-4),
+            (1f32.to_radians(), 2f32.to_radians(), 1e-4),
+            (60f32.to_radians(), 80f32.to_radians(), 1e-4),
+            (80f32.to_radians(), 89f32.to_radians(), 1e-4),
+        ] {
+            let (power, worst) = spot_error(inner, outer, SPOT_SIDE);
+            eprintln!(
+                "spot {:.1}°/{:.1}° at {SPOT_SIDE}²: power {:.4} %, largest difference {worst:.4}",
+                inner.to_degrees(),
+                outer.to_degrees(),
+                100.0 * power
+            );
+            assert!(power < power_max, "{inner} {outer}: {power}");
+            assert!(worst < 0.005, "{inner} {outer}: {worst}");
+        }
+        // A 90° cone maps the whole hemisphere onto the centre texel: not readable.
+        let (power, _) = spot_error(0.0, std::f32::consts::FRAC_PI_2, SPOT_SIDE);
+        assert!(power > 0.5, "{power}");
     }
 
     #[test]

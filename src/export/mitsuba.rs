@@ -20,9 +20,13 @@
 //! - Emission → an `area` emitter on the shape, which emits from its front side only. A
 //!   double-sided emitting mesh (snell emits from both sides) gets a reversed copy just behind
 //!   it with its own emitter.
-//! - Point / spot / directional lights → `point` / `spot` / `directional` in W/sr and W/m²;
-//!   Mitsuba's spot falls off linearly in angle between `beam_width` and `cutoff_angle`, which is
-//!   snell's model. A non-black background → `constant` emitter.
+//! - Point / spot / directional lights → `point` / `spot` / `directional` in W/sr and W/m².
+//!   Mitsuba's spot falls off linearly in angle between `beam_width` and `cutoff_angle`, snell's
+//!   (Cycles') as a smoothstep in the cosine ([`crate::light::spot_falloff`]): a soft spot is
+//!   written with `beam_width` = `cutoff_angle` = its outer cone (a hard edge) and a `texture`,
+//!   a float image of snell's profile over the spot's image plane (`textures/N_spot.exr`,
+//!   [`images::spot_profile`]), which Mitsuba multiplies in; a hard-edged spot has no texture.
+//!   A non-black background → `constant` emitter.
 //! - `path` → Mitsuba's `path` with the same `max_depth` (path segments from the camera:
 //!   1 = emitters seen directly, 2 = direct light) and `rr_depth` 5 (`volpath` with the same
 //!   rule when a material is partly covered). Whitted → the `snell_whitted` integrator that
@@ -112,6 +116,32 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
              of different colours blend differently",
             if n > 1 { "s" } else { "" }
         ));
+    }
+    out.extend(spot_limits(scene));
+    out
+}
+
+/// Soft spots whose profile image Mitsuba reads more than 0.5 % off in power: cones so
+/// wide (towards 90°) that the image plane crowds the profile into a few central texels.
+fn spot_limits(scene: &Scene) -> Vec<String> {
+    let mut seen = std::collections::HashSet::new();
+    let mut out = Vec::new();
+    for light in &scene.lights {
+        let Light::Spot(s) = light else { continue };
+        if !soft_spot(s) || !seen.insert((s.inner.to_bits(), s.outer.to_bits())) {
+            continue;
+        }
+        let (power, _) = images::spot_error(s.inner, s.outer, images::SPOT_SIDE);
+        if !(power < 0.005) {
+            out.push(format!(
+                "spot light with cones {:.2}° / {:.2}°: Mitsuba reads its profile from a {}² \
+                 image, {:.1} % off in power for a cone this wide",
+                s.inner.to_degrees(),
+                s.outer.to_degrees(),
+                images::SPOT_SIDE,
+                100.0 * power
+            ));
+        }
     }
     out
 }
@@ -493,7 +523,7 @@ fn build(setup: &Setup) -> Result<(String, Images)> {
 
     // ---- punctual lights and the environment ----
     for light in &scene.lights {
-        punctual(&mut x, light);
+        punctual(&mut x, &mut cx.images, light)?;
     }
     match &scene.environment {
         Environment::Constant(c) if c.max_element() > 0.0 => {
@@ -1340,7 +1370,13 @@ fn area_emitter(x: &mut Xml, cx: &mut Ctx, m: &Material, form: Form) -> Result<(
     Ok(())
 }
 
-fn punctual(x: &mut Xml, light: &Light) {
+/// Whether a spot light has a soft edge (snell's profile, which Mitsuba's spot takes as an
+/// image); `inner ≥ outer` is a hard edge in both.
+fn soft_spot(s: &crate::scene::SpotLight) -> bool {
+    s.inner < s.outer
+}
+
+fn punctual(x: &mut Xml, images: &mut Images, light: &Light) -> Result<()> {
     match *light {
         Light::Point {
             position,
@@ -1353,8 +1389,19 @@ fn punctual(x: &mut Xml, light: &Light) {
         }
         Light::Spot(s) => {
             let outer_deg = s.outer.to_degrees();
-            // Mitsuba needs beam_width ≤ cutoff_angle; equal means a hard edge, in both.
-            let inner_deg = s.inner.to_degrees().min(outer_deg);
+            // Mitsuba needs beam_width ≤ cutoff_angle; equal means a hard edge, in both. A soft
+            // edge is snell's (Cycles') profile, not Mitsuba's linear one: a hard-edged
+            // Mitsuba spot whose texture is the profile.
+            let profile = if soft_spot(&s) {
+                Some(images.spot(s.inner, s.outer)?)
+            } else {
+                None
+            };
+            let inner_deg = if profile.is_some() {
+                outer_deg
+            } else {
+                s.inner.to_degrees().min(outer_deg)
+            };
             let up = if s.direction.y.abs() < 0.9 {
                 Vec3::Y
             } else {
@@ -1367,6 +1414,13 @@ fn punctual(x: &mut Xml, light: &Light) {
             x.rgb("intensity", s.intensity);
             x.param("float", "cutoff_angle", outer_deg);
             x.param("float", "beam_width", inner_deg);
+            if let Some(file) = profile {
+                let r = TextureRef {
+                    wrap: [Wrap::ClampToEdge; 2],
+                    ..TextureRef::new(0)
+                };
+                bitmap(x, "texture", &Bitmap { file, r, raw: true });
+            }
             x.close("</emitter>");
         }
         Light::Directional {
@@ -1379,6 +1433,7 @@ fn punctual(x: &mut Xml, light: &Light) {
             x.close("</emitter>");
         }
     }
+    Ok(())
 }
 
 fn xyz(v: Vec3) -> String {
@@ -1759,7 +1814,9 @@ mod tests {
         assert!(xml.contains("<rgb name=\"intensity\" value=\"2, 2, 2\"/>"));
         assert!(xml.contains("<emitter type=\"spot\">"));
         assert!(xml.contains("name=\"cutoff_angle\" value=\"28.64"));
-        assert!(xml.contains("name=\"beam_width\" value=\"17.18"));
+        // Soft: a hard edge at the outer cone, the profile in the texture.
+        assert!(xml.contains("name=\"beam_width\" value=\"28.64"));
+        assert!(xml.contains("<texture type=\"bitmap\" name=\"texture\">"));
         assert!(xml.contains("<emitter type=\"directional\">"));
         assert!(xml.contains("<vector name=\"direction\" x=\"0\" y=\"-1\" z=\"0\"/>"));
         assert!(xml.contains("<emitter type=\"constant\">"));
@@ -1775,6 +1832,91 @@ mod tests {
                 .count();
             assert_eq!(opened, closed + empty, "{tag}");
         }
+    }
+
+    #[test]
+    fn a_soft_spot_is_a_hard_edged_mitsuba_spot_with_the_profile_as_texture() {
+        let mut s = setup(IntegratorKind::Path);
+        let Light::Spot(soft) = s.scene.lights[1] else {
+            panic!()
+        };
+        // A second spot with the same cones shares the image; a hard-edged one has none.
+        s.scene.lights.push(Light::Spot(soft));
+        s.scene
+            .lights
+            .push(Light::Spot(SpotLight { inner: 0.5, ..soft }));
+        let (xml, images) = build(&s).unwrap();
+        let spots: Vec<&str> = xml
+            .split("<emitter type=\"spot\">")
+            .skip(1)
+            .map(|e| e.split("</emitter>").next().unwrap())
+            .collect();
+        assert_eq!(spots.len(), 3);
+        let file = "textures/0_spot.exr";
+        for e in &spots[..2] {
+            assert!(
+                e.contains("<float name=\"cutoff_angle\" value=\"28.64"),
+                "{e}"
+            );
+            assert!(
+                e.contains("<float name=\"beam_width\" value=\"28.64"),
+                "{e}"
+            );
+            assert!(
+                e.contains("<texture type=\"bitmap\" name=\"texture\">"),
+                "{e}"
+            );
+            assert!(
+                e.contains(&format!("name=\"filename\" value=\"{file}\"")),
+                "{e}"
+            );
+            assert!(e.contains("<boolean name=\"raw\" value=\"true\"/>"), "{e}");
+            assert!(e.contains("name=\"wrap_mode\" value=\"clamp\""), "{e}");
+            assert!(
+                !e.contains("filter_type"),
+                "bilinear, Mitsuba's default: {e}"
+            );
+        }
+        assert!(!spots[2].contains("<texture"), "{}", spots[2]);
+        assert!(spots[2].contains("<float name=\"beam_width\" value=\"28.64"));
+        assert_eq!(images.list.len(), 1);
+        let img = &images.list[0];
+        assert_eq!(img.file, file);
+        let n = images::SPOT_SIDE as usize;
+        assert_eq!((img.width as usize, img.height as usize), (n, n));
+        let images::Pixels::Y(px) = &img.pixels else {
+            panic!("{:?}", img.pixels)
+        };
+        // Full at the centre (inside the inner cone), nothing at the rim (the inscribed
+        // circle; the edge texels' centres lie half a texel inside it) and beyond.
+        for (i, j) in [(n / 2, n / 2), (n / 2 - 1, n / 2), (n / 2 - 1, n / 2 - 1)] {
+            assert_eq!(px[j * n + i], 1.0);
+        }
+        for (i, j) in [(0, n / 2), (n - 1, n / 2), (n / 2, 0), (n / 2, n - 1)] {
+            assert!(px[j * n + i] < 1e-3, "{}", px[j * n + i]);
+        }
+        for (i, j) in [(0, 0), (n - 1, n - 1), (0, n / 4), (n / 4, n - 1)] {
+            assert_eq!(px[j * n + i], 0.0);
+        }
+        assert!(img.encode().is_ok());
+        // Exported beside the XML.
+        let dir = std::env::temp_dir().join(format!("snell-mi-spot-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        export(&s, &dir).unwrap();
+        assert!(dir.join(file).is_file());
+        let _ = std::fs::remove_dir_all(&dir);
+        // Cones this narrow are read well: no limit line; a 90° cone is not.
+        assert!(!export_limits(&s).join("\n").contains("spot"));
+        s.scene.lights[1] = Light::Spot(SpotLight {
+            inner: 0.0,
+            outer: std::f32::consts::FRAC_PI_2,
+            ..soft
+        });
+        let limits = export_limits(&s).join("\n");
+        assert!(
+            limits.contains("spot light with cones 0.00° / 90.00°"),
+            "{limits}"
+        );
     }
 
     #[test]
