@@ -41,7 +41,10 @@ sys.exit(0 if mitsuba.__version__ == sys.argv[1] else 1)
 PYEOF
 }
 
-ensure_venv "$VENV" have_mitsuba "mitsuba==$MITSUBA_VERSION and numpy" "mitsuba==$MITSUBA_VERSION" numpy
+# The two venvs install in the background while cargo builds the tests (below): on a fresh
+# machine the downloads and the build then overlap instead of adding up.
+ensure_venv "$VENV" have_mitsuba "mitsuba==$MITSUBA_VERSION and numpy" "mitsuba==$MITSUBA_VERSION" numpy &
+MITSUBA_JOB=$!
 
 # Blender 5 as a Python module runs the add-on's headless tests (tests/blender_addon.rs) in a
 # virtual environment of its own, `.venv-bpy`: bpy pins numpy below 2, which Mitsuba's venv has.
@@ -59,7 +62,8 @@ PYEOF
 }
 
 ensure_venv "$BPY_VENV" have_bpy "bpy==$BPY_VERSION (Blender as a Python module, ~820 MB; CPython 3.11) and OpenEXR" \
-    "bpy==$BPY_VERSION" OpenEXR
+    "bpy==$BPY_VERSION" OpenEXR &
+BPY_JOB=$!
 SNELL_BPY_PYTHON="$PWD/$BPY"
 export SNELL_BPY_PYTHON
 
@@ -97,4 +101,8 @@ export SNELL_MITSUBA_PYTHON
 # fast-test (Cargo.toml): optimised like release but without fat LTO. The agreement tests render
 # real images with snell and compare them against
 # Mitsuba at a few hundred samples per pixel; an optimised build keeps that to seconds.
+cargo test --profile fast-test --no-run "$@"
+# ensure_venv exits its background shell with 1 after saying what failed.
+wait "$MITSUBA_JOB" || exit 1
+wait "$BPY_JOB" || exit 1
 cargo test --profile fast-test "$@"

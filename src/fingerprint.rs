@@ -10,7 +10,7 @@
 
 use glam::Vec3;
 
-use crate::scene::{Bsdf, Camera, Light, Scene, TextureRef};
+use crate::scene::{Alpha, Bsdf, Camera, Light, Scene, TextureRef};
 
 /// A 64-bit streaming hash over integer words (the FxHash step, with a final avalanche).
 /// Not cryptographic: it guards against mistakes, not against forged files.
@@ -199,6 +199,25 @@ pub fn scene(scene: &Scene) -> u64 {
         h.vec3(m.emission);
         h.u32(m.double_sided as u32);
         h.u32(m.two_sided_emission as u32);
+        // Coverage and absorption only when present, so that the fingerprints of scenes
+        // without them stay what they were.
+        match m.alpha {
+            Alpha::Opaque => {}
+            Alpha::Mask { factor, cutoff } => {
+                h.u32(0xa1);
+                h.f32(factor);
+                h.f32(cutoff);
+            }
+            Alpha::Blend { factor } => {
+                h.u32(0xa2);
+                h.f32(factor);
+            }
+            Alpha::Light => h.u32(0xa3),
+        }
+        if m.absorption != Vec3::ZERO {
+            h.u32(0xab);
+            h.vec3(m.absorption);
+        }
         for (slot, r, channel) in m.textures.slots() {
             for b in slot.bytes() {
                 h.u32(b as u32);

@@ -1,6 +1,7 @@
 """Headless test of the Blender add-on (blender/snell_render), run by tests/blender_addon.rs:
 
     PYTHON tests/blender_addon.py SNELL_BIN [SCRATCH_DIR] [--zip target/snell-blender.zip]
+                                  [--shot docs/images/blender-room.png]
 
 with a Python that has Blender 5 as a module (`pip install bpy`), numpy and OpenEXR.
 Registers the add-on from the repository's blender/ folder (or, with --zip, installs the
@@ -15,7 +16,8 @@ through bpy.ops.render.render and checks that
   (f) the render border becomes --crop, with and without Crop to Render Region, and Film ▸
       Transparent --film-transparent;
   (g) an area light (the exporter drops them) is rendered as an emitter as bright as Cycles';
-  (h) the room with a point, an area and a spot light and the HDRI is as bright as Cycles'.
+  (h) the room with a point, an area and a spot light and the HDRI is as bright as Cycles';
+  (i) the compositor's Denoise node, fed snell's Albedo and Normal passes, denoises.
 With --zip only (a) and (b) run: the rest tests the same code.
 Exits non-zero with a message on the first failure.
 """
@@ -125,6 +127,8 @@ def build_scene(scratch):
 
 
 ZIP = None
+# --shot PNG: renders the picture of docs/blender.md after (h) instead of the last checks.
+SHOT = None
 # Samples per pixel of the whole-room comparison with Cycles (h).
 FULL_SPP = 128
 
@@ -145,8 +149,12 @@ def add_spot():
 
 
 def main():
-    global ZIP
+    global ZIP, SHOT
     args = sys.argv[1:]
+    if "--shot" in args:
+        i = args.index("--shot")
+        SHOT = os.path.abspath(args[i + 1])
+        del args[i:i + 2]
     if "--zip" in args:
         i = args.index("--zip")
         ZIP = os.path.abspath(args[i + 1])
@@ -354,8 +362,7 @@ def main():
     # (g) an area light (the exporter drops them) becomes a one-sided emitter of its shape with
     # Cycles' radiance P / (π A); lit by it alone on an open floor, snell's image is as bright
     # as Cycles' in this process (measured 1.0000 at 128 × 96, 128 spp, rectangle and
-    # ellipse). In a closed room the emitter's body blocks light that passes through a Cycles
-    # light: 0.983 in this room.
+    # ellipse).
     room = ("Point", "ceiling", "back", "left")
     for n in room:
         bpy.data.objects[n].hide_render = True
@@ -403,9 +410,8 @@ def main():
     # snell through the add-on and by Cycles in this process: mean brightness within 2 %.
     for n in room:
         bpy.data.objects[n].hide_render = False
-    # Blender's lights do not block light and snell's area-light emitter does: the point
-    # light moves out from under the panel (docs/blender.md).
-    bpy.data.objects["Point"].location = (-1.2, 1.2, 2.2)
+    # The point light stays 10 cm below the panel: Cycles' area light does not block its
+    # light, and snell's light surface must not either (before it passed rays: 0.946).
     add_spot()
     scene.snell.samples = c.samples = FULL_SPP
     means = {}
@@ -423,6 +429,51 @@ def main():
         fail(f"room: snell / Cycles mean brightness {total:.4f}, not within 2 %")
     print(f"OK room (point, area, spot, HDRI): snell / Cycles mean {total:.4f}")
     r.engine = "SNELL"
+
+    if SHOT:
+        # The picture in docs/blender.md: this room as Blender saves snell's render result.
+        r.resolution_x, r.resolution_y, r.resolution_percentage = 640, 480, 100
+        scene.snell.samples = 256
+        r.image_settings.media_type = "IMAGE"
+        r.image_settings.file_format = "PNG"
+        r.image_settings.color_depth = "8"
+        # The room is lit for the checks above (mean radiance about 4): exposed down for
+        # the eye.
+        scene.view_settings.view_transform = "AgX"
+        scene.view_settings.exposure = -2.5
+        r.filepath = SHOT
+        bpy.ops.render.render(write_still=True)
+        print("wrote", SHOT)
+        return
+
+    # (i) the Denoise node set-up of docs/blender.md: Render Layers' Image, Albedo and Normal
+    # into Denoise, its Image to the group output. At 8 spp it brings the image far closer
+    # to a 512-spp render than the raw 8 spp (measured: relMSE 0.133 → 0.0046).
+    tree = bpy.data.node_groups.new("snell denoise", "CompositorNodeTree")
+    tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
+    layers, denoise = tree.nodes.new("CompositorNodeRLayers"), tree.nodes.new(
+        "CompositorNodeDenoise")
+    group_out = tree.nodes.new("NodeGroupOutput")
+    for a, b in (("Image", "Image"), ("Albedo", "Albedo"), ("Normal", "Normal")):
+        tree.links.new(layers.outputs[a], denoise.inputs[b])
+    tree.links.new(denoise.outputs["Image"], group_out.inputs["Image"])
+    scene.compositing_node_group = tree
+    images = {}
+    for name, spp, compose in (("raw", 8, False), ("denoised", 8, True), ("ref", 512, False)):
+        scene.snell.samples = spp
+        r.use_compositing = compose
+        r.filepath = os.path.join(scratch, f"denoise_{name}.exr")
+        bpy.ops.render.render(write_still=True)
+        images[name] = rgba(read_channels(r.filepath))[..., :3]
+    ref = images["ref"]
+
+    def rel_mse(a):
+        return float(np.mean((a - ref) ** 2 / (ref ** 2 + 1e-2)))
+
+    raw, den = rel_mse(images["raw"]), rel_mse(images["denoised"])
+    if not den < raw / 5:
+        fail(f"denoise: relMSE {raw:.4f} raw, {den:.4f} denoised: not 5× lower")
+    print(f"OK denoise node with snell's Albedo and Normal: relMSE {raw:.4f} → {den:.4f}")
 
     print("PASS")
 

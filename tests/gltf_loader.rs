@@ -842,6 +842,36 @@ fn material_mapping() {
     );
 }
 
+/// `extras.snell_light` (what the Blender add-on writes on an area light's emitter) makes the
+/// material a light's surface; on a material that emits nothing it warns.
+#[test]
+fn extras_snell_light_makes_a_light_surface() {
+    let mut a = Asset::new();
+    a.root["materials"] = json!([
+        {"name": "panel", "emissiveFactor": [1.0, 0.9, 0.8], "extras": {"snell_light": true}},
+        {"name": "dark", "extras": {"snell_light": 1}},
+        {"name": "plain", "emissiveFactor": [1.0, 1.0, 1.0], "extras": {"snell_light": false}},
+    ]);
+    for (i, name) in ["panel", "dark", "plain"].into_iter().enumerate() {
+        let m = a.quad_mesh(Some(i));
+        a.node(json!({"name": name, "mesh": m}), true);
+    }
+    let scene = a.load().unwrap();
+    assert_eq!(
+        material_of(&scene, "panel").alpha,
+        snell::scene::Alpha::Light
+    );
+    assert_eq!(
+        material_of(&scene, "dark").alpha,
+        snell::scene::Alpha::Light
+    );
+    assert_eq!(
+        material_of(&scene, "plain").alpha,
+        snell::scene::Alpha::Opaque
+    );
+    assert!(has_warning(&scene, "does not emit"), "{:?}", scene.warnings);
+}
+
 #[test]
 fn extras_sphere_tag_makes_an_analytic_sphere() {
     let mut a = Asset::new();

@@ -779,6 +779,30 @@ fn normal_mapped_setup(width: u32, height: u32, spp: u32, tilt: f32) -> Setup {
     path_setup(scene, camera, width, height, spp)
 }
 
+/// The back wall (z = −0.8) and the floor of the alpha card's and the light surface's scenes,
+/// with materials `wall` and `floor`.
+fn wall(material: u32) -> Mesh {
+    quad(
+        "wall",
+        Vec3::new(-2.0, 0.0, -0.8),
+        Vec3::new(4.0, 0.0, 0.0),
+        Vec3::new(0.0, 2.5, 0.0),
+        material,
+        true,
+    )
+}
+
+fn floor(material: u32) -> Mesh {
+    quad(
+        "floor",
+        Vec3::new(-2.0, 0.0, 2.5),
+        Vec3::new(4.0, 0.0, 0.0),
+        Vec3::new(0.0, 0.0, -3.3),
+        material,
+        true,
+    )
+}
+
 /// A leaf-shaped card cut out by its base-colour alpha (MASK), in front of a lit wall and
 /// floor: the wall is seen through the holes and the card's shadow falls on both.
 fn alpha_card_setup(width: u32, height: u32, spp: u32) -> Setup {
@@ -832,25 +856,7 @@ fn alpha_card_setup(width: u32, height: u32, spp: u32) -> Setup {
             material("floor", diffuse(0.5, 0.55, 0.6), Vec3::ZERO, true),
             card,
         ],
-        meshes: vec![
-            quad(
-                "wall",
-                Vec3::new(-2.0, 0.0, -0.8),
-                Vec3::new(4.0, 0.0, 0.0),
-                Vec3::new(0.0, 2.5, 0.0),
-                0,
-                true,
-            ),
-            quad(
-                "floor",
-                Vec3::new(-2.0, 0.0, 2.5),
-                Vec3::new(4.0, 0.0, 0.0),
-                Vec3::new(0.0, 0.0, -3.3),
-                1,
-                true,
-            ),
-            card_mesh,
-        ],
+        meshes: vec![wall(0), floor(1), card_mesh],
         textures: vec![colour],
         lights: vec![Light::Point {
             position: Vec3::new(1.0, 2.0, 2.4),
@@ -861,6 +867,63 @@ fn alpha_card_setup(width: u32, height: u32, spp: u32) -> Setup {
     };
     let camera = camera(Vec3::new(-0.4, 1.0, 3.4), Vec3::new(0.0, 0.75, 0.0), 40.0);
     path_setup(scene, camera, width, height, spp)
+}
+
+/// A light's surface (`Alpha::Light`, a Blender area light as the add-on exports it): a panel
+/// emitting down, seen from below, with a point light just above it whose light reaches the
+/// floor and wall through it. Exported as a `mask` of opacity 0 carrying the area emitter.
+fn light_surface_setup(width: u32, height: u32, spp: u32) -> Setup {
+    let diffuse = |r, g, b| Bsdf::Diffuse {
+        albedo: Vec3::new(r, g, b),
+    };
+    let mut panel = material(
+        "panel",
+        diffuse(0.0, 0.0, 0.0),
+        Vec3::new(3.0, 2.8, 2.5),
+        false,
+    );
+    panel.alpha = Alpha::Light;
+    let scene = Scene {
+        source: "a light's surface (built in tests/mitsuba.rs)".into(),
+        materials: vec![
+            material("wall", diffuse(0.7, 0.65, 0.6), Vec3::ZERO, true),
+            material("floor", diffuse(0.5, 0.55, 0.6), Vec3::ZERO, true),
+            panel,
+        ],
+        meshes: vec![
+            wall(0),
+            floor(1),
+            // Front (u × v) facing down.
+            quad(
+                "panel",
+                Vec3::new(-0.5, 1.6, -0.3),
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(0.0, 0.0, 0.8),
+                2,
+                false,
+            ),
+        ],
+        lights: vec![Light::Point {
+            position: Vec3::new(0.0, 1.75, 0.1),
+            intensity: Vec3::new(3.0, 2.9, 2.7),
+        }],
+        ..Default::default()
+    };
+    let camera = camera(Vec3::new(-0.4, 1.0, 3.4), Vec3::new(0.0, 0.9, 0.0), 45.0);
+    path_setup(scene, camera, width, height, spp)
+}
+
+#[test]
+fn light_surface_panel() {
+    textured(
+        "light_surface_panel",
+        light_surface_setup(128, 96, TEXTURED_SPP),
+        &[
+            "<integrator type=\"volpath\">",
+            "<bsdf type=\"mask\"",
+            "<emitter type=\"area\"",
+        ],
+    );
 }
 
 /// snell against Mitsuba on its own export of `setup`, with the rough spheres' criteria.

@@ -97,15 +97,10 @@ fn quiet() -> RenderOptions {
     RenderOptions::default()
 }
 
-/// Diffuse plane y = 0, albedo ρ, point light of I W/sr at height h: L = ρ/π · I cosθ / d².
-#[test]
-fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
-    let rho = 0.5;
-    let intensity = 10.0;
-    let h = 2.0;
-    let mut b = SceneBuilder::new("test", &LoadOptions::default());
+/// A Lambert floor y = 0 of albedo `rho`, 10 × 10 around the origin, facing up.
+fn add_floor(b: &mut SceneBuilder, rho: f32) {
     let m = b.add_material(mat(
-        "white",
+        "floor",
         Bsdf::Diffuse {
             albedo: Vec3::splat(rho),
         },
@@ -122,6 +117,16 @@ fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
         "floor",
         SphereHint::Detect,
     );
+}
+
+/// Diffuse plane y = 0, albedo ρ, point light of I W/sr at height h: L = ρ/π · I cosθ / d².
+#[test]
+fn lambert_plane_under_a_point_light_matches_the_analytic_value() {
+    let rho = 0.5;
+    let intensity = 10.0;
+    let h = 2.0;
+    let mut b = SceneBuilder::new("test", &LoadOptions::default());
+    add_floor(&mut b, rho);
     b.add_light(
         Light::Point {
             position: Vec3::new(0.0, h, 0.0),
@@ -603,4 +608,91 @@ fn partly_covered_cards_pass_light_in_proportion_to_alpha() {
         (got - want).abs() < 0.01 * want + 2e-3,
         "{got} against {want}"
     );
+}
+
+/// A light's surface (`Alpha::Light`, Blender's area light as the add-on exports it) emits and
+/// lets every ray through, as Cycles' lights do: a panel emitting down onto a Lambert floor,
+/// hung between the floor and a point light and seen from above through its back. The floor
+/// is lit by both as the sum of each alone (the panel blocks neither the point light's shadow
+/// rays nor the camera), where an opaque panel would shadow it.
+#[test]
+fn light_surfaces_emit_and_let_every_ray_through() {
+    use snell::scene::Alpha;
+    let build = |point: bool, panel: Option<Alpha>| {
+        let mut b = SceneBuilder::new("test", &LoadOptions::default());
+        add_floor(&mut b, 0.5);
+        if let Some(alpha) = panel {
+            let mut m = mat(
+                "panel",
+                Bsdf::Diffuse { albedo: Vec3::ZERO },
+                Vec3::new(2.0, 1.5, 1.0),
+            );
+            m.alpha = alpha;
+            m.double_sided = false;
+            m.two_sided_emission = false;
+            let m = b.add_material(m);
+            // Front (u × v) facing down.
+            b.add_mesh(
+                quad(
+                    Vec3::new(-0.6, 1.5, -0.6),
+                    Vec3::new(1.2, 0.0, 0.0),
+                    Vec3::new(0.0, 0.0, 1.2),
+                    m,
+                ),
+                DMat4::IDENTITY,
+                "panel",
+                SphereHint::Detect,
+            );
+        }
+        if point {
+            b.add_light(
+                Light::Point {
+                    position: Vec3::new(0.0, 2.0, 0.0),
+                    intensity: Vec3::splat(10.0),
+                },
+                DMat4::IDENTITY,
+            );
+        }
+        let scene = b.finish().unwrap();
+        let off = scene.world_offset.as_vec3();
+        let cam = Camera::look_at(
+            "top",
+            Vec3::new(0.0, 6.0, 0.0) - off,
+            Vec3::ZERO - off,
+            Vec3::Z,
+            20f32.to_radians(),
+        )
+        .unwrap();
+        (scene, cam)
+    };
+    let mean = |point: bool, panel: Option<Alpha>, kind: IntegratorKind| {
+        let (scene, cam) = build(point, panel);
+        let mut s = setup(scene, cam, 16, 256, kind);
+        s.max_depth = 2; // direct light
+        let (film, _) = render::render(&s, &quiet()).unwrap();
+        assert_eq!(film.nonfinite_count(), 0);
+        (0..16 * 16)
+            .map(|i| pixel(&film, i % 16, i / 16))
+            .sum::<Vec3>()
+            / 256.0
+    };
+    for kind in [IntegratorKind::Path, IntegratorKind::Whitted] {
+        let both = mean(true, Some(Alpha::Light), kind);
+        let point = mean(true, None, kind);
+        let panel = mean(false, Some(Alpha::Light), kind);
+        let sum = point + panel;
+        assert!(
+            ((both - sum) / sum).abs().max_element() < 0.01,
+            "{kind:?}: both {both}, point {point} + panel {panel} = {sum}"
+        );
+        assert!(
+            panel.x > 0.2 * point.x,
+            "{kind:?}: the panel lights the floor: {panel}"
+        );
+        let opaque = mean(true, Some(Alpha::Opaque), kind);
+        assert!(
+            opaque.x < 0.8 * both.x,
+            "{kind:?}: an opaque panel shadows and hides the floor: {opaque} vs {both}"
+        );
+    }
 }

@@ -169,8 +169,9 @@ def camera_yfov(gltf, name):
 def add_area_lights(gltf, scene):
     """Appends each visible area light to the export as a one-sided emitter of its shape
     (square, rectangle, disk, ellipse) and size, emitting along the light's −Z with Cycles'
-    radiance for it: power P over area A is L = P / (π A) per unit colour. The stock exporter
-    drops area lights. Returns the names added."""
+    radiance for it: power P over area A is L = P / (π A) per unit colour; marked as a light's
+    surface (material extras `snell_light`), which rays pass. The stock exporter drops area
+    lights. Returns the names added."""
     lights = [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "AREA"
               and not o.hide_render]
     if not lights:
@@ -239,6 +240,9 @@ def add_area_lights(gltf, scene):
                      "pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1],
                                               "metallicFactor": 0},
                      "emissiveFactor": [c / peak for c in radiance],
+                     # A light's surface: seen for its emission, passed by every ray, as
+                     # Cycles' lights neither scatter nor block light.
+                     "extras": {"snell_light": True},
                      "extensions": {"KHR_materials_emissive_strength":
                                     {"emissiveStrength": peak}}})
         meshes = doc.setdefault("meshes", [])

@@ -211,7 +211,7 @@ fn texture_limits(setup: &Setup, i: usize, m: &Material) -> Vec<String> {
         }
     }
     if m.alpha != Alpha::Opaque {
-        if m.is_emissive() {
+        if m.is_emissive() && m.alpha != Alpha::Light {
             out.push(format!(
                 "material '{name}' emits and is partly covered: Mitsuba's area emitter also \
                  emits where the mask lets light through"
@@ -827,6 +827,10 @@ fn material(x: &mut Xml, cx: &mut Ctx, i: u32, m: &Material, form: Form) -> Resu
     let mut closes = 0;
     if let Some(opacity) = opacity(cx, m)? {
         match m.alpha {
+            Alpha::Light => x.comment(
+                "a light's surface: only its emission is there; the mask of opacity 0 lets \
+                 every ray through, as snell does (volpath also passes it with shadow rays)",
+            ),
             Alpha::Mask { cutoff, .. } => x.comment(&format!(
                 "alpha MASK (cut-off {cutoff}): snell passes the surface where alpha < cut-off; \
                  Mitsuba's mask blends by opacity, here 0/1 where snell's filtered alpha falls \
@@ -885,7 +889,9 @@ fn at_origin(scene: &Scene, m: &Material) -> Material {
     Material {
         bsdf: scene.bsdf_at(m, uv),
         emission: scene.emission_at(m, uv),
-        alpha: if a >= 1.0 {
+        alpha: if m.alpha == Alpha::Light {
+            Alpha::Light
+        } else if a >= 1.0 {
             Alpha::Opaque
         } else {
             Alpha::Blend { factor: a }
@@ -907,6 +913,7 @@ fn opacity(cx: &mut Ctx, m: &Material) -> Result<Option<Value<f32>>> {
     });
     Ok(match (m.alpha, texture) {
         (Alpha::Opaque, _) => None,
+        (Alpha::Light, _) => Some(Value::Const(0.0)),
         (Alpha::Mask { factor, cutoff }, None) => (factor < cutoff).then_some(Value::Const(0.0)),
         (Alpha::Blend { factor }, None) => {
             (factor < 1.0).then_some(Value::Const(factor.clamp(0.0, 1.0)))

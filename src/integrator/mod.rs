@@ -168,11 +168,24 @@ impl<'a> Context<'a> {
         Some(hit)
     }
 
-    /// Whether `hit`, found along `ray`, is a surface the ray stops at.
+    /// Whether `hit`, found along `ray`, is a surface the ray stops at. Camera and
+    /// BSDF-sampled rays stop at a light's surface (`Alpha::Light`) to collect its emission
+    /// (the integrators then send them on); shadow rays pass it.
     #[inline]
-    fn stops(&self, ray: &Ray, hit: &Hit) -> bool {
-        let a = self.scene.opacity_at(self.material(hit), hit.uv);
+    fn stops(&self, ray: &Ray, hit: &Hit, shadow: bool) -> bool {
+        let m = self.material(hit);
+        if m.alpha == Alpha::Light {
+            return !shadow;
+        }
+        let a = self.scene.opacity_at(m, hit.uv);
         a >= 1.0 || (a > 0.0 && hash_ray(ray.o, ray.d) < a)
+    }
+
+    /// Whether `hit` is on a light's surface (`Alpha::Light`), which the integrators pass
+    /// after adding its emission. Only scenes with `feat.alpha` have any.
+    #[inline(always)]
+    pub(crate) fn is_light_surface(&self, feat: Features, hit: &Hit) -> bool {
+        feat.alpha && self.material(hit).alpha == Alpha::Light
     }
 
     /// [`Context::intersect`] in a scene with partly covered surfaces: moves `hit`, the first
@@ -184,7 +197,7 @@ impl<'a> Context<'a> {
         let mut ray = *ray;
         let mut travelled = 0.0;
         for _ in 0..MAX_ALPHA_LAYERS {
-            if self.stops(&ray, hit) {
+            if self.stops(&ray, hit, false) {
                 break;
             }
             travelled += hit.t;
@@ -255,7 +268,7 @@ impl<'a> Context<'a> {
             let Some(h) = self.accel.intersect_in::<I>(&ray) else {
                 return true;
             };
-            if self.stops(&ray, &h) {
+            if self.stops(&ray, &h, true) {
                 return false;
             }
             ray = match target {

@@ -6,9 +6,10 @@
 use glam::Vec3;
 
 use super::{first_hit, frame, mis, scatters_from, Context, Features, SampleResult};
-use crate::accel::Ray;
+use crate::accel::{Hit, Ray};
 use crate::bsdf;
 use crate::sampling::{cosine_local, Sampler};
+use crate::scene::Material;
 use crate::simd::Isa;
 
 /// One camera sample in a scene with the features `feat` (a constant where the caller knows
@@ -36,7 +37,7 @@ pub fn sample<I: Isa>(
     // media do not nest).
     let mut sigma = Vec3::ZERO;
 
-    for depth in 0.. {
+    'path: for depth in 0.. {
         // ---- this bounce's random numbers: the light sample's, then the BSDF's, drawn for
         // every material so that each keeps its place in the stream: the first bounce's are
         // Sobol' requests (`sampling::SOBOL_REQUESTS`), stratified across a pixel's samples
@@ -51,16 +52,31 @@ pub fn sample<I: Isa>(
         let u1 = sampler.next_f32();
         let u2 = sampler.next_2d();
 
-        // ---- intersect; escaped rays see the environment ----
-        let Some(mut hit) = ctx.intersect::<I>(feat, &ray) else {
-            if feat.environment && (depth > 0 || !ctx.scene.film_transparent) {
-                l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+        // ---- intersect; escaped rays see the environment. A light's surface adds its
+        // emission and lets the ray on: Cycles' lights neither scatter nor block light
+        // (docs/design/light-surfaces.md). ----
+        let mut hit = loop {
+            let Some(hit) = ctx.intersect::<I>(feat, &ray) else {
+                if feat.environment && (depth > 0 || !ctx.scene.film_transparent) {
+                    l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+                }
+                break 'path;
+            };
+            if feat.media && sigma != Vec3::ZERO {
+                throughput *= (-sigma * hit.t).exp();
             }
-            break;
+            if !ctx.is_light_surface(feat, &hit) {
+                break hit;
+            }
+            let m = ctx.material(&hit);
+            if let Some(e) = emitted(ctx, m, &hit, depth == 0 || prev_delta, prev_p, prev_pdf) {
+                l += throughput * e;
+            }
+            ray = Ray {
+                tmax: ray.tmax - hit.t,
+                ..hit.spawn(ray.d, ctx.offset)
+            };
         };
-        if feat.media && sigma != Vec3::ZERO {
-            throughput *= (-sigma * hit.t).exp();
-        }
         let m = ctx.material(&hit);
         let coat_normal = super::normal_mapped(ctx, feat, m, &mut hit, ray.d);
         let b = ctx.bsdf_at(feat, m, hit.uv);
@@ -69,13 +85,8 @@ pub fn sample<I: Isa>(
         }
 
         // ---- emission found by BSDF sampling, MIS-weighted against light sampling ----
-        if (hit.front || m.two_sided_emission) && m.is_emissive() {
-            let w = if depth == 0 || prev_delta {
-                1.0
-            } else {
-                mis(prev_pdf, ctx.lights.pdf_hit(ctx.scene, prev_p, &hit))
-            };
-            l += throughput * ctx.scene.emission_at(m, hit.uv) * w;
+        if let Some(e) = emitted(ctx, m, &hit, depth == 0 || prev_delta, prev_p, prev_pdf) {
+            l += throughput * e;
         }
         if depth + 1 >= ctx.max_depth || !scatters_from(m, hit.front) {
             break;
@@ -132,6 +143,29 @@ pub fn sample<I: Isa>(
     }
     res.radiance = l;
     res
+}
+
+/// The radiance `m` emits at `hit` towards the ray's origin (from its front side, from both for
+/// two-sided emitters), MIS-weighted against light sampling from `prev_p` unless `unweighted`
+/// (camera rays and delta bounces); `None` where it emits nothing.
+#[inline(always)]
+fn emitted(
+    ctx: &Context,
+    m: &Material,
+    hit: &Hit,
+    unweighted: bool,
+    prev_p: Vec3,
+    prev_pdf: f32,
+) -> Option<Vec3> {
+    if !((hit.front || m.two_sided_emission) && m.is_emissive()) {
+        return None;
+    }
+    let w = if unweighted {
+        1.0
+    } else {
+        mis(prev_pdf, ctx.lights.pdf_hit(ctx.scene, prev_p, hit))
+    };
+    Some(ctx.scene.emission_at(m, hit.uv) * w)
 }
 
 /// What a ray that leaves the scene along `d` brings back from the environment (not black),

@@ -34,14 +34,14 @@ pub fn sample<I: Isa>(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleR
         weight: 1.0,
         throughput: Vec3::ONE,
         sigma: Vec3::ZERO,
+        primary: true,
     });
     let mut l = Vec3::ZERO;
-    let mut first = true;
     // Last in, first out, with the reflected branch pushed last: depth first, reflection
     // before transmission, as a recursion would visit them.
     while let Some(b) = stack.pop() {
-        l += b.throughput * shade::<I>(ctx, b, sampler, first.then_some(&mut res), &mut stack);
-        first = false;
+        let first = b.primary.then_some(&mut res);
+        l += b.throughput * shade::<I>(ctx, b, sampler, first, &mut stack);
     }
     res.radiance = l;
     res
@@ -57,6 +57,9 @@ struct Branch {
     throughput: Vec3,
     /// The absorption of the medium the ray travels in (`Material::absorption`).
     sigma: Vec3,
+    /// The camera ray, also once it has passed lights' surfaces: it fills the first-hit
+    /// layers.
+    primary: bool,
 }
 
 /// Branches waiting to be traced: a few inline (the tree of a glass ball at the default depth
@@ -120,6 +123,7 @@ fn shade<I: Isa>(
         weight,
         throughput,
         sigma,
+        primary,
     } = br;
     let Some(mut hit) = ctx.intersect::<I>(ctx.features, &ray) else {
         // The camera ray (the only branch that fills `first`) sees no environment on a
@@ -137,6 +141,25 @@ fn shade<I: Isa>(
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
+    if ctx.is_light_surface(ctx.features, &hit) {
+        // A light's surface (`Alpha::Light`): its emission, and the ray goes on through it.
+        stack.push(Branch {
+            ray: Ray {
+                tmax: ray.tmax - hit.t,
+                ..hit.spawn(ray.d, ctx.offset)
+            },
+            depth,
+            weight,
+            throughput,
+            sigma,
+            primary,
+        });
+        return if hit.front || m.two_sided_emission {
+            ctx.scene.emission_at(m, hit.uv) * att
+        } else {
+            Vec3::ZERO
+        };
+    }
     let coat_normal = super::normal_mapped(ctx, ctx.features, m, &mut hit, ray.d);
     let b = ctx.bsdf_at(ctx.features, m, hit.uv);
     if let Some(res) = first {
@@ -194,6 +217,7 @@ fn shade<I: Isa>(
                         weight: weight * color.max_element(),
                         throughput: throughput * color,
                         sigma,
+                        primary: false,
                     });
                 }
             }
@@ -211,6 +235,7 @@ fn shade<I: Isa>(
                             weight: w,
                             throughput: throughput * tint * (ft * scale),
                             sigma: if hit.front { m.absorption } else { Vec3::ZERO },
+                            primary: false,
                         });
                     }
                 }
@@ -221,6 +246,7 @@ fn shade<I: Isa>(
                         weight: weight * fr,
                         throughput: throughput * fr,
                         sigma,
+                        primary: false,
                     });
                 }
             }

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::{Bsdf, Light, Scene};
+use super::{Alpha, Bsdf, Light, Scene};
 
 /// Describes counts, bounds, cameras, lights, materials (with how they were mapped) and
 /// which meshes became analytic spheres.
@@ -154,7 +154,15 @@ pub fn describe(s: &Scene) -> String {
         } else {
             "one-sided"
         };
-        let _ = writeln!(o, "  [{i}] '{}': {kind}{emit}, {sides}", m.name);
+        let cover = match m.alpha {
+            Alpha::Opaque => String::new(),
+            Alpha::Mask { factor, cutoff } => {
+                format!(", alpha MASK (factor {factor}, cut-off {cutoff})")
+            }
+            Alpha::Blend { factor } => format!(", alpha BLEND (factor {factor})"),
+            Alpha::Light => ", a light's surface (only its emission is there: rays pass it)".into(),
+        };
+        let _ = writeln!(o, "  [{i}] '{}': {kind}{emit}, {sides}{cover}", m.name);
         for (slot, r, channel) in m.textures.slots() {
             let Some(t) = s.textures.get(r.texture as usize) else {
                 continue;

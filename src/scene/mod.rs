@@ -322,6 +322,11 @@ pub enum Alpha {
     Mask { factor: f32, cutoff: f32 },
     /// Partly there, in proportion to alpha.
     Blend { factor: f32 },
+    /// Only its emission is there: the surface of a Blender area light, which in Cycles
+    /// neither scatters nor blocks light. Camera and BSDF-sampled rays collect its emission
+    /// and go on through it; shadow rays pass it (glTF material `extras.snell_light`, which
+    /// the Blender add-on writes; docs/design/light-surfaces.md).
+    Light,
 }
 
 /// A glTF metallic-roughness material's factors, and the one mapping of them onto [`Bsdf`].
@@ -563,6 +568,7 @@ impl Scene {
             Alpha::Opaque => 1.0,
             Alpha::Mask { factor, cutoff } => (alpha(factor) >= cutoff) as u32 as f32,
             Alpha::Blend { factor } => alpha(factor).clamp(0.0, 1.0),
+            Alpha::Light => 0.0,
         }
     }
 

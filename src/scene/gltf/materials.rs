@@ -211,6 +211,17 @@ fn convert_material(ctx: &Ctx, gm: &gltf::Material) -> Result<(Material, Vec<Str
         }
         gltf::material::AlphaMode::Blend => Alpha::Blend { factor },
     };
+    let alpha = if super::nodes::extras_flag(gm.extras(), "snell_light") {
+        if gm.emissive_factor() == [0.0; 3] {
+            warnings.push(format!(
+                "material '{name}': extras.snell_light on a material that does not emit: \
+                 it is invisible"
+            ));
+        }
+        Alpha::Light
+    } else {
+        alpha
+    };
     if alpha != Alpha::Opaque && transmission >= 0.5 {
         notes.push(format!(
             "alphaMode {:?} on glass: the glass's coverage is its alpha",

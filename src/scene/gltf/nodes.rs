@@ -276,7 +276,7 @@ fn visit(ctx: &Ctx, st: &mut State, node: &gltf::Node, world: DMat4) -> Result<(
                 p
             }
         };
-        let hint = if sphere_tagged(node.extras()) {
+        let hint = if extras_flag(node.extras(), "sphere") {
             SphereHint::Tagged
         } else {
             SphereHint::Detect
@@ -305,13 +305,14 @@ fn visit(ctx: &Ctx, st: &mut State, node: &gltf::Node, world: DMat4) -> Result<(
     Ok(())
 }
 
-/// `extras.sphere` truthy: `true`, a non-zero number, or a string such as "1" / "true".
-fn sphere_tagged(extras: &json::Extras) -> bool {
+/// `extras.KEY` truthy: `true`, a non-zero number, or a string such as "1" / "true" (what
+/// Blender's exporter writes for a custom property).
+pub(super) fn extras_flag(extras: &json::Extras, key: &str) -> bool {
     let Some(raw) = extras else { return false };
     let Ok(serde_json::Value::Object(map)) = serde_json::from_str(raw.get()) else {
         return false;
     };
-    match map.get("sphere") {
+    match map.get(key) {
         Some(serde_json::Value::Bool(b)) => *b,
         Some(serde_json::Value::Number(n)) => n.as_f64().is_some_and(|x| x != 0.0),
         Some(serde_json::Value::String(s)) => {

@@ -311,7 +311,7 @@ fn describe(map: &Map, m: &Material) -> Option<String> {
         Slot::Alpha => {
             let d = match m.alpha {
                 Alpha::Blend { factor } | Alpha::Mask { factor, .. } => Some(factor),
-                Alpha::Opaque => None,
+                Alpha::Opaque | Alpha::Light => None,
             };
             format!(
                 "coverage {}{what} channel {:?} (data)",
