@@ -177,6 +177,9 @@ pub struct Film {
     pub sums: Vec<PixelSums>,
     /// What the film was rendered from.
     pub provenance: Provenance,
+    /// The Cryptomatte types rendered (`--aov crypto_object,crypto_material`), empty when none
+    /// were asked for.
+    pub mattes: Vec<crate::cryptomatte::Matte>,
 }
 
 impl Film {
@@ -196,6 +199,7 @@ impl Film {
             depth: vec![f32::INFINITY; n],
             sums: Vec::new(),
             provenance: Provenance::default(),
+            mattes: Vec::new(),
         }
     }
 

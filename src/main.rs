@@ -227,9 +227,15 @@ struct RenderArgs {
     /// Worker threads (default: all cores). The image does not depend on it.
     #[arg(long)]
     threads: Option<usize>,
-    /// Compositing layers besides the beauty: any of albedo,normal,depth, or none.
+    /// Compositing layers besides the beauty: any of albedo,normal,depth,crypto_object,
+    /// crypto_material, or none. crypto_object and crypto_material are Cryptomatte ID mattes
+    /// (layers CryptoObject00…, CryptoMaterial00…, with the manifest in the header).
     #[arg(long, default_value = "albedo,normal,depth", value_parser = parse_aovs)]
     aov: Aovs,
+    /// Cryptomatte ranks (ids per pixel) per type, two per layer.
+    #[arg(long, default_value_t = snell::cryptomatte::DEFAULT_RANKS,
+          value_parser = clap::value_parser!(u32).range(1..=snell::cryptomatte::MAX_RANKS as i64))]
+    cryptomatte_ranks: u32,
     /// Write float16 channels instead of float32.
     #[arg(long)]
     half: bool,
@@ -383,20 +389,19 @@ fn parse_vec3(s: &str) -> Result<Vec3, String> {
 }
 
 fn parse_aovs(s: &str) -> Result<Aovs, String> {
-    let mut a = Aovs {
-        albedo: false,
-        normal: false,
-        depth: false,
-    };
+    let mut a = Aovs::NONE;
     for t in s.split(',').map(str::trim).filter(|t| !t.is_empty()) {
         match t {
             "albedo" => a.albedo = true,
             "normal" => a.normal = true,
             "depth" => a.depth = true,
+            "crypto_object" => a.crypto_object = true,
+            "crypto_material" => a.crypto_material = true,
             "none" => {}
             _ => {
                 return Err(format!(
-                    "unknown layer '{t}' (expected albedo, normal, depth or none)"
+                    "unknown layer '{t}' (expected albedo, normal, depth, crypto_object, \
+                     crypto_material or none)"
                 ))
             }
         }
@@ -562,6 +567,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         // A sample batch keeps every layer's sums, whatever this part writes, for the merge.
         beauty_only: !(a.aov.albedo || a.aov.normal || a.aov.depth) && a.sample_range.is_none(),
         interrupt: Some(interrupt_flag(a.scene.log_level)),
+        mattes: a.aov.mattes(),
         ..Default::default()
     };
     // Before the render, not after it: a long render must not end in "No such file or
@@ -579,7 +585,11 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
             a.sample_range.map_or(setup.spp, |(s0, s1)| s1 - s0)
         );
     }
-    snell::output::exr::write_exr(&a.output, &film, a.aov, a.half)?;
+    let aovs = Aovs {
+        crypto_ranks: a.cryptomatte_ranks,
+        ..a.aov
+    };
+    snell::output::exr::write_exr(&a.output, &film, aovs, a.half)?;
     if let Some(png) = &a.png {
         snell::output::png::write_png(png, &film)?;
     }
@@ -801,6 +811,7 @@ fn main() -> ExitCode {
                 png: Some(PathBuf::from("render.png")),
                 threads: None,
                 aov: Aovs::default(),
+                cryptomatte_ranks: snell::cryptomatte::DEFAULT_RANKS,
                 half: false,
                 crop: None,
                 tile: None,

@@ -8,11 +8,15 @@
 //! `--spp N` render used as samples 0..N) are averaged weighted by their sample counts (the
 //! `snell.spp` header attribute) in f64 instead, which agrees to about 1e-7, with a warning.
 //!
+//! Cryptomatte tables are copied from tiles and, over sample batches, merged by coverage
+//! weighted by each batch's sample count ([`crate::cryptomatte`]).
+//!
 //! Parts must also come from the same render: the seed, integrator, max depth, camera and
 //! scene recorded in their headers ([`Provenance`]) must agree.
 
 use std::path::{Path, PathBuf};
 
+use crate::cryptomatte::{IdCounts, Matte};
 use crate::film::{Film, Provenance};
 use crate::output::exr::{
     read_film, Aovs, ATTR_CAMERA, ATTR_INTEGRATOR, ATTR_MAX_DEPTH, ATTR_SAMPLER, ATTR_SCENE,
@@ -155,6 +159,16 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
     if all_sums {
         out.sums = vec![Default::default(); out.beauty.len()];
     }
+    out.mattes = first
+        .mattes
+        .iter()
+        .map(|m| Matte {
+            kind: m.kind,
+            manifest: m.manifest.clone(),
+            pixels: vec![IdCounts::default(); out.beauty.len()],
+        })
+        .collect();
+    let mut ranks_full = false;
     let ow = out.width();
     for ((w, batch), (_, paths)) in windows.iter().zip(&names) {
         let n: f64 = batch.iter().map(|f| f.spp as f64).sum();
@@ -178,6 +192,17 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
             for x in w[0]..w[2] {
                 let src = ((y - w[1]) * bw + (x - w[0])) as usize;
                 let dst = ((y - y0) * ow + (x - x0)) as usize;
+                // Cryptomatte: the batches' sample counts per id add up (their coverages
+                // weighted by their sample counts, as the specification merges ranks).
+                for (k, m) in out.mattes.iter_mut().enumerate() {
+                    let px = &mut m.pixels[dst];
+                    for f in batch.iter() {
+                        let part = &f.mattes[k].pixels[src];
+                        ranks_full |=
+                            batch.len() > 1 && part.entries().len() >= aovs.crypto_ranks as usize;
+                        px.merge(part);
+                    }
+                }
                 if exact {
                     let mut sum = batch[0].sums[src];
                     for f in &batch[1..] {
@@ -251,6 +276,14 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
                 }
             }
         }
+    }
+    if ranks_full {
+        warnings.push(format!(
+            "Cryptomatte: some pixels of a sample batch fill all {} ranks, so ids beyond them \
+             were not recorded (the specification's limit): their mattes may differ slightly \
+             from a single render's (render with a larger --cryptomatte-ranks to avoid it)",
+            aovs.crypto_ranks
+        ));
     }
     Ok(Merged {
         film: out,

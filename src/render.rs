@@ -13,6 +13,7 @@ use glam::{DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
+use crate::cryptomatte::{IdCounts, Kind, Matte, PixelIds, SceneIds};
 use crate::film::{Film, PixelSums, Provenance};
 use crate::integrator::Context;
 pub use crate::integrator::IntegratorKind;
@@ -312,6 +313,8 @@ pub struct RenderOptions {
     /// for renders that write none of them (`--aov none`; the benchmark, since Mitsuba renders
     /// the beauty alone). Their fixed-point sums cost about 5 % of the emissive room's time.
     pub beauty_only: bool,
+    /// The Cryptomatte types to collect (their per-pixel id tables are allocated only then).
+    pub mattes: Vec<crate::cryptomatte::Kind>,
     /// The path tracer reaches the environment by BSDF sampling alone, never sampling it as
     /// a light: the same image in expectation, the estimator that multiple importance
     /// sampling is measured against (`docs/environment.md`). Off by default.
@@ -444,6 +447,14 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             .map(|t| vec![PixelSums::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize])
             .collect()
     });
+    let scene_ids = (!opts.mattes.is_empty()).then(|| SceneIds::new(&setup.scene));
+    let mut id_acc: Vec<Vec<PixelIds>> = tiles
+        .iter()
+        .map(|t| match scene_ids {
+            Some(_) => vec![PixelIds::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize],
+            None => Vec::new(),
+        })
+        .collect();
     let mut done = s0;
     let mut dropped_samples = 0;
     let mut interrupted = false;
@@ -463,12 +474,13 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             tiles
                 .par_iter()
                 .zip(acc.par_iter_mut())
+                .zip(id_acc.par_iter_mut())
                 // One tile per job: rayon's default split leaves a thread runs of tiles that
                 // the other cannot steal, and one thread waited ~50 ms at the end of every
                 // pass (512², 64 spp: 1.92 of 2 CPUs busy; 1.99 with one tile per job;
                 // `docs/design/render-loop.md`).
                 .with_max_len(1)
-                .map(|(t, acc)| {
+                .map(|((t, acc), ids)| {
                     let dropped = crate::simd::dispatch(Tile {
                         setup,
                         ctx: &ctx,
@@ -477,6 +489,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                         samples: (a, b),
                         layers,
                         acc,
+                        ids: scene_ids.as_ref().map(|s| (s, &mut ids[..])),
                     });
                     let work = acc.len() as u64 * (b - a) as u64;
                     bar.inc(work);
@@ -522,6 +535,31 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
         film.sums = vec![PixelSums::default(); film.beauty.len()];
     }
     let fw = film.width();
+    if let Some(scene_ids) = &scene_ids {
+        for kind in Kind::ALL.into_iter().filter(|k| opts.mattes.contains(k)) {
+            let mut pixels = vec![IdCounts::default(); film.beauty.len()];
+            for (t, ids) in tiles.iter().zip(&id_acc) {
+                let mut k = 0;
+                for y in t[1]..t[3] {
+                    for x in t[0]..t[2] {
+                        let p = &ids[k];
+                        let mut c = match kind {
+                            Kind::Object => p.object.clone(),
+                            Kind::Material => p.material.clone(),
+                        };
+                        c.rank();
+                        pixels[((y - y0) * fw + (x - x0)) as usize] = c;
+                        k += 1;
+                    }
+                }
+            }
+            film.mattes.push(Matte {
+                kind,
+                manifest: scene_ids.manifests[&kind].clone(),
+                pixels,
+            });
+        }
+    }
     for (t, acc) in tiles.iter().zip(&acc) {
         let mut k = 0;
         for y in t[1]..t[3] {
@@ -558,6 +596,8 @@ struct Tile<'a> {
     /// Accumulate the first-hit layers too.
     layers: bool,
     acc: &'a mut [PixelSums],
+    /// The Cryptomatte tables to count first hits into, when asked for.
+    ids: Option<(&'a SceneIds, &'a mut [PixelIds])>,
 }
 
 impl crate::simd::Kernel for Tile<'_> {
@@ -572,9 +612,11 @@ impl crate::simd::Kernel for Tile<'_> {
         let width = self.setup.width as u64;
         let mut dropped = 0;
         let mut k = 0;
+        let mut ids = self.ids;
         for y in y0..y1 {
             for x in x0..x1 {
                 let acc = &mut self.acc[k];
+                let i = k;
                 k += 1;
                 let pixel = y as u64 * width + x as u64;
                 for s in a..b {
@@ -590,6 +632,10 @@ impl crate::simd::Kernel for Tile<'_> {
                     acc.add_alpha(r.alpha);
                     if self.layers && r.alpha > 0.0 {
                         acc.add_hit(r.albedo.to_array(), r.normal.to_array(), r.depth);
+                    }
+                    if let (Some((table, px)), Some(prim)) = (ids.as_mut(), r.prim) {
+                        px[i].object.add(table.object(prim), 1);
+                        px[i].material.add(table.material(r.material), 1);
                     }
                 }
             }

@@ -318,11 +318,7 @@ fn rgb(film: &crate::film::Film) -> Vec<[f32; 3]> {
 }
 
 fn beauty_only() -> Aovs {
-    Aovs {
-        albedo: false,
-        normal: false,
-        depth: false,
-    }
+    Aovs::NONE
 }
 
 /// The cached reference of `bs` (rendered when missing or with `--regen`): its path and pixels.

@@ -55,6 +55,9 @@ pub struct SampleResult {
     pub normal: Vec3,
     /// Distance from the camera to the first hit (∞ on a miss).
     pub depth: f32,
+    /// The first hit's primitive (`None` on a miss) and material, for Cryptomatte.
+    pub prim: Option<crate::accel::PrimRef>,
+    pub material: u32,
 }
 
 /// Everything an integrator reads while tracing.
@@ -385,6 +388,8 @@ pub(crate) fn first_hit(res: &mut SampleResult, hit: &Hit, b: &Bsdf) {
     res.albedo = albedo_of(b);
     res.normal = hit.ns;
     res.depth = hit.t;
+    res.prim = Some(hit.prim);
+    res.material = hit.material;
 }
 
 /// Power heuristic (β = 2), as Mitsuba's path tracer.

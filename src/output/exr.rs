@@ -1,7 +1,9 @@
 //! The EXR: beauty `R,G,B,A` at the top level plus `albedo.{R,G,B}`, `normal.{X,Y,Z}`,
 //! `depth.Z` layers in one part (the layout Blender's compositor and Nuke read as layers),
 //! with the sample count, window and what the render was made from (seed, integrator, depth,
-//! camera and scene fingerprints) in the header for merging farm parts.
+//! camera and scene fingerprints) in the header for merging farm parts. On request, the
+//! Cryptomatte layers `CryptoObject00…`, `CryptoMaterial00…` (always float32) with their
+//! `cryptomatte/<key>/…` attributes ([`crate::cryptomatte`]).
 //!
 //! Sample batches (`render --sample-range`, `merge --keep-sums`) also carry the exact
 //! fixed-point pixel sums ([`PixelSums`]) as 32-bit unsigned channels `snell.sum.*`, so that
@@ -11,6 +13,7 @@ use std::path::Path;
 
 use exr::prelude::*;
 
+use crate::cryptomatte::{self, IdCounts, Kind, Matte};
 use crate::film::{Film, PixelSums, Provenance};
 use crate::{Error, Result};
 
@@ -20,6 +23,11 @@ pub struct Aovs {
     pub albedo: bool,
     pub normal: bool,
     pub depth: bool,
+    /// Cryptomatte per object (`CryptoObject00…`) and per material (`CryptoMaterial00…`).
+    pub crypto_object: bool,
+    pub crypto_material: bool,
+    /// Cryptomatte ranks per type (`--cryptomatte-ranks`): ⌈ranks / 2⌉ layers of two.
+    pub crypto_ranks: u32,
 }
 
 impl Default for Aovs {
@@ -28,7 +36,33 @@ impl Default for Aovs {
             albedo: true,
             normal: true,
             depth: true,
+            crypto_object: false,
+            crypto_material: false,
+            crypto_ranks: crate::cryptomatte::DEFAULT_RANKS,
         }
+    }
+}
+
+impl Aovs {
+    /// No layer besides the beauty.
+    pub const NONE: Aovs = Aovs {
+        albedo: false,
+        normal: false,
+        depth: false,
+        crypto_object: false,
+        crypto_material: false,
+        crypto_ranks: crate::cryptomatte::DEFAULT_RANKS,
+    };
+
+    /// The Cryptomatte types asked for.
+    pub fn mattes(&self) -> Vec<Kind> {
+        Kind::ALL
+            .into_iter()
+            .filter(|k| match k {
+                Kind::Object => self.crypto_object,
+                Kind::Material => self.crypto_material,
+            })
+            .collect()
     }
 }
 
@@ -127,6 +161,19 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
     if aovs.depth {
         channels.push(chan("depth.Z", film.depth.clone()));
     }
+    let mut crypto_attrs = Vec::new();
+    for m in film
+        .mattes
+        .iter()
+        .filter(|m| aovs.mattes().contains(&m.kind))
+    {
+        crypto_attrs.extend(matte_channels(
+            m,
+            film.spp,
+            aovs.crypto_ranks,
+            &mut channels,
+        ));
+    }
     if !film.sums.is_empty() {
         let values: Vec<[u128; 12]> = film.sums.iter().map(sum_values).collect();
         for (f, (name, words)) in sum_fields().into_iter().enumerate() {
@@ -182,6 +229,9 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
             attrs.other.insert(Text::from(name), v);
         }
     }
+    for (name, value) in crypto_attrs {
+        attrs.other.insert(Text::from(name.as_str()), text(value));
+    }
     attrs.software_name = Some(Text::from(concat!("snell ", env!("CARGO_PKG_VERSION"))));
     let layer = Layer::new(
         size,
@@ -196,6 +246,166 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
             .to_file(tmp)
             .map_err(|e| Error::Other(format!("{}: cannot write EXR: {e}", path.display())))
     })
+}
+
+/// Adds the layers `{typename}00`, `{typename}01`, … of `m` to `channels`, each of two ranks
+/// as R = id, G = coverage, B = id, A = coverage, and returns its header attributes. Always
+/// float32, even for `--half`: an id is the bits of a 32-bit float.
+fn matte_channels(
+    m: &Matte,
+    spp: u32,
+    ranks: u32,
+    channels: &mut Vec<AnyChannel<FlatSamples>>,
+) -> Vec<(String, String)> {
+    let ranked: Vec<Vec<(f32, f32)>> = m
+        .pixels
+        .iter()
+        .map(|p| p.ranked(ranks as usize, spp))
+        .collect();
+    let name = m.kind.typename();
+    for layer in 0..ranks.div_ceil(2) as usize {
+        for (c, (rank, coverage)) in [(0, false), (0, true), (1, false), (1, true)]
+            .into_iter()
+            .enumerate()
+        {
+            let r = 2 * layer + rank;
+            let data = ranked
+                .iter()
+                .map(|p| match p.get(r) {
+                    Some(&(id, cov)) => {
+                        if coverage {
+                            cov
+                        } else {
+                            id
+                        }
+                    }
+                    None => 0.0,
+                })
+                .collect();
+            let chan = format!("{name}{layer:02}.{}", ["R", "G", "B", "A"][c]);
+            channels.push(AnyChannel::new(chan.as_str(), FlatSamples::F32(data)));
+        }
+    }
+    let key = m.kind.key();
+    vec![
+        (cryptomatte::attribute(&key, "name"), name.to_string()),
+        (
+            cryptomatte::attribute(&key, "hash"),
+            cryptomatte::HASH.to_string(),
+        ),
+        (
+            cryptomatte::attribute(&key, "conversion"),
+            cryptomatte::CONVERSION.to_string(),
+        ),
+        (cryptomatte::attribute(&key, "manifest"), m.manifest_json()),
+    ]
+}
+
+/// The Cryptomatte types of a file snell wrote, with the ranks they hold (2 per layer).
+fn read_mattes(
+    path: &Path,
+    layer: &exr::image::Layer<AnyChannels<FlatSamples>>,
+    spp: u32,
+) -> Result<(Vec<Matte>, u32)> {
+    let attrs = &layer.attributes.other;
+    let text = |name: &str| -> Result<Option<String>> {
+        match attrs.get(&Text::from(name)) {
+            None => Ok(None),
+            Some(AttributeValue::Text(t)) => Ok(Some(t.to_string())),
+            Some(_) => Err(Error::bad(path, name, "not a string attribute")),
+        }
+    };
+    let n = layer.size.0 * layer.size.1;
+    let mut mattes = Vec::new();
+    let mut ranks = cryptomatte::DEFAULT_RANKS;
+    for kind in Kind::ALL {
+        let key = kind.key();
+        let name_attr = cryptomatte::attribute(&key, "name");
+        let Some(name) = text(&name_attr)? else {
+            continue;
+        };
+        if name != kind.typename() {
+            return Err(Error::bad(
+                path,
+                name_attr,
+                format!("'{name}', expected '{}'", kind.typename()),
+            ));
+        }
+        for (field, want) in [
+            ("hash", cryptomatte::HASH),
+            ("conversion", cryptomatte::CONVERSION),
+        ] {
+            let a = cryptomatte::attribute(&key, field);
+            if text(&a)?.as_deref() != Some(want) {
+                return Err(Error::bad(path, a, format!("missing or not '{want}'")));
+            }
+        }
+        if spp >= cryptomatte::MAX_EXACT_SPP {
+            return Err(Error::bad(
+                path,
+                &name_attr,
+                format!(
+                    "{spp} samples per pixel: Cryptomatte coverages read back exactly only below {}",
+                    cryptomatte::MAX_EXACT_SPP
+                ),
+            ));
+        }
+        let manifest_attr = cryptomatte::attribute(&key, "manifest");
+        let manifest = match text(&manifest_attr)? {
+            None => Default::default(),
+            Some(j) => Matte::parse_manifest(&j).ok_or_else(|| {
+                Error::bad(path, &manifest_attr, "not a JSON object of 8-digit hex ids")
+            })?,
+        };
+        let mut columns: Vec<Vec<f32>> = Vec::new();
+        for l in 0.. {
+            let names = ["R", "G", "B", "A"].map(|c| format!("{name}{l:02}.{c}"));
+            let found: Vec<Option<&AnyChannel<FlatSamples>>> = names
+                .iter()
+                .map(|c| {
+                    layer
+                        .channel_data
+                        .list
+                        .iter()
+                        .find(|ch| ch.name.eq(c.as_str()))
+                })
+                .collect();
+            if found.iter().all(Option::is_none) {
+                break;
+            }
+            for (c, ch) in names.iter().zip(found) {
+                match ch {
+                    Some(AnyChannel {
+                        sample_data: FlatSamples::F32(d),
+                        ..
+                    }) if d.len() == n => columns.push(d.clone()),
+                    _ => {
+                        return Err(Error::bad(
+                            path,
+                            format!("channel {c}"),
+                            "missing or not a full-resolution float32 channel",
+                        ))
+                    }
+                }
+            }
+        }
+        if columns.is_empty() {
+            return Err(Error::bad(path, &name_attr, format!("no layer {name}00")));
+        }
+        ranks = columns.len() as u32 / 2;
+        let pixels = (0..n)
+            .map(|i| {
+                let r: Vec<(f32, f32)> = columns.chunks(2).map(|p| (p[0][i], p[1][i])).collect();
+                IdCounts::from_ranked(&r, spp)
+            })
+            .collect();
+        mattes.push(Matte {
+            kind,
+            manifest,
+            pixels,
+        });
+    }
+    Ok((mattes, ranks))
 }
 
 /// Reads an EXR written by snell back into a [`Film`]: beauty, the layers present, and the
@@ -308,11 +518,14 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
             )),
         }
     };
+    let (mattes, crypto_ranks) = read_mattes(path, layer, spp)?;
     let mut aovs = Aovs {
-        albedo: false,
-        normal: false,
-        depth: false,
+        crypto_object: mattes.iter().any(|m| m.kind == Kind::Object),
+        crypto_material: mattes.iter().any(|m| m.kind == Kind::Material),
+        crypto_ranks,
+        ..Aovs::NONE
     };
+    film.mattes = mattes;
     match three(["albedo.R", "albedo.G", "albedo.B"])? {
         Some(v) => {
             film.albedo = v;
