@@ -290,12 +290,9 @@ fn tiles_by_sample_batches_merge_to_the_single_render() {
     assert_eq!(a.mattes.len(), 2);
     assert!(a.mattes[0].manifest.contains_key("mirror_sphere"));
     assert!(a.mattes[1].manifest.contains_key("glass"));
-    if log.contains("Cryptomatte") {
-        // Some pixel filled every rank in a batch: only those pixels may differ.
-        eprintln!("{log}");
-    } else {
-        assert_eq!(a.mattes, b.mattes);
-    }
+    // No pixel of a batch fills its 4 ranks here, so nothing is lost and the merge is exact.
+    assert!(!log.contains("Cryptomatte"), "{log}");
+    assert_eq!(a.mattes, b.mattes);
     // The written channels too, bit for bit.
     for t in ["CryptoObject", "CryptoMaterial"] {
         let (x, y) = (read_type(&full, t), read_type(&merged, t));
@@ -307,9 +304,7 @@ fn tiles_by_sample_batches_merge_to_the_single_render() {
                 .map(|(i, c)| (i.to_bits(), c.to_bits()))
                 .collect()
         };
-        if !log.contains("Cryptomatte") {
-            assert_eq!(bits(&x), bits(&y), "{t}");
-        }
+        assert_eq!(bits(&x), bits(&y), "{t}");
     }
 }
 
