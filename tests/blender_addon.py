@@ -127,6 +127,12 @@ def build_scene(scratch):
 
 
 ZIP = None
+# The add-on's module path: the source folder's or the installed extension's.
+MODULE = None
+
+
+def command_module():
+    return importlib.import_module(MODULE + ".command")
 # --shot PNG: renders the picture of docs/blender.md after (h) instead of the last checks.
 SHOT = None
 # Samples per pixel of the whole-room comparison with Cycles (h).
@@ -149,7 +155,7 @@ def add_spot():
 
 
 def main():
-    global ZIP, SHOT
+    global ZIP, SHOT, MODULE
     args = sys.argv[1:]
     if "--shot" in args:
         i = args.index("--shot")
@@ -180,6 +186,7 @@ def main():
         import addon_utils
         addon_utils.enable("snell_render", default_set=True, handle_error=None)
         module = "snell_render"
+    MODULE = module
     engine = importlib.import_module(module + ".engine")
     addon = bpy.context.preferences.addons.get(module)
     if addon is None:
@@ -239,7 +246,7 @@ def main():
     want = ["Combined", "Depth", "Normal", "Albedo"]
     if sorted(run.get("passes", [])) != sorted(want):
         fail(f"passes filled {run.get('passes')}, expected {want}")
-    command = importlib.import_module(engine.__name__.rsplit(".", 1)[0] + ".command")
+    command = command_module()
     yfov = command.camera_yfov(os.path.join(run["dir"], "scene.gltf"), scene.camera.data.name)
     if yfov is None:
         fail("no perspective camera named after the active camera in the export")
@@ -295,6 +302,22 @@ def main():
     if not engine.LAST_ERROR or want not in engine.LAST_ERROR:
         fail(f"wrong path: expected an error with '{want}', got {engine.LAST_ERROR!r}")
     print("OK wrong path:", engine.LAST_ERROR)
+
+    # A material node the exporter cannot express is reported with what snell renders.
+    noisy = bpy.data.materials.new("noisy")
+    if noisy.node_tree is None:
+        noisy.use_nodes = True
+    noise = noisy.node_tree.nodes.new("ShaderNodeTexNoise")
+    noisy.node_tree.links.new(noise.outputs["Color"],
+                              noisy.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
+    bpy.data.objects["Cube"].data.materials.append(noisy)
+    lines = command_module().unsupported(scene)
+    bpy.data.objects["Cube"].data.materials.pop()
+    if not any("'noisy'" in w and "ShaderNodeTexNoise" in w for w in lines):
+        fail(f"a Noise Texture in a material is not reported: {lines}")
+    if any("'default'" in w for w in lines):
+        fail(f"the default Principled material is reported: {lines}")
+    print("OK unsupported nodes reported:", lines[0])
 
     # A program that is not a snell with `--progress json` (here `true`): "too old".
     addon.preferences.executable = "/bin/true"
@@ -448,7 +471,7 @@ def main():
 
     # (i) the Denoise node set-up of docs/blender.md: Render Layers' Image, Albedo and Normal
     # into Denoise, its Image to the group output. At 8 spp it brings the image far closer
-    # to a 512-spp render than the raw 8 spp (measured: relMSE 0.133 → 0.0046).
+    # to a 512-spp render than the raw 8 spp (measured: relMSE 0.13 → 0.004).
     tree = bpy.data.node_groups.new("snell denoise", "CompositorNodeTree")
     tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
     layers, denoise = tree.nodes.new("CompositorNodeRLayers"), tree.nodes.new(

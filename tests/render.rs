@@ -618,9 +618,27 @@ fn partly_covered_cards_pass_light_in_proportion_to_alpha() {
 #[test]
 fn light_surfaces_emit_and_let_every_ray_through() {
     use snell::scene::Alpha;
-    let build = |point: bool, panel: Option<Alpha>| {
+    // `bvh`: 72 triangles out of sight below the floor, so that queries use the BVH rather
+    // than the small-scene index (`accel::flat`).
+    let build = |point: bool, panel: Option<Alpha>, bvh: bool| {
         let mut b = SceneBuilder::new("test", &LoadOptions::default());
         add_floor(&mut b, 0.5);
+        if bvh {
+            let m = b.add_material(mat(
+                "under",
+                Bsdf::Diffuse { albedo: Vec3::ONE },
+                Vec3::ZERO,
+            ));
+            for k in 0..36 {
+                let c = Vec3::new((k % 6) as f32 - 3.0, -5.0, (k / 6) as f32 - 3.0);
+                b.add_mesh(
+                    quad(c, Vec3::X * 0.5, Vec3::Z * 0.5, m),
+                    DMat4::IDENTITY,
+                    "under",
+                    SphereHint::Detect,
+                );
+            }
+        }
         if let Some(alpha) = panel {
             let mut m = mat(
                 "panel",
@@ -665,8 +683,8 @@ fn light_surfaces_emit_and_let_every_ray_through() {
         .unwrap();
         (scene, cam)
     };
-    let mean = |point: bool, panel: Option<Alpha>, kind: IntegratorKind| {
-        let (scene, cam) = build(point, panel);
+    let mean = |point: bool, panel: Option<Alpha>, kind: IntegratorKind, bvh: bool| {
+        let (scene, cam) = build(point, panel, bvh);
         let mut s = setup(scene, cam, 16, 256, kind);
         s.max_depth = 2; // direct light
         let (film, _) = render::render(&s, &quiet()).unwrap();
@@ -676,20 +694,25 @@ fn light_surfaces_emit_and_let_every_ray_through() {
             .sum::<Vec3>()
             / 256.0
     };
-    for kind in [IntegratorKind::Path, IntegratorKind::Whitted] {
-        let both = mean(true, Some(Alpha::Light), kind);
-        let point = mean(true, None, kind);
-        let panel = mean(false, Some(Alpha::Light), kind);
+    for (kind, bvh) in [
+        (IntegratorKind::Path, false),
+        (IntegratorKind::Whitted, false),
+        (IntegratorKind::Path, true),
+    ] {
+        let mean = |point, panel| mean(point, panel, kind, bvh);
+        let both = mean(true, Some(Alpha::Light));
+        let point = mean(true, None);
+        let panel = mean(false, Some(Alpha::Light));
         let sum = point + panel;
         assert!(
             ((both - sum) / sum).abs().max_element() < 0.01,
-            "{kind:?}: both {both}, point {point} + panel {panel} = {sum}"
+            "{kind:?} (BVH {bvh}): both {both}, point {point} + panel {panel} = {sum}"
         );
         assert!(
             panel.x > 0.2 * point.x,
             "{kind:?}: the panel lights the floor: {panel}"
         );
-        let opaque = mean(true, Some(Alpha::Opaque), kind);
+        let opaque = mean(true, Some(Alpha::Opaque));
         assert!(
             opaque.x < 0.8 * both.x,
             "{kind:?}: an opaque panel shadows and hides the floor: {opaque} vs {both}"

@@ -295,8 +295,9 @@ def unsupported(scene):
         if ll is not None and (ll.receiver_collection or ll.blocker_collection):
             out.append(f"'{o.name}': light linking is not supported; every light lights "
                        "everything")
-    for m in {s.material for o in scene.objects if not o.hide_render
-              for s in getattr(o, "material_slots", []) if s.material}:
+    mats = {s.material for o in scene.objects if not o.hide_render
+            for s in getattr(o, "material_slots", []) if s.material}
+    for m in sorted(mats, key=lambda m: m.name):
         nt = m.node_tree
         if nt is None:
             continue
@@ -305,6 +306,7 @@ def unsupported(scene):
                 out.append(f"material '{m.name}': volume shaders are not exported; the "
                            "surface alone is rendered")
                 break
+        out += _unexported_nodes(m)
     w = scene.world
     if w is not None and w.node_tree is not None:
         for n in w.node_tree.nodes:
@@ -312,6 +314,46 @@ def unsupported(scene):
                 out.append("world: a volume is not supported; not rendered")
                 break
     return out
+
+
+# The nodes the stock glTF exporter reads in a material's surface tree: the Principled BSDF
+# (or an Emission, Diffuse or Transparent BSDF mixed in), image textures through their
+# coordinates and mappings, normal maps, colour separation for metallic-roughness, and the
+# factor multiplications it folds into the material's factors.
+_EXPORTED_NODES = {
+    "ShaderNodeBsdfPrincipled", "ShaderNodeEmission", "ShaderNodeBsdfDiffuse",
+    "ShaderNodeBsdfTransparent", "ShaderNodeMixShader", "ShaderNodeAddShader",
+    "ShaderNodeTexImage", "ShaderNodeNormalMap", "ShaderNodeSeparateColor",
+    "ShaderNodeSeparateRGB", "ShaderNodeUVMap", "ShaderNodeTexCoord", "ShaderNodeMapping",
+    "ShaderNodeMix", "ShaderNodeMixRGB", "ShaderNodeMath", "ShaderNodeVertexColor",
+    "ShaderNodeAttribute", "ShaderNodeGroup", "NodeReroute",
+}
+
+
+def _unexported_nodes(m):
+    """One line per kind of node feeding `m`'s surface that the glTF exporter cannot
+    express: it drops the node, and the socket it fed keeps its own value."""
+    nt = m.node_tree
+    out_node = next((n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputMaterial"
+                     and n.is_active_output), None) or next(
+        (n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputMaterial"), None)
+    if out_node is None or not out_node.inputs["Surface"].is_linked:
+        return []
+    seen, found, stack = set(), {}, [out_node]
+    while stack:
+        n = stack.pop()
+        for sock in n.inputs:
+            for link in sock.links:
+                up = link.from_node
+                if up.name in seen:
+                    continue
+                seen.add(up.name)
+                if up.bl_idname not in _EXPORTED_NODES:
+                    found.setdefault(up.bl_idname, up.name)
+                    continue  # what feeds it is lost with it
+                stack.append(up)
+    return [f"material '{m.name}': node '{name}' ({kind}) cannot be exported to glTF; the "
+            "socket it feeds keeps its own value" for kind, name in sorted(found.items())]
 
 
 def image_size(render):

@@ -177,26 +177,45 @@ impl Flat {
     /// Whether anything lies in (0, `tmax`), skipping slot `skip`, in lanes of `W`.
     #[inline(always)]
     pub fn any<W: Wide>(&self, ray: &Ray, sh: &RayShear, data: &[[Vec3; 3]]) -> bool {
+        self.any_where::<W>(ray, sh, data, |_| true)
+    }
+
+    /// [`Flat::any`] counting only the slots for which `blocks` holds (the others, lights'
+    /// surfaces, let the ray through). Inlined, so that `any`'s constant filter folds away.
+    #[inline(always)]
+    pub fn any_where<W: Wide>(
+        &self,
+        ray: &Ray,
+        sh: &RayShear,
+        data: &[[Vec3; 3]],
+        blocks: impl Fn(u32) -> bool,
+    ) -> bool {
         let (o, d, skip, tmax) = (ray.o, ray.d, ray.skip, ray.tmax);
         // Spheres first: in a room they are what blocks most shadow rays.
         if self
             .spheres
             .iter()
-            .any(|&(_, c, r)| sphere::intersect(o, d, c, r, 0.0, tmax).is_some())
+            .any(|&(slot, c, r)| blocks(slot) && sphere::intersect(o, d, c, r, 0.0, tmax).is_some())
         {
             return true;
         }
         let r = sh.lanes::<W>(o);
         for pk in &self.packets {
-            let (_, _, hit, mut zero) = pk.test(&r, skip, tmax);
-            if hit != 0 {
-                return true;
+            let (_, _, mut hit, mut zero) = pk.test(&r, skip, tmax);
+            while hit != 0 {
+                let i = hit.trailing_zeros() as usize;
+                hit &= hit - 1;
+                if blocks(pk.slot[i]) {
+                    return true;
+                }
             }
             while zero != 0 {
                 let i = zero.trailing_zeros() as usize;
                 zero &= zero - 1;
                 let v = &data[pk.slot[i] as usize];
-                if triangle::intersect_watertight(o, sh, v, 0.0, tmax).is_some() {
+                if blocks(pk.slot[i])
+                    && triangle::intersect_watertight(o, sh, v, 0.0, tmax).is_some()
+                {
                     return true;
                 }
             }

@@ -44,7 +44,7 @@ use glam::{Vec2, Vec3, Vec3A};
 use obvhs::{aabb::Aabb, cwbvh::CwBvh, BvhBuildParams};
 use rayon::prelude::*;
 
-use crate::scene::Scene;
+use crate::scene::{Alpha, Scene};
 use crate::simd::{Isa, Portable};
 use cache::last_level_cache_bytes;
 use sphere::is_sphere;
@@ -128,6 +128,9 @@ pub struct Accel<'s> {
     /// no normalisation (a square root and a division on each path's serial chain). Empty for
     /// BVH scenes, where it would cost 20 bytes per triangle.
     slot_prims: Vec<(PrimRef, Vec3)>,
+    /// Per slot, whether its primitive is a light's surface (`Alpha::Light`), which shadow
+    /// rays pass; empty in scenes without one.
+    passable: Vec<bool>,
     /// Per mesh: every triangle's three vertex normals are one normal, that of its plane
     /// (a flat-shaded export). Such hits take the geometric normal and skip the
     /// interpolation and the shading-point lift, which are no-ops there.
@@ -233,6 +236,7 @@ impl<'s> Accel<'s> {
             triangles: triangles as u32,
             flat,
             slot_prims: Vec::new(),
+            passable: Vec::new(),
             flat_shaded,
             triangle_test: TriangleTest::Watertight,
             prefetch: false,
@@ -243,6 +247,21 @@ impl<'s> Accel<'s> {
         if accel.flat.is_some() {
             accel.slot_prims = (accel.ids.iter().zip(&accel.data))
                 .map(|(&id, v)| (accel.prim_ref(id), geometric_normal(v)))
+                .collect();
+        }
+        if scene.materials.iter().any(|m| m.alpha == Alpha::Light) {
+            let light = |pr: PrimRef| {
+                let m = if pr.mesh == PrimRef::SPHERE {
+                    scene.spheres[pr.index as usize].material
+                } else {
+                    scene.meshes[pr.mesh as usize].material
+                };
+                scene.materials[m as usize].alpha == Alpha::Light
+            };
+            accel.passable = accel
+                .ids
+                .iter()
+                .map(|&id| light(accel.prim_ref(id)))
                 .collect();
         }
         accel.build_time = start.elapsed();
@@ -352,6 +371,27 @@ impl<'s> Accel<'s> {
             return f.any::<I::W>(ray, &sh, &self.data);
         }
         let mut test = SlotTest::new(self, ray, &sh);
+        traverse::any::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
+    }
+
+    /// [`Accel::occluded_in`] for a shadow ray, which passes lights' surfaces
+    /// (`Alpha::Light`): an any-hit query that ignores them, so that a scene with area lights
+    /// from Blender pays no closest-hit search per shadow ray.
+    #[inline(always)]
+    pub fn occluded_past_lights_in<I: Isa>(&self, ray: &Ray) -> bool {
+        if self.passable.is_empty() {
+            return self.occluded_in::<I>(ray);
+        }
+        count_ray();
+        let sh = RayShear::new(ray.d);
+        let blocks = |slot: u32| !self.passable[slot as usize];
+        if let Some(f) = self.flat() {
+            return f.any_where::<I::W>(ray, &sh, &self.data, blocks);
+        }
+        let mut test = PassTest {
+            inner: SlotTest::new(self, ray, &sh),
+            passable: &self.passable,
+        };
         traverse::any::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
     }
 
@@ -482,6 +522,33 @@ impl traverse::PrimitiveTest for SlotTest<'_, '_> {
         if let Some(d) = self.accel.data.get(first..=last) {
             traverse::prefetch_lines(d);
         }
+    }
+}
+
+/// [`SlotTest`] that lets rays through the slots marked `passable`.
+struct PassTest<'s, 'a> {
+    inner: SlotTest<'s, 'a>,
+    passable: &'s [bool],
+}
+
+impl traverse::PrimitiveTest for PassTest<'_, '_> {
+    #[inline(always)]
+    fn test(&mut self, r: &obvhs::ray::Ray, slot: usize) -> f32 {
+        if self.passable[slot] {
+            f32::INFINITY
+        } else {
+            self.inner.test(r, slot)
+        }
+    }
+
+    #[inline(always)]
+    fn prefetching(&self) -> bool {
+        self.inner.prefetching()
+    }
+
+    #[inline(always)]
+    fn prefetch(&self, first: usize, last: usize) {
+        self.inner.prefetch(first, last)
     }
 }
 

@@ -85,9 +85,12 @@ pub struct Context<'a> {
 /// none passes as the constant [`Features::NONE`], so that its checks fold away.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Features {
-    /// Some material is partly transparent (`scene::Alpha`): only then do queries test what
-    /// they hit for coverage.
+    /// Some material is partly transparent (`Alpha::Mask`, `Alpha::Blend`): only then do
+    /// queries test what they hit for coverage.
     pub alpha: bool,
+    /// Some material is a light's surface (`Alpha::Light`): only then do the integrators
+    /// look for them at hits, and shadow rays pass them.
+    pub light_surfaces: bool,
     /// Some material absorbs inside (`Material::absorption`): only then do paths track the
     /// medium they travel in.
     pub media: bool,
@@ -104,6 +107,7 @@ impl Features {
     /// A scene of opaque, untextured, non-absorbing materials under a black sky.
     pub const NONE: Features = Features {
         alpha: false,
+        light_surfaces: false,
         media: false,
         normal_maps: false,
         textured: false,
@@ -114,7 +118,8 @@ impl Features {
     pub fn of(scene: &Scene) -> Features {
         let any = |f: fn(&Material) -> bool| scene.materials.iter().any(f);
         Features {
-            alpha: any(|m| m.alpha != Alpha::Opaque),
+            alpha: any(|m| matches!(m.alpha, Alpha::Mask { .. } | Alpha::Blend { .. })),
+            light_surfaces: any(|m| m.alpha == Alpha::Light),
             media: any(|m| m.absorption != Vec3::ZERO),
             normal_maps: any(|m| m.textures.normal.is_some() || m.textures.coat_normal.is_some()),
             textured: any(|m| m.pbr.is_some() || m.textures.base_color.is_some()),
@@ -185,10 +190,10 @@ impl<'a> Context<'a> {
     }
 
     /// Whether `hit` is on a light's surface (`Alpha::Light`), which the integrators pass
-    /// after adding its emission. Only scenes with `feat.alpha` have any.
+    /// after adding its emission.
     #[inline(always)]
     pub(crate) fn is_light_surface(&self, feat: Features, hit: &Hit) -> bool {
-        feat.alpha && self.material(hit).alpha == Alpha::Light
+        feat.light_surfaces && self.material(hit).alpha == Alpha::Light
     }
 
     /// [`Context::intersect`] in a scene with partly covered surfaces: moves `hit`, the first
@@ -247,12 +252,17 @@ impl<'a> Context<'a> {
         if feat.alpha {
             return self.visible_covered::<I>(hit, target, wi);
         }
-        match target {
+        let ray = match target {
             Some(q) => match hit.spawn_towards(q, wi, self.offset) {
-                Some(ray) => !self.accel.occluded_in::<I>(&ray),
-                None => false,
+                Some(ray) => ray,
+                None => return false,
             },
-            None => !self.accel.occluded_in::<I>(&hit.spawn(wi, self.offset)),
+            None => hit.spawn(wi, self.offset),
+        };
+        if feat.light_surfaces {
+            !self.accel.occluded_past_lights_in::<I>(&ray)
+        } else {
+            !self.accel.occluded_in::<I>(&ray)
         }
     }
 
