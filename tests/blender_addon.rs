@@ -2,24 +2,16 @@
 //! tests/blender_addon.py with the interpreter named by `SNELL_BPY_PYTHON` (one with `bpy`,
 //! numpy and OpenEXR). Fails, never skips, when it is not set.
 
-use std::path::PathBuf;
 use std::process::Command;
 
 #[path = "support/scratch.rs"]
 mod scratch;
 
-const REPO: &str = env!("CARGO_MANIFEST_DIR");
+#[path = "support/bpy.rs"]
+mod bpy;
+use bpy::python;
 
-fn python() -> PathBuf {
-    match std::env::var_os("SNELL_BPY_PYTHON") {
-        Some(p) if !p.is_empty() => PathBuf::from(p),
-        _ => panic!(
-            "SNELL_BPY_PYTHON is not set: it must name a Python with Blender 5 as a module, \
-             numpy and OpenEXR (pip install bpy==5.0.1 numpy OpenEXR), e.g. \
-             SNELL_BPY_PYTHON=$PWD/.venv/bin/python"
-        ),
-    }
-}
+const REPO: &str = env!("CARGO_MANIFEST_DIR");
 
 /// Runs the headless script; `zip` installs the packaged extension instead of importing
 /// blender/ from the source tree.

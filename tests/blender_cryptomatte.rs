@@ -3,26 +3,19 @@
 //! as the matte built from the file's manifest and id/coverage channels. Fails, never skips,
 //! when `SNELL_BPY_PYTHON` is not set.
 
-use std::path::PathBuf;
 use std::process::Command;
 
 #[path = "support/scratch.rs"]
 mod scratch;
 
+#[path = "support/bpy.rs"]
+mod bpy;
+use bpy::python;
+
 #[path = "support/cryptomatte.rs"]
 mod crypto;
 
 const REPO: &str = env!("CARGO_MANIFEST_DIR");
-
-fn python() -> PathBuf {
-    match std::env::var_os("SNELL_BPY_PYTHON") {
-        Some(p) if !p.is_empty() => PathBuf::from(p),
-        _ => panic!(
-            "SNELL_BPY_PYTHON is not set: it must name a Python with Blender 5 as a module \
-             (pip install bpy==5.0.1), e.g. SNELL_BPY_PYTHON=$PWD/.venv-bpy/bin/python"
-        ),
-    }
-}
 
 fn run(cmd: &mut Command) {
     let out = cmd.output().expect("run");

@@ -3,8 +3,6 @@
 //! material exactly; coverages add up to the pixel's hit fraction; and tiles × sample batches
 //! merge to the single render's mattes.
 
-use std::process::Command;
-
 use glam::{Vec2, Vec3};
 use snell::cryptomatte::{self, Kind};
 use snell::output::exr::Aovs;
@@ -13,6 +11,10 @@ use snell::scene::{Bsdf, Camera, Environment, Material, Scene, Sphere};
 
 #[path = "support/scratch.rs"]
 mod scratch;
+
+#[path = "support/farm.rs"]
+mod farm;
+use farm::{render_split_and_merge, snell};
 
 #[path = "support/cryptomatte.rs"]
 mod crypto;
@@ -227,19 +229,6 @@ fn the_film_does_not_depend_on_the_thread_count() {
     assert_eq!(run(1), run(2));
 }
 
-fn snell(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_snell"))
-        .args(args)
-        .output()
-        .expect("run snell");
-    assert!(
-        out.status.success(),
-        "snell {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr)
-}
-
 #[test]
 fn tiles_by_sample_batches_merge_to_the_single_render() {
     let d = scratch::fresh("snell-cryptomatte-farm");
@@ -259,31 +248,7 @@ fn tiles_by_sample_batches_merge_to_the_single_render() {
     ];
     let full = d.join("full.exr");
     snell(&[&base[..], &["-o", full.to_str().unwrap()]].concat());
-    let mut args = vec!["merge".to_string()];
-    for i in 0..2 {
-        for r in ["0..3", "3..8"] {
-            let p = d.join(format!("tile{i}-{}.exr", r.replace("..", "_")));
-            let tile = format!("{i}/2");
-            snell(
-                &[
-                    &base[..],
-                    &[
-                        "--tile",
-                        &tile,
-                        "--sample-range",
-                        r,
-                        "-o",
-                        p.to_str().unwrap(),
-                    ],
-                ]
-                .concat(),
-            );
-            args.push(p.to_str().unwrap().into());
-        }
-    }
-    let merged = d.join("merged.exr");
-    args.extend(["-o".into(), merged.to_str().unwrap().into()]);
-    let log = snell(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let (merged, log) = render_split_and_merge(&base, &d, 2, &["0..3", "3..8"]);
     let (a, _) = snell::output::exr::read_film(&full).unwrap();
     let (b, aovs) = snell::output::exr::read_film(&merged).unwrap();
     assert!(aovs.crypto_object && aovs.crypto_material && aovs.crypto_ranks == 4);

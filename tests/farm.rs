@@ -7,17 +7,9 @@ use std::process::Command;
 #[path = "support/scratch.rs"]
 mod scratch;
 
-fn snell(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_snell"))
-        .args(args)
-        .output()
-        .expect("run snell");
-    assert!(
-        out.status.success(),
-        "snell {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
+#[path = "support/farm.rs"]
+mod farm;
+use farm::{render_split_and_merge, snell};
 
 fn dir(name: &str) -> PathBuf {
     scratch::fresh(&format!("snell-farm-{name}"))
@@ -61,31 +53,7 @@ fn four_tiles_by_two_sample_batches_merge_to_the_single_render() {
     let full = d.join("full.exr");
     let base = ["render", SCENE, "--width", "48", "--spp", "8", "--quiet"];
     snell(&[&base[..], &["-o", full.to_str().unwrap()]].concat());
-    let mut args = vec!["merge".to_string()];
-    for i in 0..4 {
-        for r in ["0..4", "4..8"] {
-            let p = d.join(format!("tile{i}-{}.exr", r.replace("..", "_")));
-            let tile = format!("{i}/4");
-            snell(
-                &[
-                    &base[..],
-                    &[
-                        "--tile",
-                        &tile,
-                        "--sample-range",
-                        r,
-                        "-o",
-                        p.to_str().unwrap(),
-                    ],
-                ]
-                .concat(),
-            );
-            args.push(p.to_str().unwrap().into());
-        }
-    }
-    let merged = d.join("merged.exr");
-    args.extend(["-o".into(), merged.to_str().unwrap().into()]);
-    snell(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let (merged, _) = render_split_and_merge(&base, &d, 4, &["0..4", "4..8"]);
     let (a, _) = snell::output::exr::read_film(&merged).unwrap();
     assert_eq!(a.spp, 8);
     assert!(
