@@ -445,12 +445,25 @@ def main():
         if eng == "SNELL" and (engine.LAST_ERROR or engine.LAST_RUN.get("warnings")):
             fail(f"room: {engine.LAST_ERROR} {engine.LAST_RUN.get('warnings')}")
         means[eng] = rgba(read_channels(r.filepath))[..., :3].reshape(-1, 3).mean(0)
+        if eng == "SNELL":
+            # This room too equals the CLI render of the add-on's own export, bit for bit.
+            argv = list(engine.LAST_RUN["argv"])
+            cli_exr = os.path.join(scratch, "room_cli.exr")
+            argv[argv.index("-o") + 1] = cli_exr
+            argv.remove("--progress")
+            argv.remove("json")
+            p = subprocess.run(argv, capture_output=True, text=True)
+            if p.returncode != 0:
+                fail(f"room: the CLI render failed: {p.stderr}")
+            if not np.array_equal(rgba(read_channels(r.filepath)), rgba(read_channels(cli_exr))):
+                fail("room: Blender's result differs from the CLI render of its export")
     ratio = means["SNELL"] / means["CYCLES"]
     total = means["SNELL"].sum() / means["CYCLES"].sum()
     print(f"room: snell / Cycles mean brightness {total:.4f} (R, G, B {np.round(ratio, 4)})")
     if not abs(total - 1) < 0.02:
         fail(f"room: snell / Cycles mean brightness {total:.4f}, not within 2 %")
-    print(f"OK room (point, area, spot, HDRI): snell / Cycles mean {total:.4f}")
+    print(f"OK room (point, area, spot, HDRI): bit-identical to the CLI; snell / Cycles mean "
+          f"{total:.4f}")
     r.engine = "SNELL"
 
     if SHOT:
