@@ -62,6 +62,19 @@ def rgba(chans, prefix=""):
     return np.stack([chans[prefix + c] for c in "RGBA"], -1)
 
 
+def cli_render(argv, exr):
+    """Runs the add-on's snell command line `argv` from the shell instead, without the JSON
+    progress, writing `exr`; returns `exr`."""
+    argv = list(argv)
+    argv[argv.index("-o") + 1] = exr
+    argv.remove("--progress")
+    argv.remove("json")
+    p = subprocess.run(argv, capture_output=True, text=True)
+    if p.returncode != 0:
+        fail(f"the CLI render {' '.join(argv)} failed: {p.stderr}")
+    return exr
+
+
 def hdri(path):
     """A 64 × 32 sky: blue above, brown below, a bright patch off every axis."""
     j, i = np.mgrid[0:32, 0:64]
@@ -213,14 +226,7 @@ def main():
         fail(f"Blender wrote no render result at {out}")
 
     # (a) the CLI on the add-on's own export, same flags and seed, another output.
-    cli_exr = os.path.join(scratch, "cli.exr")
-    argv = list(run["argv"])
-    argv[argv.index("-o") + 1] = cli_exr
-    argv.remove("--progress")
-    argv.remove("json")
-    p = subprocess.run(argv, capture_output=True, text=True)
-    if p.returncode != 0:
-        fail(f"the CLI render failed: {p.stderr}")
+    cli_exr = cli_render(run["argv"], os.path.join(scratch, "cli.exr"))
     result = read_channels(out)
     combined = [k for k in result if k.endswith(".Combined.R")]
     if len(combined) != 1:
@@ -447,14 +453,7 @@ def main():
         means[eng] = rgba(read_channels(r.filepath))[..., :3].reshape(-1, 3).mean(0)
         if eng == "SNELL":
             # This room too equals the CLI render of the add-on's own export, bit for bit.
-            argv = list(engine.LAST_RUN["argv"])
-            cli_exr = os.path.join(scratch, "room_cli.exr")
-            argv[argv.index("-o") + 1] = cli_exr
-            argv.remove("--progress")
-            argv.remove("json")
-            p = subprocess.run(argv, capture_output=True, text=True)
-            if p.returncode != 0:
-                fail(f"room: the CLI render failed: {p.stderr}")
+            cli_exr = cli_render(engine.LAST_RUN["argv"], os.path.join(scratch, "room_cli.exr"))
             if not np.array_equal(rgba(read_channels(r.filepath)), rgba(read_channels(cli_exr))):
                 fail("room: Blender's result differs from the CLI render of its export")
     ratio = means["SNELL"] / means["CYCLES"]
