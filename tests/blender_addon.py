@@ -440,7 +440,8 @@ def main():
     for n in room:
         bpy.data.objects[n].hide_render = False
     # The point light stays 10 cm below the panel: Cycles' area light does not block its
-    # light, and snell's light surface must not either (before it passed rays: 0.946).
+    # light, and snell's light surface must not either (as an opaque emitter: 0.946, with
+    # Cycles' Filter Glossy still at 1).
     add_spot()
     scene.snell.samples = c.samples = FULL_SPP
     means = {}
