@@ -5,6 +5,7 @@ Cycles settings that make Cycles compute what snell computes, and the EXR render
 Each make_scene.py puts this folder on sys.path and imports it; run them as their READMEs say.
 """
 
+import os
 import time
 
 import bpy
@@ -81,3 +82,26 @@ def render_exr(scene, path):
     t0 = time.time()
     bpy.ops.render.render(write_still=True)
     return time.time() - t0
+
+
+def principled(name, base=None, **inputs):
+    """A new material with the default Principled BSDF, base colour `base` (RGB) and the
+    inputs named in `inputs` set; returns (material, BSDF node)."""
+    m = bpy.data.materials.new(name)
+    m.use_nodes = True
+    b = m.node_tree.nodes["Principled BSDF"]
+    if base is not None:
+        b.inputs["Base Color"].default_value = (*base, 1.0)
+    for k, v in inputs.items():
+        b.inputs[k].default_value = v
+    return m, b
+
+
+def export_gltf(out):
+    """The stock glTF exporter's export of the scene to `out`/scene.gltf (+ .bin), with
+    cameras, lights (SPEC units), extras and modifiers applied, Y up."""
+    bpy.ops.export_scene.gltf(filepath=os.path.join(out, "scene.gltf"),
+                              export_format="GLTF_SEPARATE",
+                              export_import_convert_lighting_mode="SPEC",
+                              export_cameras=True, export_lights=True, export_extras=True,
+                              export_yup=True, export_apply=True)

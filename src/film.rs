@@ -128,6 +128,110 @@ impl PixelSums {
     }
 }
 
+/// The light-path passes, Cycles' names, in the order of [`Film::passes`]: per lobe
+/// (diffuse, glossy, transmission) the direct light, the indirect light and the colour, then
+/// the emission and the environment seen directly. Direct and indirect are divided by the
+/// colour, so that Combined = Σ (Dir + Ind) × Col + Emit + Env.
+pub const LIGHT_PASSES: [&str; 11] = [
+    "DiffDir", "DiffInd", "DiffCol", "GlossDir", "GlossInd", "GlossCol", "TransDir", "TransInd",
+    "TransCol", "Emit", "Env",
+];
+
+/// Exact running sums of one pixel's light-path passes, in fixed point as [`PixelSums`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PassSums {
+    /// The light, by [`PassSums::LIGHT`]'s order: direct and indirect of each lobe, Emit, Env.
+    pub light: [[i128; 3]; 8],
+    /// The colour of each lobe.
+    pub color: [[i64; 3]; 3],
+}
+
+impl PassSums {
+    /// Where each of [`PassSums::light`]'s sums goes in [`LIGHT_PASSES`].
+    pub const LIGHT: [usize; 8] = [0, 1, 3, 4, 6, 7, 9, 10];
+    /// Where each of [`PassSums::color`]'s sums goes in [`LIGHT_PASSES`].
+    pub const COLOR: [usize; 3] = [2, 5, 8];
+
+    /// Adds a sample's passes: `light` in [`PassSums::LIGHT`]'s order, the lobes' colours.
+    /// A sample's light is mostly in one or two of the eight passes: the others are skipped
+    /// (converting them cost the emissive room 10 % of its instructions with `--aov light`,
+    /// callgrind as in `docs/design/light-passes.md`).
+    #[inline]
+    pub fn add(&mut self, light: [[f32; 3]; 8], color: [[f32; 3]; 3]) {
+        for (s, v) in self.light.iter_mut().zip(light) {
+            if v != [0.0; 3] {
+                for c in 0..3 {
+                    s[c] += wide(v[c]);
+                }
+            }
+        }
+        for (s, v) in self.color.iter_mut().zip(color) {
+            if v != [0.0; 3] {
+                for c in 0..3 {
+                    s[c] += narrow(v[c]);
+                }
+            }
+        }
+    }
+
+    /// The sums of both, or `None` if a sum overflows.
+    pub fn checked_add(&self, o: &PassSums) -> Option<PassSums> {
+        let mut r = *self;
+        for (a, b) in r.light.iter_mut().zip(&o.light) {
+            for c in 0..3 {
+                a[c] = a[c].checked_add(b[c])?;
+            }
+        }
+        for (a, b) in r.color.iter_mut().zip(&o.color) {
+            for c in 0..3 {
+                a[c] = a[c].checked_add(b[c])?;
+            }
+        }
+        Some(r)
+    }
+
+    /// The sums as real numbers: light in [`PassSums::LIGHT`]'s order, colours.
+    pub fn to_f64(&self) -> ([[f64; 3]; 8], [[f64; 3]; 3]) {
+        (
+            self.light.map(|v| v.map(wide_f64)),
+            self.color.map(|v| v.map(narrow_f64)),
+        )
+    }
+}
+
+/// A pixel's passes ([`LIGHT_PASSES`]' order) from the sums of `n` samples: light in
+/// [`PassSums::LIGHT`]'s order, colours. Direct and indirect light are divided by their lobe's
+/// colour sum channel by channel, with Cycles' rule where a channel's colour is 0
+/// (`safe_divide_even_color`: the mean of the other channels' quotients, or 0).
+pub fn resolve_passes(light: [[f64; 3]; 8], color: [[f64; 3]; 3], n: f64) -> [[f32; 3]; 11] {
+    let mut out = [[0.0f32; 3]; 11];
+    for lobe in 0..3 {
+        let col = color[lobe];
+        for k in 0..2 {
+            out[PassSums::LIGHT[2 * lobe + k]] = divide_even(light[2 * lobe + k], col);
+        }
+        out[PassSums::COLOR[lobe]] = col.map(|v| (v / n) as f32);
+    }
+    for k in 6..8 {
+        out[PassSums::LIGHT[k]] = light[k].map(|v| (v / n) as f32);
+    }
+    out
+}
+
+/// `a / b` per channel; where b's channel is 0, Cycles' `safe_divide_even_color` fills it from
+/// the others' quotients (so that a grey light divided by a colour with a zero channel stays
+/// grey), and 0 when all are.
+fn divide_even(a: [f64; 3], b: [f64; 3]) -> [f32; 3] {
+    let q: Vec<Option<f64>> = (0..3).map(|c| (b[c] != 0.0).then(|| a[c] / b[c])).collect();
+    let known: Vec<f64> = q.iter().flatten().copied().collect();
+    let fill = if known.is_empty() {
+        0.0
+    } else {
+        known.iter().sum::<f64>() / known.len() as f64
+    };
+    [0, 1, 2].map(|c| q[c].unwrap_or(fill) as f32)
+}
+
 /// What a render was made from besides its size, window and samples, recorded in the EXR
 /// header (`snell.seed`, `snell.sampler`, `snell.integrator`, `snell.maxDepth`, `snell.camera`, `snell.scene`)
 /// so that `snell merge` can refuse parts of different renders. A field is `None` when its
@@ -180,6 +284,10 @@ pub struct Film {
     /// The Cryptomatte types rendered (`--aov crypto_object,crypto_material`), empty when none
     /// were asked for.
     pub mattes: Vec<crate::cryptomatte::Matte>,
+    /// The light-path passes ([`LIGHT_PASSES`]), when they were rendered; empty otherwise.
+    pub passes: Vec<[[f32; 3]; 11]>,
+    /// Their exact sums, when kept with [`Film::sums`].
+    pub pass_sums: Vec<PassSums>,
 }
 
 impl Film {
@@ -200,6 +308,8 @@ impl Film {
             sums: Vec::new(),
             provenance: Provenance::default(),
             mattes: Vec::new(),
+            passes: Vec::new(),
+            pass_sums: Vec::new(),
         }
     }
 

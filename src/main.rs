@@ -228,8 +228,11 @@ struct RenderArgs {
     #[arg(long)]
     threads: Option<usize>,
     /// Compositing layers besides the beauty: any of albedo,normal,depth,crypto_object,
-    /// crypto_material, or none. crypto_object and crypto_material are Cryptomatte ID mattes
-    /// (layers CryptoObject00…, CryptoMaterial00…, with the manifest in the header).
+    /// crypto_material, the light-path passes DiffDir,DiffInd,DiffCol,GlossDir,GlossInd,
+    /// GlossCol,TransDir,TransInd,TransCol,Emit,Env (Cycles' names and meaning; `light` for
+    /// all eleven; path integrator only), or none. crypto_object and crypto_material are
+    /// Cryptomatte ID mattes (layers CryptoObject00…, CryptoMaterial00…, with the manifest in
+    /// the header).
     #[arg(long, default_value = "albedo,normal,depth", value_parser = parse_aovs)]
     aov: Aovs,
     /// Cryptomatte ranks (ids per pixel) per type, two per layer.
@@ -397,13 +400,18 @@ fn parse_aovs(s: &str) -> Result<Aovs, String> {
             "depth" => a.depth = true,
             "crypto_object" => a.crypto_object = true,
             "crypto_material" => a.crypto_material = true,
+            "light" => a.light_passes = Aovs::ALL_LIGHT_PASSES,
             "none" => {}
-            _ => {
-                return Err(format!(
-                    "unknown layer '{t}' (expected albedo, normal, depth, crypto_object, \
-                     crypto_material or none)"
-                ))
-            }
+            _ => match snell::film::LIGHT_PASSES.iter().position(|p| *p == t) {
+                Some(i) => a.light_passes |= 1 << i,
+                None => {
+                    return Err(format!(
+                        "unknown layer '{t}' (expected albedo, normal, depth, crypto_object, \
+                         crypto_material, {}, light or none)",
+                        snell::film::LIGHT_PASSES.join(", ")
+                    ))
+                }
+            },
         }
     }
     Ok(a)
@@ -568,6 +576,7 @@ fn cmd_render(a: &RenderArgs) -> anyhow::Result<()> {
         beauty_only: !(a.aov.albedo || a.aov.normal || a.aov.depth) && a.sample_range.is_none(),
         interrupt: Some(interrupt_flag(a.scene.log_level)),
         mattes: a.aov.mattes(),
+        light_passes: a.aov.light_passes != 0,
         ..Default::default()
     };
     // Before the render, not after it: a long render must not end in "No such file or
@@ -672,6 +681,7 @@ fn cmd_merge(a: &MergeArgs) -> anyhow::Result<()> {
     }
     if !a.keep_sums {
         film.sums.clear();
+        film.pass_sums.clear();
     }
     snell::output::exr::write_exr(&a.output, &film, aovs, a.half)?;
     eprintln!(

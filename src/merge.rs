@@ -17,7 +17,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::cryptomatte::{IdCounts, Matte};
-use crate::film::{Film, Provenance};
+use crate::film::{resolve_passes, Film, PassSums, Provenance};
 use crate::output::exr::{
     read_film, Aovs, ATTR_CAMERA, ATTR_INTEGRATOR, ATTR_MAX_DEPTH, ATTR_SAMPLER, ATTR_SCENE,
     ATTR_SEED,
@@ -159,6 +159,14 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
     if all_sums {
         out.sums = vec![Default::default(); out.beauty.len()];
     }
+    let passes = aovs.light_passes != 0;
+    let pass_sums = passes && films.iter().all(|(_, (f, _))| !f.pass_sums.is_empty());
+    if passes {
+        out.passes = vec![[[0.0; 3]; 11]; out.beauty.len()];
+        if pass_sums {
+            out.pass_sums = vec![Default::default(); out.beauty.len()];
+        }
+    }
     out.mattes = first
         .mattes
         .iter()
@@ -215,7 +223,25 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
                     if all_sums {
                         out.sums[dst] = sum;
                     }
-                    if batch.len() > 1 {
+                    let exact_passes = passes && batch.iter().all(|f| !f.pass_sums.is_empty());
+                    if exact_passes {
+                        let mut p = batch[0].pass_sums[src];
+                        for f in &batch[1..] {
+                            p = p.checked_add(&f.pass_sums[src]).ok_or_else(|| {
+                                Error::Usage(format!(
+                                    "window {w:?}: the pass sums overflow (too many samples)"
+                                ))
+                            })?;
+                        }
+                        if pass_sums {
+                            out.pass_sums[dst] = p;
+                        }
+                        if batch.len() > 1 {
+                            let (light, color) = p.to_f64();
+                            out.passes[dst] = resolve_passes(light, color, out.spp as f64);
+                        }
+                    }
+                    if batch.len() > 1 && (exact_passes || !passes) {
                         out.resolve_pixel(dst, &sum, out.spp);
                         continue;
                     }
@@ -232,7 +258,13 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
                     if aovs.depth {
                         out.depth[dst] = f.depth[src];
                     }
+                    if passes {
+                        out.passes[dst] = f.passes[src];
+                    }
                     continue;
+                }
+                if passes {
+                    out.passes[dst] = average_passes(batch, src);
                 }
                 let avg = |get: &dyn Fn(&Film) -> f32| -> f32 {
                     (batch
@@ -290,6 +322,35 @@ pub fn merge(parts: &[PathBuf]) -> Result<Merged> {
         aovs: *aovs,
         warnings,
     })
+}
+
+/// The light-path passes of pixel `src` of sample batches that carry no exact sums: the sums
+/// each batch's passes were divided from, recovered in f64 (direct and indirect light times
+/// their colour, everything times the sample count), added and divided again.
+fn average_passes(batch: &[&Film], src: usize) -> [[f32; 3]; 11] {
+    let mut light = [[0.0f64; 3]; 8];
+    let mut color = [[0.0f64; 3]; 3];
+    for f in batch {
+        let (p, n) = (&f.passes[src], f.spp as f64);
+        for (k, &i) in PassSums::LIGHT.iter().enumerate() {
+            for c in 0..3 {
+                // Direct and indirect (k < 6) were divided by their lobe's colour.
+                let scale = if k < 6 {
+                    p[PassSums::COLOR[k / 2]][c] as f64
+                } else {
+                    1.0
+                };
+                light[k][c] += p[i][c] as f64 * scale * n;
+            }
+        }
+        for (k, &i) in PassSums::COLOR.iter().enumerate() {
+            for c in 0..3 {
+                color[k][c] += p[i][c] as f64 * n;
+            }
+        }
+    }
+    let n: f64 = batch.iter().map(|f| f.spp as f64).sum();
+    resolve_passes(light, color, n)
 }
 
 /// A [`Provenance`] field: its header attribute, what makes it differ, its value as text.

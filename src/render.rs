@@ -14,9 +14,9 @@ use rayon::prelude::*;
 
 use crate::accel::{Accel, Ray, RayOffset, TriangleTest};
 use crate::cryptomatte::{IdCounts, Kind, Matte, PixelIds, SceneIds};
-use crate::film::{Film, PixelSums, Provenance};
-use crate::integrator::Context;
+use crate::film::{Film, PassSums, PixelSums, Provenance};
 pub use crate::integrator::IntegratorKind;
+use crate::integrator::{Context, LightPaths};
 use crate::sampling::{Pattern, Sampler};
 use crate::scene::{Camera, Light, Scene};
 use crate::{Error, Result};
@@ -315,6 +315,9 @@ pub struct RenderOptions {
     pub beauty_only: bool,
     /// The Cryptomatte types to collect (their per-pixel id tables are allocated only then).
     pub mattes: Vec<crate::cryptomatte::Kind>,
+    /// Split the radiance into the light-path passes ([`crate::film::LIGHT_PASSES`]; the
+    /// path integrator only).
+    pub light_passes: bool,
     /// The path tracer reaches the environment by BSDF sampling alone, never sampling it as
     /// a light: the same image in expectation, the estimator that multiple importance
     /// sampling is measured against (`docs/environment.md`). Off by default.
@@ -455,6 +458,21 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             None => Vec::new(),
         })
         .collect();
+    if opts.light_passes && setup.integrator != IntegratorKind::Path {
+        return Err(Error::Usage(format!(
+            "the light-path passes ({}) need the path integrator: the {} integrator has no \
+             indirect light to split",
+            crate::film::LIGHT_PASSES.join(", "),
+            setup.integrator.name()
+        )));
+    }
+    let mut pass_acc: Vec<Vec<PassSums>> = tiles
+        .iter()
+        .map(|t| match opts.light_passes {
+            true => vec![PassSums::default(); ((t[2] - t[0]) * (t[3] - t[1])) as usize],
+            false => Vec::new(),
+        })
+        .collect();
     let mut done = s0;
     let mut dropped_samples = 0;
     let mut interrupted = false;
@@ -475,12 +493,13 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 .par_iter()
                 .zip(acc.par_iter_mut())
                 .zip(id_acc.par_iter_mut())
+                .zip(pass_acc.par_iter_mut())
                 // One tile per job: rayon's default split leaves a thread runs of tiles that
                 // the other cannot steal, and one thread waited ~50 ms at the end of every
                 // pass (512², 64 spp: 1.92 of 2 CPUs busy; 1.99 with one tile per job;
                 // `docs/design/render-loop.md`).
                 .with_max_len(1)
-                .map(|((t, acc), ids)| {
+                .map(|(((t, acc), ids), passes)| {
                     let dropped = crate::simd::dispatch(Tile {
                         setup,
                         ctx: &ctx,
@@ -490,6 +509,7 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                         layers,
                         acc,
                         ids: scene_ids.as_ref().map(|s| (s, &mut ids[..])),
+                        passes: opts.light_passes.then_some(&mut passes[..]),
                     });
                     let work = acc.len() as u64 * (b - a) as u64;
                     bar.inc(work);
@@ -560,7 +580,13 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
             });
         }
     }
-    for (t, acc) in tiles.iter().zip(&acc) {
+    if opts.light_passes {
+        film.passes = vec![[[0.0; 3]; 11]; film.beauty.len()];
+        if opts.keep_sums {
+            film.pass_sums = vec![PassSums::default(); film.beauty.len()];
+        }
+    }
+    for ((t, acc), passes) in tiles.iter().zip(&acc).zip(&pass_acc) {
         let mut k = 0;
         for y in t[1]..t[3] {
             for x in t[0]..t[2] {
@@ -568,6 +594,13 @@ pub fn render(setup: &Setup, opts: &RenderOptions) -> Result<(Film, RenderStats)
                 film.resolve_pixel(idx, &acc[k], film.spp);
                 if opts.keep_sums {
                     film.sums[idx] = acc[k];
+                }
+                if let Some(p) = passes.get(k) {
+                    let (light, color) = p.to_f64();
+                    film.passes[idx] = crate::film::resolve_passes(light, color, film.spp as f64);
+                    if opts.keep_sums {
+                        film.pass_sums[idx] = *p;
+                    }
                 }
                 k += 1;
             }
@@ -598,6 +631,8 @@ struct Tile<'a> {
     acc: &'a mut [PixelSums],
     /// The Cryptomatte tables to count first hits into, when asked for.
     ids: Option<(&'a SceneIds, &'a mut [PixelIds])>,
+    /// The light-path pass sums, when asked for.
+    passes: Option<&'a mut [PassSums]>,
 }
 
 impl crate::simd::Kernel for Tile<'_> {
@@ -613,6 +648,7 @@ impl crate::simd::Kernel for Tile<'_> {
         let mut dropped = 0;
         let mut k = 0;
         let mut ids = self.ids;
+        let mut passes = self.passes;
         for y in y0..y1 {
             for x in x0..x1 {
                 let acc = &mut self.acc[k];
@@ -623,7 +659,24 @@ impl crate::simd::Kernel for Tile<'_> {
                     let mut sampler =
                         Sampler::with_pattern(pixel, s as u64, self.setup.seed, self.setup.sampler);
                     let pos = Vec2::new(x as f32, y as f32) + sampler.next_2d();
-                    let r = self.ctx.sample::<I>(self.raygen.ray(pos), &mut sampler);
+                    let ray = self.raygen.ray(pos);
+                    let r = match passes.as_mut() {
+                        None => self.ctx.sample::<I>(ray, &mut sampler),
+                        Some(p) => {
+                            let mut lp = LightPaths::default();
+                            let r = self.ctx.sample_light_paths::<I>(ray, &mut sampler, &mut lp);
+                            if r.radiance.is_finite() {
+                                let v = |v: Vec3| v.to_array();
+                                let [d, g, t] = lp.direct.map(v);
+                                let [di, gi, ti] = lp.indirect.map(v);
+                                p[i].add(
+                                    [d, di, g, gi, t, ti, v(lp.emit), v(lp.env)],
+                                    lp.color.map(v),
+                                );
+                            }
+                            r
+                        }
+                    };
                     if r.radiance.is_finite() {
                         acc.add_radiance(r.radiance.to_array());
                     } else {

@@ -17,7 +17,13 @@ through bpy.ops.render.render and checks that
       Transparent --film-transparent;
   (g) an area light (the exporter drops them) is rendered as an emitter as bright as Cycles';
   (h) the room with a point, an area and a spot light and the HDRI is as bright as Cycles';
-  (i) the compositor's Denoise node, fed snell's Albedo and Normal passes, denoises.
+  (i) the compositor's Denoise node, fed snell's Albedo and Normal passes, denoises;
+  (j) the view layer's light passes (Diffuse Direct … Environment) switched on become snell's
+      `--aov` passes in the render result and the Render Layers node's sockets, adding up to
+      Combined; with Whitted they are reported as not rendered;
+  (k) the view layer's Cryptomatte switches become snell's Cryptomatte layers as render passes
+      with the manifest in the result's metadata: the compositor's Cryptomatte node (source
+      Render) selects the cube by name and gets the matte built from snell's EXR.
 With --zip only (a) and (b) run: the rest tests the same code.
 Exits non-zero with a message on the first failure.
 """
@@ -510,6 +516,97 @@ def main():
     if not den < raw / 5:
         fail(f"denoise: relMSE {raw:.4f} raw, {den:.4f} denoised: not 5× lower")
     print(f"OK denoise node with snell's Albedo and Normal: relMSE {raw:.4f} → {den:.4f}")
+
+    # (j) the light passes.
+    r.use_compositing = False
+    scene.snell.samples = SPP
+    vl = scene.view_layers[0]
+    for _, _, prop in command.LIGHT_PASSES:
+        setattr(vl, prop, True)
+    r.filepath = os.path.join(scratch, "passes.exr")
+    bpy.ops.render.render(write_still=True)
+    if engine.LAST_ERROR:
+        fail(f"light passes: render reported an error: {engine.LAST_ERROR}")
+    run = dict(engine.LAST_RUN)
+    names = [b for _, b, _ in command.LIGHT_PASSES]
+    missing = [n for n in names if n not in run.get("passes", [])]
+    if missing:
+        fail(f"light passes not in the render result: {missing} (filled {run.get('passes')})")
+    sockets = [o.name for o in tree.nodes.new("CompositorNodeRLayers").outputs]
+    if any(n not in sockets for n in names):
+        fail(f"the Render Layers node lacks light-pass sockets: {sockets}")
+    p = engine.read_exr(run["exr"])
+
+    def lobe(l):
+        return (p[f"{l} Direct"] + p[f"{l} Indirect"]) * p[f"{l} Color"]
+
+    total = lobe("Diffuse") + lobe("Glossy") + lobe("Transmission") + p["Emission"] \
+        + p["Environment"]
+    err = float(np.max(np.abs(total - p["Combined"][..., :3]) / np.maximum(1, p["Combined"][..., :3])))
+    if not err < 1e-5:
+        fail(f"light passes do not add up to Combined: {err}")
+    # The room is closed: the camera sees no sky, so Environment is black.
+    if not all(p[n].mean() > 0 for n in ("Diffuse Direct", "Diffuse Indirect", "Glossy Direct",
+                                         "Glossy Indirect", "Diffuse Color", "Glossy Color")):
+        fail("light passes: a pass the room has is black")
+    scene.snell.integrator = "whitted"
+    bpy.ops.render.render(write_still=True)
+    if not any("light passes" in w for w in engine.LAST_RUN["warnings"]):
+        fail(f"Whitted with light passes: no warning ({engine.LAST_RUN['warnings']})")
+    scene.snell.integrator = "path"
+    for _, _, prop in command.LIGHT_PASSES:
+        setattr(vl, prop, False)
+    print(f"OK light passes as render passes and sockets, adding up to Combined ({err:.1e})")
+
+    # (k) Cryptomatte from the render result.
+    vl.use_pass_cryptomatte_object = True
+    vl.use_pass_cryptomatte_material = True
+    vl.pass_cryptomatte_depth = 4
+    r.filepath = os.path.join(scratch, "crypto.exr")
+    bpy.ops.render.render(write_still=True)
+    if engine.LAST_ERROR:
+        fail(f"Cryptomatte: render reported an error: {engine.LAST_ERROR}")
+    run = dict(engine.LAST_RUN)
+    want = ["CryptoObject00", "CryptoObject01", "CryptoMaterial00", "CryptoMaterial01"]
+    if any(n not in run.get("passes", []) for n in want):
+        fail(f"Cryptomatte passes not in the render result: {run.get('passes')}")
+    chans = read_channels(run["exr"])
+    header = engine.read_cryptomatte_header(run["exr"])
+    key = next(k for k, f in header.items() if f["name"] == "CryptoObject")
+    bits = int(json.loads(header[key]["manifest"])["Cube"], 16)
+    cube = np.array([bits], np.uint32).view(np.float32)[0]
+    ours = np.zeros((H, W), np.float32)
+    for i in range(2):
+        c = {ch: chans[f"CryptoObject{i:02d}.{ch}"] for ch in "RGBA"}
+        ours += np.where(c["R"] == cube, c["G"], 0) + np.where(c["B"] == cube, c["A"], 0)
+    if not (ours.max() == 1.0 and (ours == 0).any()):
+        fail(f"Cryptomatte: the cube's matte from snell's EXR is not a matte: {ours.min()}..{ours.max()}")
+    ctree = bpy.data.node_groups.new("snell cryptomatte", "CompositorNodeTree")
+    ctree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
+    node = ctree.nodes.new("CompositorNodeCryptomatteV2")
+    node.source = "RENDER"
+    node.scene = scene
+    node.layer_name = f"{vl.name}.CryptoObject"
+    node.matte_id = "Cube"
+    ctree.links.new(node.outputs["Matte"], ctree.nodes.new("NodeGroupOutput").inputs[0])
+    scene.compositing_node_group = ctree
+    r.use_compositing = True
+    r.filepath = os.path.join(scratch, "crypto_matte.exr")
+    bpy.ops.render.render(write_still=True)
+    out_chans = read_channels(r.filepath)
+    red = [k for k in out_chans if k == "R" or k.endswith("Combined.R")]
+    if not red:
+        fail(f"Cryptomatte: no image in the compositor's output: {sorted(out_chans)}")
+    theirs = out_chans[red[0]]
+    if theirs.shape != ours.shape or not np.allclose(theirs, ours, atol=1e-6):
+        d = np.abs(theirs - ours) if theirs.shape == ours.shape else None
+        fail(f"Cryptomatte node (source Render) differs from the manifest matte: "
+             f"{theirs.shape} vs {ours.shape}, max |Δ| {None if d is None else d.max()}")
+    r.use_compositing = False
+    vl.use_pass_cryptomatte_object = False
+    vl.use_pass_cryptomatte_material = False
+    print(f"OK Cryptomatte passes: the compositor's node selects 'Cube' from the render result "
+          f"({int((ours > 0).sum())} pixels, {int(((ours > 0) & (ours < 1)).sum())} on its edge)")
 
     print("PASS")
 

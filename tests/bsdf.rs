@@ -388,7 +388,8 @@ fn check_dielectric(ior: f32, tint: Vec3, theta: f32, front: bool, seed: u64) {
     assert!((fu.reflected - fr).abs() <= 5.0 * sigma + 1e-4, "{ctx}");
 
     // Energy: F reflected, (1 − F)·tint transmitted, in expectation; ≤ 1, and exactly 1 for
-    // white. The radiance weight carries the (n₁/n₂)² of the transmitted branch on top.
+    // white. The weight is the energy: transmitted radiance is not scaled by (n₁/n₂)²
+    // (docs/design/thin-glass.md).
     let t = dv(tint);
     assert!(
         fu.energy_reflected.agrees(DVec3::splat(fr), 5.0, 1e-4),
@@ -405,8 +406,8 @@ fn check_dielectric(ior: f32, tint: Vec3, theta: f32, front: bool, seed: u64) {
     if tint == Vec3::ONE {
         assert!(fu.energy.agrees(DVec3::ONE, 0.0, 1e-5), "{ctx}");
     }
-    let radiance = DVec3::splat(fr) + (1.0 - fr) * (n1 / n2).powi(2) * t;
-    assert!(fu.weight.agrees(radiance, 5.0, 1e-4), "{ctx}");
+    let weight = DVec3::splat(fr) + (1.0 - fr) * t;
+    assert!(fu.weight.agrees(weight, 5.0, 1e-4), "{ctx}");
 
     // Directions: reflection mirrors wo; transmission crosses to the other side, keeps the
     // plane of incidence (opposite azimuth) and obeys n₁ sin θi = n₂ sin θt.

@@ -95,7 +95,8 @@ fn sampling_fits_its_pdf_over_the_sphere() {
     assert_eq!(ran, CHI2_TESTS);
 }
 
-/// White furnace: the energy (transmitted radiance weight × η²) never exceeds 1, is nearly
+/// White furnace: the energy (the sample weight, transmitted light unscaled by the indices)
+/// never exceeds 1, is nearly
 /// 1 for a nearly smooth interface, and at high roughness loses what single scattering
 /// loses, printed here; the loss grows with roughness.
 ///
@@ -115,7 +116,7 @@ fn furnace_loses_only_single_scattering_energy() {
     // leaving: the measured values less a margin.
     const FLOOR_ENTERING: [(f64, f64); 4] = [(0.99, 0.9), (0.93, 0.87), (0.75, 0.75), (0.7, 0.7)];
     const FLOOR_LEAVING: [(f64, f64); 4] = [(0.98, 0.85), (0.75, 0.75), (0.5, 0.5), (0.38, 0.45)];
-    println!("single-scattering loss 1 − E[weight·η²]:");
+    println!("single-scattering loss 1 − E[weight]:");
     for &eta in &ETAS {
         let mut previous = [0.0f64; WO_THETAS.len()];
         for (a, &alpha) in ALPHAS.iter().enumerate() {
@@ -240,17 +241,17 @@ fn mixed_reciprocity(
     (checked, nonzero, worst)
 }
 
-/// In the radiance convention (transmitted radiance × n_wo²/n_wi²), Veach's adjoint relation
-/// f(wo, wi) / n_wo² = f(wi, wo) / n_wi² holds: f(wo, wi) / f(wi, wo) = 1/η² across the
-/// interface, 1 for reflection. The harness always draws `wo` above, on the side of index 1
-/// here, η the far one's.
+/// Without radiance scaling across the interface (Cycles' convention, `docs/design/
+/// thin-glass.md`) the BTDF is Walter's, symmetric in the form f(wo, wi) / n_wi² =
+/// f(wi, wo) / n_wo²: f(wo, wi) / f(wi, wo) = η² across the interface, 1 for reflection. The
+/// harness always draws `wo` above, on the side of index 1 here, η the far one's.
 #[test]
 fn reciprocal_in_the_adjoint_form() {
     for (a, &alpha) in ALPHAS.iter().enumerate() {
         for &eta in &ETAS {
             let mut b = glass(eta, alpha);
             b.tint = Vec3::new(0.9, 0.6, 0.3);
-            let ratio = move |_: Vec3, wi: Vec3| if wi.z < 0.0 { 1.0 / (eta * eta) } else { 1.0 };
+            let ratio = move |_: Vec3, wi: Vec3| if wi.z < 0.0 { eta * eta } else { 1.0 };
             let (checked, nonzero, worst) =
                 mixed_reciprocity(f_cos(b), ratio, 50_000, 700 + a as u64);
             let ctx = format!(
@@ -261,11 +262,11 @@ fn reciprocal_in_the_adjoint_form() {
             assert!(nonzero > 10_000, "{ctx}");
             assert!(worst.0 < 1e-3, "{ctx}");
 
-            // The inverse relation, f(wo, wi) / n_wi² = f(wi, wo) / n_wo², fails: the test
-            // tells the two apart.
+            // The radiance-mode relation, f(wo, wi) / n_wo² = f(wi, wo) / n_wi², fails: the
+            // test tells the two apart.
             let r = reciprocity(
                 f_cos(glass(eta, alpha)),
-                move |_, wi| if wi.z < 0.0 { eta * eta } else { 1.0 },
+                move |_, wi| if wi.z < 0.0 { 1.0 / (eta * eta) } else { 1.0 },
                 20_000,
                 750 + a as u64,
             );
@@ -350,12 +351,12 @@ fn index_one_passes_straight_through() {
     }
 }
 
-/// With Cycles' multiscatter compensation the white furnace (transmitted weight × η², as
-/// above) keeps all the energy, entering and leaving, at every roughness, up to the
+/// With Cycles' multiscatter compensation the white furnace (the sample weight, as above)
+/// keeps all the energy, entering and leaving, at every roughness, up to the
 /// interpolation of the 16³ table (see `docs/design/energy.md` for the numbers).
 #[test]
 fn multiscatter_furnace_keeps_the_energy() {
-    println!("multiscatter 1 − E[weight·η²]:");
+    println!("multiscatter 1 − E[weight]:");
     let mut worst = (0.0f64, String::new());
     for &eta in &ETAS {
         for step in 0..=10 {

@@ -468,14 +468,15 @@ fn multi_primitive_meshes_keep_one_material_per_primitive() {
     a.node(json!({"name": "n", "mesh": mesh_i}), true);
     let scene = a.load().expect("loads");
     assert_eq!(scene.meshes.len(), 2);
-    assert_eq!(
-        scene.materials[mesh(&scene, "n/0").material as usize].name,
-        "m0"
-    );
-    assert_eq!(
-        scene.materials[mesh(&scene, "n/1").material as usize].name,
-        "m1"
-    );
+    // Both are named after the node (the object a Cryptomatte matte selects), one per material.
+    assert!(scene.meshes.iter().all(|m| m.name == "n"));
+    let mut names: Vec<&str> = scene
+        .meshes
+        .iter()
+        .map(|m| scene.materials[m.material as usize].name.as_str())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["m0", "m1"]);
 }
 
 #[test]

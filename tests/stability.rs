@@ -821,7 +821,7 @@ fn case4_fresnel_at_exactly_90_degrees_is_finite_and_total() {
         let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Y, front);
         let ((r, fr), t) = bsdf::dielectric_branches(&f, 1.5);
         assert!(r.is_finite() && fr == 1.0, "front {front}: {r} {fr}");
-        assert!(t.is_none_or(|(t, w, s)| t.is_finite() && w.is_finite() && s.is_finite()));
+        assert!(t.is_none_or(|(t, w)| t.is_finite() && w.is_finite()));
         assert!(refract(-Vec3::X, Vec3::Y, 1.0 / 1.5).is_none_or(|t| t.is_finite()));
     }
 }

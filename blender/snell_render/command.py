@@ -14,6 +14,50 @@ REQUIRED_FLAG = "--progress"
 REQUIRED_VALUE = "json"
 
 
+# The light-path passes: snell's layer name (`--aov`), Blender's pass name, the view layer's
+# switch for it (the ones Cycles' Passes ▸ Light panel shows).
+LIGHT_PASSES = [
+    ("DiffDir", "Diffuse Direct", "use_pass_diffuse_direct"),
+    ("DiffInd", "Diffuse Indirect", "use_pass_diffuse_indirect"),
+    ("DiffCol", "Diffuse Color", "use_pass_diffuse_color"),
+    ("GlossDir", "Glossy Direct", "use_pass_glossy_direct"),
+    ("GlossInd", "Glossy Indirect", "use_pass_glossy_indirect"),
+    ("GlossCol", "Glossy Color", "use_pass_glossy_color"),
+    ("TransDir", "Transmission Direct", "use_pass_transmission_direct"),
+    ("TransInd", "Transmission Indirect", "use_pass_transmission_indirect"),
+    ("TransCol", "Transmission Color", "use_pass_transmission_color"),
+    ("Emit", "Emission", "use_pass_emit"),
+    ("Env", "Environment", "use_pass_environment"),
+]
+
+
+def light_passes(view_layer):
+    """The light-path passes switched on in `view_layer`, as (snell name, Blender name)."""
+    return [(s, b) for s, b, prop in LIGHT_PASSES if getattr(view_layer, prop, False)]
+
+
+# Cryptomatte: snell's `--aov` name, the layer's type name (snell's and Cycles'), the view
+# layer's switch.
+CRYPTOMATTES = [
+    ("crypto_object", "CryptoObject", "use_pass_cryptomatte_object"),
+    ("crypto_material", "CryptoMaterial", "use_pass_cryptomatte_material"),
+]
+
+
+def cryptomattes(view_layer):
+    """The Cryptomatte types switched on in `view_layer`, as (snell name, type name), and the
+    ranks (Levels) asked for."""
+    kinds = [(s, t) for s, t, prop in CRYPTOMATTES if getattr(view_layer, prop, False)]
+    return kinds, int(getattr(view_layer, "pass_cryptomatte_depth", 6))
+
+
+def cryptomatte_pass_names(view_layer):
+    """The render passes of the Cryptomatte types switched on: CryptoObject00, … (two ranks
+    each), as Cycles names them."""
+    kinds, ranks = cryptomattes(view_layer)
+    return [f"{t}{i:02d}" for _, t in kinds for i in range((ranks + 1) // 2)]
+
+
 class SnellError(Exception):
     """A problem the user can fix; its text goes to Blender's report area as is."""
 
@@ -398,4 +442,24 @@ def render_args(scene, gltf, exr, directory, warnings):
     crop = border_window(scene.render)
     if crop:
         args += ["--crop", ",".join(str(v) for v in crop)]
+    args += aov_args(scene, warnings)
+    return args
+
+
+def aov_args(scene, warnings):
+    """`--aov` with the light-path passes and Cryptomatte types the view layer asks for
+    besides snell's default layers; none when it asks for none."""
+    vl = scene.view_layers[0]
+    passes = light_passes(vl)
+    if passes and scene.snell.integrator != "path":
+        warnings.append("the light passes (Diffuse Direct …) need the path integrator: "
+                        "they are not rendered with Whitted")
+        passes = []
+    kinds, ranks = cryptomattes(vl)
+    if not passes and not kinds:
+        return []
+    names = ["albedo", "normal", "depth"] + [s for s, _ in passes] + [s for s, _ in kinds]
+    args = ["--aov", ",".join(names)]
+    if kinds:
+        args += ["--cryptomatte-ranks", str(ranks)]
     return args

@@ -39,6 +39,11 @@ class SnellRenderEngine(bpy.types.RenderEngine):
         self.register_pass(scene, renderlayer, "Depth", 1, "Z", "VALUE")
         self.register_pass(scene, renderlayer, "Normal", 3, "XYZ", "VECTOR")
         self.register_pass(scene, renderlayer, "Albedo", 3, "RGB", "COLOR")
+        if scene.snell.integrator == "path":
+            for _, name in command.light_passes(renderlayer):
+                self.register_pass(scene, renderlayer, name, 3, "RGB", "COLOR")
+        for name in command.cryptomatte_pass_names(renderlayer):
+            self.register_pass(scene, renderlayer, name, 4, "RGBA", "COLOR")
 
     def render(self, depsgraph):
         global LAST_ERROR
@@ -167,7 +172,7 @@ class SnellRenderEngine(bpy.types.RenderEngine):
         h, w = rgba.shape[:2]
         for name, arr in layers.items():
             if name != "Combined":
-                self.add_pass(name, arr.shape[2], _CHAN_IDS[name])
+                self.add_pass(name, arr.shape[2], _CHAN_IDS.get(name, "RGBA" if name.startswith("Crypto") else "RGB"))
         result = self.begin_result(0, 0, w, h)
         try:
             layer = result.layers[0]
@@ -183,11 +188,44 @@ class SnellRenderEngine(bpy.types.RenderEngine):
                 p.rect.foreach_set(np.ascontiguousarray(arr[::-1], np.float32).ravel())
                 filled.append(name)
             LAST_RUN["passes"] = filled
+            # Cryptomatte's manifest goes into the result's metadata under the view layer's
+            # name, as Cycles stamps it, so that the compositor's Cryptomatte node (source
+            # Render) finds the names.
+            for key, fields in read_cryptomatte_header(exr).items():
+                for field, value in fields.items():
+                    if field == "name":
+                        value = f"{layer.name}.{value}"
+                    result.stamp_data_add_field(f"cryptomatte/{key}/{field}", value)
         finally:
             self.end_result(result)
 
 
 _CHAN_IDS = {"Depth": "Z", "Normal": "XYZ", "Albedo": "RGB"}
+
+
+def read_cryptomatte_header(path):
+    """{key: {"name", "hash", "conversion", "manifest"}} from the `cryptomatte/<key>/<field>`
+    attributes of snell's EXR (empty without Cryptomatte)."""
+    out = {}
+    try:
+        import OpenEXR
+        with OpenEXR.File(path, header_only=True) as f:
+            # Copied while the file is open: the module empties the header on closing.
+            header = {k: v for k, v in f.header().items() if k.startswith("cryptomatte/")}
+    except ImportError:
+        import OpenImageIO as oiio
+        inp = oiio.ImageInput.open(path)
+        if inp is None:
+            return out
+        try:
+            header = {a.name: a.value for a in inp.spec().extra_attribs}
+        finally:
+            inp.close()
+    for k, v in header.items():
+        parts = k.split("/")
+        if len(parts) == 3 and parts[0] == "cryptomatte":
+            out.setdefault(parts[1], {})[parts[2]] = v.decode() if isinstance(v, bytes) else str(v)
+    return out
 
 
 # Cycles' Depth where a camera ray hits nothing.
@@ -196,7 +234,8 @@ NO_HIT_DEPTH = 1e10
 
 def read_exr(path, yfov=None, size=None, window=None):
     """{"Combined": h×w×4, "Depth": h×w×1, "Normal": h×w×3 (Blender's Z-up world frame),
-    "Albedo": h×w×3} from snell's EXR. Uses the OpenEXR module when present, else OpenImageIO
+    "Albedo": h×w×3, and the light-path passes under Blender's names ("Diffuse Direct": h×w×3,
+    …) when the file has them} from snell's EXR. Uses the OpenEXR module when present, else OpenImageIO
     (which Blender bundles). With the camera's vertical field of view `yfov` (radians) the
     depth becomes Blender's: along the view axis, not along the ray (`size`, the whole image's
     width and height, and `window`, snell's --crop, place a cropped image in it)."""
@@ -213,6 +252,15 @@ def read_exr(path, yfov=None, size=None, window=None):
         out["Normal"] = np.stack([x, -z, y], -1)
     if all(f"albedo.{c}" in chans for c in "RGB"):
         out["Albedo"] = np.stack([chans[f"albedo.{c}"] for c in "RGB"], -1)
+    for layer, name, _ in command.LIGHT_PASSES:
+        if all(f"{layer}.{c}" in chans for c in "RGB"):
+            out[name] = np.stack([chans[f"{layer}.{c}"] for c in "RGB"], -1)
+    for _, typename, _ in command.CRYPTOMATTES:
+        i = 0
+        while all(f"{typename}{i:02d}.{c}" in chans for c in "RGBA"):
+            out[f"{typename}{i:02d}"] = np.stack(
+                [chans[f"{typename}{i:02d}.{c}"] for c in "RGBA"], -1)
+            i += 1
     return out
 
 

@@ -28,9 +28,39 @@ class SNELL_PT_sampling(bpy.types.Panel):
         col.prop(s, "threads")
 
 
+class SNELL_PT_passes(bpy.types.Panel):
+    """The light-path passes and Cryptomatte snell renders, with Cycles' names and meaning (the
+    view layer's own switches, so that a scene set up for Cycles keeps its passes)."""
+    bl_label = "Passes"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "view_layer"
+    COMPAT_ENGINES = {"SNELL"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.engine in cls.COMPAT_ENGINES
+
+    def draw(self, context):
+        from .command import LIGHT_PASSES
+        vl = context.view_layer
+        layout = self.layout
+        layout.use_property_split = True
+        layout.use_property_decorate = False
+        col = layout.column(heading="Light", align=True)
+        # Whitted has no indirect light to split: the light passes need the path integrator.
+        col.active = context.scene.snell.integrator == "path"
+        for _, name, prop in LIGHT_PASSES:
+            col.prop(vl, prop, text=name)
+        col = layout.column(heading="Cryptomatte", align=True)
+        col.prop(vl, "use_pass_cryptomatte_object", text="Object")
+        col.prop(vl, "use_pass_cryptomatte_material", text="Material")
+        layout.prop(vl, "pass_cryptomatte_depth", text="Levels")
+
+
 # Stock panels (dimensions, output, film, light and material settings…) declare the engines they
-# serve; snell reads what Eevee's panels show, except the view layer's pass list, whose passes
-# snell does not make.
+# serve; snell reads what Eevee's panels show, except the view layer's pass list (Eevee's
+# passes, which snell does not make; snell's light passes have their own panel above).
 _EXCLUDE = {"VIEWLAYER_PT_filter", "VIEWLAYER_PT_layer_passes"}
 
 
@@ -43,6 +73,7 @@ def _stock_panels():
 
 def register():
     bpy.utils.register_class(SNELL_PT_sampling)
+    bpy.utils.register_class(SNELL_PT_passes)
     for p in _stock_panels():
         p.COMPAT_ENGINES.add("SNELL")
 
@@ -50,4 +81,5 @@ def register():
 def unregister():
     for p in _stock_panels():
         p.COMPAT_ENGINES.discard("SNELL")
+    bpy.utils.unregister_class(SNELL_PT_passes)
     bpy.utils.unregister_class(SNELL_PT_sampling)

@@ -124,15 +124,7 @@ def leaf_image(path, size=128):
 
 
 # ---------------------------------------------------------------- materials
-def principled(name, base=None, **inputs):
-    m = bpy.data.materials.new(name)
-    m.use_nodes = True
-    b = m.node_tree.nodes["Principled BSDF"]
-    if base is not None:
-        b.inputs["Base Color"].default_value = (*base, 1.0)
-    for k, v in inputs.items():
-        b.inputs[k].default_value = v
-    return m, b
+principled = blender_common.principled
 
 
 def tex_node(m, img, interpolation="Linear"):
@@ -287,12 +279,7 @@ def build(out):
     return scene
 
 
-def export(out):
-    bpy.ops.export_scene.gltf(filepath=os.path.join(out, "scene.gltf"),
-                              export_format="GLTF_SEPARATE",
-                              export_import_convert_lighting_mode="SPEC",
-                              export_cameras=True, export_lights=True, export_extras=True,
-                              export_yup=True, export_apply=True)
+export = blender_common.export_gltf
 
 
 # ---------------------------------------------------------------- Cycles

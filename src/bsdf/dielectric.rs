@@ -8,12 +8,18 @@ use super::fresnel::{fresnel_dielectric, reflect, refract};
 
 /// A reflected branch: direction and Fresnel weight.
 pub type Branch = (Vec3, f32);
-/// A transmitted branch: direction, 1 − F, and the radiance scale (n₁/n₂)².
-pub type Transmission = (Vec3, f32, f32);
+/// A transmitted branch: direction and 1 − F.
+pub type Transmission = (Vec3, f32);
 
-/// The two delta branches of a smooth dielectric: (reflected dir, F) and
-/// (transmitted dir, 1 − F, radiance scale) — `None` for transmission under total internal
-/// reflection. `ior` is the material's index; the ray is inside when `!front`.
+/// The two delta branches of a smooth dielectric: (reflected dir, F) and (transmitted dir,
+/// 1 − F) — `None` for transmission under total internal reflection. `ior` is the material's
+/// index; the ray is inside when `!front`.
+///
+/// Transmitted radiance is not scaled by (n₁/n₂)², as in Cycles: a glass pane modelled as one
+/// sheet (a window, never closed) then passes what a Blender user sees in Cycles, where the
+/// scaling of Mitsuba's radiance mode left it 1/η² = 0.44× as bright. For a closed object the
+/// two conventions give the same image: the factors of entering and leaving cancel
+/// (`docs/design/thin-glass.md`).
 #[inline(always)]
 pub fn dielectric_branches(f: &Frame, ior: f32) -> (Branch, Option<Transmission>) {
     // When inside, the normal is already flipped towards the ray (Frame) and the indices swap.
@@ -25,17 +31,12 @@ pub fn dielectric_branches(f: &Frame, ior: f32) -> (Branch, Option<Transmission>
         // No interface: straight through, nothing reflected. Taken at face value, a smooth
         // mesh's shading normal facing away from the ray gives cos_i = 0 and so total
         // reflection (measured: pixels 0.45 off behind a 16×8 index-1 sphere).
-        return ((r, 0.0), Some((i, 1.0, 1.0)));
+        return ((r, 0.0), Some((i, 1.0)));
     }
     let cos_i = f.wo.dot(f.ns).max(0.0);
     let fr = fresnel_dielectric(cos_i, eta);
     let t = if fr < 1.0 {
-        refract(i, f.ns, eta).map(|t| {
-            let t = keep_side(t, f.ng, false);
-            // Radiance scales by (n₁/n₂)² across the interface (Mitsuba's convention for
-            // radiance transport); it cancels for a ray that enters and leaves a closed object.
-            (t, 1.0 - fr, eta * eta)
-        })
+        refract(i, f.ns, eta).map(|t| (keep_side(t, f.ng, false), 1.0 - fr))
     } else {
         None
     };
@@ -54,10 +55,9 @@ mod tests {
     fn dielectric_branches_conserve_energy_and_swap_indices_inside() {
         let wo = Vec3::new(0.3, 1.0, 0.0).normalize();
         let ((r, fr), t) = dielectric_branches(&frame(wo, true), 1.5);
-        let (t, ft, scale) = t.unwrap();
+        let (t, ft) = t.unwrap();
         assert!((fr + ft - 1.0).abs() < 1e-6);
         assert!(r.y > 0.0 && t.y < 0.0);
-        assert!((scale - 1.0 / 2.25).abs() < 1e-6);
         // From inside at a steep angle: total internal reflection.
         let wo = Vec3::new(0.9, 0.2, 0.0).normalize();
         let ((_, fr), t) = dielectric_branches(&frame(wo, false), 1.5);
@@ -69,9 +69,8 @@ mod tests {
     fn index_one_transmits_straight_through() {
         let wo = Vec3::new(0.4, 0.8, 0.1).normalize();
         let ((_, fr), t) = dielectric_branches(&frame(wo, true), 1.0);
-        let (t, _, scale) = t.unwrap();
+        let (t, _) = t.unwrap();
         assert!(fr < 1e-7);
         assert!((t + wo).length() < 1e-5);
-        assert_eq!(scale, 1.0);
     }
 }

@@ -242,6 +242,28 @@ pub fn dielectric_layer_albedo(
     }
 }
 
+/// The interpolation weight s with which Cycles estimates the Schlick metal's albedo at
+/// cos θo = `mu` as `mix(f0, 1, s)` (`bsdf_microfacet_estimate_albedo` for the F82-tint metal,
+/// its `ggx_gen_schlick_s` table at exponent 5): the mean over the visible normals of the
+/// Schlick weight (1 − wo·m)⁵. Only the colour passes read it (`--aov GlossCol`), so the
+/// 16² slice is integrated on first use rather than committed.
+pub fn schlick_s(mu: f32, roughness: f32) -> f32 {
+    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+    let t = TABLE.get_or_init(|| {
+        let n = S_RES;
+        let mut t = vec![0.0; n * n];
+        for y in 0..n {
+            for x in 0..n {
+                let (r, mu) = (node(x, n, 1.0), node(y, n, 1.0));
+                let s = vndf_mean(r, mu, 32, |om, _| (1.0 - om.clamp(0.0, 1.0) as f64).powi(5));
+                t[y * n + x] = s.clamp(0.0, 1.0) as f32;
+            }
+        }
+        t
+    });
+    lookup_2d(t, roughness, mu, S_RES, S_RES)
+}
+
 /// The glass tables' index and z coordinate for a relative index `eta` (far over near): Cycles
 /// keeps one pair of tables for η > 1 and one, `_inv_`, for η < 1 read at 1/η, so that both
 /// sides of an interface are indexed by the same z = F0(η)^¼ of the material's ior.
@@ -257,10 +279,9 @@ fn glass_side(eta: f32) -> (bool, f32) {
 /// together, through an interface of relative index `eta` (index beyond over index on `mu`'s
 /// side; `ggx_glass_E`, or `ggx_glass_inv_E` for η < 1).
 ///
-/// Transmission is counted as *energy*, without the 1/η² by which
-/// [`super::rough_dielectric`] scales transmitted radiance: E = E_r + η²·E_t in its terms. That
-/// is what Cycles integrates (its BSDFs carry no 1/η², so its sample weight is G2/G1 on both
-/// branches), and what makes 1/E bring a white interface to exactly 1.
+/// Transmission is counted as energy, as Cycles integrates it and as
+/// [`super::rough_dielectric`] transmits it (no 1/η² radiance scaling, so the sample weight is
+/// G2/G1 on both branches): 1/E brings a white interface to exactly 1.
 #[inline]
 pub fn glass_albedo(mu: f32, roughness: f32, eta: f32) -> f32 {
     let (inverted, z) = glass_side(eta);

@@ -135,23 +135,32 @@ impl Layered {
     /// mixture of the specular lobe's visible-normal pdf and the cosine pdf.
     #[inline]
     pub fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
+        let (diffuse, specular, pdf) = self.eval_parts(wo, wi);
+        (diffuse + specular, pdf)
+    }
+
+    /// [`Layered::eval`] with its value split into the diffuse base's part and the specular
+    /// layer's (for the light-path passes), and the pdf.
+    #[inline]
+    pub fn eval_parts(&self, wo: Vec3, wi: Vec3) -> (Vec3, Vec3, f32) {
         if wo.z <= 0.0 || wi.z <= 0.0 {
-            return (Vec3::ZERO, 0.0);
+            return (Vec3::ZERO, Vec3::ZERO, 0.0);
         }
         let p = self.specular_probability(wo.z);
         let cos_pdf = wi.z * FRAC_1_PI;
-        let mut f = self.base * (self.base_weight(wo.z) * cos_pdf);
+        let diffuse = self.base * (self.base_weight(wo.z) * cos_pdf);
+        let mut specular = Vec3::ZERO;
         let mut pdf = (1.0 - p) * cos_pdf;
         if let Some(m) = (wo + wi).try_normalize() {
             let om = wo.dot(m);
             if om > 0.0 && self.ior != 1.0 {
                 let g = &self.ggx;
                 let fr = energy::dielectric_layer_fresnel(om, self.ior, self.f0);
-                f += fr * self.specular_scale(wo.z) * (g.d(m) * g.g2(wo, wi) / (4.0 * wo.z));
+                specular = fr * self.specular_scale(wo.z) * (g.d(m) * g.g2(wo, wi) / (4.0 * wo.z));
                 pdf += p * g.pdf_visible(wo, m) / (4.0 * om);
             }
         }
-        (f, pdf)
+        (diffuse, specular, pdf)
     }
 
     /// A direction from the specular lobe (a reflection about a visible normal drawn from `u`)

@@ -45,8 +45,8 @@ pub struct BsdfSample {
     /// Solid-angle pdf (1 for delta lobes by convention; only meaningful when not delta).
     pub pdf: f32,
     pub delta: bool,
-    /// Relative index of refraction crossed (n_t/n_i), 1 for reflection (Russian roulette
-    /// uses it as Mitsuba does).
+    /// Relative index of refraction crossed (n_t/n_i), 1 for reflection (Mitsuba's
+    /// `BSDFSample3f::eta`). Radiance is not scaled by it (`docs/design/thin-glass.md`).
     pub eta: f32,
 }
 
@@ -98,8 +98,9 @@ struct Rough {
 
 /// The base lobe of a rough model.
 enum Lobe {
-    /// The metal, and the factor that multiplies it (Cycles' multiscatter, or 1).
-    Conductor(RoughConductor, Vec3),
+    /// The metal, the factor that multiplies it (Cycles' multiscatter, or 1) and whether that
+    /// factor is the multiscatter one.
+    Conductor(RoughConductor, Vec3, bool),
     Dielectric(RoughDielectric),
     Layered(Layered),
 }
@@ -196,7 +197,10 @@ impl Rough {
                     f0,
                     ggx: Ggx::from_roughness(roughness),
                 };
-                (Lobe::Conductor(c, scale), coat)
+                (
+                    Lobe::Conductor(c, scale, ggx == GgxMode::Multiscatter),
+                    coat,
+                )
             }
             Bsdf::RoughDielectric {
                 ior,
@@ -287,7 +291,7 @@ impl Lobe {
     #[inline]
     fn eval(&self, wo: Vec3, wi: Vec3) -> (Vec3, f32) {
         match self {
-            Lobe::Conductor(c, k) => {
+            Lobe::Conductor(c, k, _) => {
                 let (f, pdf) = c.eval(wo, wi);
                 (f * *k, pdf)
             }
@@ -299,7 +303,7 @@ impl Lobe {
     #[inline]
     fn sample(&self, wo: Vec3, u1: f32, u2: Vec2) -> Option<BsdfSample> {
         match self {
-            Lobe::Conductor(c, k) => c.sample(wo, u2).map(|s| BsdfSample {
+            Lobe::Conductor(c, k, _) => c.sample(wo, u2).map(|s| BsdfSample {
                 weight: s.weight * *k,
                 ..s
             }),
@@ -346,12 +350,12 @@ pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option
         Bsdf::Dielectric { ior, tint } => {
             let ((r, fr), t) = dielectric_branches(f, *ior);
             match t {
-                Some((t, _, scale)) if u1 >= fr => Some(BsdfSample {
+                Some((t, _)) if u1 >= fr => Some(BsdfSample {
                     wi: t,
-                    weight: *tint * scale,
+                    weight: *tint,
                     pdf: 1.0,
                     delta: true,
-                    eta: 1.0 / scale.sqrt(),
+                    eta: if f.front { *ior } else { 1.0 / *ior },
                 }),
                 _ => Some(BsdfSample {
                     wi: r,
@@ -361,6 +365,145 @@ pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option
                     eta: 1.0,
                 }),
             }
+        }
+    }
+}
+
+/// The lobes the light-path passes tell apart, as Cycles labels its closures: indices into
+/// the arrays of [`eval_lobes`], [`lobe_colors`] and [`sample_lobes`].
+pub const DIFFUSE: usize = 0;
+pub const GLOSSY: usize = 1;
+pub const TRANSMISSION: usize = 2;
+
+/// [`eval`]'s value split by lobe (diffuse, glossy, transmission); the three sum to it.
+pub fn eval_lobes(bsdf: &Bsdf, f: &Frame, wi: Vec3) -> [Vec3; 3] {
+    match bsdf {
+        Bsdf::Diffuse { .. } => [eval(bsdf, f, wi).0, Vec3::ZERO, Vec3::ZERO],
+        Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => [Vec3::ZERO; 3],
+        _ => {
+            let tb = f.basis();
+            let (wo, wl) = (f.to_local(tb, f.wo), f.to_local(tb, wi));
+            if !f.same_side(wi, wl.z > 0.0) {
+                return [Vec3::ZERO; 3];
+            }
+            Rough::at(bsdf, f, tb, wo).eval_lobes(wo, wl)
+        }
+    }
+}
+
+/// The share of each lobe in light arriving along a sampled direction, per channel: Cycles'
+/// `bsdf_eval_pass_*_weight`, the ratio of each lobe's value to the whole at that direction.
+/// A delta sample belongs wholly to the glossy lobe if it reflects, to transmission if not.
+pub fn sample_lobes(bsdf: &Bsdf, f: &Frame, wi: Vec3, delta: bool) -> [Vec3; 3] {
+    if delta {
+        let mut w = [Vec3::ZERO; 3];
+        let reflected = wi.dot(f.ng) * f.wo.dot(f.ng) > 0.0;
+        w[if reflected { GLOSSY } else { TRANSMISSION }] = Vec3::ONE;
+        return w;
+    }
+    lobe_shares(eval_lobes(bsdf, f, wi))
+}
+
+/// Each part's share of their sum, per channel (0 where the sum is 0).
+pub fn lobe_shares(parts: [Vec3; 3]) -> [Vec3; 3] {
+    let sum = parts[0] + parts[1] + parts[2];
+    let share = |p: Vec3| {
+        Vec3::select(
+            sum.cmpgt(Vec3::ZERO),
+            p / sum.max(Vec3::splat(f32::MIN_POSITIVE)),
+            Vec3::ZERO,
+        )
+    };
+    parts.map(share)
+}
+
+/// The colour of each lobe seen from `f.wo` (diffuse, glossy, transmission), as Cycles writes
+/// its colour passes: the closures' weights times `bsdf_albedo`'s estimate of their albedo
+/// (a microfacet lobe's Fresnel averaged over its visible normals, with the darkening of its
+/// multiscatter compensation), the layers below a coat or a specular layer weighted by what
+/// it leaves them.
+pub fn lobe_colors(bsdf: &Bsdf, f: &Frame) -> [Vec3; 3] {
+    match *bsdf {
+        Bsdf::Diffuse { albedo } => [albedo, Vec3::ZERO, Vec3::ZERO],
+        Bsdf::Mirror { color } => [Vec3::ZERO, color, Vec3::ZERO],
+        Bsdf::Dielectric { ior, tint } => {
+            let mu = f.wo.dot(f.ns).clamp(0.0, 1.0);
+            let fr = fresnel_dielectric(mu, if f.front { 1.0 / ior } else { ior });
+            [Vec3::ZERO, Vec3::splat(fr), tint * (1.0 - fr)]
+        }
+        _ => {
+            let tb = f.basis();
+            let wo = f.to_local(tb, f.wo);
+            Rough::at(bsdf, f, tb, wo).colors(wo)
+        }
+    }
+}
+
+impl Rough {
+    fn eval_lobes(&self, wo: Vec3, wi: Vec3) -> [Vec3; 3] {
+        let mut l = self.base.eval_lobes(wo, wi);
+        if let Some(c) = &self.coat {
+            l = l.map(|v| v * c.below);
+            l[GLOSSY] += c.eval(wo, wi).0 * c.weight;
+        }
+        l
+    }
+
+    fn colors(&self, wo: Vec3) -> [Vec3; 3] {
+        let mut l = self.base.colors(wo);
+        if let Some(c) = &self.coat {
+            l = l.map(|v| v * c.below);
+            l[GLOSSY] += c.layer.layer_albedo(to_frame(c.frame, wo).z.max(0.0)) * c.weight;
+        }
+        l
+    }
+}
+
+impl Lobe {
+    fn eval_lobes(&self, wo: Vec3, wi: Vec3) -> [Vec3; 3] {
+        let mut l = [Vec3::ZERO; 3];
+        match self {
+            Lobe::Conductor(..) => l[GLOSSY] = self.eval(wo, wi).0,
+            Lobe::Dielectric(_) => {
+                l[if wi.z > 0.0 { GLOSSY } else { TRANSMISSION }] = self.eval(wo, wi).0
+            }
+            Lobe::Layered(layer) => {
+                let (d, s, _) = layer.eval_parts(wo, wi);
+                (l[DIFFUSE], l[GLOSSY]) = (d, s);
+            }
+        }
+        l
+    }
+
+    fn colors(&self, wo: Vec3) -> [Vec3; 3] {
+        let mu = wo.z.max(0.0);
+        match self {
+            Lobe::Conductor(c, k, multiscatter) => {
+                let r = c.ggx.alpha.sqrt();
+                let a = c.f0 + (Vec3::ONE - c.f0) * energy::schlick_s(mu, r);
+                let darkening = if *multiscatter {
+                    *k * energy::ggx_albedo(mu, r).max(1e-4)
+                } else {
+                    Vec3::ONE
+                };
+                [Vec3::ZERO, a * darkening, Vec3::ZERO]
+            }
+            Lobe::Dielectric(d) => {
+                let r = d.ggx.alpha.sqrt();
+                let fr = if d.eta > 1.0 {
+                    let f0 = energy::f0_from_ior(d.eta);
+                    f0 + (1.0 - f0) * energy::dielectric_layer_s(mu, r, d.eta)
+                } else {
+                    fresnel_dielectric(mu, 1.0 / d.eta)
+                };
+                let darkening = if d.multiscatter && d.tint != Vec3::ONE {
+                    d.energy_scale(wo) * energy::glass_albedo(mu, r, d.eta).max(1e-4)
+                } else {
+                    Vec3::ONE
+                };
+                [Vec3::ZERO, darkening * fr, darkening * d.tint * (1.0 - fr)]
+            }
+            Lobe::Layered(l) => [l.base * l.base_weight(mu), l.layer_albedo(mu), Vec3::ZERO],
         }
     }
 }

@@ -12,9 +12,11 @@
 //! η = n_far / n_wo, the index beyond the surface over the index on `wo`'s side. A direction
 //! `wi` with `wi.z > 0` is reflected, with `wi.z < 0` transmitted.
 //!
-//! Radiance follows the smooth dielectric ([`super::dielectric_branches`], Mitsuba's radiance
-//! mode): light crossing into `wo`'s medium is scaled by (n_wo/n_far)² = 1/η², so a lossless
-//! interface has ∫ f_r cos + η² ∫ f_t cos = 1, not ∫ f cos = 1. With a microfacet `m` on
+//! Radiance follows the smooth dielectric ([`super::dielectric_branches`], Cycles'
+//! convention): light crossing the interface is not scaled by the ratio of the indices
+//! squared, so a lossless interface has ∫ f_r cos + ∫ f_t cos = 1 (Mitsuba's radiance mode
+//! scales it by 1/η², which gives the same image for closed objects only:
+//! `docs/design/thin-glass.md`). With a microfacet `m` on
 //! `wo`'s side, `o = wo·m > 0`, `i = wi·m`, `F = F(o)` the exact dielectric Fresnel term and
 //! G2 height-correlated Smith masking–shadowing:
 //!
@@ -23,15 +25,14 @@
 //! - transmission, Walter's generalised half-vector m ∝ ±(wo + η wi), the sign that puts m on
 //!   `wo`'s side, valid when i < 0 (the side test χ⁺ in Walter's G1: wi is behind the facet
 //!   that wo sees):
-//!   f_t cos θi = tint (1 − F) D G2 o |i| / (cos θo (o + η i)²),
+//!   f_t cos θi = tint (1 − F) D G2 o |i| η² / (cos θo (o + η i)²),
 //!   pdf = (1 − F) · D_wo(m) · η² |i| / (o + η i)²,
 //!   the last factor being the Jacobian dω_m/dω_i of the half-vector map (Walter's eq. 17).
-//!   This is Walter's eq. 21 divided by n_wo², so it carries the 1/η² of the radiance scaling:
-//!   the sample weight f cos / pdf is tint · G2 / (G1(wo) η²).
+//!   The sample weight f cos / pdf is tint · G2 / G1(wo), as on the reflected branch.
 //!
-//! f_t is then reciprocal in the form f(wo, wi) / n_wo² = f(wi, wo) / n_far², i.e.
-//! f(wo, wi) = f(wi, wo) / η² (Veach's adjoint relation for radiance BSDFs; evaluating
-//! f(wi, wo) means a frame on `wi`'s side and index 1/η).
+//! f_t is then symmetric in the form f(wo, wi) / n_far² = f(wi, wo) / n_wo², i.e.
+//! f(wo, wi) = f(wi, wo) · η² (evaluating f(wi, wo) means a frame on `wi`'s side and index
+//! 1/η): Walter's eq. 21 as written, without the radiance-mode division by η².
 //!
 //! G2 = 1 / (1 + Λ(wo) + Λ(wi)) for both branches, Λ taking |cos θ| (as pbrt-v4 and Mitsuba
 //! do; Heitz 2014's exactly height-correlated term for transmission is instead a Beta
@@ -148,7 +149,7 @@ impl RoughDielectric {
             return (Vec3::ZERO, 0.0);
         }
         let t = 1.0 - f;
-        let fc = t * g.d(m) * g.g2(wo, wi) * o * -i / (wo.z * denom2);
+        let fc = t * g.d(m) * g.g2(wo, wi) * o * -i * (eta * eta) / (wo.z * denom2);
         let pdf = t * g.pdf_visible(wo, m) * eta * eta * -i / denom2;
         if !(pdf > 0.0) || !pdf.is_finite() {
             return (Vec3::ZERO, 0.0);
@@ -160,7 +161,7 @@ impl RoughDielectric {
     ///
     /// The pdf is `eval`'s, recomputed from the direction as the rough conductor does (MIS
     /// weighs a sample with both); the weight is f cos / pdf in closed form, G2/G1(wo) for
-    /// reflection and tint · G2 / (G1(wo) η²) for transmission, F, D and the Jacobian
+    /// reflection and tint · G2 / G1(wo) for transmission, F, D and the Jacobian
     /// cancelling. `None` where the sampled direction falls on the wrong side of the
     /// macro-surface (the single-scattering loss).
     #[inline]
@@ -202,7 +203,7 @@ impl RoughDielectric {
         let (weight, eta) = if reflected {
             (Vec3::splat(ratio), 1.0)
         } else {
-            (self.tint * (ratio / (self.eta * self.eta)), self.eta)
+            (self.tint * ratio, self.eta)
         };
         let weight = weight * self.energy_scale(wo);
         Some(BsdfSample {

@@ -1189,7 +1189,9 @@ fn leaf(
         }
         Bsdf::Dielectric { ior, tint } => {
             // Mitsuba applies specular_transmittance at every refraction (entering and
-            // leaving), and scales transmitted radiance by η² as snell does.
+            // leaving). It scales transmitted radiance by η², which snell does not: the same
+            // image for closed objects, 1/η² as bright through a one-sheet pane
+            // (docs/design/thin-glass.md).
             x.open(&open_bsdf("dielectric", attrs));
             x.param("float", "int_ior", ior);
             x.param("float", "ext_ior", "1.0");

@@ -60,6 +60,24 @@ pub struct SampleResult {
     pub material: u32,
 }
 
+/// One camera sample's light split as Cycles' light-path passes (`docs/output.md`): the
+/// sample's radiance is `emit + env + Σ (direct + indirect)` over the lobes, to float rounding.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LightPaths {
+    /// Emission seen directly (a surface's, a light's surface's).
+    pub emit: Vec3,
+    /// The environment seen directly.
+    pub env: Vec3,
+    /// Light after exactly one scattering event, by the lobe of that event
+    /// ([`bsdf::DIFFUSE`](crate::bsdf::DIFFUSE), `GLOSSY`, `TRANSMISSION`).
+    pub direct: [Vec3; 3],
+    /// Light after more than one, by the lobe of the first.
+    pub indirect: [Vec3; 3],
+    /// The colour of each lobe at the first scattering event ([`crate::bsdf::lobe_colors`]),
+    /// times what reached it (coverage, absorption).
+    pub color: [Vec3; 3],
+}
+
 /// Everything an integrator reads while tracing.
 pub struct Context<'a> {
     pub accel: &'a Accel<'a>,
@@ -158,11 +176,34 @@ impl<'a> Context<'a> {
             // their checks folded away (they cost the emissive room 2.6 % of its instructions
             // and the point-lit room 2.7 %: callgrind on `snell render models/room-emissive.gltf
             // --width 96 --height 96 --spp 32 --threads 1 --max-depth 8`), and for the rest.
-            IntegratorKind::Path if self.features == Features::NONE => {
-                path::sample::<I>(self, Features::NONE, ray, sampler)
-            }
-            IntegratorKind::Path => path::sample::<I>(self, self.features, ray, sampler),
+            IntegratorKind::Path if self.features == Features::NONE => path::sample::<I, false>(
+                self,
+                Features::NONE,
+                ray,
+                sampler,
+                &mut LightPaths::default(),
+            ),
+            IntegratorKind::Path => path::sample::<I, false>(
+                self,
+                self.features,
+                ray,
+                sampler,
+                &mut LightPaths::default(),
+            ),
         }
+    }
+
+    /// [`Context::sample`] that also splits the radiance into `paths` (the path integrator
+    /// only: [`IntegratorKind::Whitted`] has no indirect light to split). A copy of the path
+    /// loop of its own, so that renders without the passes pay nothing for them.
+    #[inline(always)]
+    pub fn sample_light_paths<I: Isa>(
+        &self,
+        ray: Ray,
+        sampler: &mut Sampler,
+        paths: &mut LightPaths,
+    ) -> SampleResult {
+        path::sample::<I, true>(self, self.features, ray, sampler, paths)
     }
 
     /// The closest hit along `ray` of a surface that is there: partly covered surfaces are

@@ -1,11 +1,12 @@
 //! Unbiased path tracing with next-event estimation, multiple importance sampling for area
 //! lights (power heuristic) and Russian roulette, structured as Mitsuba 3's `path` so the two
-//! agree sample for sample in expectation: same depth convention, same RR rule, same radiance
-//! scaling through dielectrics.
+//! agree sample for sample in expectation: same depth convention, same RR rule. Unlike
+//! Mitsuba, radiance is not scaled by 1/η² inside glass (Cycles' convention, which gives the
+//! same image for closed objects: `docs/design/thin-glass.md`).
 
 use glam::Vec3;
 
-use super::{first_hit, frame, mis, scatters_from, Context, Features, SampleResult};
+use super::{first_hit, frame, mis, scatters_from, Context, Features, LightPaths, SampleResult};
 use crate::accel::{Hit, Ray};
 use crate::bsdf;
 use crate::sampling::{cosine_local, Sampler};
@@ -15,12 +16,20 @@ use crate::simd::Isa;
 /// One camera sample in a scene with the features `feat` (a constant where the caller knows
 /// them, so that the checks of absent ones fold away). (Always inlined: see
 /// `render::accumulate`.)
+///
+/// With `PASSES` it also splits the radiance into `lp` as Cycles' light-path passes do
+/// (`light_passes.h`): what the camera ray meets is Emit or Env; what arrives after the first
+/// scattering event goes to that event's lobes in the shares of each lobe's value at the
+/// direction taken ([`bsdf::sample_lobes`]), as direct light if it arrives by the light sample
+/// at the first hit or by the BSDF sample that leaves it, as indirect light otherwise. Without
+/// it `lp` is never touched and the bookkeeping compiles away.
 #[inline(always)]
-pub fn sample<I: Isa>(
+pub fn sample<I: Isa, const PASSES: bool>(
     ctx: &Context,
     feat: Features,
     mut ray: Ray,
     sampler: &mut Sampler,
+    lp: &mut LightPaths,
 ) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
@@ -28,7 +37,6 @@ pub fn sample<I: Isa>(
     };
     let mut l = Vec3::ZERO;
     let mut throughput = Vec3::ONE;
-    let mut eta = 1.0f32;
     // The previous vertex and its BSDF sample, for MIS on emitters hit by BSDF sampling.
     let mut prev_p = ray.o;
     let mut prev_pdf = 1.0f32;
@@ -36,6 +44,11 @@ pub fn sample<I: Isa>(
     // The absorption of the medium the ray travels in (a closed transmissive mesh's inside;
     // media do not nest).
     let mut sigma = Vec3::ZERO;
+    // Passes: the first event's lobe shares along the direction it sent the path on, and the
+    // radiance at the two marks between which that path's light counts as direct (after the
+    // first hit's light sample, after the second hit's emission).
+    let mut shares = [Vec3::ZERO; 3];
+    let (mut mark0, mut mark1) = (Vec3::ZERO, None);
 
     'path: for depth in 0.. {
         // ---- this bounce's random numbers: the light sample's, then the BSDF's, drawn for
@@ -58,7 +71,14 @@ pub fn sample<I: Isa>(
         let mut hit = loop {
             let Some(hit) = ctx.intersect::<I>(feat, &ray) else {
                 if feat.environment && (depth > 0 || !ctx.scene.film_transparent) {
-                    l += throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+                    let e = throughput * escaped(ctx, ray.d, depth == 0 || prev_delta, prev_pdf);
+                    l += e;
+                    if PASSES && depth == 0 {
+                        lp.env += e;
+                    }
+                }
+                if PASSES && depth == 1 {
+                    mark1 = Some(l);
                 }
                 break 'path;
             };
@@ -71,6 +91,9 @@ pub fn sample<I: Isa>(
             let m = ctx.material(&hit);
             if let Some(e) = emitted(ctx, m, &hit, depth == 0 || prev_delta, prev_p, prev_pdf) {
                 l += throughput * e;
+                if PASSES && depth == 0 {
+                    lp.emit += throughput * e;
+                }
             }
             ray = Ray {
                 tmax: ray.tmax - hit.t,
@@ -87,6 +110,16 @@ pub fn sample<I: Isa>(
         // ---- emission found by BSDF sampling, MIS-weighted against light sampling ----
         if let Some(e) = emitted(ctx, m, &hit, depth == 0 || prev_delta, prev_p, prev_pdf) {
             l += throughput * e;
+            if PASSES && depth == 0 {
+                lp.emit += throughput * e;
+            }
+        }
+        if PASSES && depth == 1 {
+            mark1 = Some(l);
+        }
+        if PASSES && depth == 0 && scatters_from(m, hit.front) {
+            let f = frame(&hit, ray.d, coat_normal);
+            lp.color = bsdf::lobe_colors(&b, &f).map(|c| c * throughput);
         }
         if depth + 1 >= ctx.max_depth || !scatters_from(m, hit.front) {
             break;
@@ -110,15 +143,27 @@ pub fn sample<I: Isa>(
                         mis(ls.pdf, pdf_b)
                     };
                     l += throughput * fc * ls.weight * w;
+                    if PASSES && depth == 0 {
+                        let c = throughput * fc * ls.weight * w;
+                        let s = bsdf::lobe_shares(bsdf::eval_lobes(&b, &f, ls.wi));
+                        for (d, s) in lp.direct.iter_mut().zip(s) {
+                            *d += c * s;
+                        }
+                    }
                 }
             }
         }
 
+        if PASSES && depth == 0 {
+            mark0 = l;
+        }
         let Some(bs) = bs else {
             break;
         };
+        if PASSES && depth == 0 {
+            shares = bsdf::sample_lobes(&b, &f, bs.wi, bs.delta);
+        }
         throughput *= bs.weight;
-        eta *= bs.eta;
         if feat.media && bs.wi.dot(hit.ng) * ray.d.dot(hit.ng) > 0.0 {
             // Transmitted: into the material's medium through a front face, out of it through
             // a back face.
@@ -129,9 +174,11 @@ pub fn sample<I: Isa>(
         prev_delta = bs.delta;
         ray = hit.spawn(bs.wi, ctx.offset);
 
-        // ---- Russian roulette (Mitsuba: from rr_depth on, survive with min(max(β)·η², 0.95)) ----
+        // ---- Russian roulette (Mitsuba: from rr_depth on, survive with min(max(β)·η², 0.95),
+        // where its β carries the 1/η² radiance scaling that snell's does not: the same
+        // number, `docs/design/thin-glass.md`) ----
         if depth + 1 >= ctx.rr_depth {
-            let q = (throughput.max_element() * eta * eta).min(0.95);
+            let q = throughput.max_element().min(0.95);
             if !(sampler.next_f32() < q) {
                 break;
             }
@@ -139,6 +186,14 @@ pub fn sample<I: Isa>(
         }
         if throughput.max_element() <= 0.0 {
             break;
+        }
+    }
+    if PASSES {
+        // Before the first event's sample is taken nothing is added (`shares` is 0 then).
+        let m1 = mark1.unwrap_or(l);
+        for (k, s) in shares.into_iter().enumerate() {
+            lp.direct[k] += (m1 - mark0) * s;
+            lp.indirect[k] += (l - m1) * s;
         }
     }
     res.radiance = l;

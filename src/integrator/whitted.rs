@@ -226,14 +226,14 @@ fn shade<I: Isa>(
             if depth < ctx.max_depth {
                 // Real glass reflects and refracts: trace both branches, weighted by Fresnel.
                 let ((r, fr), t) = bsdf::dielectric_branches(&f, ior);
-                if let Some((t, ft, scale)) = t {
+                if let Some((t, ft)) = t {
                     let w = weight * ft * tint.max_element();
                     if w > MIN_BRANCH_WEIGHT {
                         stack.push(Branch {
                             ray: hit.spawn(t, ctx.offset),
                             depth: depth + 1,
                             weight: w,
-                            throughput: throughput * tint * (ft * scale),
+                            throughput: throughput * tint * ft,
                             sigma: if hit.front { m.absorption } else { Vec3::ZERO },
                             primary: false,
                         });

@@ -14,7 +14,7 @@ use std::path::Path;
 use exr::prelude::*;
 
 use crate::cryptomatte::{self, IdCounts, Kind, Matte};
-use crate::film::{Film, PixelSums, Provenance};
+use crate::film::{Film, PassSums, PixelSums, Provenance, LIGHT_PASSES};
 use crate::{Error, Result};
 
 /// Which compositing layers to write besides the beauty.
@@ -28,6 +28,8 @@ pub struct Aovs {
     pub crypto_material: bool,
     /// Cryptomatte ranks per type (`--cryptomatte-ranks`): ⌈ranks / 2⌉ layers of two.
     pub crypto_ranks: u32,
+    /// The light-path passes to write, bit i for [`LIGHT_PASSES`]`[i]`.
+    pub light_passes: u16,
 }
 
 impl Default for Aovs {
@@ -39,6 +41,7 @@ impl Default for Aovs {
             crypto_object: false,
             crypto_material: false,
             crypto_ranks: crate::cryptomatte::DEFAULT_RANKS,
+            light_passes: 0,
         }
     }
 }
@@ -52,7 +55,16 @@ impl Aovs {
         crypto_object: false,
         crypto_material: false,
         crypto_ranks: crate::cryptomatte::DEFAULT_RANKS,
+        light_passes: 0,
     };
+
+    /// Every light-path pass.
+    pub const ALL_LIGHT_PASSES: u16 = (1 << LIGHT_PASSES.len()) - 1;
+
+    /// Whether light-path pass `i` ([`LIGHT_PASSES`]) is written.
+    pub fn light_pass(&self, i: usize) -> bool {
+        self.light_passes & (1 << i) != 0
+    }
 
     /// The Cryptomatte types asked for.
     pub fn mattes(&self) -> Vec<Kind> {
@@ -132,6 +144,29 @@ fn sum_values(s: &PixelSums) -> [u128; 12] {
     ]
 }
 
+/// The pass sum channels ([`PassSums`]): name and width in 32-bit words, light then colour.
+fn pass_sum_fields() -> Vec<(String, usize)> {
+    let mut v = Vec::new();
+    for (i, words) in PassSums::LIGHT
+        .iter()
+        .map(|&i| (i, 4))
+        .chain(PassSums::COLOR.iter().map(|&i| (i, 2)))
+    {
+        for c in ["R", "G", "B"] {
+            v.push((format!("{}.{c}", LIGHT_PASSES[i]), words));
+        }
+    }
+    v
+}
+
+/// The fields of `s` in [`pass_sum_fields`] order, as two's-complement 128-bit words.
+fn pass_sum_values(s: &PassSums) -> Vec<u128> {
+    let light = s.light.iter().flatten().map(|&v| v as u128);
+    light
+        .chain(s.color.iter().flatten().map(|&v| v as i128 as u128))
+        .collect()
+}
+
 /// Writes `film` to `path` (atomically), float32 or float16 channels; with its exact sums as
 /// well when the film holds them.
 pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()> {
@@ -173,6 +208,28 @@ pub fn write_exr(path: &Path, film: &Film, aovs: Aovs, half: bool) -> Result<()>
             aovs.crypto_ranks,
             &mut channels,
         ));
+    }
+    if aovs.light_passes != 0 && !film.passes.is_empty() {
+        for (i, name) in LIGHT_PASSES.iter().enumerate() {
+            if aovs.light_pass(i) {
+                for (c, ch) in ["R", "G", "B"].iter().enumerate() {
+                    let v = film.passes.iter().map(|p| p[i][c]).collect();
+                    channels.push(chan(&format!("{name}.{ch}"), v));
+                }
+            }
+        }
+    }
+    if !film.pass_sums.is_empty() {
+        let values: Vec<Vec<u128>> = film.pass_sums.iter().map(pass_sum_values).collect();
+        for (f, (name, words)) in pass_sum_fields().into_iter().enumerate() {
+            for k in 0..words {
+                let data = values.iter().map(|v| (v[f] >> (32 * k)) as u32).collect();
+                channels.push(AnyChannel::new(
+                    format!("{SUM_PREFIX}{name}.{k}").as_str(),
+                    FlatSamples::U32(data),
+                ));
+            }
+        }
     }
     if !film.sums.is_empty() {
         let values: Vec<[u128; 12]> = film.sums.iter().map(sum_values).collect();
@@ -547,7 +604,21 @@ pub fn read_film(path: &Path) -> Result<(Film, Aovs)> {
         }
         None => film.depth.clear(),
     }
+    let mut passes = vec![[[0.0f32; 3]; 11]; n];
+    for (i, name) in LIGHT_PASSES.iter().enumerate() {
+        let names = ["R", "G", "B"].map(|c| format!("{name}.{c}"));
+        if let Some(v) = three([&names[0], &names[1], &names[2]])? {
+            aovs.light_passes |= 1 << i;
+            for (p, v) in passes.iter_mut().zip(v) {
+                p[i] = v;
+            }
+        }
+    }
+    if aovs.light_passes != 0 {
+        film.passes = passes;
+    }
     film.sums = read_sums(path, &layer.channel_data.list, n)?;
+    film.pass_sums = read_pass_sums(path, &layer.channel_data.list, n)?;
     Ok((film, aovs))
 }
 
@@ -593,20 +664,20 @@ fn read_provenance(path: &Path, attrs: &LayerAttributes) -> Result<Provenance> {
     })
 }
 
-/// The exact sums from the `snell.sum.*` channels; empty when the file has none.
-fn read_sums(path: &Path, list: &[AnyChannel<FlatSamples>], n: usize) -> Result<Vec<PixelSums>> {
-    let has = list
-        .iter()
-        .any(|c| c.name.to_string().starts_with(SUM_PREFIX));
-    if !has {
-        return Ok(Vec::new());
-    }
-    let mut fields: Vec<Vec<u128>> = Vec::new();
-    for (name, words) in sum_fields() {
-        let mut v = vec![0u128; n];
-        for k in 0..words {
-            let cname = format!("{SUM_PREFIX}{name}.{k}");
-            let data = match list.iter().find(|c| c.name.eq(cname.as_str())) {
+/// The words of the sum channel `{SUM_PREFIX}{name}.{k}`, k < `words`, assembled little end
+/// first and sign-extended from their width.
+fn sum_channel(
+    path: &Path,
+    list: &[AnyChannel<FlatSamples>],
+    n: usize,
+    name: &str,
+    words: usize,
+) -> Result<Vec<u128>> {
+    let mut v = vec![0u128; n];
+    for k in 0..words {
+        let cname = format!("{SUM_PREFIX}{name}.{k}");
+        let data =
+            match list.iter().find(|c| c.name.eq(cname.as_str())) {
                 Some(AnyChannel {
                     sample_data: FlatSamples::U32(d),
                     ..
@@ -617,19 +688,59 @@ fn read_sums(path: &Path, list: &[AnyChannel<FlatSamples>], n: usize) -> Result<
                     "missing or not a full-resolution 32-bit unsigned channel (incomplete sums)",
                 )),
             };
-            for (x, w) in v.iter_mut().zip(data) {
-                *x |= (*w as u128) << (32 * k);
-            }
+        for (x, w) in v.iter_mut().zip(data) {
+            *x |= (*w as u128) << (32 * k);
         }
-        // Sign-extend the narrow fields from their word count.
-        if words < 4 {
-            let bits = 32 * words as u32;
-            for x in &mut v {
-                *x = (((*x << (128 - bits)) as i128) >> (128 - bits)) as u128;
-            }
-        }
-        fields.push(v);
     }
+    if words < 4 {
+        let bits = 32 * words as u32;
+        for x in &mut v {
+            *x = (((*x << (128 - bits)) as i128) >> (128 - bits)) as u128;
+        }
+    }
+    Ok(v)
+}
+
+/// The light-path passes' exact sums; empty when the file has none.
+fn read_pass_sums(
+    path: &Path,
+    list: &[AnyChannel<FlatSamples>],
+    n: usize,
+) -> Result<Vec<PassSums>> {
+    let first = format!("{SUM_PREFIX}{}.R.0", LIGHT_PASSES[0]);
+    if !list.iter().any(|c| c.name.eq(first.as_str())) {
+        return Ok(Vec::new());
+    }
+    let fields = pass_sum_fields()
+        .into_iter()
+        .map(|(name, words)| sum_channel(path, list, n, &name, words))
+        .collect::<Result<Vec<_>>>()?;
+    Ok((0..n)
+        .map(|i| {
+            let mut s = PassSums::default();
+            for (k, l) in s.light.iter_mut().enumerate() {
+                *l = [0, 1, 2].map(|c| fields[3 * k + c][i] as i128);
+            }
+            for (k, l) in s.color.iter_mut().enumerate() {
+                *l = [0, 1, 2].map(|c| fields[24 + 3 * k + c][i] as i128 as i64);
+            }
+            s
+        })
+        .collect())
+}
+
+/// The exact sums from the `snell.sum.*` channels; empty when the file has none.
+fn read_sums(path: &Path, list: &[AnyChannel<FlatSamples>], n: usize) -> Result<Vec<PixelSums>> {
+    let has = list
+        .iter()
+        .any(|c| c.name.to_string().starts_with(SUM_PREFIX));
+    if !has {
+        return Ok(Vec::new());
+    }
+    let fields = sum_fields()
+        .into_iter()
+        .map(|(name, words)| sum_channel(path, list, n, &name, words))
+        .collect::<Result<Vec<_>>>()?;
     let wide = |f: usize, i: usize| fields[f][i] as i128;
     let narrow = |f: usize, i: usize| fields[f][i] as i128 as i64;
     Ok((0..n)

@@ -555,18 +555,16 @@ impl fmt::Display for Mean {
 
 /// Energy sums of a sampler at one `wo`: estimates of ∫ f·|cos| dωi.
 ///
-/// Two quantities differ for refraction. `weight` is what the BSDF contract returns,
-/// f·|cos|/pdf in *radiance*, which across an interface includes the (n_i/n_t)² compression
-/// of radiance into a smaller solid angle. The energy (flux) that leaves is `weight · eta²`
-/// with the sample's `eta` = n_t/n_i (1 for reflection): a lossless BSDF conserves that, not
-/// the radiance weight, which exceeds 1 when light leaves a denser medium. "Energy" below is
-/// always this flux throughput.
+/// `weight` is what the BSDF contract returns, f·|cos|/pdf. snell does not scale transmitted
+/// radiance by the indices (Cycles' convention, `docs/design/thin-glass.md`), so the weight is
+/// also the energy (flux) throughput, which a lossless BSDF conserves: `energy` is the same
+/// mean, split below into its reflected and transmitted parts.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Furnace {
     pub samples: usize,
-    /// E[weight]: the radiance albedo.
+    /// E[weight].
     pub weight: Mean,
-    /// E[weight · eta²]: the energy albedo (≤ 1 for any physical BSDF, 1 for a lossless one).
+    /// E[weight] again, the energy albedo (≤ 1 for any physical BSDF, 1 for a lossless one).
     pub energy: Mean,
     /// Energy carried by reflected (wi.z > 0) and transmitted (wi.z < 0) samples.
     pub energy_reflected: Mean,
@@ -586,7 +584,7 @@ impl fmt::Display for Furnace {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "{} samples", self.samples)?;
         writeln!(f, "  E[weight]        = {}", self.weight)?;
-        writeln!(f, "  E[weight·η²]     = {}", self.energy)?;
+        writeln!(f, "  E[energy]        = {}", self.energy)?;
         writeln!(f, "    reflected      = {}", self.energy_reflected)?;
         writeln!(f, "    transmitted    = {}", self.energy_transmitted)?;
         writeln!(f, "  non-delta weight = {}", self.weight_non_delta)?;
@@ -627,7 +625,9 @@ pub fn furnace(
             out.malformed += 1;
             continue;
         }
-        let e = w * (s.eta as f64).powi(2);
+        // snell's transmitted radiance is not scaled by the indices (Cycles' convention,
+        // docs/design/thin-glass.md): the weight is the energy.
+        let e = w;
         Mean::add(&mut weight, w);
         Mean::add(&mut energy, e);
         if s.wi.z > 0.0 {

@@ -281,14 +281,11 @@ fn visit(ctx: &Ctx, st: &mut State, node: &gltf::Node, world: DMat4) -> Result<(
         } else {
             SphereHint::Detect
         };
-        let many = prims.len() > 1;
-        for (k, lm) in prims.into_iter().enumerate() {
-            let name = if many {
-                format!("{node_name}/{k}")
-            } else {
-                node_name.clone()
-            };
-            st.builder.add_mesh(lm, world, name, hint);
+        // Every primitive (one per material) is named after the node, as Blender names the
+        // object they came from: Cryptomatte's object matte then selects the whole object,
+        // as Cycles' does.
+        for lm in prims {
+            st.builder.add_mesh(lm, world, node_name.clone(), hint);
         }
     }
     if let Some(cam) = node.camera() {
