@@ -32,6 +32,7 @@
 //!   rule when a material is partly covered). Whitted → the `snell_whitted` integrator that
 //!   `scripts/mitsuba_render.py` registers.
 
+use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -118,7 +119,77 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
         ));
     }
     out.extend(spot_limits(scene));
+    out.extend(open_glass_limits(scene));
     out
+}
+
+/// Glass objects that do not enclose a volume (a one-sheet pane): Mitsuba scales radiance by
+/// 1/η² inside glass and snell, as Cycles, does not (`docs/design/thin-glass.md`), so what is
+/// seen through them renders 1/η² as bright in Mitsuba. The meshes of one object (one glTF
+/// node: its primitives, one per material) are checked together.
+fn open_glass_limits(scene: &Scene) -> Vec<String> {
+    let transmits = |m: &Material| {
+        models(scene, m)
+            .unwrap_or_else(|_| vec![m.bsdf])
+            .iter()
+            .any(|b| b.transmits())
+    };
+    let mut objects: BTreeMap<&str, Vec<&Mesh>> = BTreeMap::new();
+    for mesh in &scene.meshes {
+        if scene
+            .materials
+            .get(mesh.material as usize)
+            .is_some_and(transmits)
+        {
+            objects.entry(mesh.name.as_str()).or_default().push(mesh);
+        }
+    }
+    objects
+        .into_iter()
+        .filter(|(_, meshes)| !encloses_volume(meshes))
+        .map(|(name, _)| {
+            format!(
+                "'{name}' is glass that does not enclose a volume (a one-sheet pane): Mitsuba \
+                 scales radiance by 1/η² inside glass and snell, as Cycles, does not, so what \
+                 is seen through it is 1/η² as bright in Mitsuba (model it as a closed slab \
+                 to compare)"
+            )
+        })
+        .collect()
+}
+
+/// Whether the triangles of `meshes` close up: every edge, between vertices welded by
+/// position (UV and normal seams split vertices that are one point), is shared by exactly two
+/// triangles.
+fn encloses_volume(meshes: &[&Mesh]) -> bool {
+    let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+    for p in meshes.iter().flat_map(|m| &m.positions) {
+        (lo, hi) = (lo.min(*p), hi.max(*p));
+    }
+    // Positions closer than a millionth of the object's size are one point.
+    let cell = ((hi - lo).max_element() * 1e-6).max(f32::MIN_POSITIVE);
+    let mut ids: HashMap<[i64; 3], u32> = HashMap::new();
+    let mut edges: HashMap<(u32, u32), u32> = HashMap::new();
+    for m in meshes {
+        let weld: Vec<u32> = m
+            .positions
+            .iter()
+            .map(|p| {
+                let k = ((*p - lo) / cell).round().to_array().map(|v| v as i64);
+                let n = ids.len() as u32;
+                *ids.entry(k).or_insert(n)
+            })
+            .collect();
+        for t in &m.indices {
+            let v = t.map(|i| weld[i as usize]);
+            for (a, b) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])] {
+                if a != b {
+                    *edges.entry((a.min(b), a.max(b))).or_default() += 1;
+                }
+            }
+        }
+    }
+    !edges.is_empty() && edges.values().all(|&n| n == 2)
 }
 
 /// Soft spots whose profile image Mitsuba reads more than 0.5 % off in power: cones so
@@ -1716,6 +1787,52 @@ mod tests {
             seed: 7,
             sampler: Default::default(),
         }
+    }
+
+    /// A one-sheet glass pane gets a limit line; a closed glass object whose faces have their
+    /// own vertices (split at every edge, as UV and normal seams split them) does not.
+    #[test]
+    fn open_glass_is_named_and_closed_glass_is_not() {
+        let mut s = setup(IntegratorKind::Path);
+        let quad = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ];
+        s.scene.meshes.push(Mesh {
+            name: "pane".into(),
+            positions: quad.iter().map(|p| Vec3::from_array(*p)).collect(),
+            indices: vec![[0, 1, 2], [0, 2, 3]],
+            material: 2,
+            ..Default::default()
+        });
+        // A tetrahedron, every face with its own three vertices.
+        let v = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        let faces = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+        s.scene.meshes.push(Mesh {
+            name: "gem".into(),
+            positions: faces
+                .iter()
+                .flatten()
+                .map(|&i| Vec3::from_array(v[i]))
+                .collect(),
+            indices: (0..4).map(|f| [3 * f, 3 * f + 1, 3 * f + 2]).collect(),
+            material: 2,
+            ..Default::default()
+        });
+        let limits = export_limits(&s).join("\n");
+        assert!(
+            limits.contains("'pane' is glass that does not enclose a volume"),
+            "{limits}"
+        );
+        assert!(!limits.contains("'gem'"), "{limits}");
+        assert!(!limits.contains("'floor'"), "{limits}");
     }
 
     #[test]
