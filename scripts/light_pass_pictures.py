@@ -2,11 +2,15 @@
 beauty), for docs/output.md:
 
     PYTHON scripts/light_pass_pictures.py render.exr docs/images/passes [--half-size]
+    PYTHON scripts/light_pass_pictures.py render.exr sheet.png --sheet [--blender]
 
 PYTHON: one with numpy and OpenEXR (the test command's `.venv-bpy` has both). Each picture is
 the linear value tone-mapped as the repository's previews are (per channel 1.25·x / (1 + x),
 sRGB-encoded), so the light passes (not multiplied by their colour) and the colours share one
-scale.
+scale. `--sheet` writes one picture instead, a 4 × 3 grid in the order of docs/output.md's
+table (Combined, DiffDir, DiffInd, DiffCol / GlossDir, GlossInd, GlossCol, Emit / TransDir,
+TransInd, TransCol, Env); `--blender` reads a Blender 5 multilayer EXR of Cycles' passes
+(`ViewLayer.Diffuse Direct.R`, …) instead of snell's.
 """
 
 import os
@@ -19,6 +23,14 @@ import OpenEXR
 
 PASSES = ["DiffDir", "DiffInd", "DiffCol", "GlossDir", "GlossInd", "GlossCol",
           "TransDir", "TransInd", "TransCol", "Emit", "Env"]
+BLENDER = {"DiffDir": "Diffuse Direct", "DiffInd": "Diffuse Indirect", "DiffCol": "Diffuse Color",
+           "GlossDir": "Glossy Direct", "GlossInd": "Glossy Indirect", "GlossCol": "Glossy Color",
+           "TransDir": "Transmission Direct", "TransInd": "Transmission Indirect",
+           "TransCol": "Transmission Color", "Emit": "Emission", "Env": "Environment",
+           "Combined": "Combined"}
+SHEET = [["Combined", "DiffDir", "DiffInd", "DiffCol"],
+         ["GlossDir", "GlossInd", "GlossCol", "Emit"],
+         ["TransDir", "TransInd", "TransCol", "Env"]]
 
 
 def png(path, rgb8):
@@ -40,18 +52,33 @@ def tone(x):
     return (np.clip(x, 0, 1) * 255 + 0.5).astype(np.uint8)
 
 
+def read(src, blender):
+    """{pass: [R, G, B]} of the file's beauty and light passes."""
+    ch = {}
+    with OpenEXR.File(src, separate_channels=True) as f:
+        for part in f.parts:  # Blender writes a part per pass
+            for k, c in part.channels.items():
+                ch[k] = np.asarray(c.pixels, np.float64)
+    name = (lambda p: f"ViewLayer.{BLENDER[p]}.") if blender else \
+        (lambda p: "" if p == "Combined" else f"{p}.")
+    layers = {}
+    for p in ["Combined"] + PASSES:
+        if name(p) + "R" not in ch:
+            sys.exit(f"{src} has no {p} layer: render it with --aov light")
+        layers[p] = [ch[name(p) + c] for c in "RGB"]
+    return layers
+
+
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     half = "--half-size" in sys.argv
     src, out = args
+    layers = read(src, "--blender" in sys.argv)
+    if "--sheet" in sys.argv:
+        rows = [np.concatenate([tone(np.stack(layers[p], -1)) for p in row], 1) for row in SHEET]
+        png(out, np.concatenate(rows, 0))
+        return
     os.makedirs(out, exist_ok=True)
-    with OpenEXR.File(src, separate_channels=True) as f:
-        ch = {k: np.asarray(c.pixels, np.float64) for k, c in f.channels().items()}
-    layers = {"Combined": [ch[c] for c in "RGB"]}
-    for p in PASSES:
-        if f"{p}.R" not in ch:
-            sys.exit(f"{src} has no {p} layer: render it with --aov light")
-        layers[p] = [ch[f"{p}.{c}"] for c in "RGB"]
     for name, rgb in layers.items():
         img = np.stack(rgb, -1)
         if half:
