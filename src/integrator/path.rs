@@ -1,8 +1,10 @@
 //! Unbiased path tracing with next-event estimation, multiple importance sampling for area
 //! lights (power heuristic) and Russian roulette, structured as Mitsuba 3's `path` so the two
-//! agree sample for sample in expectation: same depth convention, same RR rule. Unlike
+//! agree in expectation: same depth convention, Russian roulette from the same depth. Unlike
 //! Mitsuba, radiance is not scaled by 1/η² inside glass (Cycles' convention, which gives the
-//! same image for closed objects: `docs/design/thin-glass.md`).
+//! same image for closed objects: `docs/design/thin-glass.md`), and a path survives Russian
+//! roulette with min(max(β)/[`RR_WEIGHT`], 0.95) rather than min(max(β), 0.95)
+//! (`docs/design/russian-roulette.md`).
 
 use glam::Vec3;
 
@@ -12,6 +14,14 @@ use crate::bsdf;
 use crate::sampling::{cosine_local, Sampler};
 use crate::scene::Material;
 use crate::simd::Isa;
+
+/// The throughput below which Russian roulette starts to end paths: a path survives with
+/// probability min(max(β)/`RR_WEIGHT`, 0.95), so the survivors carry at least about this
+/// weight. Mitsuba's rule is `RR_WEIGHT` = 1, which ended three quarters of the paths in a
+/// white room at the fifth bounce; 0.5 reaches the same error in 0.79× the time on the
+/// emissive room (depth 8) and 0.87× on the point-lit room (depth 16)
+/// (`docs/design/russian-roulette.md`).
+pub const RR_WEIGHT: f32 = 0.5;
 
 /// One camera sample in a scene with the features `feat` (a constant where the caller knows
 /// them, so that the checks of absent ones fold away). (Always inlined: see
@@ -174,11 +184,11 @@ pub fn sample<I: Isa, const PASSES: bool>(
         prev_delta = bs.delta;
         ray = hit.spawn(bs.wi, ctx.offset);
 
-        // ---- Russian roulette (Mitsuba: from rr_depth on, survive with min(max(β)·η², 0.95),
-        // where its β carries the 1/η² radiance scaling that snell's does not: the same
-        // number, `docs/design/thin-glass.md`) ----
+        // ---- Russian roulette: from rr_depth on, survive with min(max(β)/RR_WEIGHT, 0.95).
+        // (Mitsuba's max(β)·η² is snell's max(β): its β carries the 1/η² radiance scaling
+        // inside glass that snell's does not, `docs/design/thin-glass.md`.) ----
         if depth + 1 >= ctx.rr_depth {
-            let q = throughput.max_element().min(0.95);
+            let q = (throughput.max_element() * (1.0 / RR_WEIGHT)).min(0.95);
             if !(sampler.next_f32() < q) {
                 break;
             }
