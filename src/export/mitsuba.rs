@@ -2243,11 +2243,20 @@ mod tests {
             let closed = xml.matches(&format!("</{tag}>")).count();
             assert_eq!(opened, closed, "{tag}");
         }
-        // Said on stderr: only the GGX masking. (The card's 8-bit texture is looked up
-        // nearest, where filtering before or after decoding is the same.)
+        // Said on stderr: the GGX masking, and that the floor, glass where its transmission
+        // texture says so, is one open triangle (Mitsuba's 1/η² inside glass). (The card's
+        // 8-bit texture is looked up nearest, where filtering before or after decoding is the
+        // same.)
         let limits = export_limits(&s);
-        assert_eq!(limits.len(), 2, "{limits:?}");
-        assert!(limits.iter().all(|l| l.contains("rough GGX")), "{limits:?}");
+        assert_eq!(limits.len(), 3, "{limits:?}");
+        assert!(
+            limits[..2].iter().all(|l| l.contains("rough GGX")),
+            "{limits:?}"
+        );
+        assert!(
+            limits[2].starts_with("'floor' is glass that does not enclose"),
+            "{limits:?}"
+        );
     }
 
     /// The `textures/…` files the XML names, in order.
