@@ -16,18 +16,14 @@ mod scratch;
 mod farm;
 use farm::{render_split_and_merge, snell};
 
+/// A double-sided material that emits from its front side only.
 fn material(name: &str, bsdf: Bsdf, emission: Vec3) -> Material {
     Material {
         name: name.into(),
         bsdf,
         emission,
-        double_sided: true,
         two_sided_emission: false,
-        absorption: Vec3::ZERO,
-        alpha: Default::default(),
-        notes: vec![],
-        textures: Default::default(),
-        pbr: None,
+        ..Material::default_grey()
     }
 }
 
