@@ -18,46 +18,42 @@ const NARROW_FRAC: i32 = 32;
 /// 2^38 stay below 2^63.
 const NARROW_MAX_EXP: i32 = 6;
 
-/// `v` × 2^`frac`, truncated toward zero, magnitude capped below 2^`max_exp` × 2^`frac`.
-/// Non-finite values give 0 (callers drop them first). Integer shifts of the f32's mantissa
-/// instead of a float→int conversion: cheaper, and the same on every platform.
-#[inline]
-fn to_fixed(v: f32, frac: i32, max_exp: i32) -> i128 {
-    let bits = v.to_bits();
-    let exp = ((bits >> 23) & 0xff) as i32;
-    if exp == 0xff {
-        return 0;
+/// 2^`e` (an exponent in f64's normal range), exact.
+#[inline(always)]
+const fn exp2(e: i32) -> f64 {
+    f64::from_bits(((e + 1023) as u64) << 52)
+}
+
+/// `v` × 2^`frac` as an f64, magnitude capped at the largest f32 below 2^`max_exp`, or 0 if
+/// `v` is not finite (callers drop those first). Exact: an f32 is an f64, and a power of two
+/// scales it without rounding; converting the result to an integer then truncates toward zero.
+/// (A float conversion rather than shifts of the mantissa: fewer instructions for the same
+/// integers, on every platform; `docs/design/render-loop.md`.)
+#[inline(always)]
+fn scaled(v: f32, frac: i32, max_exp: i32) -> f64 {
+    if !v.is_finite() {
+        return 0.0;
     }
-    let mant = (bits & 0x7f_ffff) | if exp != 0 { 0x80_0000 } else { 0 };
-    // |v| = mant × 2^(max(exp, 1) − 150)
-    let shift = exp.max(1) - 150 + frac;
-    let mag = if shift >= 0 {
-        // mant < 2^24, so mant << shift < 2^(max_exp + frac) while shift <= max_exp + frac - 24.
-        if shift > max_exp + frac - 24 {
-            (0xff_ffffi128) << (max_exp + frac - 24)
-        } else {
-            (mant as i128) << shift
-        }
-    } else if shift > -32 {
-        (mant >> -shift) as i128
-    } else {
-        0
-    };
-    if bits >> 31 != 0 {
-        -mag
-    } else {
-        mag
-    }
+    let cap = f32::from_bits((((max_exp + 127) as u32) << 23) - 1);
+    f64::from(v.clamp(-cap, cap)) * exp2(frac)
 }
 
 #[inline]
 fn wide(v: f32) -> i128 {
-    to_fixed(v, WIDE_FRAC, WIDE_MAX_EXP)
+    let x = scaled(v, WIDE_FRAC, WIDE_MAX_EXP);
+    // Radiance and depth below 2^(63 − WIDE_FRAC) fit a 64-bit conversion (one instruction);
+    // the 128-bit one is a library call.
+    if x.abs() < exp2(63) {
+        x as i64 as i128
+    } else {
+        x as i128
+    }
 }
 
 #[inline]
 fn narrow(v: f32) -> i64 {
-    to_fixed(v, NARROW_FRAC, NARROW_MAX_EXP) as i64
+    // |x| < 2^(NARROW_MAX_EXP + NARROW_FRAC) = 2^38.
+    scaled(v, NARROW_FRAC, NARROW_MAX_EXP) as i64
 }
 
 fn wide_f64(s: i128) -> f64 {
@@ -382,6 +378,52 @@ mod tests {
         // Capped, not wrapped.
         assert!(wide(f32::MAX) > 0 && wide(-f32::MAX) < 0);
         assert!(narrow(1e30) > 0);
+    }
+
+    /// The conversions against exact integer arithmetic on the f32's mantissa and exponent,
+    /// over bit patterns of every exponent and sign, around the 64-bit fast path's edge (8.0)
+    /// and the caps.
+    #[test]
+    fn fixed_point_truncates_toward_zero_and_caps() {
+        let exact = |v: f32, frac: i32, max_exp: i32| -> i128 {
+            if !v.is_finite() {
+                return 0;
+            }
+            let cap = (1i128 << (max_exp + frac)) - (1i128 << (max_exp + frac - 24));
+            let (bits, exp) = (v.to_bits(), ((v.to_bits() >> 23) & 0xff) as i32);
+            let mant = ((bits & 0x7f_ffff) | if exp != 0 { 0x80_0000 } else { 0 }) as i128;
+            let shift = exp.max(1) - 150 + frac;
+            let mag = match shift {
+                s if s >= 0 => (mant << s.min(100)).min(cap),
+                s if s > -64 => mant >> -s,
+                _ => 0,
+            };
+            if bits >> 31 != 0 {
+                -mag
+            } else {
+                mag
+            }
+        };
+        let mut x = 0x9e37_79b9u32;
+        let mut vals: Vec<f32> = (0..200_000)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                f32::from_bits(x)
+            })
+            .collect();
+        for e in [8.0f32, 64.0, 2f32.powi(42)] {
+            vals.extend([e, -e, e.next_down(), e.next_up(), -e.next_down()]);
+        }
+        for v in vals {
+            assert_eq!(wide(v), exact(v, WIDE_FRAC, WIDE_MAX_EXP), "{v:e}");
+            assert_eq!(
+                narrow(v) as i128,
+                exact(v, NARROW_FRAC, NARROW_MAX_EXP),
+                "{v:e}"
+            );
+        }
     }
 
     #[test]

@@ -279,8 +279,8 @@ pub fn cosine_local(u: Vec2) -> Vec3 {
 #[inline]
 pub fn sin_cos_turn(t: f32) -> (f32, f32) {
     let q4 = t * 4.0;
-    // `q4.round()` for q4 ≥ 0, exactly, as a truncation and a select: the eight-path loop's
-    // lane loop over this function vectorises only without the call that `round` can be.
+    // `q4.round()` for q4 ≥ 0, exactly, as a truncation and a select: `round` can be a call
+    // (without SSE4.1, in the portable copy of the loop), around which registers spill.
     let tr = q4.trunc();
     let q = if q4 - tr >= 0.5 { tr + 1.0 } else { tr };
     let x = (q4 - q) * std::f32::consts::FRAC_PI_2;

@@ -45,7 +45,7 @@ impl Packet {
 
     /// The test on every lane: the hits' distances and barycentrics, the lanes hit at a
     /// distance in (0, `tmax`), and the lanes to re-test, both among those holding a triangle
-    /// other than `skip`.
+    /// other than the lanes of `skip` (bits, [`Flat::skip_lane`]).
     #[inline(always)]
     fn test<W: Wide>(
         &self,
@@ -63,10 +63,7 @@ impl Packet {
         let b = shear(*k, o, s, &load(1));
         let c = shear(*k, o, s, &load(2));
         let e = Edges::new(a, b, c);
-        let mut used = self.valid;
-        for i in 0..8 {
-            used &= !(((self.slot[i] == skip) as u32) << i);
-        }
+        let used = self.valid & !skip;
         let zero = e.zero().bits() & used;
         let (t, bary, in_range) = triangle::finish_lanes(&e, W::splat(0.0), W::splat(tmax));
         let hit = (e.crosses() & in_range).bits() & used & !zero;
@@ -78,6 +75,10 @@ impl Packet {
 #[derive(Clone, Debug)]
 pub(super) struct Flat {
     packets: Vec<Packet>,
+    /// Per slot, the packet and lane bit of its triangle ((`usize::MAX`, 0) for a sphere):
+    /// a ray's skipped slot is found once per query, not compared with every lane (that cost
+    /// the point-lit room's Whitted render 6 % of its instructions).
+    lane: Vec<(usize, u32)>,
     /// (slot, centre, radius).
     spheres: Vec<(u32, Vec3, f32)>,
 }
@@ -101,10 +102,25 @@ impl Flat {
                 tris.push(slot as u32);
             }
         }
+        let mut lane = vec![(usize::MAX, 0); data.len()];
+        for (i, &slot) in tris.iter().enumerate() {
+            lane[slot as usize] = (i / 8, 1 << (i % 8));
+        }
         Flat {
             packets: tris.chunks(8).map(|c| Packet::new(c, data)).collect(),
+            lane,
             spheres,
         }
+    }
+
+    /// The packet and lane bit of slot `skip`'s triangle, or (`usize::MAX`, 0) if it is none
+    /// (a sphere, or `u32::MAX`: no slot).
+    #[inline(always)]
+    fn skip_lane(&self, skip: u32) -> (usize, u32) {
+        self.lane
+            .get(skip as usize)
+            .copied()
+            .unwrap_or((usize::MAX, 0))
     }
 
     /// How many primitives are packed.
@@ -128,7 +144,9 @@ impl Flat {
         let (o, d, skip, mut tmax) = (ray.o, ray.d, ray.skip, ray.tmax);
         let r = sh.lanes::<W>(o);
         let mut best = None;
-        for pk in &self.packets {
+        let (skip_pk, skip_bit) = self.skip_lane(skip);
+        for (pi, pk) in self.packets.iter().enumerate() {
+            let skip = if pi == skip_pk { skip_bit } else { 0 };
             let (t, bary, hit, zero) = pk.test(&r, skip, tmax);
             let mut todo = hit | zero;
             if todo == 0 {
@@ -200,7 +218,9 @@ impl Flat {
             return true;
         }
         let r = sh.lanes::<W>(o);
-        for pk in &self.packets {
+        let (skip_pk, skip_bit) = self.skip_lane(skip);
+        for (pi, pk) in self.packets.iter().enumerate() {
+            let skip = if pi == skip_pk { skip_bit } else { 0 };
             let (_, _, mut hit, mut zero) = pk.test(&r, skip, tmax);
             while hit != 0 {
                 let i = hit.trailing_zeros() as usize;

@@ -171,7 +171,11 @@ impl<'a> Context<'a> {
     #[inline(always)]
     pub fn sample<I: Isa>(&self, ray: Ray, sampler: &mut Sampler) -> SampleResult {
         match self.kind {
-            IntegratorKind::Whitted => whitted::sample::<I>(self, ray, sampler),
+            // Whitted too, for the same reason.
+            IntegratorKind::Whitted if self.features == Features::NONE => {
+                whitted::sample::<I>(self, Features::NONE, ray, sampler)
+            }
+            IntegratorKind::Whitted => whitted::sample::<I>(self, self.features, ray, sampler),
             // The path loop is compiled twice: for scenes without any of the features, with
             // their checks folded away (they cost the emissive room 2.6 % of its instructions
             // and the point-lit room 2.7 %: callgrind on `snell render models/room-emissive.gltf

@@ -7,7 +7,9 @@
 
 use glam::Vec3;
 
-use super::{first_hit, frame, scatters_from, Context, SampleResult};
+use arrayvec::ArrayVec;
+
+use super::{first_hit, frame, scatters_from, Context, Features, SampleResult};
 use crate::accel::Ray;
 use crate::bsdf;
 use crate::sampling::Sampler;
@@ -18,30 +20,38 @@ use crate::simd::Isa;
 /// two at each interface, so the tree would otherwise grow as 2^depth.
 const MIN_BRANCH_WEIGHT: f32 = 1e-5;
 
-/// One camera sample. (Always inlined, with the whole branch tree: the tree is walked with an
-/// explicit stack rather than by recursion, so that it is compiled into each copy of the
-/// render loop, see `crate::simd`.)
+/// One camera sample in a scene with the features `feat` (a constant where the caller knows
+/// the scene has none, so that their checks fold away, as in the path loop). (Always inlined,
+/// with the whole branch tree: the tree is walked with an explicit stack rather than by
+/// recursion, so that it is compiled into each copy of the render loop, see `crate::simd`.)
 #[inline(always)]
-pub fn sample<I: Isa>(ctx: &Context, ray: Ray, sampler: &mut Sampler) -> SampleResult {
+pub fn sample<I: Isa>(
+    ctx: &Context,
+    feat: Features,
+    ray: Ray,
+    sampler: &mut Sampler,
+) -> SampleResult {
     let mut res = SampleResult {
         depth: f32::INFINITY,
         ..Default::default()
     };
     let mut stack = Stack::default();
-    stack.push(Branch {
+    let root = Branch {
         ray,
         depth: 0,
         weight: 1.0,
         throughput: Vec3::ONE,
         sigma: Vec3::ZERO,
         primary: true,
-    });
-    let mut l = Vec3::ZERO;
+    };
+    // The camera ray's branch is shaded without a trip through the stack: most samples have
+    // no other.
+    let mut l = shade::<I>(ctx, feat, root, sampler, Some(&mut res), &mut stack);
     // Last in, first out, with the reflected branch pushed last: depth first, reflection
     // before transmission, as a recursion would visit them.
     while let Some(b) = stack.pop() {
         let first = b.primary.then_some(&mut res);
-        l += b.throughput * shade::<I>(ctx, b, sampler, first, &mut stack);
+        l += b.throughput * shade::<I>(ctx, feat, b, sampler, first, &mut stack);
     }
     res.radiance = l;
     res
@@ -64,46 +74,26 @@ struct Branch {
 
 /// Branches waiting to be traced: a few inline (the tree of a glass ball at the default depth
 /// needs at most depth + 1), the rest on the heap, which only deep mirror or total-internal-
-/// reflection chains reach.
+/// reflection chains reach. The inline slots are left unwritten until pushed (an array of
+/// `Option`s cost every sample their initialisation).
+#[derive(Default)]
 struct Stack {
-    inline: [Option<Branch>; 12],
-    len: usize,
+    inline: ArrayVec<Branch, 12>,
     spill: Vec<Branch>,
-}
-
-impl Default for Stack {
-    #[inline(always)]
-    fn default() -> Self {
-        Stack {
-            inline: [None; 12],
-            len: 0,
-            spill: Vec::new(),
-        }
-    }
 }
 
 impl Stack {
     #[inline(always)]
     fn push(&mut self, b: Branch) {
-        if self.len < self.inline.len() {
-            self.inline[self.len] = Some(b);
-            self.len += 1;
-        } else {
-            self.spill.push(b);
+        if let Err(full) = self.inline.try_push(b) {
+            self.spill.push(full.element());
         }
     }
 
     /// The last pushed branch: the spill holds the newest ones once the inline part is full.
     #[inline(always)]
     fn pop(&mut self) -> Option<Branch> {
-        if let Some(b) = self.spill.pop() {
-            return Some(b);
-        }
-        if self.len == 0 {
-            return None;
-        }
-        self.len -= 1;
-        self.inline[self.len].take()
+        self.spill.pop().or_else(|| self.inline.pop())
     }
 }
 
@@ -112,6 +102,7 @@ impl Stack {
 #[inline(always)]
 fn shade<I: Isa>(
     ctx: &Context,
+    feat: Features,
     br: Branch,
     sampler: &mut Sampler,
     first: Option<&mut SampleResult>,
@@ -125,7 +116,7 @@ fn shade<I: Isa>(
         sigma,
         primary,
     } = br;
-    let Some(mut hit) = ctx.intersect::<I>(ctx.features, &ray) else {
+    let Some(mut hit) = ctx.intersect::<I>(feat, &ray) else {
         // The camera ray (the only branch that fills `first`) sees no environment on a
         // transparent film.
         if first.is_some() && ctx.scene.film_transparent {
@@ -134,14 +125,14 @@ fn shade<I: Isa>(
         return ctx.scene.environment.radiance(ray.d);
     };
     // Beer–Lambert along the ray: it scales this surface's radiance and every child branch.
-    let att = if sigma == Vec3::ZERO {
+    let att = if !feat.media || sigma == Vec3::ZERO {
         Vec3::ONE
     } else {
         (-sigma * hit.t).exp()
     };
     let throughput = throughput * att;
     let m = ctx.material(&hit);
-    if ctx.is_light_surface(ctx.features, &hit) {
+    if ctx.is_light_surface(feat, &hit) {
         // A light's surface (`Alpha::Light`): its emission, and the ray goes on through it.
         stack.push(Branch {
             ray: Ray {
@@ -160,8 +151,8 @@ fn shade<I: Isa>(
             Vec3::ZERO
         };
     }
-    let coat_normal = super::normal_mapped(ctx, ctx.features, m, &mut hit, ray.d);
-    let b = ctx.bsdf_at(ctx.features, m, hit.uv);
+    let coat_normal = super::normal_mapped(ctx, feat, m, &mut hit, ray.d);
+    let b = ctx.bsdf_at(feat, m, hit.uv);
     if let Some(res) = first {
         first_hit(res, &hit, &b);
     }
@@ -188,8 +179,7 @@ fn shade<I: Isa>(
                     continue;
                 };
                 let (fc, _) = bsdf::eval(&b, &f, ls.wi);
-                if fc.max_element() > 0.0 && ctx.visible::<I>(ctx.features, &hit, ls.target, ls.wi)
-                {
+                if fc.max_element() > 0.0 && ctx.visible::<I>(feat, &hit, ls.target, ls.wi) {
                     l += fc * ls.weight;
                 }
             }
@@ -200,9 +190,7 @@ fn shade<I: Isa>(
                     .sample(ctx.scene, hit.p, u, sampler.next_2d())
                 {
                     let (fc, _) = bsdf::eval(&b, &f, ls.wi);
-                    if fc.max_element() > 0.0
-                        && ctx.visible::<I>(ctx.features, &hit, ls.target, ls.wi)
-                    {
+                    if fc.max_element() > 0.0 && ctx.visible::<I>(feat, &hit, ls.target, ls.wi) {
                         l += fc * ls.weight;
                     }
                 }
@@ -234,7 +222,11 @@ fn shade<I: Isa>(
                             depth: depth + 1,
                             weight: w,
                             throughput: throughput * tint * ft,
-                            sigma: if hit.front { m.absorption } else { Vec3::ZERO },
+                            sigma: if feat.media && hit.front {
+                                m.absorption
+                            } else {
+                                Vec3::ZERO
+                            },
                             primary: false,
                         });
                     }
