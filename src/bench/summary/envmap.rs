@@ -46,9 +46,10 @@ pub(super) fn section(s: &mut Summary, res: &Results) {
         ),
         Some(fits && fast),
         format!(
-            "peak {:.0} MB vs {:.0} MB allowed; {:.2} s",
+            "peak {:.0} MB vs {:.0} MB of texels + tables (with 1 % for page rounding: {:.0} MB); {:.2} s",
             mb(p.peak()),
             mb(p.allowed()),
+            mb(p.allowed()) * 1.01,
             p.load_seconds + p.table_seconds
         ),
     );
