@@ -136,34 +136,13 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         ..Default::default()
     };
     let mut b = SceneBuilder::new(format!("bench displaced sphere ({n} triangles)"), &opts);
-    let clay = b.add_material(Material {
-        name: "clay".into(),
-        bsdf: Bsdf::Diffuse {
-            albedo: Vec3::new(0.7, 0.55, 0.45),
-        },
-        emission: Vec3::ZERO,
-        double_sided: true,
-        two_sided_emission: true,
-        absorption: Vec3::ZERO,
-        alpha: Default::default(),
-        notes: Vec::new(),
-        textures: Default::default(),
-        pbr: None,
-    });
-    let floor = b.add_material(Material {
-        name: "floor".into(),
-        bsdf: Bsdf::Diffuse {
-            albedo: Vec3::splat(0.6),
-        },
-        emission: Vec3::ZERO,
-        double_sided: true,
-        two_sided_emission: true,
-        absorption: Vec3::ZERO,
-        alpha: Default::default(),
-        notes: Vec::new(),
-        textures: Default::default(),
-        pbr: None,
-    });
+    let diffuse = |name: &str, albedo| Material {
+        name: name.into(),
+        bsdf: Bsdf::Diffuse { albedo },
+        ..Material::default_grey()
+    };
+    let clay = b.add_material(diffuse("clay", Vec3::new(0.7, 0.55, 0.45)));
+    let floor = b.add_material(diffuse("floor", Vec3::splat(0.6)));
     let mut m = displaced_sphere(n);
     m.material = clay;
     b.add_mesh(Arc::new(m), DMat4::IDENTITY, "sphere", SphereHint::Detect);

@@ -1651,63 +1651,46 @@ mod tests {
             source: "test.gltf".into(),
             ..Default::default()
         };
+        // Two-sided unless said otherwise, as `Material::default_grey`.
+        let m = |name: &str, bsdf, two_sided: bool| Material {
+            name: name.into(),
+            bsdf,
+            double_sided: two_sided,
+            two_sided_emission: two_sided,
+            ..Material::default_grey()
+        };
         scene.materials = vec![
-            Material {
-                name: "white -- wall".into(),
-                bsdf: Bsdf::Diffuse {
+            m(
+                "white -- wall",
+                Bsdf::Diffuse {
                     albedo: Vec3::new(0.8, 0.7, 0.6),
                 },
-                emission: Vec3::ZERO,
-                double_sided: true,
-                two_sided_emission: true,
-                absorption: Vec3::ZERO,
-                alpha: Default::default(),
-                notes: vec![],
-                textures: Default::default(),
-                pbr: None,
-            },
-            Material {
-                name: "mirror".into(),
-                bsdf: Bsdf::Mirror {
+                true,
+            ),
+            m(
+                "mirror",
+                Bsdf::Mirror {
                     color: Vec3::splat(0.9),
                 },
-                emission: Vec3::ZERO,
-                double_sided: false,
-                two_sided_emission: false,
-                absorption: Vec3::ZERO,
-                alpha: Default::default(),
-                notes: vec![],
-                textures: Default::default(),
-                pbr: None,
-            },
-            Material {
-                name: "glass".into(),
-                bsdf: Bsdf::Dielectric {
+                false,
+            ),
+            m(
+                "glass",
+                Bsdf::Dielectric {
                     ior: 1.5,
                     tint: Vec3::ONE,
                 },
-                emission: Vec3::ZERO,
-                double_sided: true,
-                two_sided_emission: true,
-                absorption: Vec3::ZERO,
-                alpha: Default::default(),
-                notes: vec![],
-                textures: Default::default(),
-                pbr: None,
-            },
+                true,
+            ),
             Material {
-                name: "lamp".into(),
-                bsdf: Bsdf::Diffuse {
-                    albedo: Vec3::splat(1.5),
-                },
                 emission: Vec3::new(10.0, 9.0, 8.0),
-                double_sided: false,
-                two_sided_emission: false,
-                absorption: Vec3::ZERO,
-                alpha: Default::default(),
-                notes: vec![],
-                textures: Default::default(),
-                pbr: None,
+                ..m(
+                    "lamp",
+                    Bsdf::Diffuse {
+                        albedo: Vec3::splat(1.5),
+                    },
+                    false,
+                )
             },
         ];
         scene.meshes = vec![

@@ -506,53 +506,17 @@ impl Scene {
 
     fn textured_bsdf(&self, m: &Material, r: &TextureRef, uv: Vec2) -> Bsdf {
         let t = self.textures[r.texture as usize].sample(r, uv);
-        match m.bsdf {
-            Bsdf::Diffuse { albedo } => Bsdf::Diffuse { albedo: albedo * t },
-            Bsdf::Mirror { color } => Bsdf::Mirror { color: color * t },
-            Bsdf::Dielectric { ior, tint } => Bsdf::Dielectric {
-                ior,
-                tint: tint * t,
-            },
-            Bsdf::Conductor {
-                f0,
-                roughness,
-                ggx,
-                coat,
-            } => Bsdf::Conductor {
-                f0: f0 * t,
-                roughness,
-                ggx,
-                coat,
-            },
-            Bsdf::RoughDielectric {
-                ior,
-                tint,
-                roughness,
-                ggx,
-            } => Bsdf::RoughDielectric {
-                ior,
-                tint: tint * t,
-                roughness,
-                ggx,
-            },
-            Bsdf::Layered {
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx,
-                coat,
-            } => Bsdf::Layered {
-                base: base * t,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx,
-                coat,
-            },
+        // The texture tints the model's colour: its base, reflectance or transmittance.
+        let mut b = m.bsdf;
+        match &mut b {
+            Bsdf::Diffuse { albedo: c }
+            | Bsdf::Mirror { color: c }
+            | Bsdf::Dielectric { tint: c, .. }
+            | Bsdf::Conductor { f0: c, .. }
+            | Bsdf::RoughDielectric { tint: c, .. }
+            | Bsdf::Layered { base: c, .. } => *c *= t,
         }
+        b
     }
 
     /// The fraction of `m`'s surface present at `uv` (1 for opaque materials): the alpha
