@@ -77,7 +77,7 @@ pub(super) struct Flat {
     packets: Vec<Packet>,
     /// Per slot, the packet and lane bit of its triangle ((`usize::MAX`, 0) for a sphere):
     /// a ray's skipped slot is found once per query, not compared with every lane (that cost
-    /// the point-lit room's Whitted render 6 % of its instructions).
+    /// the point-lit room's Whitted render 6 % of its instructions: `docs/design/small-scenes.md`).
     lane: Vec<(usize, u32)>,
     /// (slot, centre, radius).
     spheres: Vec<(u32, Vec3, f32)>,
