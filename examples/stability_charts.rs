@@ -788,9 +788,9 @@ fn raw_direction_crosses_the_facet(hit: &Hit, d: Vec3, b: &Bsdf) -> bool {
         }
         // Lobes that are sampled, not followed: the BSDF keeps them on their side.
         Bsdf::Diffuse { .. }
-        | Bsdf::Conductor { .. }
-        | Bsdf::RoughDielectric { .. }
-        | Bsdf::Layered { .. } => false,
+        | Bsdf::Conductor(..)
+        | Bsdf::RoughDielectric(..)
+        | Bsdf::Layered(..) => false,
     }
 }
 

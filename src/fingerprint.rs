@@ -10,7 +10,7 @@
 
 use glam::Vec3;
 
-use crate::scene::{Alpha, Bsdf, Camera, Light, Scene, TextureRef};
+use crate::scene::{Alpha, Bsdf, Camera, Coat, Light, Scene, TextureRef};
 
 /// A 64-bit streaming hash over integer words (the FxHash step, with a final avalanche).
 /// Not cryptographic: it guards against mistakes, not against forged files.
@@ -28,6 +28,11 @@ impl Hasher {
     #[inline]
     fn u64(&mut self, x: u64) {
         self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(Self::K);
+    }
+
+    fn coat(&mut self, c: Coat) {
+        self.f32(c.weight);
+        self.f32(c.roughness);
     }
 
     #[inline]
@@ -151,49 +156,29 @@ pub fn scene(scene: &Scene) -> u64 {
                 h.f32(ior);
                 h.vec3(tint);
             }
-            Bsdf::Conductor {
-                f0,
-                roughness,
-                ggx,
-                coat,
-            } => {
+            Bsdf::Conductor(c) => {
                 h.u32(3);
-                h.vec3(f0);
-                h.f32(roughness);
-                h.u32(ggx as u32);
-                h.f32(coat.weight);
-                h.f32(coat.roughness);
+                h.vec3(c.f0);
+                h.f32(c.roughness);
+                h.u32(c.ggx as u32);
+                h.coat(c.coat);
             }
-            Bsdf::RoughDielectric {
-                ior,
-                tint,
-                roughness,
-                ggx,
-            } => {
+            Bsdf::RoughDielectric(g) => {
                 h.u32(4);
-                h.f32(ior);
-                h.vec3(tint);
-                h.f32(roughness);
-                h.u32(ggx as u32);
+                h.f32(g.ior);
+                h.vec3(g.tint);
+                h.f32(g.roughness);
+                h.u32(g.ggx as u32);
             }
-            Bsdf::Layered {
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx,
-                coat,
-            } => {
+            Bsdf::Layered(p) => {
                 h.u32(5);
-                h.vec3(base);
-                h.f32(ior);
-                h.f32(specular);
-                h.vec3(specular_color);
-                h.f32(roughness);
-                h.u32(ggx as u32);
-                h.f32(coat.weight);
-                h.f32(coat.roughness);
+                h.vec3(p.base);
+                h.f32(p.ior);
+                h.f32(p.specular);
+                h.vec3(p.specular_color);
+                h.f32(p.roughness);
+                h.u32(p.ggx as u32);
+                h.coat(p.coat);
             }
         }
         h.vec3(m.emission);

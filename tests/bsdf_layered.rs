@@ -13,7 +13,7 @@ use snell::bsdf::layered::Layered;
 use snell::bsdf::microfacet::Ggx;
 use snell::bsdf::{self, BsdfSample, Frame};
 use snell::sampling::cosine_local;
-use snell::scene::{Bsdf, Coat, GgxMode};
+use snell::scene::{Bsdf, Coat, GgxMode, Metal, NonMetal};
 
 #[path = "support/bsdf_harness.rs"]
 mod harness;
@@ -32,7 +32,7 @@ const COATED: [(&str, Bsdf); 3] = [
     ("layer under half a coat 0.5", coated_layer(0.5, 0.5)),
     (
         "gold under coat 0.2",
-        Bsdf::Conductor {
+        Bsdf::Conductor(Metal {
             f0: Vec3::new(1.0, 0.766, 0.336),
             roughness: 0.35,
             ggx: GgxMode::Multiscatter,
@@ -40,7 +40,7 @@ const COATED: [(&str, Bsdf); 3] = [
                 weight: 1.0,
                 roughness: 0.2,
             },
-        },
+        }),
     ),
 ];
 /// Outgoing polar angles of the coat tests.
@@ -48,7 +48,7 @@ const COAT_THETAS: [f32; 3] = [0.0, 60.0, 85.0];
 
 /// A red Principled layer of roughness 0.5 under a coat.
 const fn coated_layer(weight: f32, roughness: f32) -> Bsdf {
-    Bsdf::Layered {
+    Bsdf::Layered(NonMetal {
         base: Vec3::new(0.8, 0.05, 0.04),
         ior: 1.5,
         specular: 1.0,
@@ -56,7 +56,7 @@ const fn coated_layer(weight: f32, roughness: f32) -> Bsdf {
         roughness: 0.5,
         ggx: GgxMode::Multiscatter,
         coat: Coat { weight, roughness },
-    }
+    })
 }
 /// An azimuth for `wo` off the grid's cell boundaries.
 const WO_PHI: f32 = 0.7;
@@ -336,7 +336,7 @@ fn coated_furnaces_sample_against_eval() {
 /// A layer of roughness 0.5, base `base` and specular factor `specular` (0: no layer, the
 /// bare base) under `coat`.
 fn with_coat(base: Vec3, specular: f32, coat: Coat) -> Bsdf {
-    Bsdf::Layered {
+    Bsdf::Layered(NonMetal {
         base,
         ior: 1.5,
         specular,
@@ -344,7 +344,7 @@ fn with_coat(base: Vec3, specular: f32, coat: Coat) -> Bsdf {
         roughness: 0.5,
         ggx: GgxMode::Multiscatter,
         coat,
-    }
+    })
 }
 
 /// The tables at their nodes against plain Monte Carlo with random numbers (not the midpoint

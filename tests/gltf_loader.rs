@@ -7,7 +7,8 @@ use glam::{DVec3, Vec3};
 use serde_json::{json, Value};
 use snell::scene::gltf::{load, load_from_memory};
 use snell::scene::{
-    spheres, Bsdf, GgxMode, Light, LightUnits, LoadOptions, Material, Mesh, Scene, SpotLight,
+    spheres, Bsdf, GgxMode, Light, LightUnits, LoadOptions, Material, Mesh, Metal, NonMetal, Scene,
+    SpotLight,
 };
 
 #[path = "support/scratch.rs"]
@@ -757,7 +758,7 @@ fn material_mapping() {
 
     assert!(matches!(
         material_of(&scene, "semi").bsdf,
-        Bsdf::Layered { .. }
+        Bsdf::Layered(..)
     ));
     assert!(notes("semi").contains("metallic 0.30 below 0.5: rendered as a non-metal"));
 
@@ -774,12 +775,12 @@ fn material_mapping() {
     );
     assert_eq!(
         material_of(&scene, "rough mirror").bsdf,
-        Bsdf::Conductor {
+        Bsdf::Conductor(Metal {
             f0: Vec3::ONE,
             roughness: 0.4,
             ggx: GgxMode::Multiscatter,
             coat: Default::default()
-        }
+        })
     );
     assert!(
         material_of(&scene, "rough mirror").notes.is_empty(),
@@ -817,7 +818,7 @@ fn material_mapping() {
     assert!(textured.pbr.is_some());
     assert_eq!(
         textured.bsdf,
-        Bsdf::Layered {
+        Bsdf::Layered(NonMetal {
             base: Vec3::splat(0.5),
             ior: 1.5,
             specular: 1.0,
@@ -825,7 +826,7 @@ fn material_mapping() {
             roughness: 1.0,
             ggx: GgxMode::Multiscatter,
             coat: Default::default()
-        }
+        })
     );
     assert!(
         !has_warning(&scene, "baseColorTexture"),
@@ -1318,7 +1319,7 @@ fn khronos_box_in_all_three_containers() {
             "{rel}: {lo} {hi}"
         );
         assert_eq!(scene.materials.len(), 1);
-        assert!(matches!(scene.materials[0].bsdf, Bsdf::Layered { .. }));
+        assert!(matches!(scene.materials[0].bsdf, Bsdf::Layered(..)));
         counts.push(scene.triangle_count());
     }
     assert_eq!(counts, vec![12, 12, 12]);

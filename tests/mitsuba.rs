@@ -25,8 +25,8 @@ use snell::bsdf::microfacet::Ggx;
 use snell::render::{IntegratorKind, Setup};
 use snell::scene::texture::{linear_to_srgb, srgb_to_linear, Channel, Encoding};
 use snell::scene::{
-    Alpha, Bsdf, ChannelRef, Coat, GgxMode, Light, Material, MaterialTextures, Mesh, NormalMap,
-    Pbr, Scene, Sphere, SpotLight, Texture, TextureRef,
+    Alpha, Bsdf, ChannelRef, Coat, GgxMode, Light, Material, MaterialTextures, Mesh, Metal,
+    NormalMap, Pbr, RoughGlass, Scene, Sphere, SpotLight, Texture, TextureRef,
 };
 
 #[path = "support/metrics.rs"]
@@ -436,23 +436,23 @@ fn rough_spheres_setup(roughness: f32, width: u32, height: u32, spp: u32) -> Set
         ),
         material(
             "gold",
-            Bsdf::Conductor {
+            Bsdf::Conductor(Metal {
                 f0: Vec3::new(1.0, 0.766, 0.336),
                 roughness,
                 ggx: GgxMode::Single,
                 coat: Default::default(),
-            },
+            }),
             Vec3::ZERO,
             true,
         ),
         material(
             "glass",
-            Bsdf::RoughDielectric {
+            Bsdf::RoughDielectric(RoughGlass {
                 ior: 1.5,
                 tint: Vec3::ONE,
                 roughness,
                 ggx: GgxMode::Single,
-            },
+            }),
             Vec3::ZERO,
             true,
         ),

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use glam::{DVec3, Vec3};
-use snell::scene::{obj, spheres, Bsdf, LoadOptions, Material, Scene};
+use snell::scene::{obj, spheres, Bsdf, LoadOptions, Material, Metal, NonMetal, Scene};
 
 #[path = "support/scratch.rs"]
 mod scratch;
@@ -113,12 +113,12 @@ illum 2
     // As Blender's OBJ importer reads it: Specular IOR Level = mean Ks (glTF's factor is
     // twice that), roughness = 1 − √(Ns / 1000).
     let plastic = material(&s, "plastic");
-    let Bsdf::Layered {
+    let Bsdf::Layered(NonMetal {
         base,
         specular,
         roughness,
         ..
-    } = plastic.bsdf
+    }) = plastic.bsdf
     else {
         panic!("{:?}", plastic.bsdf)
     };
@@ -237,12 +237,12 @@ d 1.0
     let rough = material(&s, "rough_metal");
     assert_eq!(
         rough.bsdf,
-        Bsdf::Conductor {
+        Bsdf::Conductor(Metal {
             f0: Vec3::splat(0.8),
             roughness: 0.3,
             ggx: snell::scene::GgxMode::Multiscatter,
             coat: Default::default()
-        }
+        })
     );
     assert!(!rough.notes.iter().any(|n| n.contains("rendered smooth")));
     assert!(rough.notes.iter().any(|n| n.contains("Pm 0.7")));
@@ -258,7 +258,7 @@ d 1.0
     let paint = material(&s, "paint");
     assert_eq!(
         paint.bsdf,
-        Bsdf::Layered {
+        Bsdf::Layered(NonMetal {
             base: Vec3::new(0.2, 0.3, 0.4),
             ior: 1.5,
             specular: 1.0,
@@ -266,7 +266,7 @@ d 1.0
             roughness: 0.3,
             ggx: snell::scene::GgxMode::Multiscatter,
             coat: Default::default()
-        }
+        })
     );
     // The glass warning is for classic materials only: PBR says what it is.
     assert!(!has_warning(&s, "looks like glass"), "{:?}", s.warnings);
@@ -993,16 +993,16 @@ map_Pm -imfchan r red.png
     let (r_left, r_right) = (128.0 / 255.0, 64.0 / 255.0);
     assert_eq!(
         s.bsdf_at(m, LEFT),
-        Bsdf::Conductor {
+        Bsdf::Conductor(Metal {
             f0: Vec3::new(0.8, 0.7, 0.6),
             roughness: r_left,
             ggx: GgxMode::Multiscatter,
             coat: Default::default()
-        }
+        })
     );
     assert_eq!(
         s.bsdf_at(m, RIGHT),
-        Bsdf::Layered {
+        Bsdf::Layered(NonMetal {
             base: Vec3::new(0.8, 0.7, 0.6),
             ior: 1.5,
             specular: 1.0,
@@ -1010,7 +1010,7 @@ map_Pm -imfchan r red.png
             roughness: r_right,
             ggx: GgxMode::Multiscatter,
             coat: Default::default()
-        }
+        })
     );
     assert!(
         has_note(m, "roughness 1 × map_Pr 'rough.png'"),
@@ -1026,7 +1026,7 @@ map_Pm -imfchan r red.png
 
     // Pr 0.5 × the map, as the MTL spec multiplies (Blender's exporter never writes both).
     let half = material(&s, "half");
-    let Bsdf::Layered { roughness, .. } = s.bsdf_at(half, LEFT) else {
+    let Bsdf::Layered(NonMetal { roughness, .. }) = s.bsdf_at(half, LEFT) else {
         panic!("{:?}", s.bsdf_at(half, LEFT))
     };
     assert!((roughness - 0.5 * r_left).abs() < 1e-6, "{roughness}");
@@ -1039,11 +1039,11 @@ map_Pm -imfchan r red.png
     assert!((t.texels[0].x - 0.2126).abs() < 1e-6);
     assert!(matches!(
         s.bsdf_at(lum, LEFT),
-        Bsdf::Layered { .. } | Bsdf::Diffuse { .. }
+        Bsdf::Layered(..) | Bsdf::Diffuse { .. }
     ));
     let ch = material(&s, "channel");
     assert_eq!(ch.textures.metallic.unwrap().channel, Channel::R);
-    assert!(matches!(s.bsdf_at(ch, LEFT), Bsdf::Conductor { .. }));
+    assert!(matches!(s.bsdf_at(ch, LEFT), Bsdf::Conductor(..)));
 
     // `snell info` names the slots with their channels, and the per-hit reading.
     let info = snell::scene::info::describe(&s);
@@ -1167,7 +1167,7 @@ map_Pr rough.png
     );
     let s = load(&p);
     let coat = |b: Bsdf| match b {
-        Bsdf::Layered { coat, .. } | Bsdf::Conductor { coat, .. } => coat,
+        Bsdf::Layered(NonMetal { coat, .. }) | Bsdf::Conductor(Metal { coat, .. }) => coat,
         _ => Coat::NONE,
     };
     let paint = material(&s, "paint");
@@ -1186,7 +1186,7 @@ map_Pr rough.png
     // A smooth mirror under a coat is the narrowest GGX metal; no Pcr: Blender's 0.03.
     let chrome = material(&s, "chrome");
     assert!(
-        matches!(chrome.bsdf, Bsdf::Conductor { .. }),
+        matches!(chrome.bsdf, Bsdf::Conductor(..)),
         "{:?}",
         chrome.bsdf
     );
@@ -1398,15 +1398,15 @@ map_Bump -bm 0.700000 nrm.png
         roughness: 0.2,
     };
     match s.bsdf_at(m, LEFT) {
-        Bsdf::Conductor {
+        Bsdf::Conductor(Metal {
             roughness, coat, ..
-        } => {
+        }) => {
             assert_eq!(roughness, 128.0 / 255.0);
             assert!((coat.weight - want.weight).abs() < 1e-6 && coat.roughness == want.roughness);
         }
         b => panic!("{b:?}"),
     }
-    assert!(matches!(s.bsdf_at(m, RIGHT), Bsdf::Layered { .. }));
+    assert!(matches!(s.bsdf_at(m, RIGHT), Bsdf::Layered(..)));
     assert!(
         has_note(m, "sheen") && has_note(m, "anisotropy"),
         "{:?}",

@@ -459,7 +459,7 @@ fn metallic_roughness_texture_switches_metal_and_scales_roughness_as_data() {
         m.notes
     );
     match s.bsdf_at(m, Vec2::new(0.25, 0.5)) {
-        snell::scene::Bsdf::Conductor { f0, roughness, .. } => {
+        snell::scene::Bsdf::Conductor(snell::scene::Metal { f0, roughness, .. }) => {
             assert!((f0 - Vec3::new(0.9, 0.6, 0.3)).abs().max_element() < 1e-6);
             // Data, not colour: 128/255 × 0.8, where sRGB decoding would give 0.17.
             assert!(
@@ -555,11 +555,11 @@ fn specular_textures_scale_the_layer_per_texel() {
         s.warnings
     );
     match s.bsdf_at(m, Vec2::new(0.25, 0.5)) {
-        snell::scene::Bsdf::Layered {
+        snell::scene::Bsdf::Layered(snell::scene::NonMetal {
             specular,
             specular_color,
             ..
-        } => {
+        }) => {
             assert!((specular - 0.8).abs() < 1e-6, "{specular}");
             let expect =
                 Vec3::new(1.0, srgb_to_linear(128.0 / 255.0), 0.0) * Vec3::new(1.0, 1.0, 0.5);
@@ -624,7 +624,7 @@ fn clearcoat_textures_and_normal_are_bound() {
     assert_eq!((cn.scale, cn.r.transform), (0.25, scaled));
     // The coat's weight and roughness per texel (data: 128 reads 128/255).
     let coat_at = |u: f32| match s.bsdf_at(m, Vec2::new(u, 0.5)) {
-        snell::scene::Bsdf::Layered { coat, .. } => coat,
+        snell::scene::Bsdf::Layered(snell::scene::NonMetal { coat, .. }) => coat,
         b => panic!("expected the layered non-metal, got {b:?}"),
     };
     let left = coat_at(0.25);

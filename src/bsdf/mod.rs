@@ -30,7 +30,7 @@ pub use fresnel::{fresnel_dielectric, reflect, refract};
 use glam::{Vec2, Vec3};
 
 use crate::sampling::to_world;
-use crate::scene::{Bsdf, Coat, GgxMode, SMOOTH_ROUGHNESS};
+use crate::scene::{Bsdf, Coat, GgxMode, RoughGlass, SMOOTH_ROUGHNESS};
 use conductor::RoughConductor;
 use layered::Layered;
 use microfacet::Ggx;
@@ -183,31 +183,28 @@ impl Rough {
     #[inline]
     fn at(bsdf: &Bsdf, f: &Frame, tb: (Vec3, Vec3), wo: Vec3) -> Rough {
         let (base, coat) = match *bsdf {
-            Bsdf::Conductor {
-                f0,
-                roughness,
-                ggx,
-                coat,
-            } => {
-                let scale = match ggx {
-                    GgxMode::Multiscatter => energy::conductor_multiscatter(wo.z, roughness, f0),
+            Bsdf::Conductor(c) => {
+                let scale = match c.ggx {
+                    GgxMode::Multiscatter => {
+                        energy::conductor_multiscatter(wo.z, c.roughness, c.f0)
+                    }
                     GgxMode::Single => Vec3::ONE,
                 };
-                let c = RoughConductor {
-                    f0,
-                    ggx: Ggx::from_roughness(roughness),
+                let lobe = RoughConductor {
+                    f0: c.f0,
+                    ggx: Ggx::from_roughness(c.roughness),
                 };
                 (
-                    Lobe::Conductor(c, scale, ggx == GgxMode::Multiscatter),
-                    coat,
+                    Lobe::Conductor(lobe, scale, c.ggx == GgxMode::Multiscatter),
+                    c.coat,
                 )
             }
-            Bsdf::RoughDielectric {
+            Bsdf::RoughDielectric(RoughGlass {
                 ior,
                 tint,
                 roughness,
                 ggx,
-            } => (
+            }) => (
                 Lobe::Dielectric(RoughDielectric {
                     eta: if f.front { ior } else { 1.0 / ior },
                     tint,
@@ -216,24 +213,16 @@ impl Rough {
                 }),
                 Coat::NONE,
             ),
-            Bsdf::Layered {
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx,
-                coat,
-            } => (
+            Bsdf::Layered(p) => (
                 Lobe::Layered(Layered::principled(
-                    base,
-                    ior,
-                    specular,
-                    specular_color,
-                    roughness,
-                    ggx == GgxMode::Multiscatter,
+                    p.base,
+                    p.ior,
+                    p.specular,
+                    p.specular_color,
+                    p.roughness,
+                    p.ggx == GgxMode::Multiscatter,
                 )),
-                coat,
+                p.coat,
             ),
             Bsdf::Diffuse { .. } | Bsdf::Mirror { .. } | Bsdf::Dielectric { .. } => {
                 unreachable!("not a rough model")
@@ -323,7 +312,7 @@ impl Lobe {
 #[inline(always)]
 pub fn sample(bsdf: &Bsdf, f: &Frame, u1: f32, u2: Vec2, cosine: Vec3) -> Option<BsdfSample> {
     match bsdf {
-        Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. } => {
+        Bsdf::Conductor(..) | Bsdf::RoughDielectric(..) | Bsdf::Layered(..) => {
             rough_sample(bsdf, f, u1, u2)
         }
         Bsdf::Diffuse { albedo } => {

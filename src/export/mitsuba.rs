@@ -43,8 +43,8 @@ use crate::output::atomic_write;
 use crate::render::{IntegratorKind, Setup};
 use crate::scene::texture::{Channel, Filter, Wrap};
 use crate::scene::{
-    Alpha, Bsdf, ChannelRef, Coat, Environment, GgxMode, Light, Material, Mesh, Pbr, Scene,
-    TextureRef, SMOOTH_ROUGHNESS,
+    Alpha, Bsdf, ChannelRef, Coat, Environment, GgxMode, Light, Material, Mesh, Metal, NonMetal,
+    Pbr, RoughGlass, Scene, TextureRef, SMOOTH_ROUGHNESS,
 };
 use crate::{Error, Result};
 
@@ -73,23 +73,23 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
         let rough = models.iter().any(|b| {
             matches!(
                 b,
-                Bsdf::Conductor { .. } | Bsdf::RoughDielectric { .. } | Bsdf::Layered { .. }
+                Bsdf::Conductor(..) | Bsdf::RoughDielectric(..) | Bsdf::Layered(..)
             )
         });
         if rough {
             let ms = models.iter().any(|b| {
                 matches!(
                     b,
-                    Bsdf::Conductor {
+                    Bsdf::Conductor(Metal {
                         ggx: GgxMode::Multiscatter,
                         ..
-                    } | Bsdf::RoughDielectric {
+                    }) | Bsdf::RoughDielectric(RoughGlass {
                         ggx: GgxMode::Multiscatter,
                         ..
-                    } | Bsdf::Layered {
+                    }) | Bsdf::Layered(NonMetal {
                         ggx: GgxMode::Multiscatter,
                         ..
-                    }
+                    })
                 )
             });
             out.push(format!(
@@ -1199,13 +1199,13 @@ fn params(cx: &mut Ctx, m: &Material, b: &Bsdf, p: Option<&Pbr>) -> Result<Param
         }
     };
     let (fr, coat) = p.map_or((0.0, Coat::NONE), |p| (p.roughness, p.coat));
-    let rough = matches!(b, Bsdf::Conductor { .. } | Bsdf::Layered { .. });
+    let rough = matches!(b, Bsdf::Conductor(..) | Bsdf::Layered(..));
     let roughness = if rough {
         data(t.roughness, DataMap::ScaleMin(fr, SMOOTH_ROUGHNESS))?
     } else {
         None
     };
-    let alpha = if matches!(b, Bsdf::RoughDielectric { .. }) {
+    let alpha = if matches!(b, Bsdf::RoughDielectric(..)) {
         data(t.roughness, DataMap::Squared(fr, SMOOTH_ROUGHNESS))?
     } else {
         None
@@ -1268,32 +1268,22 @@ fn leaf(
             x.param("float", "ext_ior", "1.0");
             reflectance(x, "specular_transmittance", &colour(tint));
         }
-        Bsdf::Conductor {
-            f0,
-            roughness,
-            ggx,
-            coat,
-        } => {
+        Bsdf::Conductor(c) => {
             // Mitsuba's `roughconductor` has no Schlick Fresnel; its `principled` at metallic 1
             // is GGX (α = roughness²) with Schlick's Fresnel of the base colour, as snell.
-            ggx_comment(x, ggx);
+            ggx_comment(x, c.ggx);
             x.open(&open_bsdf("principled", attrs));
-            reflectance(x, "base_color", &colour(f0));
+            reflectance(x, "base_color", &colour(c.f0));
             x.param("float", "metallic", "1.0");
             float(
                 x,
                 "roughness",
-                tp.roughness.as_ref().unwrap_or(&Value::Const(roughness)),
+                tp.roughness.as_ref().unwrap_or(&Value::Const(c.roughness)),
             );
-            clearcoat(x, coat, &tp);
+            clearcoat(x, c.coat, &tp);
         }
-        Bsdf::RoughDielectric {
-            ior,
-            tint,
-            roughness,
-            ggx,
-        } => {
-            ggx_comment(x, ggx);
+        Bsdf::RoughDielectric(g) => {
+            ggx_comment(x, g.ggx);
             if tp.alpha.is_some() {
                 x.comment(
                     "alpha = roughness² baked texel by texel (snell squares the filtered \
@@ -1307,47 +1297,41 @@ fn leaf(
                 "alpha",
                 tp.alpha
                     .as_ref()
-                    .unwrap_or(&Value::Const(roughness * roughness)),
+                    .unwrap_or(&Value::Const(g.roughness * g.roughness)),
             );
-            x.param("float", "int_ior", ior);
+            x.param("float", "int_ior", g.ior);
             x.param("float", "ext_ior", "1.0");
-            reflectance(x, "specular_transmittance", &colour(tint));
+            reflectance(x, "specular_transmittance", &colour(g.tint));
         }
-        Bsdf::Layered {
-            base,
-            ior,
-            specular,
-            specular_color,
-            roughness,
-            ggx,
-            coat,
-        } => {
+        Bsdf::Layered(p) => {
             // Mitsuba's `principled` at metallic 0 is the nearest: GGX over a diffuse base,
             // but its base is not weighted by the layer's albedo as Cycles' (and snell's) is,
             // and its Fresnel is Schlick's.
-            ggx_comment(x, ggx);
+            ggx_comment(x, p.ggx);
             x.comment(
                 "a dielectric layer over a diffuse base: Mitsuba's principled layers them \
                  differently (Disney diffuse, no albedo weighting)",
             );
-            if specular_color != Vec3::ONE {
+            if p.specular_color != Vec3::ONE {
                 x.comment("the layer's specular colour is not expressible: white used");
             }
-            let eta = if specular == 1.0 {
-                ior
+            let eta = if p.specular == 1.0 {
+                p.ior
             } else {
-                crate::bsdf::energy::ior_from_f0(crate::bsdf::energy::f0_from_ior(ior) * specular)
+                crate::bsdf::energy::ior_from_f0(
+                    crate::bsdf::energy::f0_from_ior(p.ior) * p.specular,
+                )
             };
             x.open(&open_bsdf("principled", attrs));
-            reflectance(x, "base_color", &colour(base));
+            reflectance(x, "base_color", &colour(p.base));
             x.param("float", "metallic", "0.0");
             float(
                 x,
                 "roughness",
-                tp.roughness.as_ref().unwrap_or(&Value::Const(roughness)),
+                tp.roughness.as_ref().unwrap_or(&Value::Const(p.roughness)),
             );
             x.param("float", "eta", eta.max(1.0 + 1e-4));
-            clearcoat(x, coat, &tp);
+            clearcoat(x, p.coat, &tp);
         }
     }
     x.close("</bsdf>");

@@ -12,7 +12,7 @@ use crate::bsdf::Frame;
 use crate::light::LightSet;
 use crate::sampling::hash_ray;
 use crate::sampling::Sampler;
-use crate::scene::{Alpha, Bsdf, Material, NormalMap, Scene};
+use crate::scene::{Alpha, Bsdf, Material, Metal, NonMetal, NormalMap, RoughGlass, Scene};
 use crate::simd::Isa;
 
 /// Which light-transport algorithm to run.
@@ -443,9 +443,9 @@ pub(crate) fn albedo_of(b: &Bsdf) -> Vec3 {
     match *b {
         Bsdf::Diffuse { albedo } => albedo,
         Bsdf::Mirror { color } => color,
-        Bsdf::Dielectric { tint, .. } | Bsdf::RoughDielectric { tint, .. } => tint,
-        Bsdf::Conductor { f0, .. } => f0,
-        Bsdf::Layered { base, .. } => base,
+        Bsdf::Dielectric { tint, .. } | Bsdf::RoughDielectric(RoughGlass { tint, .. }) => tint,
+        Bsdf::Conductor(Metal { f0, .. }) => f0,
+        Bsdf::Layered(NonMetal { base, .. }) => base,
     }
 }
 

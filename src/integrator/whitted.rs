@@ -169,9 +169,9 @@ fn shade<I: Isa>(
     let f = frame(&hit, ray.d, coat_normal);
     match b {
         Bsdf::Diffuse { .. }
-        | Bsdf::Conductor { .. }
-        | Bsdf::RoughDielectric { .. }
-        | Bsdf::Layered { .. } => {
+        | Bsdf::Conductor(..)
+        | Bsdf::RoughDielectric(..)
+        | Bsdf::Layered(..) => {
             // ---- direct light: every punctual light exactly, one sample of the area lights.
             // Rough lobes get direct light only: Whitted follows delta lobes alone. ----
             for light in &ctx.scene.lights {

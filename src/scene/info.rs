@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::{Alpha, Bsdf, Light, Scene};
+use super::{Alpha, Bsdf, Light, Metal, RoughGlass, Scene};
 
 /// Describes counts, bounds, cameras, lights, materials (with how they were mapped) and
 /// which meshes became analytic spheres.
@@ -99,40 +99,35 @@ pub fn describe(s: &Scene) -> String {
             Bsdf::Dielectric { ior, tint } => {
                 format!("dielectric ior {ior} tint {:?}", tint.to_array())
             }
-            Bsdf::Conductor {
+            Bsdf::Conductor(Metal {
                 f0,
                 roughness,
                 ggx,
                 coat,
-            } => format!(
+            }) => format!(
                 "rough conductor (GGX, {}) F0 {:?} roughness {roughness} (α {:.4}){}",
                 ggx.name(),
                 f0.to_array(),
                 roughness * roughness,
                 coat_text(coat)
             ),
-            Bsdf::Layered {
-                base,
-                ior,
-                specular,
-                specular_color,
-                roughness,
-                ggx,
-                coat,
-            } => format!(
-                "dielectric GGX layer ({}, ior {ior}, specular {specular} × {:?}, roughness \
-                 {roughness}) over diffuse base {:?}, layered as Cycles' Principled{}",
-                ggx.name(),
-                specular_color.to_array(),
-                base.to_array(),
-                coat_text(coat)
+            Bsdf::Layered(p) => format!(
+                "dielectric GGX layer ({}, ior {}, specular {} × {:?}, roughness {}) over \
+                 diffuse base {:?}, layered as Cycles' Principled{}",
+                p.ggx.name(),
+                p.ior,
+                p.specular,
+                p.specular_color.to_array(),
+                p.roughness,
+                p.base.to_array(),
+                coat_text(p.coat)
             ),
-            Bsdf::RoughDielectric {
+            Bsdf::RoughDielectric(RoughGlass {
                 ior,
                 tint,
                 roughness,
                 ggx,
-            } => format!(
+            }) => format!(
                 "rough dielectric (GGX, {}) ior {ior} tint {:?} roughness {roughness} (α {:.4})",
                 ggx.name(),
                 tint.to_array(),

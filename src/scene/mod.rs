@@ -91,34 +91,48 @@ pub enum Bsdf {
     /// Smooth dielectric interface (reflection + refraction by exact Fresnel).
     /// `tint` multiplies transmitted light.
     Dielectric { ior: f32, tint: Vec3 },
-    /// A rough metal: GGX of `roughness` (α = roughness², glTF's and Blender's convention)
-    /// with Schlick's Fresnel of reflectance `f0` at normal incidence (`bsdf::conductor`),
-    /// under an optional clear coat.
-    Conductor {
-        f0: Vec3,
-        roughness: f32,
-        ggx: GgxMode,
-        coat: Coat,
-    },
+    /// A rough metal (`bsdf::conductor`).
+    Conductor(Metal),
     /// A rough dielectric interface (Walter et al. 2007, `bsdf::rough_dielectric`).
-    RoughDielectric {
-        ior: f32,
-        tint: Vec3,
-        roughness: f32,
-        ggx: GgxMode,
-    },
+    RoughDielectric(RoughGlass),
     /// A dielectric GGX specular layer over a Lambertian base, layered as Cycles' Principled
-    /// BSDF (`bsdf::layered`): glTF's non-metal. `specular` is `KHR_materials_specular`'s
-    /// factor (2 × Blender's Specular IOR Level), `specular_color` its colour.
-    Layered {
-        base: Vec3,
-        ior: f32,
-        specular: f32,
-        specular_color: Vec3,
-        roughness: f32,
-        ggx: GgxMode,
-        coat: Coat,
-    },
+    /// BSDF (`bsdf::layered`): glTF's non-metal.
+    Layered(NonMetal),
+}
+
+/// The parameters of [`Bsdf::Conductor`]: GGX of `roughness` (α = roughness², glTF's and
+/// Blender's convention) with Schlick's Fresnel of reflectance `f0` at normal incidence, under
+/// an optional clear coat.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Metal {
+    pub f0: Vec3,
+    pub roughness: f32,
+    pub ggx: GgxMode,
+    pub coat: Coat,
+}
+
+/// The parameters of [`Bsdf::RoughDielectric`]: index `ior`, `tint` multiplying transmitted
+/// light, roughness as [`Metal`]'s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoughGlass {
+    pub ior: f32,
+    pub tint: Vec3,
+    pub roughness: f32,
+    pub ggx: GgxMode,
+}
+
+/// The parameters of [`Bsdf::Layered`], glTF's non-metal. `specular` is
+/// `KHR_materials_specular`'s factor (2 × Blender's Specular IOR Level), `specular_color` its
+/// colour; roughness as [`Bsdf::Conductor`]'s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NonMetal {
+    pub base: Vec3,
+    pub ior: f32,
+    pub specular: f32,
+    pub specular_color: Vec3,
+    pub roughness: f32,
+    pub ggx: GgxMode,
+    pub coat: Coat,
 }
 
 /// A clear coat over a model (`KHR_materials_clearcoat`, Blender's Coat): a GGX dielectric
@@ -175,12 +189,12 @@ impl Bsdf {
         if roughness < SMOOTH_ROUGHNESS {
             Bsdf::Mirror { color: f0 }
         } else {
-            Bsdf::Conductor {
+            Bsdf::Conductor(Metal {
                 f0,
                 roughness,
                 ggx: GgxMode::default(),
                 coat: Coat::NONE,
-            }
+            })
         }
     }
 
@@ -190,12 +204,12 @@ impl Bsdf {
         if roughness < SMOOTH_ROUGHNESS {
             Bsdf::Dielectric { ior, tint }
         } else {
-            Bsdf::RoughDielectric {
+            Bsdf::RoughDielectric(RoughGlass {
                 ior,
                 tint,
                 roughness,
                 ggx: GgxMode::default(),
-            }
+            })
         }
     }
 
@@ -209,14 +223,14 @@ impl Bsdf {
     /// sidedness).
     #[inline]
     pub fn transmits(&self) -> bool {
-        matches!(self, Bsdf::Dielectric { .. } | Bsdf::RoughDielectric { .. })
+        matches!(self, Bsdf::Dielectric { .. } | Bsdf::RoughDielectric(..))
     }
 
     /// The same model with the energy treatment `mode`.
     pub fn with_ggx(mut self, mode: GgxMode) -> Bsdf {
-        if let Bsdf::Conductor { ggx, .. }
-        | Bsdf::RoughDielectric { ggx, .. }
-        | Bsdf::Layered { ggx, .. } = &mut self
+        if let Bsdf::Conductor(Metal { ggx, .. })
+        | Bsdf::RoughDielectric(RoughGlass { ggx, .. })
+        | Bsdf::Layered(NonMetal { ggx, .. }) = &mut self
         {
             *ggx = mode;
         }
@@ -230,13 +244,13 @@ impl Bsdf {
             return self;
         }
         let mut b = match self {
-            Bsdf::Mirror { color } => Bsdf::Conductor {
+            Bsdf::Mirror { color } => Bsdf::Conductor(Metal {
                 f0: color,
                 roughness: SMOOTH_ROUGHNESS,
                 ggx: GgxMode::default(),
                 coat: Coat::NONE,
-            },
-            Bsdf::Diffuse { albedo } => Bsdf::Layered {
+            }),
+            Bsdf::Diffuse { albedo } => Bsdf::Layered(NonMetal {
                 base: albedo,
                 ior: 1.5,
                 specular: 0.0,
@@ -244,10 +258,10 @@ impl Bsdf {
                 roughness: 1.0,
                 ggx: GgxMode::default(),
                 coat: Coat::NONE,
-            },
+            }),
             b => b,
         };
-        if let Bsdf::Conductor { coat, .. } | Bsdf::Layered { coat, .. } = &mut b {
+        if let Bsdf::Conductor(Metal { coat, .. }) | Bsdf::Layered(NonMetal { coat, .. }) = &mut b {
             *coat = c;
         }
         b
@@ -266,7 +280,7 @@ impl Bsdf {
         if specular <= 0.0 || specular_color.max_element() <= 0.0 || ior == 1.0 {
             Bsdf::Diffuse { albedo: base }
         } else {
-            Bsdf::Layered {
+            Bsdf::Layered(NonMetal {
                 base,
                 ior,
                 specular,
@@ -274,7 +288,7 @@ impl Bsdf {
                 roughness: roughness.max(SMOOTH_ROUGHNESS),
                 ggx: GgxMode::default(),
                 coat: Coat::NONE,
-            }
+            })
         }
     }
 }
@@ -512,9 +526,9 @@ impl Scene {
             Bsdf::Diffuse { albedo: c }
             | Bsdf::Mirror { color: c }
             | Bsdf::Dielectric { tint: c, .. }
-            | Bsdf::Conductor { f0: c, .. }
-            | Bsdf::RoughDielectric { tint: c, .. }
-            | Bsdf::Layered { base: c, .. } => *c *= t,
+            | Bsdf::Conductor(Metal { f0: c, .. })
+            | Bsdf::RoughDielectric(RoughGlass { tint: c, .. })
+            | Bsdf::Layered(NonMetal { base: c, .. }) => *c *= t,
         }
         b
     }
