@@ -302,7 +302,7 @@ struct BenchArgs {
     /// Worker threads for snell.
     #[arg(long)]
     threads: Option<usize>,
-    /// Only these sections: render, traversal, scaling, env, simd (comma-separated).
+    /// Only these sections: render, threads, traversal, scaling, env, simd (comma-separated).
     #[arg(long)]
     only: Option<String>,
     /// Another snell build (e.g. target-cpu=native) whose speed to compare.

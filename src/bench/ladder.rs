@@ -40,7 +40,7 @@ pub struct BenchScene {
 
 impl BenchScene {
     /// snell's setup of this scene at `spp`.
-    fn setup(&self, spp: u32, seed: u64, sampler: Pattern) -> Result<Setup> {
+    pub fn setup(&self, spp: u32, seed: u64, sampler: Pattern) -> Result<Setup> {
         scenes::square_setup(
             self.scene.clone(),
             (self.size, spp),
@@ -240,7 +240,7 @@ fn detect_mitsuba(
 
 /// The scenes of this run: all four, or the `--scenes` subset, with `--ladder` and `--ref-spp`
 /// applied (and noted).
-fn scene_list(
+pub(super) fn scene_list(
     cfg: &Config,
     opts: &BenchOptions,
     (heavy, heavy_load): (&Scene, f64),

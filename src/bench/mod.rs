@@ -7,16 +7,18 @@
 //!    Dr.Jit finds `libLLVM-19.so`) at a ladder of spp, every rung `runs` times with the
 //!    renderers interleaved, and measures each image against the reference with
 //!    [`crate::compare`] (relMSE, 8×8 block error) (`ladder`, `baseline`, `mitsuba`);
-//! 3. times closest-hit and shadow rays on the ≈1 M triangle mesh through snell's `Accel` and
+//! 3. renders every ladder scene on one thread and on all of them, for the speed-up per
+//!    thread (`threads`);
+//! 4. times closest-hit and shadow rays on the ≈1 M triangle mesh through snell's `Accel` and
 //!    raw obvhs on the same rays and tree, and BVH build time against traversal speed per
 //!    preset (`traversal`);
-//! 4. renders a scaling series (1e3 … 1e6 triangles) and measures resident memory in fresh
+//! 5. renders a scaling series (1e3 … 1e7 triangles, 1e6 with `--quick`) and measures resident memory in fresh
 //!    child processes (`scaling`, `memory`);
-//! 5. loads an 8192 × 4096 environment map and builds its sampling tables in a fresh child
+//! 6. loads an 8192 × 4096 environment map and builds its sampling tables in a fresh child
 //!    process, measuring time and resident memory (`envmap`);
-//! 6. compares the portable and the dispatched kernels, and `--native-exe`, in speed probes run
+//! 7. compares the portable and the dispatched kernels, and `--native-exe`, in speed probes run
 //!    as child processes (`probe`);
-//! 7. writes `OUT/bench.csv` (+ `traversal.csv`, `presets.csv`, `scaling.csv`: `csv`), PNG
+//! 8. writes `OUT/bench.csv` (+ `traversal.csv`, `presets.csv`, `scaling.csv`: `csv`), PNG
 //!    charts and `OUT/summary.md` with medians, ratios and PASS/MISS per target (`summary`).
 //!
 //! Timings are medians of `runs` repetitions; comparisons are ratios of medians taken in the
@@ -34,6 +36,7 @@ mod scaling;
 pub mod scenes;
 mod stats;
 mod summary;
+mod threads;
 pub mod traversal;
 
 use std::path::{Path, PathBuf};
@@ -63,7 +66,8 @@ pub struct BenchOptions {
     pub runs: Option<u32>,
     /// Worker threads for snell (default: all cores). Mitsuba uses all cores.
     pub threads: Option<usize>,
-    /// Only these sections (comma-separated: `render`, `traversal`, `scaling`, `env`, `simd`);
+    /// Only these sections (comma-separated: `render`, `threads`, `traversal`, `scaling`, `env`,
+    /// `simd`);
     /// default all.
     pub only: Option<String>,
     /// Arguments that make this executable call [`run`] again, for the memory probes run in
@@ -125,6 +129,8 @@ pub(crate) struct Config {
     pub scaling: Vec<usize>,
     pub scaling_size: u32,
     pub scaling_spp: u32,
+    /// The thread-scaling renders' spp.
+    pub threads_spp: u32,
     pub traversal_rays: usize,
     pub runs: u32,
     pub quick: bool,
@@ -147,6 +153,7 @@ impl Config {
                 scaling: vec![1_000, 10_000, 100_000, 1_000_000],
                 scaling_size: 96,
                 scaling_spp: 16,
+                threads_spp: 4,
                 traversal_rays: 200_000,
                 runs,
                 quick: true,
@@ -162,9 +169,10 @@ impl Config {
                 mesh_ladder: vec![4, 16, 64],
                 mesh_ref_spp: 1024,
                 mesh_tris: 1_000_000,
-                scaling: vec![1_000, 10_000, 100_000, 1_000_000],
+                scaling: vec![1_000, 10_000, 100_000, 1_000_000, 10_000_000],
                 scaling_size: 256,
                 scaling_spp: 16,
+                threads_spp: 16,
                 traversal_rays: 1_000_000,
                 runs,
                 quick: false,
@@ -180,6 +188,7 @@ pub(crate) struct Results {
     pub traversal: Option<traversal::TraversalResult>,
     pub presets: Vec<traversal::PresetResult>,
     pub scaling: Vec<scaling::ScalingResult>,
+    pub threads: Vec<threads::ThreadsResult>,
     pub native: Option<(SpeedProbe, SpeedProbe)>,
     /// The kernels forced to the portable copy, and as dispatched at run time (x86-64-v3 or
     /// v4 where the CPU has it), with the copy that was dispatched.
@@ -189,7 +198,7 @@ pub(crate) struct Results {
 }
 
 /// The sections `--only` accepts.
-const SECTIONS: [&str; 5] = ["render", "traversal", "scaling", "env", "simd"];
+const SECTIONS: [&str; 6] = ["render", "threads", "traversal", "scaling", "env", "simd"];
 
 /// Runs the benchmark; see [`BenchOptions`] and the module docs.
 pub fn run(opts: &BenchOptions) -> Result<()> {
@@ -260,6 +269,14 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
             &out,
             &mut res,
         )?;
+    }
+
+    if wants("threads") {
+        let t = Instant::now();
+        // The ladder's scenes (its subset notes are the ladder's to give).
+        let list = ladder::scene_list(&cfg, opts, (&heavy, heavy_load), &mut Vec::new())?;
+        res.threads = threads::bench_threads(&cfg, opts, &list)?;
+        eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
     }
 
     if wants("traversal") {

@@ -1,4 +1,4 @@
-//! The scaling series: the displaced-sphere mesh at 1e3 … 1e6 triangles, BVH build and render
+//! The scaling series: the displaced-sphere mesh at 1e3 … 1e7 triangles (1e6 with `--quick`), BVH build and render
 //! time in this process, resident memory in a fresh child per size ([`super::memory`]).
 
 use super::memory::{self, MemoryProbe};

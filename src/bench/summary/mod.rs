@@ -4,6 +4,7 @@
 mod envmap;
 mod ladder;
 mod scaling;
+mod threads;
 mod traversal;
 
 use std::fmt::Write as _;
@@ -73,6 +74,7 @@ pub fn write_outputs(
         total_seconds,
     );
     ladder::section(&mut s, out, res, cfg)?;
+    threads::section(&mut s, res, cfg);
     traversal::section(&mut s, out, res, cfg)?;
     scaling::section(&mut s, out, res, cfg)?;
     envmap::section(&mut s, res);

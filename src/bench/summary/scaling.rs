@@ -1,6 +1,6 @@
 //! The scaling part of the summary: time and resident memory against triangle count, three
 //! charts, and the targets (≤ 100 B per triangle resident at 1 M, render time growing no faster
-//! than log(triangles)).
+//! than log(triangles) over the whole series).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -22,7 +22,7 @@ pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) 
     table(&mut s.md, scaling, cfg);
     charts(out, scaling)?;
     let _ = writeln!(s.md, "\n![scaling time](scaling-time.png)\n\n![scaling render](scaling-render.png)\n\n![memory](scaling-memory.png)\n");
-    targets(s, scaling);
+    targets(s, scaling, cfg);
     Ok(())
 }
 
@@ -107,11 +107,13 @@ fn charts(out: &Path, scaling: &[ScalingResult]) -> Result<()> {
     save(out, "scaling-memory.png", &mem_chart)
 }
 
-fn targets(s: &mut Summary, scaling: &[ScalingResult]) {
+fn targets(s: &mut Summary, scaling: &[ScalingResult], cfg: &Config) {
+    // The memory target is set at the heavy mesh's size (1 M); the series may go beyond it.
+    let near = |s: &&ScalingResult| (s.triangles as f64 / cfg.mesh_tris as f64).ln().abs();
     if let Some(m) = scaling
         .iter()
-        .max_by_key(|s| s.triangles)
-        .and_then(|big| big.mem)
+        .min_by(|a, b| near(a).total_cmp(&near(b)))
+        .and_then(|at| at.mem)
     {
         let st = m.steady_per_tri();
         s.target(

@@ -1,0 +1,115 @@
+//! The thread-scaling part of the summary: samples per second on one thread and on all, per
+//! scene, and the target (n threads give at least 0.95·n times one thread's samples per
+//! second: 1.9× on two).
+
+use std::fmt::Write as _;
+
+use super::Summary;
+use crate::bench::{Config, Results};
+
+/// The share of a perfect n× speed-up the target asks for.
+const EFFICIENCY: f64 = 0.95;
+
+pub(super) fn section(s: &mut Summary, res: &Results, cfg: &Config) {
+    let Some(first) = res.threads.first() else {
+        return;
+    };
+    let n = first.threads;
+    let _ = writeln!(
+        s.md,
+        "\n## Thread scaling ({} spp, render time only, median of {} runs interleaved)\n\n\
+         | scene | size | 1 thread M samples/s | {n} threads M samples/s | speed-up |\n\
+         |---|---:|---:|---:|---:|",
+        first.spp, cfg.runs
+    );
+    for r in &res.threads {
+        let _ = writeln!(
+            s.md,
+            "| {} ({}) | {}² | {:.3} | {:.3} | {:.2}× |",
+            r.scene,
+            r.integrator,
+            r.size,
+            r.one / 1e6,
+            r.many / 1e6,
+            r.speedup()
+        );
+    }
+    s.md.push('\n');
+    let want = EFFICIENCY * n as f64;
+    let worst = res
+        .threads
+        .iter()
+        .min_by(|a, b| a.speedup().total_cmp(&b.speedup()))
+        .expect("not empty");
+    s.target(
+        format!("{n} threads give ≥ {want:.2}× the samples/s of 1 thread on every scene"),
+        Some(worst.speedup() >= want),
+        format!(
+            "worst {:.2}× ({}); {}",
+            worst.speedup(),
+            worst.scene,
+            res.threads
+                .iter()
+                .map(|r| format!("{} {:.2}×", r.scene, r.speedup()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::threads::ThreadsResult;
+    use crate::bench::BenchOptions;
+
+    /// A row of `one` and `many` M samples/s.
+    fn result(scene: &'static str, one: f64, many: f64) -> ThreadsResult {
+        ThreadsResult {
+            scene,
+            integrator: "path",
+            size: 64,
+            spp: 16,
+            threads: 2,
+            one: one * 1e6,
+            many: many * 1e6,
+        }
+    }
+
+    /// The target holds only when every scene reaches 0.95·n, and names the worst.
+    #[test]
+    fn target_needs_every_scene_and_names_the_worst() {
+        let cfg = Config::new(&BenchOptions::default());
+        let verdict = |rows: Vec<ThreadsResult>| {
+            let mut s = Summary {
+                md: String::new(),
+                targets: Vec::new(),
+            };
+            let res = Results {
+                threads: rows,
+                ..Default::default()
+            };
+            section(&mut s, &res, &cfg);
+            let t = s.targets.pop().expect("a target");
+            (t.pass, t.detail, s.md)
+        };
+        let (pass, detail, md) = verdict(vec![result("a", 1.0, 1.95), result("b", 2.0, 3.7)]);
+        assert_eq!(pass, Some(false));
+        assert!(detail.starts_with("worst 1.85× (b)"), "{detail}");
+        assert!(
+            md.contains("| b (path) | 64² | 2.000 | 3.700 | 1.85× |"),
+            "{md}"
+        );
+        let (pass, _, _) = verdict(vec![result("a", 1.0, 1.95), result("b", 2.0, 3.8)]);
+        assert_eq!(pass, Some(true));
+        let mut s = Summary {
+            md: String::new(),
+            targets: Vec::new(),
+        };
+        section(&mut s, &Results::default(), &cfg);
+        assert!(
+            s.targets.is_empty() && s.md.is_empty(),
+            "no rows, no section"
+        );
+    }
+}
