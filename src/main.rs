@@ -308,7 +308,8 @@ struct BenchArgs {
     /// Another snell build (e.g. target-cpu=native) whose speed to compare.
     #[arg(long)]
     native_exe: Option<PathBuf>,
-    /// Only these render scenes: room-whitted, room-path, room-emissive, mesh-1m (comma-separated).
+    /// Only these render scenes: room-whitted, room-path, room-emissive, mesh-1m, product
+    /// (comma-separated).
     #[arg(long)]
     scenes: Option<String>,
     /// Replace every scene's spp ladder, e.g. 4,16,64.

@@ -22,7 +22,7 @@ use crate::{Error, Result};
 const REF_SEED: u64 = 0x0005_eed0_f4ef;
 
 /// The names `--scenes` accepts, in the order they run.
-const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m";
+const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m, product";
 
 /// One benchmark scene of the render ladder.
 pub struct BenchScene {
@@ -189,7 +189,7 @@ pub fn run_ladder(
             b.exe.display()
         ));
     }
-    let list = scene_list(cfg, opts, heavy, &mut res.notes)?;
+    let list = scene_list(cfg, opts, heavy, out, &mut res.notes)?;
     for bs in &list {
         let t = Instant::now();
         let rows = bench_scene(bs, cfg, opts, mi.as_ref(), baseline, out)?;
@@ -244,6 +244,7 @@ pub(super) fn scene_list(
     cfg: &Config,
     opts: &BenchOptions,
     (heavy, heavy_load): (&Scene, f64),
+    out: &Path,
     notes: &mut Vec<String>,
 ) -> Result<Vec<BenchScene>> {
     let t = Instant::now();
@@ -274,6 +275,18 @@ pub(super) fn scene_list(
         // Quick: Mitsuba would spend most of its time loading the 1 M triangle PLY.
         scene("mesh-1m", heavy.clone(), heavy_load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick),
     ];
+    let wanted = |name: &str| {
+        opts.scenes
+            .as_deref()
+            .is_none_or(|s| s.split(',').any(|w| w.trim() == name))
+    };
+    if wanted("product") {
+        let t = Instant::now();
+        let product = scenes::product_scene(cfg.mesh_tris, out)?;
+        let load = t.elapsed().as_secs_f64();
+        #[rustfmt::skip]
+        list.push(scene("product", product, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick));
+    }
     if let Some(names) = &opts.scenes {
         let want: Vec<&str> = names.split(',').map(str::trim).collect();
         for w in &want {
@@ -395,7 +408,7 @@ fn bench_scene(
     let n = bs.size;
     let img_dir = out.join("images");
     mkdir(&img_dir)?;
-    let baseline = match baseline {
+    let mut baseline = match baseline {
         Some(b) => Some(b.for_scene(bs, &ref_path)?),
         None => None,
     };
@@ -461,10 +474,20 @@ fn bench_scene(
                 )?;
             }
             if let (Some(b), Some(r)) = (&baseline, &mut base) {
-                let o = b.render(bs, spp, opts)?;
-                r.push(o.seconds, o.cpu_seconds, o.load_seconds, o.rays_per_second);
-                if run == 0 {
-                    r.metrics = Some(measure_file(&o.image, n, &reference)?);
+                match b.render(bs, spp, opts) {
+                    Ok(o) => {
+                        r.push(o.seconds, o.cpu_seconds, o.load_seconds, o.rays_per_second);
+                        if run == 0 {
+                            r.metrics = Some(measure_file(&o.image, n, &reference)?);
+                        }
+                    }
+                    // An older baseline may not know the scene: the scene goes on without it.
+                    Err(e) if run == 0 && spp == bs.ladder[0] => {
+                        eprintln!("  baseline left out on {}: {e}", bs.name);
+                        baseline = None;
+                        base = None;
+                    }
+                    Err(e) => return Err(e),
                 }
             }
             if let Some(m) = mi {

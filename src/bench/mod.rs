@@ -77,7 +77,7 @@ pub struct BenchOptions {
     /// runs the same speed probe in this executable and in that one and reports the ratio.
     pub native_exe: Option<PathBuf>,
     /// Only these render-ladder scenes (comma-separated: `room-whitted`, `room-path`,
-    /// `room-emissive`, `mesh-1m`); default all. For a subset that fits a time budget.
+    /// `room-emissive`, `mesh-1m`, `product`); default all. For a subset that fits a time budget.
     pub scenes: Option<String>,
     /// Replaces every scene's spp ladder (e.g. `[4, 16, 64]`).
     pub ladder: Option<Vec<u32>>,
@@ -274,7 +274,7 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
     if wants("threads") {
         let t = Instant::now();
         // The ladder's scenes (its subset notes are the ladder's to give).
-        let list = ladder::scene_list(&cfg, opts, (&heavy, heavy_load), &mut Vec::new())?;
+        let list = ladder::scene_list(&cfg, opts, (&heavy, heavy_load), &out, &mut Vec::new())?;
         res.threads = threads::bench_threads(&cfg, opts, &list)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
     }

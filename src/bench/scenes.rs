@@ -1,6 +1,8 @@
 //! The benchmark scenes, made in code: the two built-in rooms (embedded, so the bench needs no
-//! files) and a displaced sphere of any triangle count for the heavy-mesh and scaling runs.
+//! files), a displaced sphere of any triangle count for the heavy-mesh and scaling runs, and
+//! the product shot (that sphere in rough metal under an HDRI).
 
+use std::path::Path;
 use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Vec3};
@@ -8,13 +10,17 @@ use glam::{DMat4, DVec3, Vec3};
 use crate::render::{self, IntegratorKind, Setup, SetupOptions};
 use crate::sampling::Pattern;
 use crate::scene::builder::{LocalMesh, SphereHint};
-use crate::scene::{self, Bsdf, Light, LoadOptions, Material, Scene, SceneBuilder};
+use crate::scene::{
+    self, Bsdf, Coat, EnvMap, Environment, GgxMode, Light, LoadOptions, Material, Metal, Scene,
+    SceneBuilder,
+};
 use crate::Result;
 
 const ROOM_GLTF: &[u8] = include_bytes!("../../models/room.gltf");
 const ROOM_BIN: &[u8] = include_bytes!("../../models/room.bin");
 const EMISSIVE_GLTF: &[u8] = include_bytes!("../../models/room-emissive.gltf");
 const EMISSIVE_BIN: &[u8] = include_bytes!("../../models/room-emissive.bin");
+const SKY_HDR: &[u8] = include_bytes!("../../models/sky.hdr");
 
 /// The default room (models/room.gltf): point light, mirror and glass spheres.
 pub fn room() -> Result<Scene> {
@@ -131,20 +137,66 @@ pub fn displaced_sphere(n: usize) -> LocalMesh {
 /// The heavy-mesh scene: a displaced sphere of about `n` triangles (diffuse), a floor quad,
 /// one point light and a camera that frames the sphere. Kept as a mesh (no sphere detection).
 pub fn mesh_scene(n: usize) -> Result<Scene> {
-    let opts = LoadOptions {
-        auto_spheres: false,
-        ..Default::default()
-    };
-    let mut b = SceneBuilder::new(format!("bench displaced sphere ({n} triangles)"), &opts);
-    let diffuse = |name: &str, albedo| Material {
-        name: name.into(),
-        bsdf: Bsdf::Diffuse { albedo },
+    let clay = Material {
+        name: "clay".into(),
+        bsdf: Bsdf::Diffuse {
+            albedo: Vec3::new(0.7, 0.55, 0.45),
+        },
         ..Material::default_grey()
     };
-    let clay = b.add_material(diffuse("clay", Vec3::new(0.7, 0.55, 0.45)));
-    let floor = b.add_material(diffuse("floor", Vec3::splat(0.6)));
+    let mut b = sphere_on_floor(n, "bench displaced sphere", clay, GgxMode::default());
+    b.add_light(
+        Light::Point {
+            position: Vec3::new(2.0, 3.0, 3.0),
+            intensity: Vec3::splat(25.0),
+        },
+        DMat4::IDENTITY,
+    );
+    b.finish()
+}
+
+/// The product shot: the displaced sphere of about `n` triangles in a rough copper (GGX,
+/// roughness 0.3) on the same floor, lit by `models/sky.hdr` alone (written to `dir` for the
+/// loader and for Mitsuba's export). Single-scatter GGX, the model Mitsuba renders, so that its
+/// anchors converge to the same image.
+pub fn product_scene(n: usize, dir: &Path) -> Result<Scene> {
+    let copper = Material {
+        name: "copper".into(),
+        bsdf: Bsdf::Conductor(Metal {
+            f0: Vec3::new(0.955, 0.638, 0.538),
+            roughness: 0.3,
+            ggx: GgxMode::Single,
+            coat: Coat::NONE,
+        }),
+        ..Material::default_grey()
+    };
+    let b = sphere_on_floor(n, "bench product shot", copper, GgxMode::Single);
+    let mut scene = b.finish()?;
+    let sky = dir.join("sky.hdr");
+    std::fs::write(&sky, SKY_HDR).map_err(|e| crate::Error::io(&sky, e))?;
+    scene.environment = Environment::Map(Arc::new(EnvMap::load(&sky, 1.0, 0.0)?));
+    Ok(scene)
+}
+
+/// The displaced sphere of about `n` triangles in `material` on a grey diffuse floor, seen by
+/// the bench camera: the heavy mesh's and the product shot's geometry.
+fn sphere_on_floor(n: usize, name: &str, material: Material, ggx: GgxMode) -> SceneBuilder {
+    let opts = LoadOptions {
+        auto_spheres: false,
+        ggx,
+        ..Default::default()
+    };
+    let mut b = SceneBuilder::new(format!("{name} ({n} triangles)"), &opts);
+    let sphere = b.add_material(material);
+    let floor = b.add_material(Material {
+        name: "floor".into(),
+        bsdf: Bsdf::Diffuse {
+            albedo: Vec3::splat(0.6),
+        },
+        ..Material::default_grey()
+    });
     let mut m = displaced_sphere(n);
-    m.material = clay;
+    m.material = sphere;
     b.add_mesh(Arc::new(m), DMat4::IDENTITY, "sphere", SphereHint::Detect);
     let y = -1.2f32;
     let s = 4.0f32;
@@ -163,13 +215,6 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         material: floor,
     };
     b.add_mesh(Arc::new(quad), DMat4::IDENTITY, "floor", SphereHint::Detect);
-    b.add_light(
-        Light::Point {
-            position: Vec3::new(2.0, 3.0, 3.0),
-            intensity: Vec3::splat(25.0),
-        },
-        DMat4::IDENTITY,
-    );
     let eye = DVec3::new(0.0, 0.4, 3.6);
     // Camera → world: looks down its local −Z with local +Y up.
     let fwd = (DVec3::new(0.0, -0.1, 0.0) - eye).normalize();
@@ -182,7 +227,7 @@ pub fn mesh_scene(n: usize) -> Result<Scene> {
         eye.extend(1.0),
     );
     b.add_camera("bench", xf, 40f32.to_radians(), Some(1.0));
-    b.finish()
+    b
 }
 
 #[cfg(test)]

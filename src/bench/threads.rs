@@ -1,12 +1,17 @@
 //! Thread scaling: every render-ladder scene at one spp on one worker thread and on all of
-//! them (or `--threads`), the two interleaved `runs` times, as samples per second of the render
-//! alone (load and BVH build excluded: they are timed elsewhere).
+//! them (or `--threads`), the two alternating, at least [`MIN_RUNS`] times, as samples per
+//! second of the render alone (load and BVH build excluded: they are timed elsewhere). The
+//! speed-up is the median of the ratios of each pair of neighbouring runs, which share the
+//! host's state: this machine's speed drifts by more than the gap to a perfect speed-up.
 
 use super::ladder::{integrator_name, BenchScene};
 use super::stats::median;
 use super::{BenchOptions, Config};
 use crate::render::{self, RenderOptions};
 use crate::Result;
+
+/// Pairs of runs at the least, whatever `--runs` says.
+pub const MIN_RUNS: u32 = 5;
 
 /// One scene's samples per second on one thread and on `threads`.
 #[derive(Clone, Debug)]
@@ -20,12 +25,14 @@ pub struct ThreadsResult {
     pub one: f64,
     /// Median samples per second on `threads`.
     pub many: f64,
+    /// `threads`' samples per second over one thread's in each pair of runs.
+    pub ratios: Vec<f64>,
 }
 
 impl ThreadsResult {
-    /// `threads`' samples per second over one thread's.
+    /// The median of [`Self::ratios`].
     pub fn speedup(&self) -> f64 {
-        self.many / self.one
+        median(&self.ratios)
     }
 }
 
@@ -50,7 +57,7 @@ pub fn bench_threads(
         let setup = bs.setup(cfg.threads_spp, 0, opts.sampler)?;
         let samples = (bs.size as f64).powi(2) * cfg.threads_spp as f64;
         let (mut one, mut many) = (Vec::new(), Vec::new());
-        for _ in 0..cfg.runs {
+        for _ in 0..cfg.runs.max(MIN_RUNS) {
             for (n, v) in [(1, &mut one), (threads, &mut many)] {
                 let (_, stats) = render::render(
                     &setup,
@@ -71,6 +78,7 @@ pub fn bench_threads(
             threads,
             one: median(&one),
             many: median(&many),
+            ratios: one.iter().zip(&many).map(|(a, b)| b / a).collect(),
         };
         eprintln!(
             "  {:<14} {:>7.3} → {:>7.3} M samples/s ({:.2}×)",

@@ -74,7 +74,7 @@ pub fn write_outputs(
         total_seconds,
     );
     ladder::section(&mut s, out, res, cfg)?;
-    threads::section(&mut s, res, cfg);
+    threads::section(&mut s, res);
     traversal::section(&mut s, out, res, cfg)?;
     scaling::section(&mut s, out, res, cfg)?;
     envmap::section(&mut s, res);

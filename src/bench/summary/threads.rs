@@ -5,33 +5,40 @@
 use std::fmt::Write as _;
 
 use super::Summary;
-use crate::bench::{Config, Results};
+use crate::bench::stats::min_max;
+use crate::bench::Results;
 
 /// The share of a perfect n× speed-up the target asks for.
 const EFFICIENCY: f64 = 0.95;
 
-pub(super) fn section(s: &mut Summary, res: &Results, cfg: &Config) {
+pub(super) fn section(s: &mut Summary, res: &Results) {
     let Some(first) = res.threads.first() else {
         return;
     };
     let n = first.threads;
     let _ = writeln!(
         s.md,
-        "\n## Thread scaling ({} spp, render time only, median of {} runs interleaved)\n\n\
+        "\n## Thread scaling ({} spp, render time only)\n\n\
+         1 and {n} threads alternate {} times; samples/s are medians, the speed-up is the median of \
+         each pair's ratio (its range in brackets).\n\n\
          | scene | size | 1 thread M samples/s | {n} threads M samples/s | speed-up |\n\
          |---|---:|---:|---:|---:|",
-        first.spp, cfg.runs
+        first.spp,
+        first.ratios.len()
     );
     for r in &res.threads {
+        let (lo, hi) = min_max(&r.ratios);
         let _ = writeln!(
             s.md,
-            "| {} ({}) | {}² | {:.3} | {:.3} | {:.2}× |",
+            "| {} ({}) | {}² | {:.3} | {:.3} | {:.2}× ({:.2}–{:.2}) |",
             r.scene,
             r.integrator,
             r.size,
             r.one / 1e6,
             r.many / 1e6,
-            r.speedup()
+            r.speedup(),
+            lo,
+            hi
         );
     }
     s.md.push('\n');
@@ -61,7 +68,6 @@ pub(super) fn section(s: &mut Summary, res: &Results, cfg: &Config) {
 mod tests {
     use super::*;
     use crate::bench::threads::ThreadsResult;
-    use crate::bench::BenchOptions;
 
     /// A row of `one` and `many` M samples/s.
     fn result(scene: &'static str, one: f64, many: f64) -> ThreadsResult {
@@ -73,13 +79,13 @@ mod tests {
             threads: 2,
             one: one * 1e6,
             many: many * 1e6,
+            ratios: vec![many / one],
         }
     }
 
     /// The target holds only when every scene reaches 0.95·n, and names the worst.
     #[test]
     fn target_needs_every_scene_and_names_the_worst() {
-        let cfg = Config::new(&BenchOptions::default());
         let verdict = |rows: Vec<ThreadsResult>| {
             let mut s = Summary {
                 md: String::new(),
@@ -89,7 +95,7 @@ mod tests {
                 threads: rows,
                 ..Default::default()
             };
-            section(&mut s, &res, &cfg);
+            section(&mut s, &res);
             let t = s.targets.pop().expect("a target");
             (t.pass, t.detail, s.md)
         };
@@ -97,7 +103,7 @@ mod tests {
         assert_eq!(pass, Some(false));
         assert!(detail.starts_with("worst 1.85× (b)"), "{detail}");
         assert!(
-            md.contains("| b (path) | 64² | 2.000 | 3.700 | 1.85× |"),
+            md.contains("| b (path) | 64² | 2.000 | 3.700 | 1.85× (1.85–1.85) |"),
             "{md}"
         );
         let (pass, _, _) = verdict(vec![result("a", 1.0, 1.95), result("b", 2.0, 3.8)]);
@@ -106,7 +112,7 @@ mod tests {
             md: String::new(),
             targets: Vec::new(),
         };
-        section(&mut s, &Results::default(), &cfg);
+        section(&mut s, &Results::default());
         assert!(
             s.targets.is_empty() && s.md.is_empty(),
             "no rows, no section"
