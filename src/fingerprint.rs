@@ -52,6 +52,14 @@ impl Hasher {
         self.f32(v.z);
     }
 
+    /// A variant's tag, then its vectors.
+    fn tagged(&mut self, tag: u32, vs: &[Vec3]) {
+        self.u32(tag);
+        for v in vs {
+            self.vec3(*v);
+        }
+    }
+
     /// A length prefix, so that consecutive lists cannot trade elements unnoticed.
     fn len(&mut self, n: usize) {
         self.u64(n as u64);
@@ -244,27 +252,16 @@ pub fn scene(scene: &Scene) -> u64 {
             Light::Point {
                 position,
                 intensity,
-            } => {
-                h.u32(0);
-                h.vec3(position);
-                h.vec3(intensity);
-            }
+            } => h.tagged(0, &[position, intensity]),
             Light::Spot(s) => {
-                h.u32(1);
-                h.vec3(s.position);
-                h.vec3(s.direction);
-                h.vec3(s.intensity);
+                h.tagged(1, &[s.position, s.direction, s.intensity]);
                 h.f32(s.inner);
                 h.f32(s.outer);
             }
             Light::Directional {
                 direction,
                 irradiance,
-            } => {
-                h.u32(2);
-                h.vec3(direction);
-                h.vec3(irradiance);
-            }
+            } => h.tagged(2, &[direction, irradiance]),
         }
     }
     h.finish()
@@ -294,6 +291,75 @@ mod tests {
         let mut moved = cam.clone();
         moved.position.x = 1e-7;
         assert_ne!(camera(&moved), camera(&cam));
+    }
+
+    /// Every light and every scattering model, pinned: a change in how they are hashed
+    /// changes every header.
+    #[test]
+    fn the_scene_hash_is_fixed() {
+        use crate::scene::{Coat, GgxMode, Material, Metal, NonMetal, RoughGlass, SpotLight};
+        let bsdfs = [
+            Bsdf::Diffuse {
+                albedo: Vec3::new(0.1, 0.2, 0.3),
+            },
+            Bsdf::Mirror { color: Vec3::ONE },
+            Bsdf::Dielectric {
+                ior: 1.5,
+                tint: Vec3::ONE,
+            },
+            Bsdf::Conductor(Metal {
+                f0: Vec3::splat(0.9),
+                roughness: 0.3,
+                ggx: GgxMode::Single,
+                coat: Coat {
+                    weight: 0.5,
+                    roughness: 0.1,
+                },
+            }),
+            Bsdf::RoughDielectric(RoughGlass {
+                ior: 1.33,
+                tint: Vec3::ONE,
+                roughness: 0.2,
+                ggx: GgxMode::Multiscatter,
+            }),
+            Bsdf::Layered(NonMetal {
+                base: Vec3::splat(0.5),
+                ior: 1.5,
+                specular: 1.0,
+                specular_color: Vec3::ONE,
+                roughness: 0.5,
+                ggx: GgxMode::Multiscatter,
+                coat: Coat::NONE,
+            }),
+        ];
+        let s = Scene {
+            materials: bsdfs
+                .iter()
+                .map(|&bsdf| Material {
+                    bsdf,
+                    ..Material::default_grey()
+                })
+                .collect(),
+            lights: vec![
+                Light::Point {
+                    position: Vec3::Y,
+                    intensity: Vec3::ONE,
+                },
+                Light::Spot(SpotLight {
+                    position: Vec3::X,
+                    direction: -Vec3::Y,
+                    intensity: Vec3::splat(2.0),
+                    inner: 0.2,
+                    outer: 0.4,
+                }),
+                Light::Directional {
+                    direction: -Vec3::Z,
+                    irradiance: Vec3::splat(3.0),
+                },
+            ],
+            ..Default::default()
+        };
+        assert_eq!(format!("{:016x}", scene(&s)), "0f5555041cc1e2ec");
     }
 
     #[test]
