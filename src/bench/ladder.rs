@@ -238,7 +238,7 @@ fn detect_mitsuba(
     }
 }
 
-/// The scenes of this run: all four, or the `--scenes` subset, with `--ladder` and `--ref-spp`
+/// The scenes of this run: all five, or the `--scenes` subset, with `--ladder` and `--ref-spp`
 /// applied (and noted).
 pub(super) fn scene_list(
     cfg: &Config,
