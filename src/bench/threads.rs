@@ -2,7 +2,8 @@
 //! them (or `--threads`), the two alternating, at least [`MIN_RUNS`] times, as samples per
 //! second of the render alone (load and BVH build excluded: they are timed elsewhere). The
 //! speed-up is the median of the ratios of each pair of neighbouring runs, which share the
-//! host's state: this machine's speed drifts by more than the gap to a perfect speed-up.
+//! host's state: this machine's speed drifts by more than the gap to a perfect speed-up
+//! (`docs/design/thread-scaling.md`).
 
 use super::ladder::{integrator_name, BenchScene};
 use super::stats::median;
