@@ -176,7 +176,7 @@ impl Runs {
 pub fn run_ladder(
     cfg: &Config,
     opts: &BenchOptions,
-    heavy: (&Scene, f64),
+    list: &[BenchScene],
     baseline: Option<&Baseline>,
     out: &Path,
     res: &mut Results,
@@ -189,8 +189,7 @@ pub fn run_ladder(
             b.exe.display()
         ));
     }
-    let list = scene_list(cfg, opts, heavy, out, &mut res.notes)?;
-    for bs in &list {
+    for bs in list {
         let t = Instant::now();
         let rows = bench_scene(bs, cfg, opts, mi.as_ref(), baseline, out)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
@@ -275,21 +274,19 @@ pub(super) fn scene_list(
         // Quick: Mitsuba would spend most of its time loading the 1 M triangle PLY.
         scene("mesh-1m", heavy.clone(), heavy_load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick),
     ];
-    let wanted = |name: &str| {
-        opts.scenes
-            .as_deref()
-            .is_none_or(|s| s.split(',').any(|w| w.trim() == name))
-    };
-    if wanted("product") {
+    let want: Option<Vec<&str>> = opts
+        .scenes
+        .as_deref()
+        .map(|s| s.split(',').map(str::trim).collect());
+    if want.as_ref().is_none_or(|w| w.contains(&"product")) {
         let t = Instant::now();
         let product = scenes::product_scene(cfg.mesh_tris, out)?;
         let load = t.elapsed().as_secs_f64();
         #[rustfmt::skip]
         list.push(scene("product", product, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick));
     }
-    if let Some(names) = &opts.scenes {
-        let want: Vec<&str> = names.split(',').map(str::trim).collect();
-        for w in &want {
+    if let Some(want) = &want {
+        for w in want {
             if !list.iter().any(|bs| bs.name == *w) {
                 return Err(Error::Usage(format!("--scenes {w}: scenes are {SCENES}")));
             }

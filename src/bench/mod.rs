@@ -260,21 +260,19 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
     let heavy = scenes::mesh_scene(cfg.mesh_tris)?;
     let heavy_load = t.elapsed().as_secs_f64();
 
+    // The ladder's scenes, made once for the render ladder and the thread scaling.
+    let list = if wants("render") || wants("threads") {
+        ladder::scene_list(&cfg, opts, (&heavy, heavy_load), &out, &mut res.notes)?
+    } else {
+        Vec::new()
+    };
+
     if wants("render") {
-        ladder::run_ladder(
-            &cfg,
-            opts,
-            (&heavy, heavy_load),
-            baseline.as_ref(),
-            &out,
-            &mut res,
-        )?;
+        ladder::run_ladder(&cfg, opts, &list, baseline.as_ref(), &out, &mut res)?;
     }
 
     if wants("threads") {
         let t = Instant::now();
-        // The ladder's scenes (its subset notes are the ladder's to give).
-        let list = ladder::scene_list(&cfg, opts, (&heavy, heavy_load), &out, &mut Vec::new())?;
         res.threads = threads::bench_threads(&cfg, opts, &list)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
     }
