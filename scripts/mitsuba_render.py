@@ -44,6 +44,19 @@ def write_exr(mi, array, path):
             os.remove(tmp)
 
 
+def peak_rss_bytes():
+    """This process's peak resident set (Linux VmHWM), or None where /proc has none. Not
+    getrusage's ru_maxrss: Linux carries the parent's peak into a child's."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return None
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("scene")
@@ -135,6 +148,7 @@ def main(argv=None):
                 "height": height,
                 "spp": spp_done,
                 "load_seconds": round(t_load, 4),
+                "peak_rss_bytes": peak_rss_bytes(),
                 "render_seconds": round(t_render, 4),
                 "render_cpu_seconds": round(c_render, 4),
                 "samples_per_second": samples / t_render if t_render > 0 else None,

@@ -13,9 +13,9 @@
 use glam::{Vec3, Vec3A};
 use obvhs::{
     aabb::Aabb,
-    bvh2::Bvh2,
+    bvh2::{node::Bvh2Node, Bvh2},
     cwbvh::{bvh2_to_cwbvh::Bvh2Converter, node::CwBvhNode, CwBvh},
-    ploc::PlocBuilder,
+    ploc::{PlocBuilder, PlocSearchDistance},
     Boundable, BvhBuildParams,
 };
 use rayon::prelude::*;
@@ -29,22 +29,43 @@ const SPLIT_WAYS: usize = 8;
 
 /// Builds the CWBVH over `prims` with `params`, converting in parallel from
 /// [`SPLIT_MIN_PRIMITIVES`] primitives on.
-pub fn build_cwbvh<T: Boundable>(prims: &[T], params: BvhBuildParams) -> CwBvh {
+pub fn build_cwbvh<T: Boundable + Sync>(prims: &[T], params: BvhBuildParams) -> CwBvh {
     build_cwbvh_with(prims, params, prims.len() >= SPLIT_MIN_PRIMITIVES)
 }
 
 /// [`build_cwbvh`], choosing whether to convert the top subtrees in parallel.
-pub fn build_cwbvh_with<T: Boundable>(prims: &[T], params: BvhBuildParams, split: bool) -> CwBvh {
-    if prims.is_empty() {
+pub fn build_cwbvh_with<T: Boundable + Sync>(
+    prims: &[T],
+    params: BvhBuildParams,
+    split: bool,
+) -> CwBvh {
+    let leaves = prims
+        .par_iter()
+        .enumerate()
+        .map(|(i, p)| leaf(p.aabb(), i as u32))
+        .collect();
+    build_cwbvh_from_leaves(leaves, params, split)
+}
+
+/// The leaf of primitive `index` with box `aabb`, as [`build_cwbvh_from_leaves`] takes it.
+#[inline]
+pub fn leaf(aabb: Aabb, index: u32) -> Bvh2Node {
+    Bvh2Node::new(aabb, 1, index)
+}
+
+/// [`build_cwbvh_with`] from the primitives' leaves (`leaves[i]` is [`leaf`]`(box, i)`), which
+/// become the PLOC builder's first level as they are: the caller makes them straight from its
+/// primitives, with no list of boxes beside them (32 bytes a primitive less at the build's peak:
+/// `docs/design/bvh.md`). The tree is the one obvhs's `PlocBuilder::build` makes from those boxes.
+pub fn build_cwbvh_from_leaves(
+    leaves: Vec<Bvh2Node>,
+    params: BvhBuildParams,
+    split: bool,
+) -> CwBvh {
+    if leaves.is_empty() {
         return CwBvh::default();
     }
-    let mut bvh2 = PlocBuilder::with_capacity(prims.len()).build(
-        params.ploc_search_distance,
-        prims,
-        (0..prims.len() as u32).collect::<Vec<_>>(),
-        params.sort_precision,
-        params.search_depth_threshold,
-    );
+    let mut bvh2 = ploc(leaves, &params);
     obvhs::bvh2::reinsertion::ReinsertionOptimizer::default().run(
         &mut bvh2,
         params.reinsertion_batch_ratio,
@@ -73,6 +94,43 @@ pub fn build_cwbvh_with<T: Boundable>(prims: &[T], params: BvhBuildParams, split
         })
         .collect();
     join(*bvh2.nodes[0].aabb(), children)
+}
+
+/// obvhs's PLOC build from leaves: what `PlocBuilder::build` runs after making the leaves from
+/// boxes (the same search distance, sort and threshold, so the same tree).
+fn ploc(leaves: Vec<Bvh2Node>, params: &BvhBuildParams) -> Bvh2 {
+    let n = leaves.len();
+    let total = leaves
+        .par_iter()
+        .fold(Aabb::empty, |a, l| a.union(l.aabb()))
+        .reduce(Aabb::empty, |a, b| a.union(&b));
+    let mut bvh2 = Bvh2::default();
+    bvh2.reset_for_reuse(n, Some((0..n as u32).collect()));
+    let mut builder = PlocBuilder::new();
+    builder.current_nodes = leaves;
+    let (sort, depth) = (params.sort_precision, params.search_depth_threshold);
+    let b = &mut builder;
+    match params.ploc_search_distance {
+        PlocSearchDistance::Minimum => {
+            b.build_ploc_from_leaves::<1, false>(&mut bvh2, total, sort, depth)
+        }
+        PlocSearchDistance::VeryLow => {
+            b.build_ploc_from_leaves::<2, false>(&mut bvh2, total, sort, depth)
+        }
+        PlocSearchDistance::Low => {
+            b.build_ploc_from_leaves::<6, false>(&mut bvh2, total, sort, depth)
+        }
+        PlocSearchDistance::Medium => {
+            b.build_ploc_from_leaves::<14, false>(&mut bvh2, total, sort, depth)
+        }
+        PlocSearchDistance::High => {
+            b.build_ploc_from_leaves::<24, false>(&mut bvh2, total, sort, depth)
+        }
+        PlocSearchDistance::VeryHigh => {
+            b.build_ploc_from_leaves::<32, false>(&mut bvh2, total, sort, depth)
+        }
+    }
+    bvh2
 }
 
 /// A child of the joined root.
@@ -375,6 +433,46 @@ mod tests {
                 Aabb::new(c - h, c + h)
             })
             .collect()
+    }
+
+    /// The PLOC build from leaves makes obvhs's tree: the same nodes and primitive order as
+    /// `PlocBuilder::build` from the same boxes, for each search distance.
+    #[test]
+    fn leaves_build_obvhs_tree() {
+        let b = boxes(20_000);
+        let params = BvhBuildParams::fast_build();
+        for distance in [
+            PlocSearchDistance::Minimum,
+            PlocSearchDistance::Low,
+            PlocSearchDistance::High,
+        ] {
+            let p = BvhBuildParams {
+                ploc_search_distance: distance,
+                ..params
+            };
+            let ours = ploc(
+                b.iter()
+                    .enumerate()
+                    .map(|(i, a)| leaf(*a, i as u32))
+                    .collect(),
+                &p,
+            );
+            let theirs = PlocBuilder::new().build(
+                distance,
+                &b,
+                (0..b.len() as u32).collect(),
+                p.sort_precision,
+                p.search_depth_threshold,
+            );
+            assert_eq!(ours.primitive_indices, theirs.primitive_indices);
+            assert_eq!(ours.nodes.len(), theirs.nodes.len());
+            for (x, y) in ours.nodes.iter().zip(&theirs.nodes) {
+                assert_eq!(
+                    (x.aabb(), x.prim_count, x.first_index),
+                    (y.aabb(), y.prim_count, y.first_index)
+                );
+            }
+        }
     }
 
     /// The joined tree passes obvhs's own validation (every node and primitive reached once,

@@ -153,6 +153,42 @@ pub struct Accel<'s> {
     pub build_time: Duration,
 }
 
+/// The primitive with id `id`: triangles are numbered through the meshes in order (`mesh_first`
+/// holds each mesh's first), spheres after the `triangles` of them.
+#[inline]
+fn prim_ref(mesh_first: &[u32], triangles: u32, id: u32) -> PrimRef {
+    if id >= triangles {
+        return PrimRef {
+            mesh: PrimRef::SPHERE,
+            index: id - triangles,
+        };
+    }
+    // The last mesh starting at or before id (empty meshes share their successor's start).
+    let mesh = mesh_first.partition_point(|&f| f <= id) - 1;
+    PrimRef {
+        mesh: mesh as u32,
+        index: id - mesh_first[mesh],
+    }
+}
+
+/// What [`Accel`] stores per slot for primitive `p`: a triangle's vertices, or a sphere's
+/// marker (see [`is_sphere`]).
+fn slot_data(scene: &Scene, p: PrimRef) -> [Vec3; 3] {
+    if p.mesh == PrimRef::SPHERE {
+        let s = &scene.spheres[p.index as usize];
+        return [s.center, Vec3::new(s.radius, f32::NAN, f32::NAN), Vec3::NAN];
+    }
+    let m = &scene.meshes[p.mesh as usize];
+    let v = m.indices[p.index as usize].map(|i| m.positions[i as usize]);
+    // Loaders refuse non-finite vertices; a hand-made scene's become a point that no ray hits
+    // (and that the sphere marker cannot be mistaken for).
+    if v.iter().all(|p| p.is_finite()) {
+        v
+    } else {
+        [Vec3::ZERO; 3]
+    }
+}
+
 impl<'s> Accel<'s> {
     /// Builds the BVH over all of `scene`'s primitives ([`DEFAULT_PRESET`]).
     pub fn build(scene: &'s Scene) -> Self {
@@ -168,25 +204,15 @@ impl<'s> Accel<'s> {
     /// [`Accel::build_with`], choosing whether the BVH conversion runs split (`accel::build`).
     fn build_split(scene: &'s Scene, params: BvhBuildParams, split: bool) -> Self {
         let start = Instant::now();
-        let triangles = scene.triangle_count();
-        let mut data = Vec::with_capacity(triangles + scene.spheres.len());
+        let triangles = scene.triangle_count() as u32;
         let mut mesh_first = Vec::with_capacity(scene.meshes.len());
+        let mut first = 0;
         for m in &scene.meshes {
-            mesh_first.push(data.len() as u32);
-            data.par_extend(m.indices.par_iter().map(|t| {
-                let v = t.map(|i| m.positions[i as usize]);
-                // Loaders refuse non-finite vertices; a hand-made scene's become a point that
-                // no ray hits (and that the sphere marker cannot be mistaken for).
-                if v.iter().all(|p| p.is_finite()) {
-                    v
-                } else {
-                    [Vec3::ZERO; 3]
-                }
-            }));
+            mesh_first.push(first);
+            first += m.indices.len() as u32;
         }
-        for s in &scene.spheres {
-            data.push([s.center, Vec3::new(s.radius, f32::NAN, f32::NAN), Vec3::NAN]);
-        }
+        let count = triangles + scene.spheres.len() as u32;
+        let slot_data = |id: u32| slot_data(scene, prim_ref(&mesh_first, triangles, id));
         // The slab test rounds: a ray through a vertex or an edge can graze the box of the
         // triangle it hits and miss it (measured: 1 escape in 146 k rays from inside an
         // icosphere), and a flat triangle's box has no thickness at all. Pad each box by ulps
@@ -195,10 +221,11 @@ impl<'s> Accel<'s> {
         // of the scene diagonal, which bounds |p − o| for every ray starting in the scene
         // (obvhs evaluates (q·extent + p − o)/d with p the node's grid origin).
         let diag = scene.bounds().map_or(0.0, |(lo, hi)| (hi - lo).length());
-        let aabbs: Vec<Aabb> = data
-            .par_iter()
-            .map(|d| {
-                let (lo, hi) = if is_sphere(d) {
+        let leaves = (0..count)
+            .into_par_iter()
+            .map(|id| {
+                let d = slot_data(id);
+                let (lo, hi) = if is_sphere(&d) {
                     let r = Vec3::splat(d[1].x);
                     (d[0] - r, d[0] + r)
                 } else {
@@ -206,17 +233,17 @@ impl<'s> Accel<'s> {
                 };
                 let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON)
                     + Vec3::splat(diag * (8.0 * f32::EPSILON));
-                Aabb::new((lo - pad).into(), (hi + pad).into())
+                build::leaf(Aabb::new((lo - pad).into(), (hi + pad).into()), id)
             })
             .collect();
-        let mut bvh = build::build_cwbvh_with(&aabbs, params, split);
-        drop(aabbs);
-        // Reorder once so that slot i holds the data of the primitive the BVH stores there;
-        // the index list itself becomes the slot → id table.
+        let mut bvh = build::build_cwbvh_from_leaves(leaves, params, split);
+        // Slot i holds the data of the primitive the BVH stores there, read from the scene
+        // only now: no copy in id order lives through the build (36 bytes a triangle less at
+        // its peak, `docs/design/bvh.md`). The index list itself becomes the slot → id table.
         let data: Vec<[Vec3; 3]> = bvh
             .primitive_indices
             .par_iter()
-            .map(|&i| data[i as usize])
+            .map(|&id| slot_data(id))
             .collect();
         let ids = std::mem::take(&mut bvh.primitive_indices);
         let t_scale = 2f32.powi(
@@ -233,7 +260,7 @@ impl<'s> Accel<'s> {
             data,
             ids,
             mesh_first,
-            triangles: triangles as u32,
+            triangles,
             flat,
             slot_prims: Vec::new(),
             passable: Vec::new(),
@@ -285,18 +312,7 @@ impl<'s> Accel<'s> {
     /// The primitive with id `id` (see `ids`).
     #[inline]
     fn prim_ref(&self, id: u32) -> PrimRef {
-        if id >= self.triangles {
-            return PrimRef {
-                mesh: PrimRef::SPHERE,
-                index: id - self.triangles,
-            };
-        }
-        // The last mesh starting at or before id (empty meshes share their successor's start).
-        let mesh = self.mesh_first.partition_point(|&f| f <= id) - 1;
-        PrimRef {
-            mesh: mesh as u32,
-            index: id - self.mesh_first[mesh],
-        }
+        prim_ref(&self.mesh_first, self.triangles, id)
     }
 
     /// The hit of `ray` with the primitive in `slot` in (0, `tmax`): its distance and, for a

@@ -23,12 +23,12 @@ pub fn csv_f(v: f64) -> String {
 pub fn write_bench_csv(path: &Path, rows: &[Row]) -> Result<()> {
     let mut s = String::from(
         "scene,renderer,spp,seconds,samples_per_s,rays_per_s,rel_mse,block_error,load_seconds,\
-         width,height,runs,seconds_min,seconds_max,brightness_ratio,cpu_seconds,samples_per_cpu_s\n",
+         width,height,runs,seconds_min,seconds_max,brightness_ratio,cpu_seconds,samples_per_cpu_s,peak_bytes\n",
     );
     for r in rows {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.renderer,
             r.spp,
@@ -46,6 +46,7 @@ pub fn write_bench_csv(path: &Path, rows: &[Row]) -> Result<()> {
             csv_f(r.brightness),
             csv_f(r.cpu_seconds),
             csv_f(r.spp as f64 * r.width as f64 * r.height as f64 / r.cpu_seconds),
+            r.peak_bytes.map(csv_f).unwrap_or_default(),
         );
     }
     write_text(path, &s)

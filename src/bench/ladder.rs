@@ -86,6 +86,9 @@ pub struct Row {
     pub block_error: f64,
     pub brightness: f64,
     pub load_seconds: f64,
+    /// Peak resident memory of the whole process (median over runs): Mitsuba's script, and
+    /// snell's probe child ([`super::peak`]) where the scene has Mitsuba anchors.
+    pub peak_bytes: Option<f64>,
 }
 
 impl Row {
@@ -110,6 +113,7 @@ struct Runs {
     cpu: Vec<f64>,
     load: Vec<f64>,
     rays: Vec<f64>,
+    peak: Vec<f64>,
     /// The first run's image against the reference.
     metrics: Option<Metrics>,
 }
@@ -122,6 +126,7 @@ impl Runs {
             cpu: Vec::new(),
             load: Vec::new(),
             rays: Vec::new(),
+            peak: Vec::new(),
             metrics: None,
         }
     }
@@ -158,6 +163,7 @@ impl Runs {
             block_error: m.block_rel_error,
             brightness: m.brightness_ratio,
             load_seconds: median(&self.load),
+            peak_bytes: (!self.peak.is_empty()).then(|| median(&self.peak)),
         };
         eprintln!(
             "  {spp:>5} spp  {:<22} {:>8.3} s  {:>6.2} M samples/s  relMSE {:.3e}  block {:.4}",
@@ -439,6 +445,21 @@ fn bench_scene(
     for &spp in &bs.ladder {
         let setup = bs.setup(spp, 0, opts.sampler)?;
         let mut snell = Runs::new(snell_name.clone());
+        if !variants.is_empty() && spp == bs.ladder[0] {
+            // Beside Mitsuba's peaks: once per scene, in a child of its own.
+            let exe = super::host::current_exe()?;
+            let args = super::probe::probe_args(opts);
+            let dir = out.join("peak");
+            mkdir(&dir)?;
+            snell.peak.push(super::peak::measure(
+                &exe,
+                &args,
+                bs,
+                (spp, cfg.mesh_tris),
+                &dir,
+                opts.threads,
+            )?);
+        }
         let mut base = baseline.as_ref().map(|b| Runs::new(b.renderer.clone()));
         let mut mis: Vec<Runs> = variants
             .iter()
@@ -492,6 +513,7 @@ fn bench_scene(
                     let img_path = mi_dir.join(format!("{v}-{spp}spp.exr"));
                     let o = m.render(v, &mi_dir.join("scene.xml"), &img_path, spp)?;
                     r.push(o.render_seconds, o.render_cpu_seconds, o.load_seconds, None);
+                    r.peak.extend(o.peak_bytes);
                     if run == 0 {
                         r.metrics = Some(measure_file(&img_path, n, &reference)?);
                     }

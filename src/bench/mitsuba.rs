@@ -43,6 +43,8 @@ pub struct MiRun {
     pub render_cpu_seconds: f64,
     /// Whole subprocess (Python start, imports, load, render, write).
     pub wall_seconds: f64,
+    /// The subprocess's peak resident set (`VmHWM`), if the script could read it.
+    pub peak_bytes: Option<f64>,
 }
 
 fn candidates(explicit: Option<&Path>) -> Vec<PathBuf> {
@@ -179,6 +181,7 @@ impl Mitsuba {
             render_seconds: num("render_seconds"),
             render_cpu_seconds: num("render_cpu_seconds"),
             wall_seconds,
+            peak_bytes: j.get("peak_rss_bytes").and_then(|v| v.as_f64()),
         })
     }
 }

@@ -31,6 +31,7 @@ mod host;
 mod ladder;
 pub mod memory;
 pub mod mitsuba;
+mod peak;
 mod probe;
 mod scaling;
 pub mod scenes;
@@ -207,6 +208,9 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
         let spec = spec.to_string_lossy().to_string();
         if let Some(rest) = spec.strip_prefix("speed:") {
             return probe::speed_probe_main(rest);
+        }
+        if let Some(rest) = spec.strip_prefix("peak:") {
+            return peak::probe_main(rest);
         }
         if let Some(file) = spec.strip_prefix("env:") {
             return envmap::probe_main(file);

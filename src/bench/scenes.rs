@@ -178,6 +178,18 @@ pub fn product_scene(n: usize, dir: &Path) -> Result<Scene> {
     Ok(scene)
 }
 
+/// The ladder scene called `name` (`snell bench --scenes`), its generated meshes of about `n`
+/// triangles, the product shot's sky written to `dir`.
+pub fn by_name(name: &str, n: usize, dir: &Path) -> Result<Scene> {
+    match name {
+        "room-whitted" | "room-path" => room(),
+        "room-emissive" => room_emissive(),
+        "mesh-1m" => mesh_scene(n),
+        "product" => product_scene(n, dir),
+        _ => Err(crate::Error::Usage(format!("no bench scene {name}"))),
+    }
+}
+
 /// The displaced sphere of about `n` triangles in `material` on a grey diffuse floor, seen by
 /// the bench camera: the heavy mesh's and the product shot's geometry.
 fn sphere_on_floor(n: usize, name: &str, material: Material, ggx: GgxMode) -> SceneBuilder {

@@ -17,6 +17,10 @@ use crate::Result;
 /// The slowest the new snell may be against the baseline at equal error.
 const BASELINE_TIME_RATIO: f64 = 1.05;
 
+/// The scenes whose peak resident memory may be no more than Mitsuba's (the users' scenes; on
+/// the rooms Python and Mitsuba's libraries alone outweigh snell).
+const MEMORY_TARGET_SCENES: [&str; 1] = ["product"];
+
 pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) -> Result<()> {
     if res.rows.is_empty() {
         return Ok(());
@@ -32,6 +36,9 @@ pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) 
     for scene in &scenes {
         mitsuba_error_target(s, &res.rows, scene);
         baseline_target(s, &res.rows, scene);
+        if MEMORY_TARGET_SCENES.contains(&scene.as_str()) {
+            memory_target(s, &res.rows, scene);
+        }
     }
     // Statistical agreement, for the record.
     let _ = writeln!(
@@ -78,20 +85,22 @@ fn table(md: &mut String, rows: &[Row]) {
         md,
         "Seconds = the render alone (median); load = scene load + BVH build (snell) or \
          `load_file` (Mitsuba). Error against a high-spp snell reference of the same scene \
-         (other seed, default sampler).\n"
+         (other seed, default sampler). Peak = the whole process's peak resident memory \
+         (Mitsuba's script; snell's in a child making the scene and rendering the first \
+         rung), where Mitsuba renders the scene.\n"
     );
     let _ = writeln!(
         md,
-        "| scene | renderer | spp | size | seconds | CPU s | M samples/s | M rays/s | relMSE | block error | brightness | load s |"
+        "| scene | renderer | spp | size | seconds | CPU s | M samples/s | M rays/s | relMSE | block error | brightness | load s | peak MiB |"
     );
     let _ = writeln!(
         md,
-        "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     );
     for r in rows {
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {}×{} | {:.3} | {:.3} | {:.3} | {} | {:.3e} | {:.4} | {:.4} | {:.3} |",
+            "| {} | {} | {} | {}×{} | {:.3} | {:.3} | {:.3} | {} | {:.3e} | {:.4} | {:.4} | {:.3} | {} |",
             r.scene,
             r.renderer,
             r.spp,
@@ -106,7 +115,10 @@ fn table(md: &mut String, rows: &[Row]) {
             r.rel_mse,
             r.block_error,
             r.brightness,
-            r.load_seconds
+            r.load_seconds,
+            r.peak_bytes
+                .map(|v| format!("{:.0}", v / MIB))
+                .unwrap_or_else(|| "–".into())
         );
     }
     md.push('\n');
@@ -274,4 +286,104 @@ fn baseline_target(s: &mut Summary, rows: &[Row], scene: &str) {
             short_by(pass, q / BASELINE_TIME_RATIO - 1.0)
         ),
     );
+}
+
+const MIB: f64 = 1024.0 * 1024.0;
+
+/// snell's whole-process peak on `scene` no more than that of any Mitsuba variant at the same
+/// rung (when both were measured).
+fn memory_target(s: &mut Summary, rows: &[Row], scene: &str) {
+    let Some((snell, peak)) = rows
+        .iter()
+        .filter(|r| r.scene == scene && r.is_snell())
+        .find_map(|r| r.peak_bytes.map(|p| (r, p)))
+    else {
+        return;
+    };
+    let Some((mi, mi_peak)) = rows
+        .iter()
+        .filter(|r| r.scene == scene && r.spp == snell.spp && r.renderer.starts_with("mitsuba"))
+        .filter_map(|r| r.peak_bytes.map(|p| (r, p)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+    else {
+        return;
+    };
+    let pass = peak <= mi_peak;
+    s.target(
+        format!("{scene}: peak resident memory ≤ Mitsuba's"),
+        Some(pass),
+        format!(
+            "snell {:.0} MiB, {} {:.0} MiB (whole processes, {} spp){}",
+            peak / MIB,
+            mi.renderer,
+            mi_peak / MIB,
+            snell.spp,
+            short_by(pass, peak / mi_peak - 1.0)
+        ),
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(scene: &str, renderer: &str, spp: u32, peak_mib: Option<f64>) -> Row {
+        Row {
+            scene: scene.into(),
+            renderer: renderer.into(),
+            spp,
+            width: 8,
+            height: 8,
+            seconds: 1.0,
+            seconds_min: 1.0,
+            seconds_max: 1.0,
+            runs: 1,
+            samples_per_second: 64.0 * spp as f64,
+            cpu_seconds: 2.0,
+            rays_per_second: None,
+            rel_mse: 1.0 / spp as f64,
+            block_error: 0.1,
+            brightness: 1.0,
+            load_seconds: 0.1,
+            peak_bytes: peak_mib.map(|m| m * MIB),
+        }
+    }
+
+    /// The memory target compares snell's peak with the smaller Mitsuba peak at the same rung,
+    /// and is left out where either was not measured.
+    #[test]
+    fn memory_target_takes_the_leanest_mitsuba_at_the_same_rung() {
+        let verdict = |snell: f64| {
+            let rows = vec![
+                row("product", "snell path", 4, Some(snell)),
+                row("product", "mitsuba scalar_rgb", 4, Some(230.0)),
+                row("product", "mitsuba llvm_ad_rgb", 4, Some(240.0)),
+                row("product", "snell path", 16, None),
+                row("product", "mitsuba scalar_rgb", 16, Some(100.0)),
+            ];
+            let mut s = Summary {
+                md: String::new(),
+                targets: Vec::new(),
+            };
+            memory_target(&mut s, &rows, "product");
+            s.targets.pop().map(|t| (t.pass, t.detail))
+        };
+        let (pass, detail) = verdict(229.0).expect("a target");
+        assert_eq!(pass, Some(true));
+        assert!(
+            detail.starts_with("snell 229 MiB, mitsuba scalar_rgb 230 MiB"),
+            "{detail}"
+        );
+        assert_eq!(verdict(235.0).expect("a target").0, Some(false));
+        let mut s = Summary {
+            md: String::new(),
+            targets: Vec::new(),
+        };
+        memory_target(
+            &mut s,
+            &[row("product", "snell path", 4, Some(1.0))],
+            "product",
+        );
+        assert!(s.targets.is_empty());
+    }
 }
