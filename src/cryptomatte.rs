@@ -211,9 +211,10 @@ pub fn count_of(cov: f32, spp: u32) -> u32 {
 /// The ids of every object and material of a scene, looked up per sample by the render loop.
 #[derive(Clone, Debug)]
 pub struct SceneIds {
-    /// Per mesh, then per sphere.
+    /// Per mesh, then per sphere, then per instance.
     objects: Vec<u32>,
     meshes: usize,
+    spheres: usize,
     materials: Vec<u32>,
     /// Name → id, per kind.
     pub manifests: BTreeMap<Kind, BTreeMap<String, u32>>,
@@ -233,12 +234,14 @@ impl SceneIds {
                 .iter()
                 .map(|m| m.name.as_str())
                 .chain(scene.spheres.iter().map(|s| s.name.as_str()))
+                .chain(scene.instances.iter().map(|i| i.name.as_str()))
                 .collect(),
         );
         let (materials, mm) = names(scene.materials.iter().map(|m| m.name.as_str()).collect());
         SceneIds {
             objects,
             meshes: scene.meshes.len(),
+            spheres: scene.spheres.len(),
             materials,
             manifests: BTreeMap::from([(Kind::Object, om), (Kind::Material, mm)]),
         }
@@ -247,7 +250,9 @@ impl SceneIds {
     /// The object id of primitive `p`.
     #[inline]
     pub fn object(&self, p: PrimRef) -> u32 {
-        if p.mesh == PrimRef::SPHERE {
+        if p.in_instance() {
+            self.objects[self.meshes + self.spheres + p.instance as usize]
+        } else if p.mesh == PrimRef::SPHERE {
             self.objects[self.meshes + p.index as usize]
         } else {
             self.objects[p.mesh as usize]

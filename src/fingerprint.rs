@@ -124,22 +124,21 @@ pub fn scene(scene: &Scene) -> u64 {
     }
     h.len(scene.meshes.len());
     for m in &scene.meshes {
-        h.u32(m.material);
-        for list in [&m.positions, &m.normals] {
-            h.len(list.len());
-            for v in list {
-                h.vec3(*v);
+        mesh(&mut h, m);
+    }
+    // Only when there are any, so that every other scene keeps its fingerprint.
+    if !scene.instances.is_empty() {
+        h.str("instances");
+        h.len(scene.prototypes.len());
+        for m in &scene.prototypes {
+            mesh(&mut h, m);
+        }
+        h.len(scene.instances.len());
+        for i in &scene.instances {
+            h.u32(i.mesh);
+            for c in i.to_world.to_cols_array() {
+                h.f32(c);
             }
-        }
-        h.len(m.uvs.len());
-        for uv in &m.uvs {
-            h.f32(uv.x);
-            h.f32(uv.y);
-        }
-        h.len(m.indices.len());
-        for t in &m.indices {
-            h.u64(t[0] as u64 | (t[1] as u64) << 32);
-            h.u32(t[2]);
         }
     }
     h.len(scene.spheres.len());
@@ -265,6 +264,27 @@ pub fn scene(scene: &Scene) -> u64 {
         }
     }
     h.finish()
+}
+
+/// Hashes one mesh's geometry and material.
+fn mesh(h: &mut Hasher, m: &crate::scene::Mesh) {
+    h.u32(m.material);
+    for list in [&m.positions, &m.normals] {
+        h.len(list.len());
+        for v in list {
+            h.vec3(*v);
+        }
+    }
+    h.len(m.uvs.len());
+    for uv in &m.uvs {
+        h.f32(uv.x);
+        h.f32(uv.y);
+    }
+    h.len(m.indices.len());
+    for t in &m.indices {
+        h.u64(t[0] as u64 | (t[1] as u64) << 32);
+        h.u32(t[2]);
+    }
 }
 
 /// The fingerprint of the camera's view: position, orientation and field of view (its name

@@ -308,8 +308,8 @@ struct BenchArgs {
     /// Another snell build (e.g. target-cpu=native) whose speed to compare.
     #[arg(long)]
     native_exe: Option<PathBuf>,
-    /// Only these render scenes: room-whitted, room-path, room-emissive, mesh-1m, product
-    /// (comma-separated).
+    /// Only these render scenes: room-whitted, room-path, room-emissive, mesh-1m, product,
+    /// forest (comma-separated; the forest runs only when named).
     #[arg(long)]
     scenes: Option<String>,
     /// Replace every scene's spp ladder, e.g. 4,16,64.
@@ -474,9 +474,19 @@ fn load_scene(a: &SceneArgs, warnings: bool) -> snell::Result<Scene> {
         }
     }
     if a.log_level >= LogLevel::Info {
+        let instances = if scene.instances.is_empty() {
+            String::new()
+        } else {
+            format!(
+                ", {} instances of {} shared meshes ({} triangles as seen)",
+                scene.instances.len(),
+                scene.prototypes.len(),
+                scene.seen_triangle_count()
+            )
+        };
         eprintln!(
-            "info: {}: {} meshes ({} triangles), {} spheres, {} materials, {} lights, {} cameras \
-             in {:.3} s",
+            "info: {}: {} meshes ({} triangles{instances}), {} spheres, {} materials, {} lights, \
+             {} cameras in {:.3} s",
             scene.source,
             scene.meshes.len(),
             scene.triangle_count(),

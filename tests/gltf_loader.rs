@@ -328,7 +328,10 @@ fn far_node_translations_keep_f64_precision() {
         json!({"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 100000.119,0,-0.3,1], "children": [child]}),
         true,
     );
+    // The two nodes share their mesh: they are instances, placed in f32 after re-centring.
     let scene = a.load().expect("loads");
+    assert_eq!((scene.instances.len(), scene.prototypes.len()), (2, 1));
+    let scene = scene.baked();
     let pa = world(&scene, mesh(&scene, "a").positions[0]);
     let pb = world(&scene, mesh(&scene, "b").positions[0]);
     assert!((pa.x - 100000.119).abs() < 1e-5, "{pa}");
@@ -438,8 +441,16 @@ fn a_mesh_reused_by_two_nodes_gives_two_instances() {
         true,
     );
     let scene = a.load().expect("loads");
-    assert_eq!(scene.meshes.len(), 2);
+    // One mesh in object space, placed twice: no copy.
+    assert_eq!(scene.meshes.len(), 0);
+    assert_eq!(scene.prototypes.len(), 1);
+    assert_eq!(scene.instances.len(), 2);
+    assert_eq!(
+        (scene.triangle_count(), scene.seen_triangle_count()),
+        (2, 4)
+    );
     assert_eq!(scene.materials.len(), 1, "the material is converted once");
+    let scene = scene.baked();
     let (ma, mb) = (mesh(&scene, "a"), mesh(&scene, "b"));
     assert_eq!(ma.material, mb.material);
     for (pa, pb) in ma.positions.iter().zip(&mb.positions) {
@@ -449,6 +460,82 @@ fn a_mesh_reused_by_two_nodes_gives_two_instances() {
             "instance offset",
         );
     }
+}
+
+/// `EXT_mesh_gpu_instancing` (which Blender's exporter can write): each placement is an
+/// instance of the node's mesh, under the node's transform, with the rotation read from a
+/// normalized short accessor.
+#[test]
+fn gpu_instancing_places_one_mesh_many_times() {
+    let mut a = Asset::new();
+    let m = a.quad_mesh(None);
+    let t = a.vec3s(&[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 3.0, 0.0]], false);
+    let s = a.vec3s(&[[1.0, 1.0, 1.0], [2.0, 2.0, 2.0], [1.0, 1.0, 1.0]], false);
+    // A quarter turn about z for the third, as normalized i16 (32767 = 1).
+    let h = (32767.0 * std::f64::consts::FRAC_1_SQRT_2).round() as i16;
+    let q: Vec<i16> = vec![0, 0, 0, 32767, 0, 0, 0, 32767, 0, 0, h, h];
+    let bytes: Vec<u8> = q.iter().flat_map(|v| v.to_le_bytes()).collect();
+    let view = a.view(&bytes, None);
+    let r = a.accessor(view, 5122, 3, "VEC4");
+    a.root["accessors"][r]["normalized"] = json!(true);
+    a.root["extensionsUsed"] = json!(["EXT_mesh_gpu_instancing"]);
+    a.node(
+        json!({"name": "grass", "mesh": m, "translation": [0, 0, -5],
+               "extensions": {"EXT_mesh_gpu_instancing": {"attributes":
+                   {"TRANSLATION": t, "ROTATION": r, "SCALE": s}}}}),
+        true,
+    );
+    let scene = a.load().expect("loads");
+    assert!(
+        !has_warning(&scene, "EXT_mesh_gpu_instancing"),
+        "{:?}",
+        scene.warnings
+    );
+    assert_eq!((scene.prototypes.len(), scene.instances.len()), (1, 3));
+    let names: Vec<&str> = scene.instances.iter().map(|i| i.name.as_str()).collect();
+    assert_eq!(names, ["grass/0", "grass/1", "grass/2"]);
+    let scene = scene.baked();
+    let p = |name: &str, k: usize| world(&scene, mesh(&scene, name).positions[k]);
+    let q0 = mesh(&scene, "grass/0").positions.clone();
+    // Placement 1 is twice the size, 2 along x; placement 2 is turned a quarter about z.
+    for k in 0..q0.len() {
+        let base = p("grass/0", k);
+        let local = base - DVec3::new(0.0, 0.0, -5.0);
+        assert_near(
+            p("grass/1", k),
+            DVec3::new(0.0, 0.0, -5.0) + local * 2.0 + DVec3::X * 2.0,
+            "scaled",
+        );
+        let turned = DVec3::new(-local.y, local.x, local.z);
+        let got = p("grass/2", k) - DVec3::new(0.0, 3.0, -5.0);
+        assert!((got - turned).length() < 1e-4, "{got} vs {turned}");
+    }
+}
+
+/// Bad `EXT_mesh_gpu_instancing` data is a located error, not a panic.
+#[test]
+fn gpu_instancing_errors_name_the_attribute() {
+    let mut a = Asset::new();
+    let m = a.quad_mesh(None);
+    let t = a.vec3s(&[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]], false);
+    let s = a.vec3s(&[[1.0, 1.0, 1.0]], false);
+    a.node(
+        json!({"mesh": m, "extensions": {"EXT_mesh_gpu_instancing": {"attributes":
+                   {"TRANSLATION": t, "SCALE": s}}}}),
+        true,
+    );
+    let e = err_text(a.load());
+    assert!(
+        e.contains("EXT_mesh_gpu_instancing") && e.contains("different counts"),
+        "{e}"
+    );
+    a.root["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] =
+        json!({"TRANSLATION": 99});
+    let e = err_text(a.load());
+    assert!(
+        e.contains("attributes.TRANSLATION") && e.contains("does not exist"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -922,7 +1009,8 @@ fn extras_sphere_tag_makes_an_analytic_sphere() {
             "centre",
         );
     }
-    assert_eq!(scene.meshes.len(), 2);
+    // The untagged nodes share the mesh: instances of it.
+    assert_eq!((scene.meshes.len(), scene.instances.len()), (0, 2));
     // With detection on, the untagged ones become spheres too.
     let scene = a.load().expect("loads");
     assert_eq!(scene.spheres.len(), 6);
@@ -1332,6 +1420,9 @@ fn khronos_simple_meshes_reuse_one_mesh() {
         &LoadOptions::default(),
     )
     .expect("loads");
+    assert_eq!((scene.prototypes.len(), scene.instances.len()), (1, 2));
+    assert_eq!(scene.triangle_count(), 1);
+    let scene = scene.baked();
     assert_eq!(scene.meshes.len(), 2);
     assert_eq!(scene.triangle_count(), 2);
     let a = world(&scene, scene.meshes[0].positions[0]);

@@ -41,37 +41,7 @@ fn quad(c: Vec3, u: Vec3, v: Vec3, material: u32) -> Arc<LocalMesh> {
 
 /// A closed axis-aligned box with outward faces.
 fn cuboid(lo: Vec3, hi: Vec3, material: u32) -> Arc<LocalMesh> {
-    let p = |i: u32| {
-        Vec3::new(
-            if i & 1 == 0 { lo.x } else { hi.x },
-            if i & 2 == 0 { lo.y } else { hi.y },
-            if i & 4 == 0 { lo.z } else { hi.z },
-        )
-    };
-    let positions = (0..8).map(p).collect();
-    // Faces as quads (CCW seen from outside).
-    let faces = [
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-    ];
-    let mut indices = vec![];
-    for f in faces {
-        indices.push([f[0], f[1], f[2]]);
-        indices.push([f[0], f[2], f[3]]);
-    }
-    Arc::new(LocalMesh {
-        name: "box".into(),
-        positions,
-        normals: vec![],
-        uvs: vec![],
-        tangents: Vec::new(),
-        indices,
-        material,
-    })
+    Arc::new(snell::scene::Mesh::cuboid(lo, hi, material))
 }
 
 fn setup(scene: Scene, camera: Camera, size: u32, spp: u32, kind: IntegratorKind) -> Setup {
@@ -291,7 +261,9 @@ fn glass_slab_and_sphere_transmit_the_fresnel_fraction() {
 /// A closed white room with a glass ball, an area lamp and a point light; with `tiles`, a
 /// floor of 200 small triangles too, so that the scene is queried through the BVH rather
 /// than exhaustively (small scenes, `accel::flat`).
-fn glass_room(tiles: bool) -> (Scene, Camera) {
+/// A white room 4 × 4 × 4 around the origin (floor at y = −1) and the materials white
+/// (albedo 0.7), glass (index 1.5) and a light of radiance `emission`, in that order.
+fn white_room(emission: f32) -> (SceneBuilder, [u32; 3]) {
     let mut b = SceneBuilder::new("test", &LoadOptions::default());
     let white = b.add_material(mat(
         "white",
@@ -311,7 +283,7 @@ fn glass_room(tiles: bool) -> (Scene, Camera) {
     let light = b.add_material(mat(
         "light",
         Bsdf::Diffuse { albedo: Vec3::ZERO },
-        Vec3::splat(5.0),
+        Vec3::splat(emission),
     ));
     b.add_mesh(
         cuboid(Vec3::new(-2.0, -1.0, -2.0), Vec3::new(2.0, 3.0, 2.0), white),
@@ -319,6 +291,11 @@ fn glass_room(tiles: bool) -> (Scene, Camera) {
         "room",
         SphereHint::Detect,
     );
+    (b, [white, glass, light])
+}
+
+fn glass_room(tiles: bool) -> (Scene, Camera) {
+    let (mut b, [white, glass, light]) = white_room(5.0);
     b.add_mesh(
         quad(
             Vec3::new(-0.5, 2.99, 0.5),
@@ -718,4 +695,86 @@ fn light_surfaces_emit_and_let_every_ray_through() {
             "{kind:?}: an opaque panel shadows and hides the floor: {opaque} vs {both}"
         );
     }
+}
+
+/// A room whose furniture is one box mesh placed four times (turned, stretched, mirrored) and
+/// whose two lamps share one emissive quad: the furniture becomes instances, the lamps stay
+/// world-space meshes (each is a light), and the render matches the render of the same scene
+/// with every instance copied into world space.
+#[test]
+fn instanced_meshes_render_as_their_copies() {
+    let (mut b, [white, glass, light]) = white_room(8.0);
+    let lamp = quad(
+        Vec3::new(-0.3, 2.99, 0.3),
+        Vec3::new(0.6, 0.0, 0.0),
+        Vec3::new(0.0, 0.0, -0.6),
+        light,
+    );
+    for x in [-0.8, 0.8] {
+        let at = DMat4::from_translation(DVec3::new(x, 0.0, 0.0));
+        b.add_mesh(lamp.clone(), at, "lamp", SphereHint::Detect);
+    }
+    let unit = cuboid(Vec3::splat(-0.5), Vec3::splat(0.5), white);
+    let glass_unit = cuboid(Vec3::splat(-0.5), Vec3::splat(0.5), glass);
+    let places = [
+        DMat4::from_translation(DVec3::new(-1.0, -0.5, -1.0)),
+        DMat4::from_scale_rotation_translation(
+            DVec3::new(0.5, 1.5, 0.7),
+            glam::DQuat::from_rotation_y(0.6),
+            DVec3::new(1.0, -0.25, -1.0),
+        ),
+        DMat4::from_scale_rotation_translation(
+            DVec3::new(-0.6, 0.6, 0.6),
+            glam::DQuat::from_rotation_y(-0.3),
+            DVec3::new(0.0, -0.7, 0.0),
+        ),
+    ];
+    for (k, xf) in places.iter().enumerate() {
+        b.add_mesh(unit.clone(), *xf, format!("box{k}"), SphereHint::Detect);
+    }
+    for x in [-0.6, 0.7] {
+        let xf = DMat4::from_scale_rotation_translation(
+            DVec3::splat(0.4),
+            glam::DQuat::from_rotation_z(0.5),
+            DVec3::new(x, 0.6, 0.5),
+        );
+        b.add_mesh(glass_unit.clone(), xf, "glass box", SphereHint::Detect);
+    }
+    let scene = b.finish().unwrap();
+    assert_eq!(scene.prototypes.len(), 2);
+    assert_eq!(scene.instances.len(), 5);
+    assert_eq!(scene.meshes.len(), 3, "the room and both lamps");
+    let off = scene.world_offset.as_vec3();
+    let cam = Camera::look_at(
+        "c",
+        Vec3::new(0.0, 1.0, 1.9) - off,
+        Vec3::new(0.0, 0.0, -0.5) - off,
+        Vec3::Y,
+        70f32.to_radians(),
+    )
+    .unwrap();
+    let baked = scene.baked();
+    let render = |s: Scene| {
+        render::render(
+            &setup(s, cam.clone(), 24, 64, IntegratorKind::Path),
+            &quiet(),
+        )
+        .unwrap()
+        .0
+    };
+    let (a, b) = (render(scene), render(baked));
+    let (mut diff, mut sum) = (0.0f64, 0.0f64);
+    for (p, q) in a.beauty.iter().zip(&b.beauty) {
+        for c in 0..3 {
+            diff += (p[c] - q[c]).abs() as f64;
+            sum += q[c] as f64;
+        }
+    }
+    assert!(sum > 0.0);
+    // Measured: 8e-8, the rounding of the placed hit points.
+    assert!(
+        diff / sum < 0.005,
+        "mean relative difference {}",
+        diff / sum
+    );
 }

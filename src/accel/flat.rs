@@ -317,7 +317,13 @@ mod tests {
                 u32::MAX
             };
             for tmax in [f32::INFINITY, (target - o).length()] {
-                let ray = Ray { o, d, tmax, skip };
+                let ray = Ray {
+                    o,
+                    d,
+                    tmax,
+                    skip,
+                    skip_inner: Ray::NO_SKIP,
+                };
                 let got = flat.closest::<F8>(&ray, &sh, &data);
                 let mut want: Option<FlatHit> = None;
                 let mut best = tmax;

@@ -29,6 +29,7 @@
 pub mod build;
 mod cache;
 mod flat;
+mod instance;
 mod ray;
 pub mod sphere;
 mod stats;
@@ -40,11 +41,11 @@ pub use stats::take_ray_count;
 
 use std::time::{Duration, Instant};
 
-use glam::{Vec2, Vec3, Vec3A};
+use glam::{Mat3, Vec2, Vec3, Vec3A};
 use obvhs::{aabb::Aabb, cwbvh::CwBvh, BvhBuildParams};
 use rayon::prelude::*;
 
-use crate::scene::{Alpha, Scene};
+use crate::scene::{mesh_bounds, transform_box, Alpha, Mesh, Scene};
 use crate::simd::{Isa, Portable};
 use cache::last_level_cache_bytes;
 use sphere::is_sphere;
@@ -119,8 +120,16 @@ pub struct Accel<'s> {
     ids: Vec<u32>,
     /// The id of each mesh's first triangle.
     mesh_first: Vec<u32>,
-    /// Triangles in the scene (the first sphere's id).
+    /// Triangles of the world-space meshes (the first sphere's id).
     triangles: u32,
+    /// Spheres (the first instance's id is `triangles + spheres`).
+    spheres: u32,
+    /// Per prototype: its BVH in object space (`instance`).
+    blas: Vec<instance::Blas>,
+    /// Per instance: its transforms and prototype.
+    placed: Vec<instance::Placed>,
+    /// Per prototype: whether it is flat-shaded (as `flat_shaded`).
+    proto_flat_shaded: Vec<bool>,
     /// The exhaustive index of a small scene (see `flat`), used instead of the BVH.
     flat: Option<flat::Flat>,
     /// Per BVH slot of a small scene (the `flat` index): the primitive and, for a triangle, its
@@ -154,13 +163,23 @@ pub struct Accel<'s> {
 }
 
 /// The primitive with id `id`: triangles are numbered through the meshes in order (`mesh_first`
-/// holds each mesh's first), spheres after the `triangles` of them.
+/// holds each mesh's first), spheres after the `triangles` of them, and instances after the
+/// `spheres` (as triangle 0 of their prototype: the hit record finds the triangle).
 #[inline]
-fn prim_ref(mesh_first: &[u32], triangles: u32, id: u32) -> PrimRef {
+fn prim_ref(mesh_first: &[u32], (triangles, spheres): (u32, u32), id: u32) -> PrimRef {
     if id >= triangles {
-        return PrimRef {
-            mesh: PrimRef::SPHERE,
-            index: id - triangles,
+        let index = id - triangles;
+        return match index.checked_sub(spheres) {
+            Some(i) => PrimRef {
+                mesh: 0,
+                index: 0,
+                instance: i,
+            },
+            None => PrimRef {
+                mesh: PrimRef::SPHERE,
+                index,
+                instance: PrimRef::NONE,
+            },
         };
     }
     // The last mesh starting at or before id (empty meshes share their successor's start).
@@ -168,25 +187,89 @@ fn prim_ref(mesh_first: &[u32], triangles: u32, id: u32) -> PrimRef {
     PrimRef {
         mesh: mesh as u32,
         index: id - mesh_first[mesh],
+        instance: PrimRef::NONE,
     }
 }
 
-/// What [`Accel`] stores per slot for primitive `p`: a triangle's vertices, or a sphere's
-/// marker (see [`is_sphere`]).
-fn slot_data(scene: &Scene, p: PrimRef) -> [Vec3; 3] {
-    if p.mesh == PrimRef::SPHERE {
-        let s = &scene.spheres[p.index as usize];
-        return [s.center, Vec3::new(s.radius, f32::NAN, f32::NAN), Vec3::NAN];
-    }
-    let m = &scene.meshes[p.mesh as usize];
-    let v = m.indices[p.index as usize].map(|i| m.positions[i as usize]);
-    // Loaders refuse non-finite vertices; a hand-made scene's become a point that no ray hits
-    // (and that the sphere marker cannot be mistaken for).
+/// The marker of instance `i` in a slot: a sphere's (see [`is_sphere`]) with NaN for radius.
+#[inline]
+fn instance_marker(i: u32) -> [Vec3; 3] {
+    [Vec3::new(f32::from_bits(i), 0.0, 0.0), Vec3::NAN, Vec3::NAN]
+}
+
+/// Whether sphere-marked slot data `v` is an instance's marker, and which instance.
+#[inline(always)]
+fn marked_instance(v: &[Vec3; 3]) -> Option<u32> {
+    v[1].x.is_nan().then(|| v[0].x.to_bits())
+}
+
+/// obvhs distance per world distance for a tree whose boxes span `diag` (see `Accel::t_scale`).
+fn t_scale_for(diag: f32) -> f32 {
+    2f32.powi(
+        (2f32.powi(40) / diag.max(f32::MIN_POSITIVE))
+            .log2()
+            .round()
+            .clamp(-100.0, 100.0) as i32,
+    )
+}
+
+/// The leaf for primitive `id` with box (`lo`, `hi`), padded against the slab test's rounding
+/// by ulps of its coordinates, `k` of them, and of the diagonal `diag` of its tree.
+fn padded_leaf(lo: Vec3, hi: Vec3, diag: f32, id: u32, k: f32) -> obvhs::bvh2::node::Bvh2Node {
+    let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (k * f32::EPSILON)
+        + Vec3::splat(diag * (8.0 * f32::EPSILON));
+    build::leaf(Aabb::new((lo - pad).into(), (hi + pad).into()), id)
+}
+
+/// The box of triangle `v`.
+#[inline]
+fn triangle_box(v: &[Vec3; 3]) -> (Vec3, Vec3) {
+    (v[0].min(v[1]).min(v[2]), v[0].max(v[1]).max(v[2]))
+}
+
+/// The vertices of triangle `tri` of `m`; a point that no ray hits if any is not finite
+/// (loaders refuse them; a hand-made scene may have them).
+fn triangle_of(m: &Mesh, tri: u32) -> [Vec3; 3] {
+    let v = m.indices[tri as usize].map(|i| m.positions[i as usize]);
     if v.iter().all(|p| p.is_finite()) {
         v
     } else {
         [Vec3::ZERO; 3]
     }
+}
+
+/// A prototype's BVH (see `instance`).
+fn build_blas(m: &Mesh, params: BvhBuildParams) -> instance::Blas {
+    let diag = mesh_bounds(m).map_or(0.0, |(lo, hi)| (hi - lo).length());
+    let count = m.indices.len() as u32;
+    let leaves = (0..count)
+        .into_par_iter()
+        .map(|id| {
+            let (lo, hi) = triangle_box(&triangle_of(m, id));
+            padded_leaf(lo, hi, diag, id, 4.0)
+        })
+        .collect();
+    let split = count as usize >= build::SPLIT_MIN_PRIMITIVES;
+    let mut bvh = build::build_cwbvh_from_leaves(leaves, params, split);
+    let data = (bvh.primitive_indices.par_iter())
+        .map(|&id| triangle_of(m, id))
+        .collect();
+    let ids = std::mem::take(&mut bvh.primitive_indices);
+    instance::Blas { bvh, data, ids }
+}
+
+/// What [`Accel`] stores per slot for primitive `p`: a triangle's vertices, or a sphere's
+/// or an instance's marker (see [`is_sphere`]).
+fn slot_data(scene: &Scene, p: PrimRef) -> [Vec3; 3] {
+    if p.in_instance() {
+        return instance_marker(p.instance);
+    }
+    if p.mesh == PrimRef::SPHERE {
+        let s = &scene.spheres[p.index as usize];
+        return [s.center, Vec3::new(s.radius, f32::NAN, f32::NAN), Vec3::NAN];
+    }
+    // A non-finite triangle becomes a point, which the sphere marker cannot be mistaken for.
+    triangle_of(&scene.meshes[p.mesh as usize], p.index)
 }
 
 impl<'s> Accel<'s> {
@@ -197,22 +280,33 @@ impl<'s> Accel<'s> {
 
     /// Builds with explicit obvhs parameters (the benchmark compares presets).
     pub fn build_with(scene: &'s Scene, params: BvhBuildParams) -> Self {
-        let split = scene.triangle_count() + scene.spheres.len() >= build::SPLIT_MIN_PRIMITIVES;
+        let split = scene.world_triangle_count() + scene.spheres.len() + scene.instances.len()
+            >= build::SPLIT_MIN_PRIMITIVES;
         Self::build_split(scene, params, split)
     }
 
     /// [`Accel::build_with`], choosing whether the BVH conversion runs split (`accel::build`).
     fn build_split(scene: &'s Scene, params: BvhBuildParams, split: bool) -> Self {
         let start = Instant::now();
-        let triangles = scene.triangle_count() as u32;
+        let triangles = scene.world_triangle_count() as u32;
+        let spheres = scene.spheres.len() as u32;
         let mut mesh_first = Vec::with_capacity(scene.meshes.len());
         let mut first = 0;
         for m in &scene.meshes {
             mesh_first.push(first);
             first += m.indices.len() as u32;
         }
-        let count = triangles + scene.spheres.len() as u32;
-        let slot_data = |id: u32| slot_data(scene, prim_ref(&mesh_first, triangles, id));
+        let count = triangles + spheres + scene.instances.len() as u32;
+        let slot_data = |id: u32| slot_data(scene, prim_ref(&mesh_first, (triangles, spheres), id));
+        let blas: Vec<instance::Blas> = (scene.prototypes.iter())
+            .map(|m| build_blas(m, params))
+            .collect();
+        let proto_box: Vec<Option<(Vec3, Vec3)>> =
+            scene.prototypes.iter().map(mesh_bounds).collect();
+        let instance_box = |i: u32| {
+            let inst = &scene.instances[i as usize];
+            proto_box[inst.mesh as usize].map(|(lo, hi)| transform_box(&inst.to_world, lo, hi))
+        };
         // The slab test rounds: a ray through a vertex or an edge can graze the box of the
         // triangle it hits and miss it (measured: 1 escape in 146 k rays from inside an
         // icosphere), and a flat triangle's box has no thickness at all. Pad each box by ulps
@@ -225,15 +319,21 @@ impl<'s> Accel<'s> {
             .into_par_iter()
             .map(|id| {
                 let d = slot_data(id);
-                let (lo, hi) = if is_sphere(&d) {
-                    let r = Vec3::splat(d[1].x);
-                    (d[0] - r, d[0] + r)
-                } else {
-                    (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
-                };
-                let pad = (lo.abs().max(hi.abs()) + (hi - lo)) * (4.0 * f32::EPSILON)
-                    + Vec3::splat(diag * (8.0 * f32::EPSILON));
-                build::leaf(Aabb::new((lo - pad).into(), (hi + pad).into()), id)
+                match (is_sphere(&d), marked_instance(&d)) {
+                    // The placed box rounds on top of the slab test: pad it by more ulps.
+                    (true, Some(i)) => {
+                        let (lo, hi) = instance_box(i).unwrap_or((Vec3::ZERO, Vec3::ZERO));
+                        padded_leaf(lo, hi, diag, id, 16.0)
+                    }
+                    (true, None) => {
+                        let r = Vec3::splat(d[1].x);
+                        padded_leaf(d[0] - r, d[0] + r, diag, id, 4.0)
+                    }
+                    _ => {
+                        let (lo, hi) = triangle_box(&d);
+                        padded_leaf(lo, hi, diag, id, 4.0)
+                    }
+                }
             })
             .collect();
         let mut bvh = build::build_cwbvh_from_leaves(leaves, params, split);
@@ -246,14 +346,24 @@ impl<'s> Accel<'s> {
             .map(|&id| slot_data(id))
             .collect();
         let ids = std::mem::take(&mut bvh.primitive_indices);
-        let t_scale = 2f32.powi(
-            (2f32.powi(40) / diag.max(f32::MIN_POSITIVE))
-                .log2()
-                .round()
-                .clamp(-100.0, 100.0) as i32,
-        );
-        let flat = (data.len() <= flat::FLAT_MAX_PRIMITIVES).then(|| flat::Flat::new(&data));
+        let t_scale = t_scale_for(diag);
+        // The small-scene index tests triangles and spheres only.
+        let flat = (data.len() <= flat::FLAT_MAX_PRIMITIVES && scene.instances.is_empty())
+            .then(|| flat::Flat::new(&data));
         let flat_shaded: Vec<bool> = scene.meshes.iter().map(is_flat_shaded).collect();
+        let placed = (0..scene.instances.len() as u32)
+            .map(|i| {
+                let inst = &scene.instances[i as usize];
+                let diag = instance_box(i).map_or(0.0, |(lo, hi)| (hi - lo).length());
+                instance::Placed {
+                    mesh: inst.mesh,
+                    to_world: inst.to_world,
+                    to_object: inst.to_world.inverse(),
+                    normal: Mat3::from(inst.to_world.matrix3).inverse().transpose(),
+                    t_scale: t_scale_for(diag),
+                }
+            })
+            .collect();
         let mut accel = Accel {
             scene,
             bvh,
@@ -261,6 +371,10 @@ impl<'s> Accel<'s> {
             ids,
             mesh_first,
             triangles,
+            spheres,
+            blas,
+            placed,
+            proto_flat_shaded: scene.prototypes.iter().map(is_flat_shaded).collect(),
             flat,
             slot_prims: Vec::new(),
             passable: Vec::new(),
@@ -278,7 +392,10 @@ impl<'s> Accel<'s> {
         }
         if scene.materials.iter().any(|m| m.alpha == Alpha::Light) {
             let light = |pr: PrimRef| {
-                let m = if pr.mesh == PrimRef::SPHERE {
+                let m = if pr.in_instance() {
+                    let inst = &scene.instances[pr.instance as usize];
+                    scene.prototypes[inst.mesh as usize].material
+                } else if pr.mesh == PrimRef::SPHERE {
                     scene.spheres[pr.index as usize].material
                 } else {
                     scene.meshes[pr.mesh as usize].material
@@ -307,30 +424,38 @@ impl<'s> Accel<'s> {
             + self.data.len() * std::mem::size_of::<[Vec3; 3]>()
             + self.ids.len() * 4
             + self.mesh_first.len() * 4
+            + self.blas.iter().map(|b| b.memory_bytes()).sum::<usize>()
+            + self.placed.len() * std::mem::size_of::<instance::Placed>()
     }
 
     /// The primitive with id `id` (see `ids`).
     #[inline]
     fn prim_ref(&self, id: u32) -> PrimRef {
-        prim_ref(&self.mesh_first, self.triangles, id)
+        prim_ref(&self.mesh_first, (self.triangles, self.spheres), id)
     }
 
     /// The hit of `ray` with the primitive in `slot` in (0, `tmax`): its distance and, for a
-    /// triangle, barycentrics.
+    /// triangle, barycentrics; for an instance's triangle also its slot in the prototype's BVH
+    /// in `inner`. An any-hit query (`any`) stops at any hit inside an instance.
     #[inline(always)]
-    fn test_slot(
+    fn test_slot<I: Isa>(
         &self,
         slot: usize,
         ray: &Ray,
         sh: &RayShear,
         tmax: f32,
+        (any, inner): (bool, &mut u32),
     ) -> Option<(f32, Option<[f32; 3]>)> {
-        if slot as u32 == ray.skip {
+        // Only an instance's slot is entered although the ray leaves it (at another triangle).
+        if slot as u32 == ray.skip && ray.skip_inner == Ray::NO_SKIP {
             return None;
         }
         let (o, d) = (ray.o, ray.d);
         let v = &self.data[slot];
         if is_sphere(v) {
+            if let Some(i) = marked_instance(v) {
+                return self.test_instance::<I>(slot, i, ray, tmax, (any, inner));
+            }
             sphere::intersect(o, d, v[0], v[1].x, 0.0, tmax).map(|t| (t, None))
         } else {
             match self.triangle_test {
@@ -341,6 +466,29 @@ impl<'s> Accel<'s> {
             }
             .map(|h| (h.t, Some(h.b)))
         }
+    }
+
+    /// [`Accel::test_slot`] for instance `i` in `slot`.
+    #[inline(always)]
+    fn test_instance<I: Isa>(
+        &self,
+        slot: usize,
+        i: u32,
+        ray: &Ray,
+        tmax: f32,
+        (any, inner): (bool, &mut u32),
+    ) -> Option<(f32, Option<[f32; 3]>)> {
+        let p = &self.placed[i as usize];
+        let blas = &self.blas[p.mesh as usize];
+        let skip = if slot as u32 == ray.skip {
+            ray.skip_inner
+        } else {
+            Ray::NO_SKIP
+        };
+        let how = (self.triangle_test, self.prefetch);
+        let h = instance::query::<I>(blas, p, (ray, tmax, skip), how, any)?;
+        *inner = h.slot;
+        Some((h.t, Some(h.b)))
     }
 
     /// The small-scene index, when it is in use (it runs the watertight test only).
@@ -373,9 +521,13 @@ impl<'s> Accel<'s> {
             let h = f.closest::<I::W>(ray, &sh, &self.data)?;
             return Some(self.hit_record(ray, h.slot as usize, h.t, h.b));
         }
-        let mut test = SlotTest::new(self, ray, &sh);
+        let mut test = SlotTest::<I>::new(self, ray, &sh, false);
         let (slot, t) = traverse::closest::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)?;
-        Some(self.hit_record(ray, slot as usize, t / self.t_scale, test.closest_b))
+        let (t, b) = (t / self.t_scale, test.closest_b);
+        if test.closest_inner != Ray::NO_SKIP {
+            return Some(self.instance_hit_record(ray, slot, test.closest_inner, t, b));
+        }
+        Some(self.hit_record(ray, slot as usize, t, b))
     }
 
     /// Whether anything blocks `ray` before its `tmax`, computing in the lanes of `I`.
@@ -386,7 +538,7 @@ impl<'s> Accel<'s> {
         if let Some(f) = self.flat() {
             return f.any::<I::W>(ray, &sh, &self.data);
         }
-        let mut test = SlotTest::new(self, ray, &sh);
+        let mut test = SlotTest::<I>::new(self, ray, &sh, true);
         traverse::any::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
     }
 
@@ -405,7 +557,7 @@ impl<'s> Accel<'s> {
             return f.any_where::<I::W>(ray, &sh, &self.data, blocks);
         }
         let mut test = PassTest {
-            inner: SlotTest::new(self, ray, &sh),
+            inner: SlotTest::<I>::new(self, ray, &sh, true),
             passable: &self.passable,
         };
         traverse::any::<I>(&self.bvh, bvh_ray(ray, self.t_scale), &mut test)
@@ -438,90 +590,192 @@ impl<'s> Accel<'s> {
                 prim: pr,
                 // A ray leaving a sphere may hit it again (refraction into it).
                 slot: Ray::NO_SKIP,
+                inner: Ray::NO_SKIP,
             };
         }
         let mesh = &self.scene.meshes[pr.mesh as usize];
         let b = b.unwrap_or([1.0 / 3.0; 3]);
-        let (p, p_err) = triangle::hit_point(v, b);
         let ng = ng.unwrap_or_else(|| geometric_normal(v));
-        let idx = mesh.indices[pr.index as usize];
-        let mut ns = ng;
-        let mut p_shading = p;
-        if !mesh.normals.is_empty() && !self.flat_shaded[pr.mesh as usize] {
-            let vn = idx.map(|i| mesh.normals[i as usize]);
-            let n = vn[0] * b[0] + vn[1] * b[1] + vn[2] * b[2];
-            if let Some(n) = n.try_normalize() {
-                // A vertex normal may point against the winding (bad export): keep it on ng's side.
-                ns = if n.dot(ng) < 0.0 { -n } else { n };
-            }
-            // Project p onto each vertex's tangent plane where it lies below it, and blend.
-            let mut lift = Vec3::ZERO;
-            for k in 0..3 {
-                let d = (p - v[k]).dot(vn[k]).min(0.0);
-                lift -= vn[k] * (d * b[k]);
-            }
-            if lift.is_finite() {
-                p_shading = p + lift;
-            }
-        }
-        let uv = if mesh.uvs.is_empty() {
-            Vec2::new(b[1], b[2])
-        } else {
-            mesh.uvs[idx[0] as usize] * b[0]
-                + mesh.uvs[idx[1] as usize] * b[1]
-                + mesh.uvs[idx[2] as usize] * b[2]
-        };
+        let f = surface(mesh, self.flat_shaded[pr.mesh as usize], v, pr.index, b, ng);
         Hit {
             t,
-            p,
-            p_err,
-            p_shading,
+            p: f.p,
+            p_err: f.p_err,
+            p_shading: f.p_shading,
             ng,
-            ns,
-            uv,
+            ns: f.ns,
+            uv: f.uv,
             bary: Vec2::new(b[1], b[2]),
             material: mesh.material,
             front: ray.d.dot(ng) < 0.0,
             prim: pr,
             slot: slot as u32,
+            inner: Ray::NO_SKIP,
+        }
+    }
+
+    /// [`Accel::hit_record`] for a triangle of the instance in top-level `slot`, in slot
+    /// `inner` of its prototype's BVH: the surface found in object space, then placed.
+    fn instance_hit_record(
+        &self,
+        ray: &Ray,
+        slot: u32,
+        inner: u32,
+        t: f32,
+        b: Option<[f32; 3]>,
+    ) -> Hit {
+        let i = marked_instance(&self.data[slot as usize]).unwrap_or_default();
+        let p = &self.placed[i as usize];
+        let blas = &self.blas[p.mesh as usize];
+        let mesh = &self.scene.prototypes[p.mesh as usize];
+        let v = &blas.data[inner as usize];
+        let tri = blas.ids[inner as usize];
+        let b = b.unwrap_or([1.0 / 3.0; 3]);
+        let f = surface(
+            mesh,
+            self.proto_flat_shaded[p.mesh as usize],
+            v,
+            tri,
+            b,
+            geometric_normal(v),
+        );
+        let (pw, p_err) = instance::transform_point_err(&p.to_world, f.p, f.p_err);
+        let ng = (p.normal * geometric_normal(v)).normalize_or(Vec3::Z);
+        // The side is decided again in world space: a non-uniform scale does not keep the
+        // sign of ns · ng.
+        let ns = (p.normal * f.ns).normalize_or(ng);
+        let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
+        Hit {
+            t,
+            p: pw,
+            p_err,
+            // Unlifted (flat-shaded, or above every vertex's tangent plane), it is the hit point.
+            p_shading: if f.p_shading == f.p {
+                pw
+            } else {
+                p.to_world.transform_point3(f.p_shading)
+            },
+            ng,
+            ns,
+            uv: f.uv,
+            bary: Vec2::new(b[1], b[2]),
+            material: mesh.material,
+            front: ray.d.dot(ng) < 0.0,
+            prim: PrimRef {
+                mesh: p.mesh,
+                index: tri,
+                instance: i,
+            },
+            slot,
+            inner,
         }
     }
 }
 
+/// What [`surface`] finds at a triangle hit, in the triangle's own space.
+struct Surface {
+    p: Vec3,
+    p_err: Vec3,
+    ns: Vec3,
+    p_shading: Vec3,
+    uv: Vec2,
+}
+
+/// The hit point at barycentrics `b` of triangle `tri` of `mesh` (vertices `v`, unit geometric
+/// normal `ng`), its error bound, shading normal, shading point and texture coordinates.
+#[inline(always)]
+fn surface(
+    mesh: &Mesh,
+    flat_shaded: bool,
+    v: &[Vec3; 3],
+    tri: u32,
+    b: [f32; 3],
+    ng: Vec3,
+) -> Surface {
+    let (p, p_err) = triangle::hit_point(v, b);
+    let idx = mesh.indices[tri as usize];
+    let mut ns = ng;
+    let mut p_shading = p;
+    if !mesh.normals.is_empty() && !flat_shaded {
+        let vn = idx.map(|i| mesh.normals[i as usize]);
+        let n = vn[0] * b[0] + vn[1] * b[1] + vn[2] * b[2];
+        if let Some(n) = n.try_normalize() {
+            // A vertex normal may point against the winding (bad export): keep it on ng's side.
+            ns = if n.dot(ng) < 0.0 { -n } else { n };
+        }
+        // Project p onto each vertex's tangent plane where it lies below it, and blend.
+        let mut lift = Vec3::ZERO;
+        for k in 0..3 {
+            let d = (p - v[k]).dot(vn[k]).min(0.0);
+            lift -= vn[k] * (d * b[k]);
+        }
+        if lift.is_finite() {
+            p_shading = p + lift;
+        }
+    }
+    let uv = if mesh.uvs.is_empty() {
+        Vec2::new(b[1], b[2])
+    } else {
+        mesh.uvs[idx[0] as usize] * b[0]
+            + mesh.uvs[idx[1] as usize] * b[1]
+            + mesh.uvs[idx[2] as usize] * b[2]
+    };
+    Surface {
+        p,
+        p_err,
+        ns,
+        p_shading,
+        uv,
+    }
+}
+
 /// The BVH traversal's primitive test: [`Accel::test_slot`] in obvhs distance units.
-struct SlotTest<'s, 'a> {
+struct SlotTest<'s, 'a, I> {
     accel: &'s Accel<'a>,
     ray: &'s Ray,
     sh: &'s RayShear,
     /// World to obvhs distance: a power of two, so the conversions are exact.
     k: f32,
+    /// An any-hit query.
+    any: bool,
     /// The barycentrics of the closest hit so far: the traversal keeps a returned t exactly
     /// when it is below the current `tmax`, so whatever passes that test here is what it keeps.
     closest_b: Option<[f32; 3]>,
+    /// The closest hit's slot in its instance's prototype BVH ([`Ray::NO_SKIP`] outside one).
+    closest_inner: u32,
+    isa: std::marker::PhantomData<I>,
 }
 
-impl<'s, 'a> SlotTest<'s, 'a> {
+impl<'s, 'a, I: Isa> SlotTest<'s, 'a, I> {
     #[inline(always)]
-    fn new(accel: &'s Accel<'a>, ray: &'s Ray, sh: &'s RayShear) -> Self {
+    fn new(accel: &'s Accel<'a>, ray: &'s Ray, sh: &'s RayShear, any: bool) -> Self {
         SlotTest {
             accel,
             ray,
             sh,
             k: accel.t_scale,
+            any,
             closest_b: None,
+            closest_inner: Ray::NO_SKIP,
+            isa: std::marker::PhantomData,
         }
     }
 }
 
-impl traverse::PrimitiveTest for SlotTest<'_, '_> {
+impl<I: Isa> traverse::PrimitiveTest for SlotTest<'_, '_, I> {
     #[inline(always)]
     fn test(&mut self, r: &obvhs::ray::Ray, slot: usize) -> f32 {
-        match self
-            .accel
-            .test_slot(slot, self.ray, self.sh, r.tmax / self.k)
-        {
+        let mut inner = Ray::NO_SKIP;
+        match self.accel.test_slot::<I>(
+            slot,
+            self.ray,
+            self.sh,
+            r.tmax / self.k,
+            (self.any, &mut inner),
+        ) {
             Some((t, b)) if t * self.k < r.tmax => {
                 self.closest_b = b;
+                self.closest_inner = inner;
                 t * self.k
             }
             _ => f32::INFINITY,
@@ -542,12 +796,12 @@ impl traverse::PrimitiveTest for SlotTest<'_, '_> {
 }
 
 /// [`SlotTest`] that lets rays through the slots marked `passable`.
-struct PassTest<'s, 'a> {
-    inner: SlotTest<'s, 'a>,
+struct PassTest<'s, 'a, I> {
+    inner: SlotTest<'s, 'a, I>,
     passable: &'s [bool],
 }
 
-impl traverse::PrimitiveTest for PassTest<'_, '_> {
+impl<I: Isa> traverse::PrimitiveTest for PassTest<'_, '_, I> {
     #[inline(always)]
     fn test(&mut self, r: &obvhs::ray::Ray, slot: usize) -> f32 {
         if self.passable[slot] {
@@ -810,5 +1064,169 @@ mod tests {
             (PrimRef::SPHERE, 1),
         ];
         assert_eq!(seen, want);
+    }
+}
+
+#[cfg(test)]
+mod instance_tests {
+    use super::*;
+    use crate::scene::{Instance, Material, Mesh};
+    use glam::{Affine3A, Quat};
+
+    /// A bumpy grid with smooth normals, texture coordinates and a box of spread triangles.
+    fn proto() -> Mesh {
+        let mut m = Mesh::default();
+        let n = 12;
+        for j in 0..=n {
+            for i in 0..=n {
+                let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+                let z = 0.1 * (6.0 * u).sin() * (5.0 * v).cos();
+                m.positions.push(Vec3::new(u - 0.5, v - 0.5, z));
+                m.normals.push(
+                    Vec3::new(
+                        -0.6 * (6.0 * u).cos() * (5.0 * v).cos(),
+                        0.5 * (6.0 * u).sin() * (5.0 * v).sin(),
+                        1.0,
+                    )
+                    .normalize(),
+                );
+                m.uvs.push(Vec2::new(u, v));
+            }
+        }
+        for j in 0..n {
+            for i in 0..n {
+                let a = j * (n + 1) + i;
+                m.indices.push([a, a + 1, a + n + 2]);
+                m.indices.push([a, a + n + 2, a + n + 1]);
+            }
+        }
+        m
+    }
+
+    fn scene() -> Scene {
+        let xfs = [
+            Affine3A::from_translation(Vec3::new(0.0, 0.0, -1.0)),
+            Affine3A::from_scale_rotation_translation(
+                Vec3::new(1.5, 0.5, 2.0),
+                Quat::from_rotation_y(0.7) * Quat::from_rotation_x(-0.4),
+                Vec3::new(1.2, 0.3, -0.5),
+            ),
+            // A mirror image.
+            Affine3A::from_scale_rotation_translation(
+                Vec3::new(-1.0, 1.0, 1.0),
+                Quat::from_rotation_z(0.3),
+                Vec3::new(-1.1, -0.2, 0.2),
+            ),
+        ];
+        Scene {
+            prototypes: vec![proto()],
+            instances: (xfs.iter().enumerate())
+                .map(|(i, &to_world)| Instance {
+                    name: format!("i{i}"),
+                    mesh: 0,
+                    to_world,
+                })
+                .collect(),
+            spheres: vec![crate::scene::Sphere {
+                name: "s".into(),
+                center: Vec3::new(0.0, 1.2, 0.0),
+                radius: 0.3,
+                material: 0,
+            }],
+            materials: vec![Material::default_grey()],
+            ..Default::default()
+        }
+    }
+
+    /// The two-level BVH finds what the same scene with its instances copied into world space
+    /// finds: the same hits, to rounding, and the same shading data.
+    #[test]
+    fn instances_hit_what_their_copies_hit() {
+        let inst = scene();
+        let baked = inst.baked();
+        let (a, b) = (Accel::build(&inst), Accel::build(&baked));
+        assert!(a.flat.is_none() && !a.blas.is_empty());
+        let mut s = crate::sampling::Sampler::new(0, 0, 7);
+        let (mut hits, mut differ) = (0, 0);
+        for _ in 0..20_000 {
+            let o = Vec3::new(s.next_f32() * 6.0 - 3.0, s.next_f32() * 6.0 - 3.0, 3.0);
+            let t = Vec3::new(s.next_f32() * 4.0 - 2.0, s.next_f32() * 4.0 - 2.0, -1.0);
+            let ray = Ray::new(o, (t - o).normalize());
+            let (ha, hb) = (a.intersect(&ray), b.intersect(&ray));
+            assert_eq!(a.occluded(&ray), ha.is_some());
+            match (ha, hb) {
+                (Some(x), Some(y)) => {
+                    hits += 1;
+                    assert!((x.t - y.t).abs() <= 1e-4 * y.t, "{} {}", x.t, y.t);
+                    assert!((x.p - y.p).length() < 1e-4);
+                    assert!(
+                        x.ng.dot(y.ng) > 0.9999,
+                        "{} {} {:?} {:?}",
+                        x.ng,
+                        y.ng,
+                        x.prim,
+                        y.prim
+                    );
+                    // Normals interpolated before the placement or after it differ under a
+                    // non-uniform scale (pbrt-v4 interpolates in object space, as here).
+                    assert!(
+                        x.ns.dot(y.ns) > 0.99,
+                        "{} {} {} {:?} {:?}",
+                        x.ns,
+                        y.ns,
+                        x.ng,
+                        x.prim,
+                        y.prim
+                    );
+                    assert!((x.uv - y.uv).length() < 1e-4);
+                    assert_eq!(x.front, y.front);
+                    assert!(x.p_err.max_element() < 1e-5);
+                    assert_eq!(x.prim.in_instance(), y.prim.mesh != PrimRef::SPHERE);
+                }
+                (None, None) => {}
+                // A ray through a shared edge may round to either side of it.
+                (x, y) => {
+                    differ += 1;
+                    assert!(differ < 5, "{x:?} vs {y:?}");
+                }
+            }
+        }
+        assert!(hits > 2_000, "{hits}");
+    }
+
+    /// A ray leaving an instanced triangle skips that triangle only: it still hits the rest of
+    /// the same instance (a fold of the surface), and never the triangle it leaves.
+    #[test]
+    fn rays_leaving_an_instance_skip_only_their_triangle() {
+        let inst = scene();
+        let a = Accel::build(&inst);
+        let mut s = crate::sampling::Sampler::new(1, 0, 9);
+        let mut again = 0;
+        for _ in 0..5_000 {
+            let o = Vec3::new(s.next_f32() * 2.0 - 1.0, s.next_f32() * 2.0 - 1.0, 3.0);
+            let Some(h) = a.intersect(&Ray::new(o, (Vec3::new(0.0, 0.0, -1.0) - o).normalize()))
+            else {
+                continue;
+            };
+            if !h.prim.in_instance() {
+                continue;
+            }
+            // Grazing along the surface, both ways.
+            for w in [
+                h.ns.any_orthonormal_vector(),
+                -h.ns.any_orthonormal_vector(),
+            ] {
+                let r = h.spawn((w + h.ng * 0.05).normalize(), RayOffset::ErrorBounds);
+                if let Some(h2) = a.intersect(&r) {
+                    assert!(
+                        !(h2.prim == h.prim && h2.t < 1e-4),
+                        "self-hit at t = {}",
+                        h2.t
+                    );
+                    again += usize::from(h2.prim.instance == h.prim.instance);
+                }
+            }
+        }
+        assert!(again > 0, "no ray came back to its own instance");
     }
 }

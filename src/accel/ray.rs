@@ -22,6 +22,9 @@ pub struct Ray {
     /// true hits: TIR rays in the corner of a 0.2 × 6 glass rod escaped through the adjacent
     /// face (pixels at 0.73 instead of 1).
     pub skip: u32,
+    /// When `skip` is an instance's slot: the slot, in its prototype's BVH, of the triangle
+    /// this ray leaves (the rest of the instance is tested); [`Ray::NO_SKIP`] otherwise.
+    pub skip_inner: u32,
 }
 
 impl Ray {
@@ -35,6 +38,7 @@ impl Ray {
             d,
             tmax: f32::INFINITY,
             skip: Self::NO_SKIP,
+            skip_inner: Self::NO_SKIP,
         }
     }
 }
@@ -66,18 +70,31 @@ pub struct Hit {
     pub prim: PrimRef,
     /// The BVH slot of what was hit, for [`Ray::skip`] (only for triangles).
     pub(super) slot: u32,
+    /// For a triangle of an instance: its slot in the prototype's BVH ([`Ray::skip_inner`]).
+    pub(super) inner: u32,
 }
 
 /// A primitive of the scene: triangle `index` of mesh `mesh`, or sphere `index` when
-/// `mesh == PrimRef::SPHERE`.
+/// `mesh == PrimRef::SPHERE`. In an instance (`instance` not [`PrimRef::NONE`]), `mesh`
+/// indexes `Scene::prototypes` instead of `Scene::meshes`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PrimRef {
     pub mesh: u32,
     pub index: u32,
+    /// The instance hit (`Scene::instances`), or [`PrimRef::NONE`].
+    pub instance: u32,
 }
 
 impl PrimRef {
     pub const SPHERE: u32 = u32::MAX;
+    /// No instance: a world-space mesh or a sphere.
+    pub const NONE: u32 = u32::MAX;
+
+    /// Whether this is a triangle of an instance.
+    #[inline]
+    pub fn in_instance(&self) -> bool {
+        self.instance != Self::NONE
+    }
 }
 
 /// How secondary-ray origins leave the surface.
@@ -143,6 +160,7 @@ impl Hit {
     pub fn spawn(&self, w: Vec3, mode: RayOffset) -> Ray {
         Ray {
             skip: self.skip(mode),
+            skip_inner: self.inner,
             ..Ray::new(offset_origin(self.p, self.p_err, self.ng, w, mode), w)
         }
     }
@@ -185,6 +203,7 @@ impl Hit {
             d: wi,
             tmax: dist * (1.0 - 1e-4),
             skip: self.skip(mode),
+            skip_inner: self.inner,
         })
     }
 
@@ -221,6 +240,7 @@ impl Hit {
                 // The origin is on the side of w (lifted on the front for p_shading), so
                 // this ray cannot cross the plane of the triangle it leaves either.
                 skip: self.skip(mode),
+                skip_inner: self.inner,
             },
             dist,
         ))

@@ -22,7 +22,7 @@ use crate::{Error, Result};
 const REF_SEED: u64 = 0x0005_eed0_f4ef;
 
 /// The names `--scenes` accepts, in the order they run.
-const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m, product";
+const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m, product, forest";
 
 /// One benchmark scene of the render ladder.
 pub struct BenchScene {
@@ -36,6 +36,8 @@ pub struct BenchScene {
     pub ref_spp: u32,
     /// Render it with Mitsuba too (Mitsuba's Whitted is a Python integrator: not timed).
     pub mitsuba: bool,
+    /// Render it with the `--baseline` executable too (which knows the scenes it had).
+    pub baseline: bool,
 }
 
 impl BenchScene {
@@ -269,6 +271,7 @@ pub(super) fn scene_list(
             ladder: ladder.to_vec(),
             ref_spp,
             mitsuba,
+            baseline: true,
         }
     };
     use IntegratorKind::{Path, Whitted};
@@ -290,6 +293,21 @@ pub(super) fn scene_list(
         let load = t.elapsed().as_secs_f64();
         #[rustfmt::skip]
         list.push(scene("product", product, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick));
+    }
+    // The forest only when asked for: Mitsuba would get every tree as a copy (the export
+    // writes no instances), and older snells have no such scene.
+    if want.as_ref().is_some_and(|w| w.contains(&"forest")) {
+        let t = Instant::now();
+        let trees = scenes::forest_scene(
+            cfg.mesh_tris / scenes::FOREST_TREE_SHARE,
+            scenes::FOREST_TREES,
+            out,
+        )?;
+        let load = t.elapsed().as_secs_f64();
+        #[rustfmt::skip]
+        let mut forest = scene("forest", trees, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, false);
+        forest.baseline = false;
+        list.push(forest);
     }
     if let Some(want) = &want {
         for w in want {
@@ -398,9 +416,10 @@ fn bench_scene(
     out: &Path,
 ) -> Result<Vec<Row>> {
     eprintln!(
-        "scene {} ({} triangles, {} spheres, {}×{}, {} depth {})",
+        "scene {} ({} triangles, {} as seen, {} spheres, {}×{}, {} depth {})",
         bs.name,
         bs.scene.triangle_count(),
+        bs.scene.seen_triangle_count(),
         bs.scene.spheres.len(),
         bs.size,
         bs.size,
@@ -412,8 +431,8 @@ fn bench_scene(
     let img_dir = out.join("images");
     mkdir(&img_dir)?;
     let mut baseline = match baseline {
-        Some(b) => Some(b.for_scene(bs, &ref_path)?),
-        None => None,
+        Some(b) if bs.baseline => Some(b.for_scene(bs, &ref_path)?),
+        _ => None,
     };
 
     // Mitsuba: export once, warm up every variant (fills Dr.Jit's kernel cache; untimed).
@@ -445,8 +464,9 @@ fn bench_scene(
     for &spp in &bs.ladder {
         let setup = bs.setup(spp, 0, opts.sampler)?;
         let mut snell = Runs::new(snell_name.clone());
-        if !variants.is_empty() && spp == bs.ladder[0] {
-            // Beside Mitsuba's peaks: once per scene, in a child of its own.
+        if (!variants.is_empty() || bs.name == "forest") && spp == bs.ladder[0] {
+            // Beside Mitsuba's peaks, or for the forest's own limit: once per scene, in a
+            // child of its own.
             let exe = super::host::current_exe()?;
             let args = super::probe::probe_args(opts);
             let dir = out.join("peak");

@@ -14,6 +14,8 @@
 //!    preset (`traversal`);
 //! 5. renders a scaling series (1e3 … 1e7 triangles, 1e6 with `--quick`) and measures resident memory in fresh
 //!    child processes (`scaling`, `memory`);
+//!    It places the forest's tree 1 … 100 000 times (10 000 with `--quick`) for time and BVH
+//!    memory against the instance count (`instancing`);
 //! 6. loads an 8192 × 4096 environment map and builds its sampling tables in a fresh child
 //!    process, measuring time and resident memory (`envmap`);
 //! 7. compares the portable and the dispatched kernels, and `--native-exe`, in speed probes run
@@ -28,6 +30,7 @@ mod baseline;
 mod csv;
 mod envmap;
 mod host;
+mod instancing;
 mod ladder;
 pub mod memory;
 pub mod mitsuba;
@@ -78,7 +81,8 @@ pub struct BenchOptions {
     /// runs the same speed probe in this executable and in that one and reports the ratio.
     pub native_exe: Option<PathBuf>,
     /// Only these render-ladder scenes (comma-separated: `room-whitted`, `room-path`,
-    /// `room-emissive`, `mesh-1m`, `product`); default all. For a subset that fits a time budget.
+    /// `room-emissive`, `mesh-1m`, `product`, `forest`); default all but `forest`, which runs
+    /// only when named. For a subset that fits a time budget.
     pub scenes: Option<String>,
     /// Replaces every scene's spp ladder (e.g. `[4, 16, 64]`).
     pub ladder: Option<Vec<u32>>,
@@ -128,6 +132,9 @@ pub(crate) struct Config {
     pub mesh_ref_spp: u32,
     pub mesh_tris: usize,
     pub scaling: Vec<usize>,
+    /// The instancing series' tree counts, and triangles per tree.
+    pub instances: Vec<usize>,
+    pub instance_tris: usize,
     pub scaling_size: u32,
     pub scaling_spp: u32,
     /// The thread-scaling renders' spp.
@@ -152,6 +159,8 @@ impl Config {
                 mesh_ref_spp: 256,
                 mesh_tris: 1_000_000,
                 scaling: vec![1_000, 10_000, 100_000, 1_000_000],
+                instances: vec![1, 10, 100, 1_000, 10_000],
+                instance_tris: 10_000,
                 scaling_size: 96,
                 scaling_spp: 16,
                 threads_spp: 4,
@@ -171,6 +180,8 @@ impl Config {
                 mesh_ref_spp: 1024,
                 mesh_tris: 1_000_000,
                 scaling: vec![1_000, 10_000, 100_000, 1_000_000, 10_000_000],
+                instances: vec![1, 10, 100, 1_000, 10_000, 100_000],
+                instance_tris: 10_000,
                 scaling_size: 256,
                 scaling_spp: 16,
                 threads_spp: 16,
@@ -189,6 +200,7 @@ pub(crate) struct Results {
     pub traversal: Option<traversal::TraversalResult>,
     pub presets: Vec<traversal::PresetResult>,
     pub scaling: Vec<scaling::ScalingResult>,
+    pub instancing: Vec<instancing::InstancingResult>,
     pub threads: Vec<threads::ThreadsResult>,
     pub native: Option<(SpeedProbe, SpeedProbe)>,
     /// The kernels forced to the portable copy, and as dispatched at run time (x86-64-v3 or
@@ -292,6 +304,9 @@ pub fn run(opts: &BenchOptions) -> Result<()> {
     if wants("scaling") {
         let t = Instant::now();
         res.scaling = scaling::bench_scaling(&cfg, opts, &heavy)?;
+        eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
+        let t = Instant::now();
+        res.instancing = instancing::bench_instancing(&cfg, opts, &out)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
     }
 

@@ -56,27 +56,8 @@ pub fn bench_scaling(
         } else {
             scenes::mesh_scene(n)?
         };
-        let setup = scenes::square_setup(
-            scene,
-            (cfg.scaling_size, cfg.scaling_spp),
-            (IntegratorKind::Path, 8),
-            0,
-            Pattern::default(),
-        )?;
-        let mut bt = Vec::new();
-        let mut rt = Vec::new();
-        for _ in 0..cfg.runs {
-            let (_, st) = render::render(
-                &setup,
-                &RenderOptions {
-                    threads: opts.threads,
-                    beauty_only: true,
-                    ..Default::default()
-                },
-            )?;
-            bt.push(st.build_seconds);
-            rt.push(st.render_seconds);
-        }
+        let triangles = scene.triangle_count();
+        let (build_seconds, render_seconds) = timed_renders(scene, cfg, opts)?;
         let mem = match memory::measure(&exe, &args, n, opts.threads) {
             Ok(m) => Some(m),
             Err(e) => {
@@ -85,9 +66,9 @@ pub fn bench_scaling(
             }
         };
         let r = ScalingResult {
-            triangles: setup.scene.triangle_count(),
-            build_seconds: median(&bt),
-            render_seconds: median(&rt),
+            triangles,
+            build_seconds,
+            render_seconds,
             mem,
         };
         eprintln!(
@@ -106,4 +87,30 @@ pub fn bench_scaling(
         out.push(r);
     }
     Ok(out)
+}
+
+/// The medians of BVH build and render seconds over the runs of `scene` at the series' size
+/// and spp (path, depth 8, beauty only).
+pub(super) fn timed_renders(scene: Scene, cfg: &Config, opts: &BenchOptions) -> Result<(f64, f64)> {
+    let setup = scenes::square_setup(
+        scene,
+        (cfg.scaling_size, cfg.scaling_spp),
+        (IntegratorKind::Path, 8),
+        0,
+        Pattern::default(),
+    )?;
+    let (mut bt, mut rt) = (Vec::new(), Vec::new());
+    for _ in 0..cfg.runs {
+        let (_, st) = render::render(
+            &setup,
+            &RenderOptions {
+                threads: opts.threads,
+                beauty_only: true,
+                ..Default::default()
+            },
+        )?;
+        bt.push(st.build_seconds);
+        rt.push(st.render_seconds);
+    }
+    Ok((median(&bt), median(&rt)))
 }

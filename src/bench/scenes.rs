@@ -1,6 +1,7 @@
 //! The benchmark scenes, made in code: the two built-in rooms (embedded, so the bench needs no
 //! files), a displaced sphere of any triangle count for the heavy-mesh and scaling runs, and
-//! the product shot (that sphere in rough metal under an HDRI).
+//! the product shot (that sphere in rough metal under an HDRI) and the forest (one tree mesh
+//! instanced thousands of times under the same sky).
 
 use std::path::Path;
 use std::sync::Arc;
@@ -11,8 +12,8 @@ use crate::render::{self, IntegratorKind, Setup, SetupOptions};
 use crate::sampling::Pattern;
 use crate::scene::builder::{LocalMesh, SphereHint};
 use crate::scene::{
-    self, Bsdf, Coat, EnvMap, Environment, GgxMode, Light, LoadOptions, Material, Metal, Scene,
-    SceneBuilder,
+    self, Bsdf, Coat, EnvMap, Environment, GgxMode, Light, LoadOptions, Material, Mesh, Metal,
+    Scene, SceneBuilder,
 };
 use crate::Result;
 
@@ -178,6 +179,95 @@ pub fn product_scene(n: usize, dir: &Path) -> Result<Scene> {
     Ok(scene)
 }
 
+/// Trees in the bench's forest, and triangles per tree as a fraction of the heavy mesh's.
+pub const FOREST_TREES: usize = 10_000;
+pub const FOREST_TREE_SHARE: usize = 10;
+
+/// The forest: one tree of about `tree_tris` triangles (a displaced sphere stretched into a
+/// crown on a trunk, a mesh of its own for each) placed `trees` times on a jittered grid with
+/// random turns and sizes, on a ground plane, lit by the product shot's sky (written to `dir`).
+/// Every tree is an instance of the same two meshes (`docs/design/instancing.md`).
+pub fn forest_scene(tree_tris: usize, trees: usize, dir: &Path) -> Result<Scene> {
+    let opts = LoadOptions {
+        auto_spheres: false,
+        ..Default::default()
+    };
+    let mut b = SceneBuilder::new(
+        format!("bench forest ({trees} trees of {tree_tris} triangles)"),
+        &opts,
+    );
+    let diffuse = |name: &str, c: Vec3| Material {
+        name: name.into(),
+        bsdf: Bsdf::Diffuse { albedo: c },
+        ..Material::default_grey()
+    };
+    let leaves = b.add_material(diffuse("leaves", Vec3::new(0.10, 0.32, 0.08)));
+    let bark = b.add_material(diffuse("bark", Vec3::new(0.30, 0.20, 0.12)));
+    let ground = b.add_material(diffuse("ground", Vec3::new(0.35, 0.30, 0.22)));
+    let mut crown = displaced_sphere(tree_tris.saturating_sub(64).max(8));
+    for p in &mut crown.positions {
+        *p = Vec3::new(p.x * 0.9, p.y * 1.4 + 2.4, p.z * 0.9);
+    }
+    crown.normals.clear();
+    crown.material = leaves;
+    let crown = Arc::new(crown);
+    let trunk = Arc::new(LocalMesh {
+        material: bark,
+        ..Mesh::cuboid(Vec3::new(-0.12, 0.0, -0.12), Vec3::new(0.12, 1.2, 0.12), 0)
+    });
+    let side = (trees as f64).sqrt().ceil() as usize;
+    let spacing = 2.5;
+    let half = side as f64 * spacing * 0.5;
+    // A fixed hash of the tree's number: the same forest on every run and machine.
+    let unit = |k: usize, salt: u64| {
+        let h = (k as u64 ^ salt.wrapping_mul(0x9E37_79B9_7F4A_7C15))
+            .wrapping_mul(0xBF58_476D_1CE4_E5B9)
+            .rotate_left(31)
+            .wrapping_mul(0x94D0_49BB_1331_11EB);
+        (h >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for k in 0..trees {
+        let (i, j) = ((k % side) as f64, (k / side) as f64);
+        let x = -half + (i + 0.2 + 0.6 * unit(k, 1)) * spacing;
+        let z = -(j + 0.2 + 0.6 * unit(k, 2)) * spacing;
+        let xf = DMat4::from_scale_rotation_translation(
+            DVec3::splat(0.7 + 0.6 * unit(k, 3)),
+            glam::DQuat::from_rotation_y(unit(k, 4) * std::f64::consts::TAU),
+            DVec3::new(x, 0.0, z),
+        );
+        let name = format!("tree {k}");
+        b.add_mesh(crown.clone(), xf, name.clone(), SphereHint::Detect);
+        b.add_mesh(trunk.clone(), xf, name, SphereHint::Detect);
+    }
+    let s = half + spacing;
+    let floor = LocalMesh {
+        name: "ground".into(),
+        positions: vec![
+            Vec3::new(-s as f32, 0.0, s as f32 * 0.1),
+            Vec3::new(s as f32, 0.0, s as f32 * 0.1),
+            Vec3::new(s as f32, 0.0, -2.0 * s as f32),
+            Vec3::new(-s as f32, 0.0, -2.0 * s as f32),
+        ],
+        indices: vec![[0, 1, 2], [0, 2, 3]],
+        material: ground,
+        ..Default::default()
+    };
+    b.add_mesh(
+        Arc::new(floor),
+        DMat4::IDENTITY,
+        "ground",
+        SphereHint::Detect,
+    );
+    // From above the forest's near edge, looking in and down across the trees.
+    let xf = looking_at(DVec3::new(0.0, 9.0, 6.0), DVec3::new(0.0, 0.0, -half * 0.6));
+    b.add_camera("bench", xf, 50f32.to_radians(), Some(1.0));
+    let mut scene = b.finish()?;
+    let sky = dir.join("sky.hdr");
+    std::fs::write(&sky, SKY_HDR).map_err(|e| crate::Error::io(&sky, e))?;
+    scene.environment = Environment::Map(Arc::new(EnvMap::load(&sky, 1.0, 0.0)?));
+    Ok(scene)
+}
+
 /// The ladder scene called `name` (`snell bench --scenes`), its generated meshes of about `n`
 /// triangles, the product shot's sky written to `dir`.
 pub fn by_name(name: &str, n: usize, dir: &Path) -> Result<Scene> {
@@ -186,6 +276,7 @@ pub fn by_name(name: &str, n: usize, dir: &Path) -> Result<Scene> {
         "room-emissive" => room_emissive(),
         "mesh-1m" => mesh_scene(n),
         "product" => product_scene(n, dir),
+        "forest" => forest_scene(n / FOREST_TREE_SHARE, FOREST_TREES, dir),
         _ => Err(crate::Error::Usage(format!("no bench scene {name}"))),
     }
 }
@@ -227,19 +318,23 @@ fn sphere_on_floor(n: usize, name: &str, material: Material, ggx: GgxMode) -> Sc
         material: floor,
     };
     b.add_mesh(Arc::new(quad), DMat4::IDENTITY, "floor", SphereHint::Detect);
-    let eye = DVec3::new(0.0, 0.4, 3.6);
-    // Camera → world: looks down its local −Z with local +Y up.
-    let fwd = (DVec3::new(0.0, -0.1, 0.0) - eye).normalize();
+    let xf = looking_at(DVec3::new(0.0, 0.4, 3.6), DVec3::new(0.0, -0.1, 0.0));
+    b.add_camera("bench", xf, 40f32.to_radians(), Some(1.0));
+    b
+}
+
+/// The camera → world transform of a camera at `eye` looking at `target` with +Y up (a camera
+/// looks down its local −Z with local +Y up).
+fn looking_at(eye: DVec3, target: DVec3) -> DMat4 {
+    let fwd = (target - eye).normalize();
     let right = fwd.cross(DVec3::Y).normalize();
     let up = right.cross(fwd);
-    let xf = DMat4::from_cols(
+    DMat4::from_cols(
         right.extend(0.0),
         up.extend(0.0),
         (-fwd).extend(0.0),
         eye.extend(1.0),
-    );
-    b.add_camera("bench", xf, 40f32.to_radians(), Some(1.0));
-    b
+    )
 }
 
 #[cfg(test)]
@@ -262,5 +357,25 @@ mod tests {
         assert!(s.spheres.is_empty());
         assert!(s.triangle_count() > 1_800);
         assert_eq!(s.cameras.len(), 1);
+    }
+
+    /// Every tree is two instances of the same two meshes: the stored triangles do not grow
+    /// with the trees, the seen ones do.
+    #[test]
+    fn the_forest_stores_one_tree() {
+        let dir = std::env::temp_dir().join(format!("snell-forest-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let s = forest_scene(2_000, 9, &dir).unwrap();
+        assert_eq!((s.prototypes.len(), s.instances.len()), (2, 18));
+        assert_eq!(
+            (s.meshes.len(), s.spheres.len()),
+            (1, 0),
+            "the ground alone"
+        );
+        let tree: usize = s.prototypes.iter().map(|m| m.indices.len()).sum();
+        assert_eq!(s.seen_triangle_count(), 2 + 9 * tree);
+        assert_eq!(s.triangle_count(), 2 + tree);
+        assert!(matches!(s.environment, Environment::Map(_)));
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -55,6 +55,13 @@ pub const RR_DEPTH: u32 = 5;
 pub fn export_limits(setup: &Setup) -> Vec<String> {
     let mut out = Vec::new();
     let scene = &setup.scene;
+    if !scene.instances.is_empty() {
+        out.push(format!(
+            "the {} instances of {} shared meshes are written as copies, one PLY each",
+            scene.instances.len(),
+            scene.prototypes.len()
+        ));
+    }
     // Materials with 8-bit colour textures: one line for all.
     let mut encoded = Vec::new();
     for (i, m) in scene.materials.iter().enumerate() {
@@ -321,6 +328,7 @@ fn transparent_film(setup: &Setup) -> bool {
 /// Every file is written atomically, `scene.xml` last; `dir`, `dir/meshes` and `dir/textures`
 /// are created when missing.
 pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
+    let setup = &*baked(setup)?;
     let (xml, images) = build(setup)?;
     let mesh_dir = dir.join("meshes");
     std::fs::create_dir_all(&mesh_dir).map_err(|e| Error::io(&mesh_dir, e))?;
@@ -456,7 +464,34 @@ fn back_copy(scene: &Scene, mesh: &Mesh) -> Mesh {
 /// The `scene.xml` text of [`export`]; meshes are referenced as `meshes/mesh_N.ply`, images
 /// as `textures/…` (not written by this function).
 pub fn export_xml_string(setup: &Setup) -> Result<String> {
-    build(setup).map(|(xml, _)| xml)
+    build(&*baked(setup)?).map(|(xml, _)| xml)
+}
+
+/// The most triangles an export writes for the copies of instanced meshes: the copies are
+/// written out (Mitsuba's `shapegroup` is not used), so a scattered forest would not fit.
+pub const MAX_BAKED_TRIANGLES: usize = 50_000_000;
+
+/// `setup` with its instances copied into world space, which is how the export writes them.
+fn baked(setup: &Setup) -> Result<std::borrow::Cow<'_, Setup>> {
+    if setup.scene.instances.is_empty() {
+        return Ok(std::borrow::Cow::Borrowed(setup));
+    }
+    let seen = setup.scene.seen_triangle_count();
+    if seen > MAX_BAKED_TRIANGLES {
+        return Err(Error::bad(
+            &setup.scene.source,
+            "instances",
+            format!(
+                "the export writes every instance as a copy, and the {} instances make {seen} \
+                 triangles, more than the {MAX_BAKED_TRIANGLES} it writes",
+                setup.scene.instances.len()
+            ),
+        ));
+    }
+    Ok(std::borrow::Cow::Owned(Setup {
+        scene: setup.scene.baked(),
+        ..setup.clone()
+    }))
 }
 
 /// How a material appears on one shape. snell reads textures at a hit's texture coordinates,

@@ -402,7 +402,15 @@ pub fn bent_normal(scene: &Scene, map: &NormalMap, hit: &Hit) -> Option<Vec3> {
     if hit.prim.mesh == crate::accel::PrimRef::SPHERE {
         return None;
     }
-    let mesh = &scene.meshes[hit.prim.mesh as usize];
+    let (mesh, place) = if hit.prim.in_instance() {
+        let inst = &scene.instances[hit.prim.instance as usize];
+        (
+            &scene.prototypes[hit.prim.mesh as usize],
+            Some(inst.to_world),
+        )
+    } else {
+        (&scene.meshes[hit.prim.mesh as usize], None)
+    };
     if mesh.tangents.is_empty() {
         return None;
     }
@@ -410,9 +418,16 @@ pub fn bent_normal(scene: &Scene, map: &NormalMap, hit: &Hit) -> Option<Vec3> {
     let b = [1.0 - hit.bary.x - hit.bary.y, hit.bary.x, hit.bary.y];
     let tg = idx.map(|i| mesh.tangents[i as usize]);
     let t4 = tg[0] * b[0] + tg[1] * b[1] + tg[2] * b[2];
+    // An instance's tangent is placed as a surface direction; a mirroring placement turns
+    // the bitangent's sign (as the builder does for baked meshes).
+    let (tv, sign) = match place {
+        Some(xf) if xf.matrix3.determinant() < 0.0 => (xf.transform_vector3(t4.truncate()), -t4.w),
+        Some(xf) => (xf.transform_vector3(t4.truncate()), t4.w),
+        None => (t4.truncate(), t4.w),
+    };
     let n = hit.ns;
-    let t = (t4.truncate() - n * n.dot(t4.truncate())).try_normalize()?;
-    let w = if t4.w < 0.0 { -1.0 } else { 1.0 };
+    let t = (tv - n * n.dot(tv)).try_normalize()?;
+    let w = if sign < 0.0 { -1.0 } else { 1.0 };
     let bt = n.cross(t) * w;
     let c = scene.textures[map.r.texture as usize].sample(&map.r, hit.uv) * 2.0 - Vec3::ONE;
     let k = map.scale;

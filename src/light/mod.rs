@@ -202,7 +202,10 @@ impl LightSet {
     /// Selection probability of the emitter that primitive `prim` is, 0 if it is none.
     #[inline]
     pub fn pmf_of(&self, prim: PrimRef) -> f32 {
-        let idx = if prim.mesh == PrimRef::SPHERE {
+        // Instances never emit: the builder keeps emitting meshes in world space.
+        let idx = if prim.in_instance() {
+            None
+        } else if prim.mesh == PrimRef::SPHERE {
             self.sphere_index[prim.index as usize]
         } else {
             self.mesh_first[prim.mesh as usize].map(|f| f + prim.index)

@@ -16,6 +16,16 @@ pub fn describe(s: &Scene) -> String {
         s.triangle_count(),
         s.spheres.len()
     );
+    if !s.instances.is_empty() {
+        let _ = writeln!(
+            o,
+            "instances: {} of {} shared meshes (counted in the triangles once each), {} triangles \
+             as the camera sees them",
+            s.instances.len(),
+            s.prototypes.len(),
+            s.seen_triangle_count()
+        );
+    }
     if let Some((lo, hi)) = s.bounds() {
         let off = s.world_offset;
         let _ = writeln!(

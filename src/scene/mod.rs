@@ -19,13 +19,18 @@ pub use builder::SceneBuilder;
 pub use environment::{EnvMap, Environment};
 pub use texture::{Channel, ChannelRef, MaterialTextures, NormalMap, Texture, TextureRef};
 
-use glam::{DVec3, Vec2, Vec3, Vec4};
+use glam::{Affine3A, DVec3, Vec2, Vec3, Vec4};
 
 /// Everything a render needs, in world space relative to [`Scene::world_offset`].
 #[derive(Clone, Debug, Default)]
 pub struct Scene {
     /// Triangle meshes, vertices already in (re-centred) world space.
     pub meshes: Vec<Mesh>,
+    /// Meshes that several nodes share, in their own (object) space: each is stored once and
+    /// placed by [`Scene::instances`] (`docs/design/instancing.md`).
+    pub prototypes: Vec<Mesh>,
+    /// Placed copies of [`Scene::prototypes`].
+    pub instances: Vec<Instance>,
     /// Analytic spheres, in (re-centred) world space.
     pub spheres: Vec<Sphere>,
     /// Materials referenced by index from meshes and spheres.
@@ -70,6 +75,48 @@ pub struct Mesh {
     /// Counter-clockwise triangles (front face by the right-hand rule).
     pub indices: Vec<[u32; 3]>,
     pub material: u32,
+}
+
+impl Mesh {
+    /// A closed axis-aligned box from `lo` to `hi`, faces outward (counter-clockwise seen from
+    /// outside), two triangles a face: the bench's and the tests' furniture.
+    pub fn cuboid(lo: Vec3, hi: Vec3, material: u32) -> Mesh {
+        let p = |i: u32| {
+            Vec3::new(
+                if i & 1 == 0 { lo.x } else { hi.x },
+                if i & 2 == 0 { lo.y } else { hi.y },
+                if i & 4 == 0 { lo.z } else { hi.z },
+            )
+        };
+        let faces = [
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+        ];
+        Mesh {
+            name: "box".into(),
+            positions: (0..8).map(p).collect(),
+            indices: (faces.iter())
+                .flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]])
+                .collect(),
+            material,
+            ..Default::default()
+        }
+    }
+}
+
+/// One placement of a shared mesh: [`Scene::prototypes`]`[mesh]` seen through `to_world`.
+#[derive(Clone, Debug)]
+pub struct Instance {
+    /// Name for Cryptomatte and messages (node name).
+    pub name: String,
+    /// Index into [`Scene::prototypes`].
+    pub mesh: u32,
+    /// Object space → (re-centred) world space, an invertible affine map.
+    pub to_world: Affine3A,
 }
 
 /// An analytic sphere in world space.
@@ -592,12 +639,78 @@ impl Scene {
             lo = lo.min(s.center - Vec3::splat(s.radius));
             hi = hi.max(s.center + Vec3::splat(s.radius));
         }
+        let proto: Vec<Option<(Vec3, Vec3)>> = self.prototypes.iter().map(mesh_bounds).collect();
+        for inst in &self.instances {
+            if let Some(Some((a, b))) = proto.get(inst.mesh as usize) {
+                let (a, b) = transform_box(&inst.to_world, *a, *b);
+                lo = lo.min(a);
+                hi = hi.max(b);
+            }
+        }
         (lo.x <= hi.x).then_some((lo, hi))
     }
 
-    /// Total triangle count.
+    /// Triangles stored: those of the world-space meshes and of the prototypes, each once.
     pub fn triangle_count(&self) -> usize {
+        self.meshes
+            .iter()
+            .chain(&self.prototypes)
+            .map(|m| m.indices.len())
+            .sum()
+    }
+
+    /// Triangles of the world-space meshes alone.
+    pub fn world_triangle_count(&self) -> usize {
         self.meshes.iter().map(|m| m.indices.len()).sum()
+    }
+
+    /// Triangles as the camera sees them: every instance counts its prototype's.
+    pub fn seen_triangle_count(&self) -> usize {
+        self.world_triangle_count()
+            + self
+                .instances
+                .iter()
+                .map(|i| self.prototypes[i.mesh as usize].indices.len())
+                .sum::<usize>()
+    }
+
+    /// The same scene with every instance copied into world space as a mesh of its own (what
+    /// an exporter without instances writes, and the oracle of the instancing tests).
+    pub fn baked(&self) -> Scene {
+        let mut s = Scene {
+            prototypes: Vec::new(),
+            instances: Vec::new(),
+            ..self.clone()
+        };
+        for inst in &self.instances {
+            let m = &self.prototypes[inst.mesh as usize];
+            let xf = inst.to_world;
+            let normal_xf = glam::Mat3::from(xf.matrix3).inverse().transpose();
+            let flip = xf.matrix3.determinant() < 0.0;
+            s.meshes.push(Mesh {
+                name: inst.name.clone(),
+                positions: m
+                    .positions
+                    .iter()
+                    .map(|p| xf.transform_point3(*p))
+                    .collect(),
+                normals: (m.normals.iter())
+                    .map(|n| (normal_xf * *n).normalize_or_zero())
+                    .collect(),
+                uvs: m.uvs.clone(),
+                tangents: (m.tangents.iter())
+                    .map(|t| {
+                        let v = xf.transform_vector3(t.truncate()).normalize_or_zero();
+                        v.extend(if flip { -t.w } else { t.w })
+                    })
+                    .collect(),
+                indices: (m.indices.iter())
+                    .map(|t| if flip { [t[0], t[2], t[1]] } else { *t })
+                    .collect(),
+                material: m.material,
+            });
+        }
+        s
     }
 
     /// Whether anything in the scene emits or lights.
@@ -622,6 +735,26 @@ impl Scene {
             yfov,
         )
     }
+}
+
+/// The bounds `(min, max)` of a mesh's vertices, `None` without any.
+pub fn mesh_bounds(m: &Mesh) -> Option<(Vec3, Vec3)> {
+    let lo = m.positions.iter().fold(Vec3::INFINITY, |a, p| a.min(*p));
+    let hi = m
+        .positions
+        .iter()
+        .fold(Vec3::NEG_INFINITY, |a, p| a.max(*p));
+    (lo.x <= hi.x).then_some((lo, hi))
+}
+
+/// The box that holds box `(lo, hi)` after `xf` (Arvo's method: exact for the box's corners
+/// up to rounding, which the caller pads for where it matters).
+pub fn transform_box(xf: &Affine3A, lo: Vec3, hi: Vec3) -> (Vec3, Vec3) {
+    let c = xf.transform_point3((lo + hi) * 0.5);
+    let h = (hi - lo) * 0.5;
+    let m = glam::Mat3::from(xf.matrix3);
+    let r = m.x_axis.abs() * h.x + m.y_axis.abs() * h.y + m.z_axis.abs() * h.z;
+    (c - r, c + r)
 }
 
 /// How to read light intensities in the file.

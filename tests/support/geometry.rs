@@ -31,41 +31,13 @@ pub fn quad(c: [f64; 3], u: [f64; 3], v: [f64; 3], material: u32) -> Arc<LocalMe
 
 /// A closed axis-aligned box with outward faces (`inward` flips them, for enclosures).
 pub fn cuboid(lo: DVec3, hi: DVec3, material: u32, inward: bool) -> Arc<LocalMesh> {
-    let p = |i: u32| {
-        DVec3::new(
-            if i & 1 == 0 { lo.x } else { hi.x },
-            if i & 2 == 0 { lo.y } else { hi.y },
-            if i & 4 == 0 { lo.z } else { hi.z },
-        )
-        .as_vec3()
-    };
-    let faces = [
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-    ];
-    let mut indices = vec![];
-    for f in faces {
-        if inward {
-            indices.push([f[0], f[2], f[1]]);
-            indices.push([f[0], f[3], f[2]]);
-        } else {
-            indices.push([f[0], f[1], f[2]]);
-            indices.push([f[0], f[2], f[3]]);
+    let mut m = snell::scene::Mesh::cuboid(lo.as_vec3(), hi.as_vec3(), material);
+    if inward {
+        for t in &mut m.indices {
+            t.swap(1, 2);
         }
     }
-    Arc::new(LocalMesh {
-        name: "box".into(),
-        positions: (0..8).map(p).collect(),
-        normals: vec![],
-        uvs: vec![],
-        tangents: Vec::new(),
-        indices,
-        material,
-    })
+    Arc::new(m)
 }
 
 /// A smooth UV sphere mesh (radial vertex normals) centred at the local origin.

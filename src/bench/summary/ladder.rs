@@ -39,6 +39,9 @@ pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) 
         if MEMORY_TARGET_SCENES.contains(&scene.as_str()) {
             memory_target(s, &res.rows, scene);
         }
+        if scene == "forest" {
+            forest_targets(s, &res.rows);
+        }
     }
     // Statistical agreement, for the record.
     let _ = writeln!(
@@ -321,6 +324,36 @@ fn memory_target(s: &mut Summary, rows: &[Row], scene: &str) {
             short_by(pass, peak / mi_peak - 1.0)
         ),
     );
+}
+
+/// The forest's limits (issue 27): whole-process peak at most 2 GiB, load and build under 5 s.
+fn forest_targets(s: &mut Summary, rows: &[Row]) {
+    let snell = || rows.iter().filter(|r| r.scene == "forest" && r.is_snell());
+    if let Some((r, peak)) = snell().find_map(|r| r.peak_bytes.map(|p| (r, p))) {
+        let limit = 2.0 * 1024.0 * MIB;
+        s.target(
+            "forest: peak resident memory ≤ 2 GiB",
+            Some(peak <= limit),
+            format!(
+                "snell {:.0} MiB (whole process, {} spp){}",
+                peak / MIB,
+                r.spp,
+                short_by(peak <= limit, peak / limit - 1.0)
+            ),
+        );
+    }
+    if let Some(r) = snell().next() {
+        let pass = r.load_seconds < 5.0;
+        s.target(
+            "forest: load and BVH build < 5 s",
+            Some(pass),
+            format!(
+                "{:.2} s (generation and both levels of the BVH){}",
+                r.load_seconds,
+                short_by(pass, r.load_seconds / 5.0 - 1.0)
+            ),
+        );
+    }
 }
 
 #[cfg(test)]

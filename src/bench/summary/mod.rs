@@ -2,6 +2,7 @@
 //! part of the bench that ran, each adding its PASS/MISS targets, and the targets table last.
 
 mod envmap;
+mod instancing;
 mod ladder;
 mod scaling;
 mod threads;
@@ -77,6 +78,7 @@ pub fn write_outputs(
     threads::section(&mut s, res);
     traversal::section(&mut s, out, res, cfg)?;
     scaling::section(&mut s, out, res, cfg)?;
+    instancing::section(&mut s, out, res, cfg)?;
     envmap::section(&mut s, res);
     dispatch_sections(&mut s.md, res, cfg);
     targets_table(&mut s, opts);

@@ -42,6 +42,7 @@ pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "KHR_materials_volume",
     "KHR_materials_clearcoat",
     "KHR_texture_transform",
+    "EXT_mesh_gpu_instancing",
     // Metadata (authorship, licences): nothing to render.
     "KHR_xmp",
     "KHR_xmp_json_ld",

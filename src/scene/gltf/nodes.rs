@@ -284,8 +284,21 @@ fn visit(ctx: &Ctx, st: &mut State, node: &gltf::Node, world: DMat4) -> Result<(
         // Every primitive (one per material) is named after the node, as Blender names the
         // object they came from: Cryptomatte's object matte then selects the whole object,
         // as Cycles' does.
-        for lm in prims {
-            st.builder.add_mesh(lm, world, node_name.clone(), hint);
+        match gpu_instances(ctx, node)? {
+            None => {
+                for lm in prims {
+                    st.builder.add_mesh(lm, world, node_name.clone(), hint);
+                }
+            }
+            // Each placement is an instance of its own, named after the node and its number.
+            Some(locals) => {
+                for (k, local) in locals.into_iter().enumerate() {
+                    for lm in &prims {
+                        let name = format!("{node_name}/{k}");
+                        st.builder.add_mesh(lm.clone(), world * local, name, hint);
+                    }
+                }
+            }
         }
     }
     if let Some(cam) = node.camera() {
@@ -366,4 +379,80 @@ fn add_camera(ctx: &Ctx, st: &mut State, ci: usize, node: &gltf::Node, world: DM
     st.camera_names.insert(name.clone());
     st.builder.add_camera(name, world, p.yfov, aspect);
     Ok(())
+}
+
+/// The placements `EXT_mesh_gpu_instancing` gives the node's mesh (in the node's space, before
+/// its own transform), or `None` without the extension. Missing attributes default to the
+/// identity; their counts must agree.
+fn gpu_instances(ctx: &Ctx, node: &gltf::Node) -> Result<Option<Vec<DMat4>>> {
+    const EXT: &str = "EXT_mesh_gpu_instancing";
+    let i = node.index();
+    let Some(ext) =
+        (ctx.doc.as_json().nodes[i].extensions.as_ref()).and_then(|e| e.others.get(EXT))
+    else {
+        return Ok(None);
+    };
+    let at = format!("nodes[{i}].extensions.{EXT}");
+    let attrs = ext
+        .get("attributes")
+        .and_then(|a| a.as_object())
+        .ok_or_else(|| ctx.bad(&at, "no attributes object"))?;
+    let accessor = |name: &str| -> Result<Option<gltf::Accessor>> {
+        let Some(v) = attrs.get(name) else {
+            return Ok(None);
+        };
+        let el = format!("{at}.attributes.{name}");
+        let idx = v
+            .as_u64()
+            .ok_or_else(|| ctx.bad(&el, "not an accessor index"))?;
+        ctx.doc
+            .accessors()
+            .nth(idx as usize)
+            .map(Some)
+            .ok_or_else(|| ctx.bad(&el, format!("accessor {idx} does not exist")))
+    };
+    let read3 = |name: &str| -> Result<Option<Vec<[f32; 3]>>> {
+        accessor(name)?
+            .map(|a| ctx.read_vecs::<3>(&a, &format!("{at}.attributes.{name}")))
+            .transpose()
+    };
+    let t = read3("TRANSLATION")?;
+    let s = read3("SCALE")?;
+    let r = accessor("ROTATION")?
+        .map(|a| ctx.read_vecs::<4>(&a, &format!("{at}.attributes.ROTATION")))
+        .transpose()?;
+    let lens = [
+        t.as_ref().map(Vec::len),
+        s.as_ref().map(Vec::len),
+        r.as_ref().map(Vec::len),
+    ];
+    let n = lens.iter().flatten().copied().max().unwrap_or(0);
+    if lens.iter().flatten().any(|&l| l != n) {
+        return Err(ctx.bad(&at, "TRANSLATION, ROTATION and SCALE have different counts"));
+    }
+    (0..n)
+        .map(|k| {
+            let v = |a: &Option<Vec<[f32; 3]>>, d: f64| {
+                a.as_ref()
+                    .map_or(DVec3::splat(d), |a| DVec3::from(a[k].map(f64::from)))
+            };
+            let q = r.as_ref().map_or(DQuat::IDENTITY, |r| {
+                let [x, y, z, w] = r[k].map(f64::from);
+                DQuat::from_xyzw(x, y, z, w)
+            });
+            let len = q.length();
+            if !(len.is_finite() && len > 1e-9) {
+                return Err(ctx.bad(
+                    format!("{at}.attributes.ROTATION[{k}]"),
+                    "the rotation quaternion is zero or not finite",
+                ));
+            }
+            let m = DMat4::from_scale_rotation_translation(v(&s, 1.0), q / len, v(&t, 0.0));
+            if !m.is_finite() {
+                return Err(ctx.bad(format!("{at}[{k}]"), "the transform has non-finite values"));
+            }
+            Ok(m)
+        })
+        .collect::<Result<Vec<_>>>()
+        .map(Some)
 }
