@@ -68,10 +68,11 @@ fn object_ray(p: &Placed, ray: &Ray, tmax: f32, skip: u32) -> Ray {
 }
 
 /// The closest hit of `ray` in (0, `tmax`) with the instance `p` of `blas`, skipping its slot
-/// `skip`; with `any`, the first hit found (its slot and barycentrics unset). Not inlined: an
-/// instance's traversal is a whole BVH query, against which a call is nothing, and inlining it
-/// would double the render loop's traversal code.
-#[inline(never)]
+/// `skip`; with `any`, the first hit found (its slot and barycentrics unset). Always inlined,
+/// as every per-ray function (`crate::simd`): a copy compiled outside the render loop's
+/// dispatched copies has no AVX2, so its node test called each intrinsic as a function (32 %
+/// of a forest render's samples in this function and 40 % in the intrinsics it called).
+#[inline(always)]
 pub(super) fn query<I: Isa>(
     blas: &Blas,
     p: &Placed,
