@@ -38,6 +38,8 @@ pub struct BenchScene {
     pub mitsuba: bool,
     /// Render it with the `--baseline` executable too (which knows the scenes it had).
     pub baseline: bool,
+    /// Measure snell's peak memory even without Mitsuba: the scene has a limit of its own.
+    pub own_peak: bool,
 }
 
 impl BenchScene {
@@ -272,6 +274,7 @@ pub(super) fn scene_list(
             ref_spp,
             mitsuba,
             baseline: true,
+            own_peak: false,
         }
     };
     use IntegratorKind::{Path, Whitted};
@@ -306,7 +309,7 @@ pub(super) fn scene_list(
         let load = t.elapsed().as_secs_f64();
         #[rustfmt::skip]
         let mut forest = scene("forest", trees, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, false);
-        forest.baseline = false;
+        (forest.baseline, forest.own_peak) = (false, true);
         list.push(forest);
     }
     if let Some(want) = &want {
@@ -464,7 +467,7 @@ fn bench_scene(
     for &spp in &bs.ladder {
         let setup = bs.setup(spp, 0, opts.sampler)?;
         let mut snell = Runs::new(snell_name.clone());
-        if (!variants.is_empty() || bs.name == "forest") && spp == bs.ladder[0] {
+        if (!variants.is_empty() || bs.own_peak) && spp == bs.ladder[0] {
             // Beside Mitsuba's peaks, or for the forest's own limit: once per scene, in a
             // child of its own.
             let exe = super::host::current_exe()?;
