@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 
 use glam::{DVec3, Vec3};
 use serde_json::{json, Value};
+use snell::export::gltf::Buffers;
 use snell::scene::spheres::uv_sphere;
 
 /// One triangle mesh with per-vertex normals, in f32 as the files store it.
@@ -124,88 +125,16 @@ fn emitter() -> Geometry {
 // glTF
 // ---------------------------------------------------------------------------------------------
 
-/// Collects the binary buffer and its buffer views and accessors.
-#[derive(Default)]
-struct Buffers {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
-}
-
-const ARRAY_BUFFER: u32 = 34962;
-const ELEMENT_ARRAY_BUFFER: u32 = 34963;
-const FLOAT: u32 = 5126;
-const UNSIGNED_SHORT: u32 = 5123;
-
-impl Buffers {
-    /// Appends one buffer view (4-byte aligned, as every accessor here needs at most that).
-    fn view(&mut self, bytes: &[u8], target: u32) -> usize {
-        while !self.bin.len().is_multiple_of(4) {
-            self.bin.push(0);
-        }
-        self.views.push(json!({
-            "buffer": 0,
-            "byteOffset": self.bin.len(),
-            "byteLength": bytes.len(),
-            "target": target,
-        }));
-        self.bin.extend_from_slice(bytes);
-        self.views.len() - 1
-    }
-
-    /// A VEC3 float accessor; `bounds` adds min/max (required for POSITION).
-    fn vec3(&mut self, data: &[Vec3], bounds: bool) -> usize {
-        let bytes: Vec<u8> = data
-            .iter()
-            .flat_map(|v| v.to_array())
-            .flat_map(f32::to_le_bytes)
-            .collect();
-        let view = self.view(&bytes, ARRAY_BUFFER);
-        let mut acc = json!({
-            "bufferView": view,
-            "componentType": FLOAT,
-            "count": data.len(),
-            "type": "VEC3",
-        });
-        if bounds {
-            let lo = data.iter().fold(Vec3::INFINITY, |a, b| a.min(*b));
-            let hi = data.iter().fold(Vec3::NEG_INFINITY, |a, b| a.max(*b));
-            acc["min"] = json!(lo.to_array());
-            acc["max"] = json!(hi.to_array());
-        }
-        self.accessors.push(acc);
-        self.accessors.len() - 1
-    }
-
-    /// A u16 index accessor.
-    fn indices(&mut self, tris: &[[u32; 3]]) -> usize {
-        let bytes: Vec<u8> = tris
-            .iter()
-            .flatten()
-            .map(|&i| u16::try_from(i).expect("the generator's meshes have < 65536 vertices"))
-            .flat_map(u16::to_le_bytes)
-            .collect();
-        let view = self.view(&bytes, ELEMENT_ARRAY_BUFFER);
-        self.accessors.push(json!({
-            "bufferView": view,
-            "componentType": UNSIGNED_SHORT,
-            "count": tris.len() * 3,
-            "type": "SCALAR",
-        }));
-        self.accessors.len() - 1
-    }
-
-    /// The attributes and indices of one primitive.
-    fn primitive(&mut self, g: &Geometry, material: usize) -> Value {
-        let position = self.vec3(&g.positions, true);
-        let normal = self.vec3(&g.normals, false);
-        let indices = self.indices(&g.indices);
-        json!({
-            "attributes": { "POSITION": position, "NORMAL": normal },
-            "indices": indices,
-            "material": material,
-        })
-    }
+/// The attributes and indices of one primitive of `g`.
+fn primitive(buffers: &mut Buffers, g: &Geometry, material: usize) -> Value {
+    let position = buffers.vec3(&g.positions, true);
+    let normal = buffers.vec3(&g.normals, false);
+    let indices = buffers.indices(&g.indices);
+    json!({
+        "attributes": { "POSITION": position, "NORMAL": normal },
+        "indices": indices,
+        "material": material,
+    })
 }
 
 /// A `pbrMetallicRoughness` material, double-sided.
@@ -253,7 +182,7 @@ fn room_gltf(lighting: Lighting, bin_name: &str) -> (String, Vec<u8>) {
         if lighting == Lighting::Sky && name == "ceiling" {
             continue;
         }
-        let prim = buffers.primitive(&g, material_index(mat, &materials));
+        let prim = primitive(&mut buffers, &g, material_index(mat, &materials));
         meshes.push(json!({ "name": name, "primitives": [prim] }));
         nodes.push(json!({ "name": name, "mesh": meshes.len() - 1 }));
     }
@@ -261,7 +190,7 @@ fn room_gltf(lighting: Lighting, bin_name: &str) -> (String, Vec<u8>) {
     // One sphere at the origin; both sphere meshes share its accessors, each with its own
     // material, and their nodes place them.
     let ball = sphere(DVec3::ZERO, SPHERE_RADIUS);
-    let shared = buffers.primitive(&ball, 0);
+    let shared = primitive(&mut buffers, &ball, 0);
     for (name, mat, centre) in [
         ("mirror_sphere", "mirror", MIRROR_CENTRE),
         ("glass_sphere", "glass", GLASS_CENTRE),
@@ -294,7 +223,7 @@ fn room_gltf(lighting: Lighting, bin_name: &str) -> (String, Vec<u8>) {
             "KHR_materials_specular": { "specularFactor": 0.0 },
         });
         materials.push(light);
-        let prim = buffers.primitive(&emitter(), materials.len() - 1);
+        let prim = primitive(&mut buffers, &emitter(), materials.len() - 1);
         meshes.push(json!({ "name": "light", "primitives": [prim] }));
         nodes.push(json!({ "name": "light", "mesh": meshes.len() - 1 }));
         extensions_used.push("KHR_materials_emissive_strength");

@@ -290,9 +290,16 @@ struct BenchArgs {
     /// Python with mitsuba + numpy (default: $SNELL_MITSUBA_PYTHON, .venv/bin/python, python3).
     #[arg(long)]
     mitsuba_python: Option<PathBuf>,
-    /// Chart snell alone.
+    /// Leave Mitsuba out.
     #[arg(long)]
     no_mitsuba: bool,
+    /// Python with bpy, Blender 5 as a module, for the Cycles anchors (default:
+    /// $SNELL_BPY_PYTHON, .venv-bpy/bin/python, python3).
+    #[arg(long)]
+    bpy_python: Option<PathBuf>,
+    /// Leave Cycles out.
+    #[arg(long)]
+    no_cycles: bool,
     /// Re-render the cached high-spp references.
     #[arg(long)]
     regen: bool,
@@ -853,6 +860,8 @@ fn main() -> ExitCode {
                 out: a.out.clone(),
                 mitsuba_python: a.mitsuba_python.clone(),
                 no_mitsuba: a.no_mitsuba,
+                bpy_python: a.bpy_python.clone(),
+                no_cycles: a.no_cycles,
                 regen: a.regen,
                 runs: a.runs,
                 threads: a.threads,

@@ -10,7 +10,7 @@ use super::baseline::Baseline;
 use super::csv::write_bench_csv;
 use super::host::process_cpu_seconds;
 use super::stats::{median, min_max};
-use super::{mitsuba, mkdir, scenes, BenchOptions, Config, Results};
+use super::{cycles, mitsuba, mkdir, scenes, BenchOptions, Config, Results};
 use crate::compare::{compare, read_rgb_exr, Metrics};
 use crate::output::exr::{write_exr, Aovs};
 use crate::render::{self, IntegratorKind, RenderOptions, Setup};
@@ -36,6 +36,8 @@ pub struct BenchScene {
     pub ref_spp: u32,
     /// Render it with Mitsuba too (Mitsuba's Whitted is a Python integrator: not timed).
     pub mitsuba: bool,
+    /// Render it with Cycles too (path-traced scenes: Cycles has no Whitted integrator).
+    pub cycles: bool,
     /// Render it with the `--baseline` executable too (which knows the scenes it had).
     pub baseline: bool,
     /// Measure snell's peak memory even without Mitsuba: the scene has a limit of its own.
@@ -192,6 +194,7 @@ pub fn run_ladder(
     res: &mut Results,
 ) -> Result<()> {
     let mi = detect_mitsuba(opts, out, &mut res.notes)?;
+    let cy = detect_cycles(opts, out, &mut res.notes)?;
     if let Some(b) = baseline {
         res.notes.push(format!(
             "Baseline: `{}` (rows `snell-baseline …`: its own render seconds, its images \
@@ -201,7 +204,7 @@ pub fn run_ladder(
     }
     for bs in list {
         let t = Instant::now();
-        let rows = bench_scene(bs, cfg, opts, mi.as_ref(), baseline, out)?;
+        let rows = bench_scene(bs, cfg, opts, (mi.as_ref(), cy.as_ref()), baseline, out)?;
         eprintln!("  ({:.0} s)", t.elapsed().as_secs_f64());
         res.rows.extend(rows);
         write_bench_csv(&out.join("bench.csv"), &res.rows)?;
@@ -247,6 +250,38 @@ fn detect_mitsuba(
     }
 }
 
+/// Cycles, unless `--no-cycles` or `bpy` is not installed (then the reason goes to `notes`).
+fn detect_cycles(
+    opts: &BenchOptions,
+    out: &Path,
+    notes: &mut Vec<String>,
+) -> Result<Option<cycles::Cycles>> {
+    if opts.no_cycles {
+        notes.push("Cycles skipped (--no-cycles).".into());
+        return Ok(None);
+    }
+    match cycles::detect(opts.bpy_python.as_deref(), &out.join("cycles"))? {
+        Ok(c) => {
+            eprintln!("Cycles (Blender {}) via {}", c.version, c.python.display());
+            notes.push(format!(
+                "Cycles: Blender {} as a Python module ({}), CPU, the reference settings of \
+                 docs/blender.md (no denoising, no adaptive sampling, no clamping, box filter); \
+                 it renders snell's glTF export imported by Blender's importer. Its seconds \
+                 run from the first sample to the last (Cycles' status messages); its load is \
+                 opening the .blend, the scene sync and the BVH build.",
+                c.version,
+                c.python.display()
+            ));
+            Ok(Some(c))
+        }
+        Err(why) => {
+            eprintln!("Cycles not available: {why}");
+            notes.push(format!("Cycles not available: {why}."));
+            Ok(None)
+        }
+    }
+}
+
 /// The scenes of this run: all five, or the `--scenes` subset, with `--ladder` and `--ref-spp`
 /// applied (and noted).
 pub(super) fn scene_list(
@@ -273,6 +308,7 @@ pub(super) fn scene_list(
             ladder: ladder.to_vec(),
             ref_spp,
             mitsuba,
+            cycles: integrator == IntegratorKind::Path,
             baseline: true,
             own_peak: false,
         }
@@ -414,7 +450,7 @@ fn bench_scene(
     bs: &BenchScene,
     cfg: &Config,
     opts: &BenchOptions,
-    mi: Option<&mitsuba::Mitsuba>,
+    (mi, cy): (Option<&mitsuba::Mitsuba>, Option<&cycles::Cycles>),
     baseline: Option<&Baseline>,
     out: &Path,
 ) -> Result<Vec<Row>> {
@@ -457,6 +493,26 @@ fn bench_scene(
         }
     }
 
+    // Cycles: the scene as a .blend once (glTF export, Blender's import), warmed up at 1 spp.
+    let cy_dir = out.join("cycles").join(bs.name);
+    let blend = match (cy, bs.cycles) {
+        (Some(c), true) => {
+            let setup = bs.setup(1, 0, opts.sampler)?;
+            let made = c.prepare(&setup, bs.max_depth, &cy_dir).and_then(|blend| {
+                c.render(&blend, &cy_dir.join("warmup.exr"), 1, opts.threads)?;
+                Ok(blend)
+            });
+            match made {
+                Ok(b) => Some((c, b)),
+                Err(e) => {
+                    eprintln!("  cycles: {e} (left out)");
+                    None
+                }
+            }
+        }
+        _ => None,
+    };
+
     let snell_name = format!("snell {}", integrator_name(bs.integrator));
     let mut rows = Vec::new();
     let render_opts = RenderOptions {
@@ -488,6 +544,7 @@ fn bench_scene(
             .iter()
             .map(|v| Runs::new(format!("mitsuba {v}")))
             .collect();
+        let mut cycles_runs = blend.as_ref().map(|_| Runs::new("cycles cpu".into()));
         for run in 0..cfg.runs {
             // Interleaved: load drift on the shared machine hits every renderer alike.
             let c0 = process_cpu_seconds();
@@ -542,10 +599,20 @@ fn bench_scene(
                     }
                 }
             }
+            if let (Some((c, blend)), Some(r)) = (&blend, &mut cycles_runs) {
+                let img_path = cy_dir.join(format!("cycles-{spp}spp.exr"));
+                let o = c.render(blend, &img_path, spp, opts.threads)?;
+                r.push(o.render_seconds, o.render_cpu_seconds, o.load_seconds, None);
+                r.peak.extend(o.peak_bytes);
+                if run == 0 {
+                    r.metrics = Some(measure_file(&img_path, n, &reference)?);
+                }
+            }
         }
         rows.push(snell.row(bs, spp, cfg.runs));
         rows.extend(base.map(|r| r.row(bs, spp, cfg.runs)));
         rows.extend(mis.iter().map(|r| r.row(bs, spp, cfg.runs)));
+        rows.extend(cycles_runs.map(|r| r.row(bs, spp, cfg.runs)));
     }
     Ok(rows)
 }

@@ -34,7 +34,7 @@ pub struct Mitsuba {
     pub notes: Vec<String>,
 }
 
-/// What the script reported for one render.
+/// What a bench script (Mitsuba's or Cycles') reported for one render.
 #[derive(Clone, Copy, Debug)]
 pub struct MiRun {
     pub load_seconds: f64,
@@ -150,38 +150,44 @@ impl Mitsuba {
         if let Some(l) = &self.libllvm {
             cmd.env("DRJIT_LIBLLVM_PATH", l);
         }
-        let t = Instant::now();
-        let o = cmd
-            .output()
-            .map_err(|e| Error::Other(format!("cannot start {}: {e}", self.python.display())))?;
-        let wall_seconds = t.elapsed().as_secs_f64();
-        if !o.status.success() {
-            let err = String::from_utf8_lossy(&o.stderr);
-            let last = err
-                .lines()
-                .rev()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("");
-            return Err(Error::Other(format!(
-                "mitsuba_render.py {variant} failed ({}): {last}",
-                o.status
-            )));
-        }
-        let stdout = String::from_utf8_lossy(&o.stdout);
-        let line = stdout
+        timed_script(cmd, &format!("mitsuba_render.py {variant}"))
+    }
+}
+
+/// Runs a bench script (`cmd`, named `what` in errors) and reads the JSON timing line it
+/// prints last: the fields of [`MiRun`], the whole subprocess's wall time measured here.
+pub fn timed_script(mut cmd: Command, what: &str) -> Result<MiRun> {
+    let t = Instant::now();
+    let o = cmd
+        .output()
+        .map_err(|e| Error::Other(format!("{what}: cannot start: {e}")))?;
+    let wall_seconds = t.elapsed().as_secs_f64();
+    if !o.status.success() {
+        let err = String::from_utf8_lossy(&o.stderr);
+        let last = err
             .lines()
             .rev()
-            .find(|l| l.trim_start().starts_with('{'))
-            .ok_or_else(|| Error::Other("mitsuba_render.py printed no JSON timing line".into()))?;
-        let j: serde_json::Value = serde_json::from_str(line)
-            .map_err(|e| Error::Other(format!("mitsuba_render.py timing line: {e}")))?;
-        let num = |k: &str| j.get(k).and_then(|v| v.as_f64()).unwrap_or(f64::NAN);
-        Ok(MiRun {
-            load_seconds: num("load_seconds"),
-            render_seconds: num("render_seconds"),
-            render_cpu_seconds: num("render_cpu_seconds"),
-            wall_seconds,
-            peak_bytes: j.get("peak_rss_bytes").and_then(|v| v.as_f64()),
-        })
+            .find(|l| !l.trim().is_empty())
+            .unwrap_or("");
+        return Err(Error::Other(format!(
+            "{what} failed ({}): {last}",
+            o.status
+        )));
     }
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let line = stdout
+        .lines()
+        .rev()
+        .find(|l| l.trim_start().starts_with('{'))
+        .ok_or_else(|| Error::Other(format!("{what} printed no JSON timing line")))?;
+    let j: serde_json::Value =
+        serde_json::from_str(line).map_err(|e| Error::Other(format!("{what} timing line: {e}")))?;
+    let num = |k: &str| j.get(k).and_then(|v| v.as_f64()).unwrap_or(f64::NAN);
+    Ok(MiRun {
+        load_seconds: num("load_seconds"),
+        render_seconds: num("render_seconds"),
+        render_cpu_seconds: num("render_cpu_seconds"),
+        wall_seconds,
+        peak_bytes: j.get("peak_rss_bytes").and_then(|v| v.as_f64()),
+    })
 }

@@ -3,10 +3,11 @@
 //! One call of [`run`]:
 //! 1. renders (or reuses from `OUT/refs/`) a high-spp snell reference of every benchmark scene;
 //! 2. renders each scene with snell (Whitted where it applies, path), with the `--baseline`
-//!    snell executable if given, and with Mitsuba 3 (`scalar_rgb`, and `llvm_ad_rgb` when
-//!    Dr.Jit finds `libLLVM-19.so`) at a ladder of spp, every rung `runs` times with the
-//!    renderers interleaved, and measures each image against the reference with
-//!    [`crate::compare`] (relMSE, 8×8 block error) (`ladder`, `baseline`, `mitsuba`);
+//!    snell executable if given, with Mitsuba 3 (`scalar_rgb`, and `llvm_ad_rgb` when
+//!    Dr.Jit finds `libLLVM-19.so`) and with Cycles (Blender 5's `bpy`, on the path-traced
+//!    scenes) at a ladder of spp, every rung `runs` times with the renderers interleaved, and
+//!    measures each image against the reference with [`crate::compare`] (relMSE, 8×8 block
+//!    error) (`ladder`, `baseline`, `mitsuba`, `cycles`);
 //! 3. renders every ladder scene on one thread and on all of them, for the speed-up per
 //!    thread (`threads`);
 //! 4. times closest-hit and shadow rays on the ≈1 M triangle mesh through snell's `Accel` and
@@ -24,10 +25,12 @@
 //!    charts and `OUT/summary.md` with medians, ratios and PASS/MISS per target (`summary`).
 //!
 //! Timings are medians of `runs` repetitions; comparisons are ratios of medians taken in the
-//! same run. Mitsuba is optional: without it the bench says so and charts snell alone.
+//! same run. Mitsuba and Cycles are optional: without them the bench says so and charts the
+//! renderers it has.
 
 mod baseline;
 mod csv;
+mod cycles;
 mod envmap;
 mod host;
 mod instancing;
@@ -64,6 +67,11 @@ pub struct BenchOptions {
     pub mitsuba_python: Option<PathBuf>,
     /// Skip Mitsuba even when it is installed.
     pub no_mitsuba: bool,
+    /// Python interpreter with `bpy` (Blender 5) for the Cycles anchors; default:
+    /// `SNELL_BPY_PYTHON`, the repository's `.venv-bpy/bin/python`, then `python3`.
+    pub bpy_python: Option<PathBuf>,
+    /// Skip Cycles even when it is installed.
+    pub no_cycles: bool,
     /// Re-render the cached references.
     pub regen: bool,
     /// Repetitions of every timing (median reported); default 3, at least 1.
@@ -102,6 +110,8 @@ impl Default for BenchOptions {
             out: PathBuf::from("bench-out"),
             mitsuba_python: None,
             no_mitsuba: false,
+            bpy_python: None,
+            no_cycles: false,
             regen: false,
             runs: None,
             threads: None,

@@ -1,3 +1,4 @@
 //! Scene export to other renderers.
+pub mod gltf;
 mod images;
 pub mod mitsuba;

@@ -17,6 +17,20 @@ use crate::Result;
 /// The slowest the new snell may be against the baseline at equal error.
 const BASELINE_TIME_RATIO: f64 = 1.05;
 
+/// Equal-error speed targets (issue 27): on `scene`, snell reaches each rung's relMSE of
+/// `anchor` in at most 1/`factor` of the anchor's time.
+const EQUAL_ERROR_TARGETS: [(&str, &str, f64); 9] = [
+    ("room-path", "mitsuba scalar_rgb", 4.0),
+    ("room-path", "mitsuba llvm_ad_rgb", 2.0),
+    ("room-emissive", "mitsuba scalar_rgb", 4.0),
+    ("room-emissive", "mitsuba llvm_ad_rgb", 2.0),
+    ("product", "mitsuba scalar_rgb", 4.0),
+    ("product", "mitsuba llvm_ad_rgb", 2.0),
+    ("product", "cycles cpu", 2.0),
+    ("mesh-1m", "cycles cpu", 2.0),
+    ("forest", "cycles cpu", 1.0),
+];
+
 /// The scenes whose peak resident memory may be no more than Mitsuba's (the users' scenes; on
 /// the rooms Python and Mitsuba's libraries alone outweigh snell).
 const MEMORY_TARGET_SCENES: [&str; 1] = ["product"];
@@ -35,6 +49,9 @@ pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) 
     mitsuba_speed_targets(s, &res.rows, cfg);
     for scene in &scenes {
         mitsuba_error_target(s, &res.rows, scene);
+        for (_, anchor, factor) in EQUAL_ERROR_TARGETS.iter().filter(|t| t.0 == scene) {
+            equal_error_target(s, &res.rows, scene, anchor, *factor);
+        }
         baseline_target(s, &res.rows, scene);
         if MEMORY_TARGET_SCENES.contains(&scene.as_str()) {
             memory_target(s, &res.rows, scene);
@@ -86,10 +103,11 @@ fn table(md: &mut String, rows: &[Row]) {
     let _ = writeln!(md, "## Renders against the reference\n");
     let _ = writeln!(
         md,
-        "Seconds = the render alone (median); load = scene load + BVH build (snell) or \
-         `load_file` (Mitsuba). Error against a high-spp snell reference of the same scene \
-         (other seed, default sampler). Peak = the whole process's peak resident memory \
-         (Mitsuba's script; snell's in a child making the scene and rendering the first \
+        "Seconds = the render alone (median; Cycles: first sample to last); load = scene \
+         load + BVH build (snell), `load_file` (Mitsuba), or opening the .blend to the first \
+         sample (Cycles). Error against a high-spp snell reference of the same scene (other \
+         seed, default sampler). Peak = the whole process's peak resident memory (Mitsuba's \
+         and Cycles' scripts; snell's in a child making the scene and rendering the first \
          rung), where Mitsuba renders the scene.\n"
     );
     let _ = writeln!(
@@ -166,15 +184,23 @@ fn chart(md: &mut String, out: &Path, rows: &[Row], scene: &str) -> Result<()> {
     Ok(())
 }
 
-/// Samples per second against Mitsuba at equal spp.
+/// Whether `r` is another renderer's row (Mitsuba's or Cycles').
+fn is_anchor(r: &Row) -> bool {
+    r.renderer.starts_with("mitsuba") || r.renderer.starts_with("cycles")
+}
+
+/// Samples per second against Mitsuba and Cycles at equal spp (left out when neither ran).
 fn ratios(md: &mut String, rows: &[Row]) {
-    let _ = writeln!(md, "## Ratios (same run)\n");
+    if !rows.iter().any(is_anchor) {
+        return;
+    }
+    let _ = writeln!(md, "## Ratios at equal spp (same run)\n");
     let _ = writeln!(
         md,
-        "| scene | spp | snell M samples/s | Mitsuba variant | Mitsuba M samples/s | snell / Mitsuba | same, per CPU-second |"
+        "| scene | spp | snell M samples/s | other renderer | its M samples/s | snell / other | same, per CPU-second |"
     );
     let _ = writeln!(md, "|---|---:|---:|---|---:|---:|---:|");
-    for r in rows.iter().filter(|r| r.renderer.starts_with("mitsuba")) {
+    for r in rows.iter().filter(|r| is_anchor(r)) {
         let Some(sn) = rows
             .iter()
             .find(|q| q.scene == r.scene && q.spp == r.spp && q.is_snell())
@@ -187,7 +213,7 @@ fn ratios(md: &mut String, rows: &[Row]) {
             r.scene,
             r.spp,
             sn.samples_per_second / 1e6,
-            r.renderer.trim_start_matches("mitsuba "),
+            r.renderer,
             r.samples_per_second / 1e6,
             sn.samples_per_second / r.samples_per_second,
             r.cpu_seconds / sn.cpu_seconds
@@ -258,6 +284,44 @@ fn mitsuba_error_target(s: &mut Summary, rows: &[Row], scene: &str) {
     }
 }
 
+/// snell's speed over `anchor`'s on `scene` at equal error: at each of the anchor's rungs, its
+/// seconds over the time snell's error–time line needs for the same relMSE. The target holds
+/// when the slowest rung is at least `factor`; every rung is listed.
+fn equal_error_target(s: &mut Summary, rows: &[Row], scene: &str, anchor: &str, factor: f64) {
+    let line = snell_line(rows, scene);
+    let ratios: Vec<(f64, &Row)> = rows_of(rows, scene, anchor)
+        .into_iter()
+        .map(|r| (r.seconds / time_at_error(&line, r.rel_mse), r))
+        .filter(|(q, _)| q.is_finite())
+        .collect();
+    let Some(&(q, worst)) = ratios.iter().min_by(|a, b| a.0.total_cmp(&b.0)) else {
+        return;
+    };
+    let pass = q >= factor;
+    let all = per_rung(&ratios);
+    s.target(
+        format!("{scene}: at equal error, snell ≥ {factor}× as fast as {anchor}"),
+        Some(pass),
+        format!(
+            "slowest rung {} spp: {q:.2}× ({} takes {:.3} s for relMSE {:.3e}; all rungs: {all}){}",
+            worst.spp,
+            anchor,
+            worst.seconds,
+            worst.rel_mse,
+            short_by(pass, 1.0 - q / factor)
+        ),
+    );
+}
+
+/// "4 spp 1.02×, 16 spp 0.97×, …": a ratio per rung.
+fn per_rung(ratios: &[(f64, &Row)]) -> String {
+    ratios
+        .iter()
+        .map(|(q, r)| format!("{} spp {q:.2}×", r.spp))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The new snell against `--baseline` at equal error: at each of the baseline's rungs, the time
 /// the new snell needs for the baseline's relMSE (read off its log–log error–time line, as
 /// [`mitsuba_error_target`] reads error at equal time) over the baseline's time.
@@ -272,11 +336,7 @@ fn baseline_target(s: &mut Summary, rows: &[Row], scene: &str) {
         return;
     };
     let pass = q <= BASELINE_TIME_RATIO;
-    let all = ratios
-        .iter()
-        .map(|(q, r)| format!("{} spp {q:.2}×", r.spp))
-        .collect::<Vec<_>>()
-        .join(", ");
+    let all = per_rung(&ratios);
     s.target(
         format!("{scene}: new vs baseline at equal error: time ratio ≤ {BASELINE_TIME_RATIO}"),
         Some(pass),
