@@ -316,7 +316,8 @@ struct BenchArgs {
     #[arg(long)]
     native_exe: Option<PathBuf>,
     /// Only these render scenes: room-whitted, room-path, room-emissive, mesh-1m, product,
-    /// forest (comma-separated; the forest runs only when named).
+    /// interior, forest (comma-separated; the forest runs only when named, the interior, made
+    /// in Blender, only where bpy is).
     #[arg(long)]
     scenes: Option<String>,
     /// Replace every scene's spp ladder, e.g. 4,16,64.

@@ -13,6 +13,7 @@ use crate::{Error, Result};
 
 const RENDER_SCRIPT: &str = include_str!("../../scripts/cycles_render.py");
 const COMMON_SCRIPT: &str = include_str!("../../models/blender_common.py");
+const INTERIOR_SCRIPT: &str = include_str!("../../scripts/interior_scene.py");
 
 /// A usable Blender.
 #[derive(Clone, Debug)]
@@ -20,6 +21,16 @@ pub struct Cycles {
     pub python: PathBuf,
     pub version: String,
     pub script: PathBuf,
+    /// `scripts/interior_scene.py`, the interior's generator.
+    pub interior_script: PathBuf,
+}
+
+/// A scene made in Blender: its `.blend` (with the reference settings), its glTF export and
+/// the world snell renders it under (sky file, Background strength, Mapping Z turn in degrees).
+pub struct BlenderScene {
+    pub blend: PathBuf,
+    pub gltf: PathBuf,
+    pub world: (PathBuf, f32, f32),
 }
 
 /// Finds `bpy` (explicit interpreter first, then `SNELL_BPY_PYTHON`, the repository's
@@ -48,11 +59,15 @@ pub fn detect(explicit: Option<&Path>, dir: &Path) -> Result<std::result::Result
                 std::fs::write(&script, RENDER_SCRIPT).map_err(|e| Error::io(&script, e))?;
                 let common = dir.join("blender_common.py");
                 std::fs::write(&common, COMMON_SCRIPT).map_err(|e| Error::io(&common, e))?;
+                let interior_script = dir.join("interior_scene.py");
+                std::fs::write(&interior_script, INTERIOR_SCRIPT)
+                    .map_err(|e| Error::io(&interior_script, e))?;
                 let version = String::from_utf8_lossy(&o.stdout);
                 return Ok(Ok(Cycles {
                     python: py,
                     version: version.lines().last().unwrap_or("").trim().to_string(),
                     script,
+                    interior_script,
                 }));
             }
             _ => tried.push(py.display().to_string()),
@@ -80,6 +95,44 @@ impl Cycles {
             .args(["--depth", &max_depth.to_string()]);
         timed_script(cmd, &format!("cycles_render.py prepare {}", gltf.display()))?;
         Ok(blend)
+    }
+
+    /// Makes the bench's interior in `dir` (`scripts/interior_scene.py`): lit by `sky`, a
+    /// square image of `size` pixels, `max_depth` bounces.
+    pub fn make_interior(
+        &self,
+        dir: &Path,
+        sky: &Path,
+        size: u32,
+        max_depth: u32,
+    ) -> Result<BlenderScene> {
+        let mut cmd = Command::new(&self.python);
+        cmd.arg(&self.interior_script)
+            .arg(dir)
+            .arg("--sky")
+            .arg(sky)
+            .args(["--size", &size.to_string()])
+            .args(["--depth", &max_depth.to_string()]);
+        timed_script(cmd, "interior_scene.py")?;
+        let world = dir.join("world.json");
+        let text = std::fs::read_to_string(&world).map_err(|e| Error::io(&world, e))?;
+        let j: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| Error::bad(&world, "JSON", e.to_string()))?;
+        let num = |k: &str| {
+            j.get(k)
+                .and_then(|v| v.as_f64())
+                .map(|v| v as f32)
+                .ok_or_else(|| Error::bad(&world, k, "missing number"))
+        };
+        Ok(BlenderScene {
+            blend: dir.join("scene.blend"),
+            gltf: dir.join("scene.gltf"),
+            world: (
+                sky.to_path_buf(),
+                num("strength")?,
+                num("rotation_degrees")?,
+            ),
+        })
     }
 
     /// Renders `blend` at `spp` into `out` on `threads` (all when `None`).

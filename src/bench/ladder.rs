@@ -15,14 +15,14 @@ use crate::compare::{compare, read_rgb_exr, Metrics};
 use crate::output::exr::{write_exr, Aovs};
 use crate::render::{self, IntegratorKind, RenderOptions, Setup};
 use crate::sampling::Pattern;
-use crate::scene::Scene;
+use crate::scene::{GgxMode, Scene};
 use crate::{Error, Result};
 
 /// Seed of the references: far from the ladder's seed 0, so their noise is independent.
 const REF_SEED: u64 = 0x0005_eed0_f4ef;
 
 /// The names `--scenes` accepts, in the order they run.
-const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m, product, forest";
+const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m, product, interior, forest";
 
 /// One benchmark scene of the render ladder.
 pub struct BenchScene {
@@ -38,6 +38,9 @@ pub struct BenchScene {
     pub mitsuba: bool,
     /// Render it with Cycles too (path-traced scenes: Cycles has no Whitted integrator).
     pub cycles: bool,
+    /// The `.blend` Cycles renders as it is, for a scene made in Blender; otherwise Cycles
+    /// renders one made from snell's glTF export.
+    pub blend: Option<PathBuf>,
     /// Render it with the `--baseline` executable too (which knows the scenes it had).
     pub baseline: bool,
     /// Measure snell's peak memory even without Mitsuba: the scene has a limit of its own.
@@ -309,6 +312,7 @@ pub(super) fn scene_list(
             ref_spp,
             mitsuba,
             cycles: integrator == IntegratorKind::Path,
+            blend: None,
             baseline: true,
             own_peak: false,
         }
@@ -327,11 +331,39 @@ pub(super) fn scene_list(
         .as_deref()
         .map(|s| s.split(',').map(str::trim).collect());
     if want.as_ref().is_none_or(|w| w.contains(&"product")) {
+        // Made, written as glTF, and loaded from that file as a user's would be: its load
+        // time is the time to the first sample from a file.
+        let dir = out.join("product");
+        let made = scenes::product_scene(cfg.mesh_tris, &dir)?;
+        let setup = scenes::square_setup(made, (cfg.mesh_size, 1), (Path, 8), 0, opts.sampler)?;
+        let gltf = crate::export::gltf::export(&setup, &dir)?;
         let t = Instant::now();
-        let product = scenes::product_scene(cfg.mesh_tris, out)?;
+        let product = scenes::from_file(
+            &gltf,
+            GgxMode::Single,
+            (&scenes::write_sky(&dir)?, 1.0, 0.0),
+        )?;
         let load = t.elapsed().as_secs_f64();
         #[rustfmt::skip]
         list.push(scene("product", product, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick));
+    }
+    // The interior is made in Blender, so only where bpy is; left out with a note otherwise,
+    // unless it was asked for.
+    let interior_named = want.as_ref().is_some_and(|w| w.contains(&"interior"));
+    if want.is_none() || interior_named {
+        match interior(cfg, opts, out) {
+            Ok((made, load)) => {
+                #[rustfmt::skip]
+                let mut bs = scene("interior", made.1, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick);
+                bs.blend = Some(made.0);
+                list.push(bs);
+            }
+            Err(e) if !interior_named => {
+                eprintln!("interior left out: {e}");
+                notes.push(format!("The interior was left out: {e}."));
+            }
+            Err(e) => return Err(e),
+        }
     }
     // The forest only when asked for: Mitsuba would get every tree as a copy (the export
     // writes no instances), and older snells have no such scene.
@@ -384,6 +416,21 @@ pub(super) fn scene_list(
         ));
     }
     Ok(list)
+}
+
+/// The interior (`scripts/interior_scene.py`, through bpy): its `.blend` and the scene loaded
+/// from its glTF export under its world, and the load time.
+fn interior(cfg: &Config, opts: &BenchOptions, out: &Path) -> Result<((PathBuf, Scene), f64)> {
+    let c = cycles::detect(opts.bpy_python.as_deref(), &out.join("cycles"))?
+        .map_err(|why| Error::Other(format!("the interior is made in Blender: {why}")))?;
+    let dir = out.join("interior");
+    let sky = scenes::write_sky(&dir)?;
+    eprintln!("making the interior in Blender {} …", c.version);
+    let made = c.make_interior(&dir, &sky, cfg.mesh_size, 8)?;
+    let t = Instant::now();
+    let (file, strength, turn) = &made.world;
+    let scene = scenes::from_file(&made.gltf, GgxMode::default(), (file, *strength, *turn))?;
+    Ok(((made.blend, scene), t.elapsed().as_secs_f64()))
 }
 
 fn rgb(film: &crate::film::Film) -> Vec<[f32; 3]> {
@@ -498,7 +545,12 @@ fn bench_scene(
     let blend = match (cy, bs.cycles) {
         (Some(c), true) => {
             let setup = bs.setup(1, 0, opts.sampler)?;
-            let made = c.prepare(&setup, bs.max_depth, &cy_dir).and_then(|blend| {
+            let blend = match &bs.blend {
+                Some(b) => Ok(b.clone()),
+                None => c.prepare(&setup, bs.max_depth, &cy_dir),
+            };
+            let made = blend.and_then(|blend| {
+                std::fs::create_dir_all(&cy_dir).map_err(|e| Error::io(&cy_dir, e))?;
                 c.render(&blend, &cy_dir.join("warmup.exr"), 1, opts.threads)?;
                 Ok(blend)
             });

@@ -89,8 +89,9 @@ pub struct BenchOptions {
     /// runs the same speed probe in this executable and in that one and reports the ratio.
     pub native_exe: Option<PathBuf>,
     /// Only these render-ladder scenes (comma-separated: `room-whitted`, `room-path`,
-    /// `room-emissive`, `mesh-1m`, `product`, `forest`); default all but `forest`, which runs
-    /// only when named. For a subset that fits a time budget.
+    /// `room-emissive`, `mesh-1m`, `product`, `interior`, `forest`); default all but `forest`,
+    /// which runs only when named, and `interior` where there is no `bpy` to make it. For a
+    /// subset that fits a time budget.
     pub scenes: Option<String>,
     /// Replaces every scene's spp ladder (e.g. `[4, 16, 64]`).
     pub ladder: Option<Vec<u32>>,

@@ -173,9 +173,28 @@ pub fn product_scene(n: usize, dir: &Path) -> Result<Scene> {
     };
     let b = sphere_on_floor(n, "bench product shot", copper, GgxMode::Single);
     let mut scene = b.finish()?;
+    scene.environment = Environment::Map(Arc::new(EnvMap::load(&write_sky(dir)?, 1.0, 0.0)?));
+    Ok(scene)
+}
+
+/// Writes `models/sky.hdr` into `dir` (created); returns its path.
+pub fn write_sky(dir: &Path) -> Result<std::path::PathBuf> {
+    std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))?;
     let sky = dir.join("sky.hdr");
     std::fs::write(&sky, SKY_HDR).map_err(|e| crate::Error::io(&sky, e))?;
-    scene.environment = Environment::Map(Arc::new(EnvMap::load(&sky, 1.0, 0.0)?));
+    Ok(sky)
+}
+
+/// A bench scene as a user's file gives it: `gltf` loaded with `ggx` for every rough material,
+/// under the environment map `env` (file, Background strength, turn in degrees), as
+/// `snell render FILE --env …` would render it.
+pub fn from_file(gltf: &Path, ggx: GgxMode, env: (&Path, f32, f32)) -> Result<Scene> {
+    let opts = LoadOptions {
+        ggx,
+        ..Default::default()
+    };
+    let mut scene = scene::load(gltf, &opts)?;
+    scene.environment = Environment::Map(Arc::new(EnvMap::load(env.0, env.1, env.2)?));
     Ok(scene)
 }
 
@@ -262,9 +281,7 @@ pub fn forest_scene(tree_tris: usize, trees: usize, dir: &Path) -> Result<Scene>
     let xf = looking_at(DVec3::new(0.0, 9.0, 6.0), DVec3::new(0.0, 0.0, -half * 0.6));
     b.add_camera("bench", xf, 50f32.to_radians(), Some(1.0));
     let mut scene = b.finish()?;
-    let sky = dir.join("sky.hdr");
-    std::fs::write(&sky, SKY_HDR).map_err(|e| crate::Error::io(&sky, e))?;
-    scene.environment = Environment::Map(Arc::new(EnvMap::load(&sky, 1.0, 0.0)?));
+    scene.environment = Environment::Map(Arc::new(EnvMap::load(&write_sky(dir)?, 1.0, 0.0)?));
     Ok(scene)
 }
 
