@@ -19,7 +19,7 @@ const BASELINE_TIME_RATIO: f64 = 1.05;
 
 /// Equal-error speed targets (issue 27): on `scene`, snell reaches each rung's relMSE of
 /// `anchor` in at most 1/`factor` of the anchor's time.
-const EQUAL_ERROR_TARGETS: [(&str, &str, f64); 9] = [
+const EQUAL_ERROR_TARGETS: [(&str, &str, f64); 12] = [
     ("room-path", "mitsuba scalar_rgb", 4.0),
     ("room-path", "mitsuba llvm_ad_rgb", 2.0),
     ("room-emissive", "mitsuba scalar_rgb", 4.0),
@@ -27,13 +27,20 @@ const EQUAL_ERROR_TARGETS: [(&str, &str, f64); 9] = [
     ("product", "mitsuba scalar_rgb", 4.0),
     ("product", "mitsuba llvm_ad_rgb", 2.0),
     ("product", "cycles cpu", 2.0),
+    ("interior", "mitsuba scalar_rgb", 4.0),
+    ("interior", "mitsuba llvm_ad_rgb", 2.0),
+    ("interior", "cycles cpu", 2.0),
     ("mesh-1m", "cycles cpu", 2.0),
     ("forest", "cycles cpu", 1.0),
 ];
 
 /// The scenes whose peak resident memory may be no more than Mitsuba's (the users' scenes; on
 /// the rooms Python and Mitsuba's libraries alone outweigh snell).
-const MEMORY_TARGET_SCENES: [&str; 1] = ["product"];
+const MEMORY_TARGET_SCENES: [&str; 2] = ["product", "interior"];
+
+/// The longest the product shot may take from its file to the first sample (load, tangents,
+/// BVH build).
+const FIRST_SAMPLE_SECONDS: f64 = 1.0;
 
 pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) -> Result<()> {
     if res.rows.is_empty() {
@@ -58,6 +65,9 @@ pub(super) fn section(s: &mut Summary, out: &Path, res: &Results, cfg: &Config) 
         }
         if scene == "forest" {
             forest_targets(s, &res.rows);
+        }
+        if scene == "product" {
+            first_sample_target(s, &res.rows);
         }
     }
     // Statistical agreement, for the record.
@@ -384,6 +394,23 @@ fn memory_target(s: &mut Summary, rows: &[Row], scene: &str) {
             short_by(pass, peak / mi_peak - 1.0)
         ),
     );
+}
+
+/// The product shot's time to the first sample from its glTF file: snell's load column, the
+/// median over the first rung's runs.
+fn first_sample_target(s: &mut Summary, rows: &[Row]) {
+    if let Some(r) = rows.iter().find(|r| r.scene == "product" && r.is_snell()) {
+        let pass = r.load_seconds <= FIRST_SAMPLE_SECONDS;
+        s.target(
+            format!("product: time to first sample from its file ≤ {FIRST_SAMPLE_SECONDS} s"),
+            Some(pass),
+            format!(
+                "{:.2} s (glTF load, normals, BVH build){}",
+                r.load_seconds,
+                short_by(pass, r.load_seconds / FIRST_SAMPLE_SECONDS - 1.0)
+            ),
+        );
+    }
 }
 
 /// The forest's limits (issue 27): whole-process peak at most 2 GiB, load and build under 5 s.
