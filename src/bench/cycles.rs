@@ -25,14 +25,6 @@ pub struct Cycles {
     pub interior_script: PathBuf,
 }
 
-/// A scene made in Blender: its `.blend` (with the reference settings), its glTF export and
-/// the world snell renders it under (sky file, Background strength, Mapping Z turn in degrees).
-pub struct BlenderScene {
-    pub blend: PathBuf,
-    pub gltf: PathBuf,
-    pub world: (PathBuf, f32, f32),
-}
-
 /// Finds `bpy` (explicit interpreter first, then `SNELL_BPY_PYTHON`, the repository's
 /// `.venv-bpy`, `python3`) and writes the scripts into `dir`. `Ok(Err(why))` when there is none.
 pub fn detect(explicit: Option<&Path>, dir: &Path) -> Result<std::result::Result<Cycles, String>> {
@@ -97,15 +89,10 @@ impl Cycles {
         Ok(blend)
     }
 
-    /// Makes the bench's interior in `dir` (`scripts/interior_scene.py`): lit by `sky`, a
-    /// square image of `size` pixels, `max_depth` bounces.
-    pub fn make_interior(
-        &self,
-        dir: &Path,
-        sky: &Path,
-        size: u32,
-        max_depth: u32,
-    ) -> Result<BlenderScene> {
+    /// Makes the bench's interior in `dir` (`scripts/interior_scene.py`: `scene.blend`,
+    /// `scene.gltf`, `world.json`): lit by `sky`, a square image of `size` pixels, `max_depth`
+    /// bounces.
+    pub fn make_interior(&self, dir: &Path, sky: &Path, size: u32, max_depth: u32) -> Result<()> {
         let mut cmd = Command::new(&self.python);
         cmd.arg(&self.interior_script)
             .arg(dir)
@@ -114,25 +101,7 @@ impl Cycles {
             .args(["--size", &size.to_string()])
             .args(["--depth", &max_depth.to_string()]);
         timed_script(cmd, "interior_scene.py")?;
-        let world = dir.join("world.json");
-        let text = std::fs::read_to_string(&world).map_err(|e| Error::io(&world, e))?;
-        let j: serde_json::Value =
-            serde_json::from_str(&text).map_err(|e| Error::bad(&world, "JSON", e.to_string()))?;
-        let num = |k: &str| {
-            j.get(k)
-                .and_then(|v| v.as_f64())
-                .map(|v| v as f32)
-                .ok_or_else(|| Error::bad(&world, k, "missing number"))
-        };
-        Ok(BlenderScene {
-            blend: dir.join("scene.blend"),
-            gltf: dir.join("scene.gltf"),
-            world: (
-                sky.to_path_buf(),
-                num("strength")?,
-                num("rotation_degrees")?,
-            ),
-        })
+        Ok(())
     }
 
     /// Renders `blend` at `spp` into `out` on `threads` (all when `None`).

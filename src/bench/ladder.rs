@@ -38,9 +38,10 @@ pub struct BenchScene {
     pub mitsuba: bool,
     /// Render it with Cycles too (path-traced scenes: Cycles has no Whitted integrator).
     pub cycles: bool,
-    /// The `.blend` Cycles renders as it is, for a scene made in Blender; otherwise Cycles
-    /// renders one made from snell's glTF export.
-    pub blend: Option<PathBuf>,
+    /// For a scene made in Blender, the directory its generator wrote: the `.blend` Cycles
+    /// renders as it is (otherwise Cycles renders one made from snell's glTF export), and the
+    /// glTF and world the peak-memory child loads.
+    pub made_in: Option<PathBuf>,
     /// Render it with the `--baseline` executable too (which knows the scenes it had).
     pub baseline: bool,
     /// Measure snell's peak memory even without Mitsuba: the scene has a limit of its own.
@@ -312,7 +313,7 @@ pub(super) fn scene_list(
             ref_spp,
             mitsuba,
             cycles: integrator == IntegratorKind::Path,
-            blend: None,
+            made_in: None,
             baseline: true,
             own_peak: false,
         }
@@ -354,8 +355,8 @@ pub(super) fn scene_list(
         match interior(cfg, opts, out) {
             Ok((made, load)) => {
                 #[rustfmt::skip]
-                let mut bs = scene("interior", made.1, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick);
-                bs.blend = Some(made.0);
+                let mut bs = scene("interior", made, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, !opts.quick);
+                bs.made_in = Some(out.join("interior"));
                 list.push(bs);
             }
             Err(e) if !interior_named => {
@@ -418,19 +419,18 @@ pub(super) fn scene_list(
     Ok(list)
 }
 
-/// The interior (`scripts/interior_scene.py`, through bpy): its `.blend` and the scene loaded
-/// from its glTF export under its world, and the load time.
-fn interior(cfg: &Config, opts: &BenchOptions, out: &Path) -> Result<((PathBuf, Scene), f64)> {
+/// The interior, made in `OUT/interior` (`scripts/interior_scene.py`, through bpy): the scene
+/// loaded from its glTF export under its world, and the load time.
+fn interior(cfg: &Config, opts: &BenchOptions, out: &Path) -> Result<(Scene, f64)> {
     let c = cycles::detect(opts.bpy_python.as_deref(), &out.join("cycles"))?
         .map_err(|why| Error::Other(format!("the interior is made in Blender: {why}")))?;
     let dir = out.join("interior");
     let sky = scenes::write_sky(&dir)?;
     eprintln!("making the interior in Blender {} …", c.version);
-    let made = c.make_interior(&dir, &sky, cfg.mesh_size, 8)?;
+    c.make_interior(&dir, &sky, cfg.mesh_size, 8)?;
     let t = Instant::now();
-    let (file, strength, turn) = &made.world;
-    let scene = scenes::from_file(&made.gltf, GgxMode::default(), (file, *strength, *turn))?;
-    Ok(((made.blend, scene), t.elapsed().as_secs_f64()))
+    let scene = scenes::made_in_blender(&dir)?;
+    Ok((scene, t.elapsed().as_secs_f64()))
 }
 
 fn rgb(film: &crate::film::Film) -> Vec<[f32; 3]> {
@@ -545,8 +545,8 @@ fn bench_scene(
     let blend = match (cy, bs.cycles) {
         (Some(c), true) => {
             let setup = bs.setup(1, 0, opts.sampler)?;
-            let blend = match &bs.blend {
-                Some(b) => Ok(b.clone()),
+            let blend = match &bs.made_in {
+                Some(d) => Ok(d.join("scene.blend")),
                 None => c.prepare(&setup, bs.max_depth, &cy_dir),
             };
             let made = blend.and_then(|blend| {
@@ -580,7 +580,7 @@ fn bench_scene(
             // child of its own.
             let exe = super::host::current_exe()?;
             let args = super::probe::probe_args(opts);
-            let dir = out.join("peak");
+            let dir = bs.made_in.clone().unwrap_or_else(|| out.join("peak"));
             mkdir(&dir)?;
             snell.peak.push(super::peak::measure(
                 &exe,

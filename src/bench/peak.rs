@@ -15,7 +15,7 @@ use crate::sampling::Pattern;
 use crate::{Error, Result};
 
 /// Child side: `SCENE:SIZE:SPP:DEPTH:INTEGRATOR:TRIANGLES:DIR` (the product shot writes its
-/// sky into `DIR`); prints `peak bytes=…`.
+/// files into `DIR`, the interior is read from it); prints `peak bytes=…`.
 pub fn probe_main(spec: &str) -> Result<()> {
     let bad = || {
         Error::Usage(format!(

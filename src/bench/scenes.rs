@@ -198,6 +198,30 @@ pub fn from_file(gltf: &Path, ggx: GgxMode, env: (&Path, f32, f32)) -> Result<Sc
     Ok(scene)
 }
 
+/// A scene a generator made in Blender into `dir` (the interior): `scene.gltf` under the world
+/// that `world.json` names (sky file, Background strength, Mapping Z turn in degrees).
+pub fn made_in_blender(dir: &Path) -> Result<Scene> {
+    let world = dir.join("world.json");
+    let text = std::fs::read_to_string(&world).map_err(|e| crate::Error::io(&world, e))?;
+    let j: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| crate::Error::bad(&world, "JSON", e.to_string()))?;
+    let field = |k: &str| {
+        j.get(k)
+            .ok_or_else(|| crate::Error::bad(&world, k, "missing"))
+    };
+    let num = |k: &str| {
+        field(k)?
+            .as_f64()
+            .map(|v| v as f32)
+            .ok_or_else(|| crate::Error::bad(&world, k, "not a number"))
+    };
+    let sky = field("sky")?
+        .as_str()
+        .ok_or_else(|| crate::Error::bad(&world, "sky", "not a file name"))?;
+    let env = (Path::new(sky), num("strength")?, num("rotation_degrees")?);
+    from_file(&dir.join("scene.gltf"), GgxMode::default(), env)
+}
+
 /// Trees in the bench's forest, and triangles per tree as a fraction of the heavy mesh's.
 pub const FOREST_TREES: usize = 10_000;
 pub const FOREST_TREE_SHARE: usize = 10;
@@ -294,6 +318,8 @@ pub fn by_name(name: &str, n: usize, dir: &Path) -> Result<Scene> {
         "mesh-1m" => mesh_scene(n),
         "product" => product_scene(n, dir),
         "forest" => forest_scene(n / FOREST_TREE_SHARE, FOREST_TREES, dir),
+        // Made by the bench into `dir` beforehand (`ladder::BenchScene::made_in`).
+        "interior" => made_in_blender(dir),
         _ => Err(crate::Error::Usage(format!("no bench scene {name}"))),
     }
 }
@@ -393,6 +419,30 @@ mod tests {
         assert_eq!(s.seen_triangle_count(), 2 + 9 * tree);
         assert_eq!(s.triangle_count(), 2 + tree);
         assert!(matches!(s.environment, Environment::Map(_)));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// A generator's `world.json` that is missing or lacks a field is an error naming the file
+    /// and the field, not a panic.
+    #[test]
+    fn a_bad_world_file_names_what_is_wrong() {
+        let dir = std::env::temp_dir().join(format!("snell-made-in-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let e = made_in_blender(&dir).unwrap_err();
+        assert!(matches!(e, crate::Error::Io { .. }), "{e}");
+        std::fs::write(
+            dir.join("world.json"),
+            r#"{"sky": "sky.hdr", "strength": 1}"#,
+        )
+        .unwrap();
+        let e = made_in_blender(&dir).unwrap_err().to_string();
+        assert!(
+            e.contains("world.json") && e.contains("rotation_degrees"),
+            "{e}"
+        );
+        std::fs::write(dir.join("world.json"), "{").unwrap();
+        let e = made_in_blender(&dir).unwrap_err().to_string();
+        assert!(e.contains("world.json") && e.contains("JSON"), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
