@@ -33,7 +33,8 @@
 //! sampling) by a deterministic midpoint rule over the sampler's unit square rather than
 //! Cycles' 2²³ Sobol samples per cell. They are committed as data files in `energy_tables/`;
 //! `tables_regenerate` recomputes them and compares (`tables_print` writes them). The dielectric
-//! Fss is integrated exactly ([`dielectric_fss`]) where Cycles uses Kulla–Conty's fit.
+//! Fss is integrated ([`dielectric_fss`], tabulated on first use) where Cycles uses Kulla–Conty's
+//! fit.
 
 use glam::{Vec2, Vec3};
 
@@ -150,11 +151,43 @@ pub fn ior_from_f0(f0: f32) -> f32 {
     (1.0 + s) / (1.0 - s)
 }
 
-/// Fss of the real dielectric Fresnel of relative index `ior` (n_t/n_i):
-/// ∫₀¹ 2μ F(μ) dμ, integrated here rather than fitted (Cycles' `fresnel_dielectric_Fss` uses
-/// Kulla–Conty's rational fit). Below the critical cosine (ior < 1) F = 1 exactly; the rest is
-/// smooth and 24-point Gauss–Legendre is exact to f32.
+/// Fss of the real dielectric Fresnel of relative index `ior` (n_t/n_i): ∫₀¹ 2μ F(μ) dμ, read
+/// from a table of [`fss_quadrature`] over z = F0(ior)^¼ (Cycles' `fresnel_dielectric_Fss` uses
+/// Kulla–Conty's rational fit instead). A function of the material's index alone, it was
+/// integrated on every evaluation of the Principled layer: a third of the interior's render
+/// time (`docs/performance.md`, "What limits speed now"). Below 1 the index is read at 1/ior
+/// through reciprocity: the transmitted averages of the two sides differ by ior²,
+/// 1 − Fss(ior) = ior² (1 − Fss(1/ior)).
+#[inline]
 pub fn dielectric_fss(ior: f32) -> f32 {
+    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+    let t = TABLE.get_or_init(|| {
+        // z = 1 is ior = ∞, where F = 1 at every angle.
+        (0..FSS_RES)
+            .map(|i| {
+                let z = i as f32 / (FSS_RES - 1) as f32;
+                if i + 1 == FSS_RES {
+                    1.0
+                } else {
+                    fss_quadrature((1.0 + z * z) / (1.0 - z * z))
+                }
+            })
+            .collect()
+    });
+    if ior >= 1.0 {
+        lookup_1d(t, ior_z(ior))
+    } else {
+        1.0 - ior * ior * (1.0 - lookup_1d(t, ior_z(ior)))
+    }
+}
+
+/// Nodes of [`dielectric_fss`]'s table; linear reads between them stay within 1e-6 of
+/// [`fss_quadrature`] (`fss_table_against_quadrature`).
+const FSS_RES: usize = 1024;
+
+/// ∫₀¹ 2μ F(μ) dμ by quadrature. Below the critical cosine (ior < 1) F = 1 exactly; the rest
+/// is smooth and 24-point Gauss–Legendre is exact to f32.
+fn fss_quadrature(ior: f32) -> f32 {
     let eta = 1.0 / ior;
     let c0 = if ior < 1.0 {
         (1.0 - ior * ior).max(0.0).sqrt()
@@ -728,6 +761,36 @@ mod tests {
         let f0 = Vec3::splat(0.08);
         let want = brute(&|mu| dielectric_layer_fresnel(mu, 1.5, f0).x);
         assert!((dielectric_layer_fss(1.5, f0).x as f64 - want).abs() < 1e-5);
+    }
+
+    /// The table behind `dielectric_fss` against the quadrature it was filled from, and below
+    /// 1 (read through reciprocity) against a fine midpoint rule: the quadrature's own error at
+    /// the critical angle's square-root edge is 2e-5 there.
+    #[test]
+    fn fss_table_against_quadrature() {
+        let mut worst = (0.0f32, 0.0f32);
+        for i in 0..=4000 {
+            let ior = 1.0 + i as f32 * 1e-3;
+            let d = (dielectric_fss(ior) - fss_quadrature(ior)).abs();
+            if d > worst.0 {
+                worst = (d, ior);
+            }
+        }
+        assert!(worst.0 < 2e-6, "ior {}: off by {}", worst.1, worst.0);
+        for i in 1..=40 {
+            let ior = 1.0 / (1.0 + i as f32 * 0.05);
+            let n = 400_000;
+            let want = (0..n)
+                .map(|k| {
+                    let mu = (k as f64 + 0.5) / n as f64;
+                    2.0 * mu * fresnel_dielectric(mu as f32, 1.0 / ior) as f64
+                })
+                .sum::<f64>()
+                / n as f64;
+            let got = dielectric_fss(ior) as f64;
+            assert!((got - want).abs() < 1e-5, "ior {ior}: {got} vs {want}");
+        }
+        assert!(dielectric_fss(1.0).abs() < 1e-9);
     }
 
     /// Writes the tables' files: `cargo test --lib energy::tests::tables_print -- --ignored`.
