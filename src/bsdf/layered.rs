@@ -99,7 +99,7 @@ impl Layered {
     /// layer's albedo, clamped to [0, 1].
     #[inline]
     pub fn base_weight(&self, mu: f32) -> f32 {
-        (1.0 - self.layer_albedo(mu).max_element()).clamp(0.0, 1.0)
+        self.split(mu).0
     }
 
     /// The factor on the single-scatter specular lobe: Cycles' multiscatter compensation, or 1.
@@ -112,23 +112,28 @@ impl Layered {
         }
     }
 
-    /// The probability of sampling the specular lobe from cos θo = `mu`: its share of the two
-    /// lobes' albedos (as Cycles picks closures by their sample weights), so that each lobe is
-    /// drawn about as often as it contributes. Without a layer (index 1) it is 0, as
-    /// [`Layered::eval`]'s pdf has no specular part then: a layer of factor 0 over a black
-    /// base reflects nothing, but under a clear coat its pdf weighs the coat's samples.
+    /// The base's weight ([`Layered::base_weight`]) and the probability of sampling the
+    /// specular lobe from cos θo = `mu`, from one read of the layer's albedo. The probability
+    /// is the lobe's share of the two lobes' albedos (as Cycles picks closures by their sample
+    /// weights), so that each lobe is drawn about as often as it contributes. Without a layer
+    /// (index 1) it is 0, as [`Layered::eval`]'s pdf has no specular part then: a layer of
+    /// factor 0 over a black base reflects nothing, but under a clear coat its pdf weighs the
+    /// coat's samples.
     #[inline]
-    fn specular_probability(&self, mu: f32) -> f32 {
+    fn split(&self, mu: f32) -> (f32, f32) {
         if self.ior == 1.0 {
-            return 0.0;
+            return (1.0, 0.0);
         }
-        let a_s = self.layer_albedo(mu).element_sum();
-        let a_d = self.base.max(Vec3::ZERO).element_sum() * self.base_weight(mu);
-        if a_s + a_d > 0.0 {
+        let a = self.layer_albedo(mu);
+        let w = (1.0 - a.max_element()).clamp(0.0, 1.0);
+        let a_s = a.element_sum();
+        let a_d = self.base.max(Vec3::ZERO).element_sum() * w;
+        let p = if a_s + a_d > 0.0 {
             a_s / (a_s + a_d)
         } else {
             0.5
-        }
+        };
+        (w, p)
     }
 
     /// f(wo, wi)·cos θi and the pdf of [`Layered::sample`] choosing `wi` (local, unit): the
@@ -146,9 +151,15 @@ impl Layered {
         if wo.z <= 0.0 || wi.z <= 0.0 {
             return (Vec3::ZERO, Vec3::ZERO, 0.0);
         }
-        let p = self.specular_probability(wo.z);
+        self.eval_split(wo, wi, self.split(wo.z))
+    }
+
+    /// [`Layered::eval_parts`] for `wo`, `wi` above the surface, given [`Layered::split`] at
+    /// `wo`.
+    #[inline]
+    fn eval_split(&self, wo: Vec3, wi: Vec3, (w, p): (f32, f32)) -> (Vec3, Vec3, f32) {
         let cos_pdf = wi.z * FRAC_1_PI;
-        let diffuse = self.base * (self.base_weight(wo.z) * cos_pdf);
+        let diffuse = self.base * (w * cos_pdf);
         let mut specular = Vec3::ZERO;
         let mut pdf = (1.0 - p) * cos_pdf;
         if let Some(m) = (wo + wi).try_normalize() {
@@ -172,7 +183,8 @@ impl Layered {
         if wo.z <= 0.0 {
             return None;
         }
-        let wi = if u1 < self.specular_probability(wo.z) {
+        let split = self.split(wo.z);
+        let wi = if u1 < split.1 {
             let m = self.ggx.sample_visible(wo, u);
             m * (2.0 * wo.dot(m)) - wo
         } else {
@@ -181,7 +193,8 @@ impl Layered {
         if wi.z <= 0.0 {
             return None;
         }
-        let (f, pdf) = self.eval(wo, wi);
+        let (diffuse, specular, pdf) = self.eval_split(wo, wi, split);
+        let f = diffuse + specular;
         if !(pdf > 0.0) {
             return None;
         }
