@@ -2,6 +2,10 @@
 //! map's texel cells, proportional to the mean luminance of the bilinear lookup over each cell
 //! × sin θ (the solid angle a cell spans), built once per render. Rows are picked by their
 //! marginal, then a cell within the row; the point inside the cell is uniform in (u, v).
+//! Each cdf carries a guide table (the cut-point method: one bucket of u per cell, holding
+//! the first cell that u can fall in), so a pick reads two or three entries where a binary
+//! search over a row would chain nine dependent loads: the same cell, the same image
+//! (`docs/design/environment-sampling.md`).
 //!
 //! The lookup interpolates between texel centres, so a cell's radiance also draws on its eight
 //! neighbours: weighing cells by their own texel alone gives the half-texel rim around a sun
@@ -25,12 +29,24 @@ pub enum EnvSampler {
 pub struct MapDistribution {
     width: usize,
     height: usize,
-    /// Cumulative row weights, normalised: `row_cdf[j]` is P(row ≤ j).
-    row_cdf: Vec<f32>,
-    /// Cumulative texel weights within each row, normalised per row (`width` per row).
-    col_cdf: Vec<f32>,
-    /// The texel pdf in (u, v) space, `width × height` (sums to width·height over the map).
-    pdf_uv: Vec<f32>,
+    /// The rows: `cdf` is P(row ≤ j) (`pdf` the row's probability × height, not read).
+    rows: Vec<Cell>,
+    /// The texels, row by row: `cdf` cumulative within the row (normalised per row), `pdf`
+    /// the texel's density in (u, v) space (sums to width·height over the map).
+    cells: Vec<Cell>,
+    /// Whether the guides are filled (not for a side over 65 536 texels: searched).
+    guided: bool,
+}
+
+/// One entry of a cdf, with what a sample landing there reads next to it: one cache line
+/// rather than three arrays, for tables too large for the caches beside the scene's BVH.
+#[derive(Clone, Copy, Default)]
+struct Cell {
+    cdf: f32,
+    pdf: f32,
+    /// The guide of the cell's row (see [`fill_guide`]): the first cell a `u` in bucket
+    /// (this cell's index) can fall in.
+    guide: u16,
 }
 
 impl EnvSampler {
@@ -49,15 +65,16 @@ impl EnvSampler {
         }
     }
 
-    /// A direction towards the environment and its solid-angle pdf.
+    /// A direction towards the environment, its solid-angle pdf and the radiance arriving
+    /// from it (looked up at the sample's own map coordinates, not through `d`'s).
     #[inline]
-    pub fn sample(&self, env: &Environment, u: Vec2) -> Option<(Vec3, f32)> {
+    pub fn sample(&self, env: &Environment, u: Vec2) -> Option<(Vec3, f32, Vec3)> {
         match (self, env) {
             (EnvSampler::Map(d), Environment::Map(m)) => d.sample(m, u),
-            _ => Some((
-                crate::sampling::uniform_sphere(u),
-                0.25 * std::f32::consts::FRAC_1_PI,
-            )),
+            _ => {
+                let d = crate::sampling::uniform_sphere(u);
+                Some((d, 0.25 * std::f32::consts::FRAC_1_PI, env.radiance(d)))
+            }
         }
     }
 
@@ -81,98 +98,121 @@ fn luminance(c: Vec3) -> f32 {
 const CELL_MEAN: [f32; 3] = [0.125, 0.75, 0.125];
 
 /// The mean luminance of [`EnvMap::lookup`] over each texel's cell (u wraps, v clamps, as
-/// the lookup does), written into `out` (w × h). Separable: across each row into `out`, then
-/// down the columns keeping two unfiltered rows, so that a large map costs no second table.
-fn cell_luminance(m: &EnvMap, out: &mut [f32]) {
+/// the lookup does), handed to `row(j, cells)` row by row from the top. Separable: across
+/// each row, then down the columns from three rows filtered across, so that a large map costs
+/// no second table.
+fn cell_luminance(m: &EnvMap, mut row: impl FnMut(usize, &[f32])) {
     let (w, h) = (m.width as usize, m.height as usize);
-    for j in 0..h {
+    let across = |j: usize, out: &mut [f32]| {
         let texel = |i: usize| luminance(m.texels[j * w + i % w]);
-        for i in 0..w {
-            out[j * w + i] = (0..3).map(|a| CELL_MEAN[a] * texel(i + w + a - 1)).sum();
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = (0..3).map(|a| CELL_MEAN[a] * texel(i + w + a - 1)).sum();
         }
-    }
-    // Unfiltered rows j − 1 (clamped) and j.
-    let mut above = out[..w].to_vec();
-    let mut here = vec![0.0f32; w];
+    };
+    // Rows j − 1 (clamped), j and j + 1 (clamped), filtered across.
+    let (mut above, mut here, mut below) = (vec![0.0f32; w], vec![0.0f32; w], vec![0.0f32; w]);
+    across(0, &mut here);
+    above.copy_from_slice(&here);
+    let mut cells = vec![0.0f32; w];
     for j in 0..h {
-        here.copy_from_slice(&out[j * w..(j + 1) * w]);
-        for i in 0..w {
-            let below = if j + 1 < h {
-                out[(j + 1) * w + i]
-            } else {
-                here[i]
-            };
-            out[j * w + i] =
-                CELL_MEAN[0] * above[i] + CELL_MEAN[1] * here[i] + CELL_MEAN[2] * below;
+        if j + 1 < h {
+            across(j + 1, &mut below);
+        } else {
+            below.copy_from_slice(&here);
         }
+        for (i, c) in cells.iter_mut().enumerate() {
+            *c = CELL_MEAN[0] * above[i] + CELL_MEAN[1] * here[i] + CELL_MEAN[2] * below[i];
+        }
+        row(j, &cells);
         std::mem::swap(&mut above, &mut here);
+        std::mem::swap(&mut here, &mut below);
     }
 }
 
 impl MapDistribution {
     fn new(m: &EnvMap) -> MapDistribution {
         let (w, h) = (m.width as usize, m.height as usize);
-        // Cell luminances first; turned into the pdf below.
-        let mut pdf_uv = vec![0.0f32; w * h];
-        cell_luminance(m, &mut pdf_uv);
-        let mut col_cdf = vec![0.0f32; w * h];
+        let sin_theta = |j: usize| (((j as f64 + 0.5) / h as f64) * std::f64::consts::PI).sin();
+        // Cell luminances into `pdf` first; turned into the density below.
+        let mut cells = vec![Cell::default(); w * h];
         let mut row_weight = vec![0.0f64; h];
-        for j in 0..h {
-            let sin_theta = (((j as f64 + 0.5) / h as f64) * std::f64::consts::PI).sin();
+        cell_luminance(m, |j, lum| {
+            let row = &mut cells[j * w..(j + 1) * w];
             let mut acc = 0.0f64;
-            let row = &mut col_cdf[j * w..(j + 1) * w];
-            for (i, c) in row.iter_mut().enumerate() {
-                acc += pdf_uv[j * w + i] as f64 * sin_theta;
-                *c = acc as f32;
+            for (c, &l) in row.iter_mut().zip(lum) {
+                c.pdf = l;
+                acc += l as f64 * sin_theta(j);
+                c.cdf = acc as f32;
             }
             row_weight[j] = acc;
             if acc > 0.0 {
                 for c in row.iter_mut() {
-                    *c = (*c as f64 / acc) as f32;
+                    c.cdf = (c.cdf as f64 / acc) as f32;
                 }
             } else {
                 // A black row is never picked; its cdf stays uniform so that lookups are safe.
                 for (i, c) in row.iter_mut().enumerate() {
-                    *c = (i + 1) as f32 / w as f32;
+                    c.cdf = (i + 1) as f32 / w as f32;
                 }
             }
-        }
+        });
         let total: f64 = row_weight.iter().sum();
-        let mut row_cdf = vec![0.0f32; h];
+        let mut rows = vec![Cell::default(); h];
         let mut acc = 0.0f64;
         for j in 0..h {
             acc += row_weight[j];
-            row_cdf[j] = if total > 0.0 {
+            rows[j].cdf = if total > 0.0 {
                 (acc / total) as f32
             } else {
                 (j + 1) as f32 / h as f32
             };
-            let sin_theta = (((j as f64 + 0.5) / h as f64) * std::f64::consts::PI).sin();
-            for i in 0..w {
+            rows[j].pdf = if total > 0.0 {
+                (row_weight[j] / total * h as f64) as f32
+            } else {
+                1.0
+            };
+            for c in &mut cells[j * w..(j + 1) * w] {
                 let wt = if total > 0.0 {
-                    pdf_uv[j * w + i] as f64 * sin_theta / total
+                    c.pdf as f64 * sin_theta(j) / total
                 } else {
                     1.0 / (w * h) as f64
                 };
                 // Density in (u, v): the cell's probability over its area 1/(w·h).
-                pdf_uv[j * w + i] = (wt * (w * h) as f64) as f32;
+                c.pdf = (wt * (w * h) as f64) as f32;
+            }
+        }
+        let guided = w <= GUIDE_MAX && h <= GUIDE_MAX;
+        if guided {
+            fill_guide(&mut rows);
+            for row in cells.chunks_exact_mut(w) {
+                fill_guide(row);
             }
         }
         MapDistribution {
             width: w,
             height: h,
-            row_cdf,
-            col_cdf,
-            pdf_uv,
+            rows,
+            cells,
+            guided,
         }
     }
 
-    /// Picks the cell of `cdf` that `u` falls in; returns it and `u` rescaled within it.
+    /// Picks the cell of `cdf` that `u` falls in (the first whose cdf exceeds `u`), searching
+    /// only between the two cells the guide names for u's bucket (all of them without
+    /// guides); returns it and `u` rescaled within it.
     #[inline]
-    fn pick(cdf: &[f32], u: f32) -> (usize, f32) {
-        let i = cdf.partition_point(|&c| c <= u).min(cdf.len() - 1);
-        let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
-        let span = cdf[i] - lo;
+    fn pick(cdf: &[Cell], guided: bool, u: f32) -> (usize, f32) {
+        let n = cdf.len();
+        let (from, to) = if guided {
+            let k = bucket(u, n);
+            let to = cdf.get(k + 1).map_or(n - 1, |c| c.guide as usize);
+            (cdf[k].guide as usize, to)
+        } else {
+            (0, n - 1)
+        };
+        let i = (from + cdf[from..=to].partition_point(|c| c.cdf <= u)).min(n - 1);
+        let lo = if i == 0 { 0.0 } else { cdf[i - 1].cdf };
+        let span = cdf[i].cdf - lo;
         let t = if span > 0.0 {
             ((u - lo) / span).clamp(0.0, 1.0)
         } else {
@@ -181,10 +221,11 @@ impl MapDistribution {
         (i, t)
     }
 
-    fn sample(&self, m: &EnvMap, u: Vec2) -> Option<(Vec3, f32)> {
-        let (j, tv) = Self::pick(&self.row_cdf, u.y);
-        let (i, tu) = Self::pick(&self.col_cdf[j * self.width..(j + 1) * self.width], u.x);
-        let p = self.pdf_uv[j * self.width + i];
+    fn sample(&self, m: &EnvMap, u: Vec2) -> Option<(Vec3, f32, Vec3)> {
+        let (j, tv) = Self::pick(&self.rows, self.guided, u.y);
+        let row = &self.cells[j * self.width..(j + 1) * self.width];
+        let (i, tu) = Self::pick(row, self.guided, u.x);
+        let p = row[i].pdf;
         if !(p > 0.0) {
             return None;
         }
@@ -199,6 +240,7 @@ impl MapDistribution {
         Some((
             d,
             p / (2.0 * std::f32::consts::PI * std::f32::consts::PI * sin_theta),
+            m.lookup(uv),
         ))
     }
 
@@ -210,13 +252,47 @@ impl MapDistribution {
         if sin_theta <= 0.0 {
             return 0.0;
         }
-        self.pdf_uv[j * self.width + i]
+        self.cells[j * self.width + i].pdf
             / (2.0 * std::f32::consts::PI * std::f32::consts::PI * sin_theta)
     }
 
     /// Bytes the tables take.
     pub fn memory_bytes(&self) -> usize {
-        4 * (self.row_cdf.len() + self.col_cdf.len() + self.pdf_uv.len())
+        std::mem::size_of::<Cell>() * (self.rows.len() + self.cells.len())
+    }
+}
+
+/// The largest side a map's guides index with `u16`.
+const GUIDE_MAX: usize = 1 << 16;
+
+/// The bucket of `x` ∈ [0, 1] among `n`: monotone in `x`, which is all [`fill_guide`]'s bounds
+/// rest on (the same f32 expression when building and when picking).
+#[inline]
+fn bucket(x: f32, n: usize) -> usize {
+    ((x * n as f32) as usize).min(n - 1)
+}
+
+/// Fills the guide of a cdf, one bucket of u per cell (the cut-point method): cell k's
+/// `guide` is the first cell whose cdf lies in bucket k or above (the last cell if none
+/// does). A `u` in bucket k has its cell in `guide[k] ..= guide[k + 1]`: cells before
+/// `guide[k]` have values in lower buckets, so below `u`; `guide[k + 1]`'s value is in a
+/// higher bucket, so above `u`. A pick then searches about two cells on average, however
+/// peaked the map.
+fn fill_guide(cdf: &mut [Cell]) {
+    let n = cdf.len();
+    let mut k = 0;
+    for i in 0..n {
+        let b = bucket(cdf[i].cdf, n);
+        while k <= b {
+            cdf[k].guide = i as u16;
+            k += 1;
+        }
+        if k == n {
+            return;
+        }
+    }
+    for c in &mut cdf[k..] {
+        c.guide = (n - 1) as u16;
     }
 }
 
@@ -254,7 +330,14 @@ mod tests {
         let mut rng = crate::sampling::Sampler::new(1, 2, 3);
         let mut hot = 0;
         for _ in 0..20_000 {
-            let (d, p) = s.sample(&env, rng.next_2d()).unwrap();
+            let (d, p, le) = s.sample(&env, rng.next_2d()).unwrap();
+            // The radiance the sample carries is the lookup through `d`, but for rounding in
+            // the round trip uv → d → uv, which the 5000 texel's falloff magnifies.
+            let seen = env.radiance(d);
+            assert!(
+                (le - seen).abs().max_element() <= 1e-5 * 5000.0,
+                "{le} vs {seen} at {d}"
+            );
             let q = s.pdf(&env, d);
             assert!((p - q).abs() <= 2e-3 * p.max(q), "{p} vs {q} at {d}");
             // The cell of `d`, and whether the lookup blends the hot texel into it.
@@ -298,7 +381,7 @@ mod tests {
             rotation: 0.3,
         };
         let mut cells = vec![0.0f32; w * h];
-        cell_luminance(&m, &mut cells);
+        cell_luminance(&m, |j, row| cells[j * w..(j + 1) * w].copy_from_slice(row));
         // The midpoint rule on 16 × 16 points per cell is exact for the lookup, which is
         // bilinear on each quarter of a cell.
         let n = 16;
@@ -339,10 +422,57 @@ mod tests {
     }
 
     #[test]
+    fn a_guided_pick_finds_the_cell_a_search_of_the_whole_cdf_finds() {
+        let mut rng = crate::sampling::Sampler::new(4, 5, 6);
+        // Peaked (a sun in a dark row), flat, with black runs, and cells of zero width.
+        let rows: [Vec<f32>; 5] = [
+            (0..512)
+                .map(|i| if i == 300 { 1e5 } else { 0.01 })
+                .collect(),
+            vec![1.0; 37],
+            (0..64)
+                .map(|i| if i % 9 < 5 { 0.0 } else { 1.0 + i as f32 })
+                .collect(),
+            (0..200).map(|i| ((i * 7919) % 13) as f32 * 0.3).collect(),
+            vec![2.0],
+        ];
+        for weights in rows {
+            let total: f32 = weights.iter().sum();
+            let mut acc = 0.0;
+            let mut cdf: Vec<Cell> = weights
+                .iter()
+                .map(|w| {
+                    acc += w;
+                    Cell {
+                        cdf: acc / total,
+                        ..Cell::default()
+                    }
+                })
+                .collect();
+            fill_guide(&mut cdf);
+            let n = cdf.len();
+            // Random u, the cdf's own values and their neighbours, bucket edges.
+            let mut us: Vec<f32> = (0..4000).map(|_| rng.next_f32()).collect();
+            for c in &cdf {
+                us.extend([c.cdf, c.cdf.next_down(), c.cdf.next_up().min(1.0)]);
+            }
+            us.extend((0..=n).map(|k| k as f32 / n as f32));
+            us.extend([0.0, 1.0f32.next_down()]);
+            for u in us {
+                let got = MapDistribution::pick(&cdf, true, u);
+                let want = MapDistribution::pick(&cdf, false, u);
+                assert_eq!(got.0, want.0, "u {u}, {n} cells");
+                assert_eq!(got.1.to_bits(), want.1.to_bits());
+            }
+        }
+    }
+
+    #[test]
     fn a_constant_environment_is_sampled_uniformly() {
         let env = Environment::Constant(Vec3::ONE);
         let s = EnvSampler::new(&env);
-        let (d, p) = s.sample(&env, Vec2::new(0.3, 0.6)).unwrap();
+        let (d, p, le) = s.sample(&env, Vec2::new(0.3, 0.6)).unwrap();
+        assert_eq!(le, Vec3::ONE);
         assert!((d.length() - 1.0).abs() < 1e-5);
         assert!((p * 4.0 * std::f32::consts::PI - 1.0).abs() < 1e-6);
     }

@@ -321,7 +321,7 @@ impl LightSet {
             }
             Emitter::Environment => {
                 let (s, _) = self.env.as_ref()?;
-                let (wi, pdf) = s.sample(&scene.environment, u)?;
+                let (wi, pdf, le) = s.sample(&scene.environment, u)?;
                 let pdf = sel * pdf;
                 if !(pdf > 0.0) {
                     return None;
@@ -329,7 +329,7 @@ impl LightSet {
                 Some(LightSample {
                     wi,
                     target: None,
-                    weight: scene.environment.radiance(wi) * (1.0 / pdf),
+                    weight: le * (1.0 / pdf),
                     pdf,
                 })
             }
