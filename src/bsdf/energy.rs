@@ -262,16 +262,31 @@ pub fn dielectric_layer_albedo(
     f0: Vec3,
     multiscatter: bool,
 ) -> Vec3 {
+    dielectric_layer_albedo_and_scale(mu, roughness, ior, f0, multiscatter).0
+}
+
+/// [`dielectric_layer_albedo`] and the multiscatter factor on the layer's specular lobe
+/// ([`dielectric_layer_multiscatter`]; 1 without multiscatter or without a layer), which the
+/// albedo folds in: both from one read of the tables.
+#[inline]
+pub fn dielectric_layer_albedo_and_scale(
+    mu: f32,
+    roughness: f32,
+    ior: f32,
+    f0: Vec3,
+    multiscatter: bool,
+) -> (Vec3, Vec3) {
     if ior == 1.0 {
-        return Vec3::ZERO;
+        return (Vec3::ZERO, Vec3::ONE);
     }
     let s = dielectric_layer_s(mu, roughness, ior);
     let a = f0 + (Vec3::ONE - f0) * s;
     if multiscatter {
         let e = ggx_albedo(mu, roughness).max(1e-4);
-        a * dielectric_layer_multiscatter(mu, roughness, ior, f0) * e
+        let k = dielectric_layer_multiscatter(mu, roughness, ior, f0);
+        (a * k * e, k)
     } else {
-        a
+        (a, Vec3::ONE)
     }
 }
 

@@ -42,6 +42,17 @@ pub struct Layered {
     pub multiscatter: bool,
 }
 
+/// What [`Layered::split`] reads for one outgoing direction.
+#[derive(Clone, Copy)]
+struct Split {
+    /// The base's weight.
+    base: f32,
+    /// The probability of sampling the specular lobe.
+    specular: f32,
+    /// The specular lobe's multiscatter factor (1 without multiscatter).
+    scale: Vec3,
+}
+
 impl Layered {
     /// The Principled BSDF's dielectric part from glTF / Blender inputs.
     ///
@@ -99,32 +110,32 @@ impl Layered {
     /// layer's albedo, clamped to [0, 1].
     #[inline]
     pub fn base_weight(&self, mu: f32) -> f32 {
-        self.split(mu).0
+        self.split(mu).base
     }
 
-    /// The factor on the single-scatter specular lobe: Cycles' multiscatter compensation, or 1.
+    /// The base's weight ([`Layered::base_weight`]), the probability of sampling the specular
+    /// lobe and the lobe's multiscatter factor, from cos θo = `mu` and one read of the layer's
+    /// albedo ([`energy::dielectric_layer_albedo_and_scale`]). The probability is the lobe's
+    /// share of the two lobes' albedos (as Cycles picks closures by their sample weights), so
+    /// that each lobe is drawn about as often as it contributes. Without a layer (index 1) it
+    /// is 0, as [`Layered::eval`]'s pdf has no specular part then: a layer of factor 0 over a
+    /// black base reflects nothing, but under a clear coat its pdf weighs the coat's samples.
     #[inline]
-    fn specular_scale(&self, mu: f32) -> Vec3 {
-        if self.multiscatter && self.ior != 1.0 {
-            energy::dielectric_layer_multiscatter(mu, self.roughness(), self.ior, self.f0)
-        } else {
-            Vec3::ONE
-        }
-    }
-
-    /// The base's weight ([`Layered::base_weight`]) and the probability of sampling the
-    /// specular lobe from cos θo = `mu`, from one read of the layer's albedo. The probability
-    /// is the lobe's share of the two lobes' albedos (as Cycles picks closures by their sample
-    /// weights), so that each lobe is drawn about as often as it contributes. Without a layer
-    /// (index 1) it is 0, as [`Layered::eval`]'s pdf has no specular part then: a layer of
-    /// factor 0 over a black base reflects nothing, but under a clear coat its pdf weighs the
-    /// coat's samples.
-    #[inline]
-    fn split(&self, mu: f32) -> (f32, f32) {
+    fn split(&self, mu: f32) -> Split {
         if self.ior == 1.0 {
-            return (1.0, 0.0);
+            return Split {
+                base: 1.0,
+                specular: 0.0,
+                scale: Vec3::ONE,
+            };
         }
-        let a = self.layer_albedo(mu);
+        let (a, scale) = energy::dielectric_layer_albedo_and_scale(
+            mu,
+            self.roughness(),
+            self.ior,
+            self.f0,
+            self.multiscatter,
+        );
         let w = (1.0 - a.max_element()).clamp(0.0, 1.0);
         let a_s = a.element_sum();
         let a_d = self.base.max(Vec3::ZERO).element_sum() * w;
@@ -133,7 +144,11 @@ impl Layered {
         } else {
             0.5
         };
-        (w, p)
+        Split {
+            base: w,
+            specular: p,
+            scale,
+        }
     }
 
     /// f(wo, wi)·cos θi and the pdf of [`Layered::sample`] choosing `wi` (local, unit): the
@@ -157,7 +172,8 @@ impl Layered {
     /// [`Layered::eval_parts`] for `wo`, `wi` above the surface, given [`Layered::split`] at
     /// `wo`.
     #[inline]
-    fn eval_split(&self, wo: Vec3, wi: Vec3, (w, p): (f32, f32)) -> (Vec3, Vec3, f32) {
+    fn eval_split(&self, wo: Vec3, wi: Vec3, split: Split) -> (Vec3, Vec3, f32) {
+        let (w, p) = (split.base, split.specular);
         let cos_pdf = wi.z * FRAC_1_PI;
         let diffuse = self.base * (w * cos_pdf);
         let mut specular = Vec3::ZERO;
@@ -167,7 +183,7 @@ impl Layered {
             if om > 0.0 && self.ior != 1.0 {
                 let g = &self.ggx;
                 let fr = energy::dielectric_layer_fresnel(om, self.ior, self.f0);
-                specular = fr * self.specular_scale(wo.z) * (g.d(m) * g.g2(wo, wi) / (4.0 * wo.z));
+                specular = fr * split.scale * (g.d(m) * g.g2(wo, wi) / (4.0 * wo.z));
                 pdf += p * g.pdf_visible(wo, m) / (4.0 * om);
             }
         }
@@ -184,7 +200,7 @@ impl Layered {
             return None;
         }
         let split = self.split(wo.z);
-        let wi = if u1 < split.1 {
+        let wi = if u1 < split.specular {
             let m = self.ggx.sample_visible(wo, u);
             m * (2.0 * wo.dot(m)) - wo
         } else {

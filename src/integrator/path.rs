@@ -238,11 +238,9 @@ fn emitted(
 /// Out of line: it runs once per path.
 #[inline(never)]
 fn escaped(ctx: &Context, d: Vec3, unweighted: bool, prev_pdf: f32) -> Vec3 {
-    let env = &ctx.scene.environment;
-    let w = if unweighted {
-        1.0
-    } else {
-        mis(prev_pdf, ctx.lights.pdf_env(ctx.scene, d))
-    };
-    env.radiance(d) * w
+    if unweighted {
+        return ctx.scene.environment.radiance(d);
+    }
+    let (le, pdf) = ctx.lights.env_seen(ctx.scene, d);
+    le * mis(prev_pdf, pdf)
 }

@@ -49,6 +49,10 @@ struct Cell {
     guide: u16,
 }
 
+/// The solid-angle pdf of a direction drawn uniformly over the sphere (a constant
+/// environment's).
+const UNIFORM_PDF: f32 = 0.25 * std::f32::consts::FRAC_1_PI;
+
 impl EnvSampler {
     pub fn new(env: &Environment) -> EnvSampler {
         match env {
@@ -73,7 +77,7 @@ impl EnvSampler {
             (EnvSampler::Map(d), Environment::Map(m)) => d.sample(m, u),
             _ => {
                 let d = crate::sampling::uniform_sphere(u);
-                Some((d, 0.25 * std::f32::consts::FRAC_1_PI, env.radiance(d)))
+                Some((d, UNIFORM_PDF, env.radiance(d)))
             }
         }
     }
@@ -82,8 +86,21 @@ impl EnvSampler {
     #[inline]
     pub fn pdf(&self, env: &Environment, d: Vec3) -> f32 {
         match (self, env) {
-            (EnvSampler::Map(dist), Environment::Map(m)) => dist.pdf(m, d),
-            _ => 0.25 * std::f32::consts::FRAC_1_PI,
+            (EnvSampler::Map(dist), Environment::Map(m)) => dist.pdf(m.uv(d), d),
+            _ => UNIFORM_PDF,
+        }
+    }
+
+    /// The radiance arriving along −`d` and the solid-angle pdf of sampling `d`, from one
+    /// turn of `d` into map coordinates.
+    #[inline]
+    pub fn radiance_and_pdf(&self, env: &Environment, d: Vec3) -> (Vec3, f32) {
+        match (self, env) {
+            (EnvSampler::Map(dist), Environment::Map(m)) => {
+                let uv = m.uv(d);
+                (m.lookup(uv), dist.pdf(uv, d))
+            }
+            _ => (env.radiance(d), UNIFORM_PDF),
         }
     }
 }
@@ -244,8 +261,8 @@ impl MapDistribution {
         ))
     }
 
-    fn pdf(&self, m: &EnvMap, d: Vec3) -> f32 {
-        let uv = m.uv(d);
+    /// The pdf of direction `d`, whose map coordinates are `uv`.
+    fn pdf(&self, uv: Vec2, d: Vec3) -> f32 {
         let i = ((uv.x * self.width as f32) as usize).min(self.width - 1);
         let j = ((uv.y * self.height as f32) as usize).min(self.height - 1);
         let sin_theta = (1.0 - d.y * d.y).max(0.0).sqrt();
@@ -340,6 +357,7 @@ mod tests {
             );
             let q = s.pdf(&env, d);
             assert!((p - q).abs() <= 2e-3 * p.max(q), "{p} vs {q} at {d}");
+            assert_eq!(s.radiance_and_pdf(&env, d), (seen, q));
             // The cell of `d`, and whether the lookup blends the hot texel into it.
             let uv = Vec2::new(env_uv(&env, d).x * 64.0, env_uv(&env, d).y * 32.0);
             hot += ((uv.x as i32 - 40).abs() <= 1 && (uv.y as i32 - 9).abs() <= 1) as u32;

@@ -239,13 +239,17 @@ impl LightSet {
         sel * d.length_squared() / (cos_l * area)
     }
 
-    /// Solid-angle pdf (including selection) that light sampling produces direction `d`
-    /// towards the environment, for MIS of BSDF-sampled rays that escape.
+    /// What a ray escaping along `d` sees of the environment, and the solid-angle pdf
+    /// (including selection) that light sampling produces `d`, for MIS of BSDF-sampled rays
+    /// that escape (0 when the environment is not sampled).
     #[inline]
-    pub fn pdf_env(&self, scene: &Scene, d: Vec3) -> f32 {
+    pub fn env_seen(&self, scene: &Scene, d: Vec3) -> (Vec3, f32) {
         match &self.env {
-            Some((s, sel)) => sel * s.pdf(&scene.environment, d),
-            None => 0.0,
+            Some((s, sel)) => {
+                let (le, pdf) = s.radiance_and_pdf(&scene.environment, d);
+                (le, sel * pdf)
+            }
+            None => (scene.environment.radiance(d), 0.0),
         }
     }
 
