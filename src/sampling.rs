@@ -327,6 +327,71 @@ pub fn uniform_triangle(u: Vec2) -> (f32, f32) {
     (1.0 - su, u.y * su)
 }
 
+/// x ∈ [0, 1) with density ∝ (1 − x)·a + x·b (a, b ≥ 0), by inverting its cdf at `u`:
+/// monotone in `u`. The root u(a + b) / (a + √((1 − u)a² + u·b²)) has no cancellation when
+/// a ≈ b. Uniform when both are 0.
+#[inline]
+pub fn linear(u: f32, a: f32, b: f32) -> f32 {
+    if !(a + b > 0.0) {
+        return u;
+    }
+    if u == 0.0 && a == 0.0 {
+        return 0.0;
+    }
+    let x = u * (a + b) / (a + ((1.0 - u) * a * a + u * b * b).sqrt());
+    x.min(1.0f32.next_down())
+}
+
+/// A point of the unit square with density ∝ the bilinear blend of the corner weights `c`
+/// ([`bilerp`]'s order; not negative), from `u`: the marginal in y, then x given y, each by
+/// [`linear`]. Returns the point and its density ([`bilinear_density`]).
+#[inline]
+pub fn bilinear(u: Vec2, c: [f32; 4]) -> (Vec2, f32) {
+    let y = linear(u.y, c[0] + c[1], c[2] + c[3]);
+    let x = linear(u.x, c[0].lerp(c[2], y), c[1].lerp(c[3], y));
+    let p = Vec2::new(x, y);
+    (p, bilinear_density(c, p))
+}
+
+/// The density of [`bilinear`] at `p`: the blend at `p` over the corners' mean (1 if all are
+/// 0: uniform).
+#[inline]
+pub fn bilinear_density(c: [f32; 4], p: Vec2) -> f32 {
+    let sum = c[0] + c[1] + c[2] + c[3];
+    if !(sum > 0.0) {
+        return 1.0;
+    }
+    4.0 * bilerp(c, p) / sum
+}
+
+/// What is blended linearly: texels of textures and environment maps, bilinear weights.
+pub trait Lerp: Copy {
+    fn lerp(self, other: Self, t: f32) -> Self;
+}
+
+impl Lerp for Vec3 {
+    #[inline]
+    fn lerp(self, other: Self, t: f32) -> Self {
+        Vec3::lerp(self, other, t)
+    }
+}
+
+impl Lerp for f32 {
+    #[inline]
+    fn lerp(self, other: Self, t: f32) -> Self {
+        self + (other - self) * t
+    }
+}
+
+/// The bilinear blend of the corner values `c` at (0, 0), (1, 0), (0, 1), (1, 1) at `f`:
+/// across first, then down (the texture filter's and the environment lookup's order).
+#[inline]
+pub fn bilerp<T: Lerp>(c: [T; 4], f: Vec2) -> T {
+    let top = c[0].lerp(c[1], f.x);
+    let bottom = c[2].lerp(c[3], f.x);
+    top.lerp(bottom, f.y)
+}
+
 /// Uniform direction on the unit sphere.
 #[inline]
 pub fn uniform_sphere(u: Vec2) -> Vec3 {
@@ -530,5 +595,54 @@ mod tests {
             sum += d.dot(n) as f64;
         }
         assert!((sum / 100_000.0 - 2.0 / 3.0).abs() < 0.005);
+    }
+
+    #[test]
+    fn bilinear_lands_as_often_as_its_density_says() {
+        // Corners with a zero, a flat pair and steep ones; an 8 × 8 histogram of a stratified
+        // grid of u against the density's integral over each bin (midpoint rule, 8² points).
+        for c in [
+            [0.1f32, 2.0, 0.5, 3.0],
+            [0.0, 0.0, 1.0, 1.0],
+            [5.0, 0.0, 0.0, 0.2],
+        ] {
+            let (n, bins) = (400usize, 8usize);
+            let mut hist = vec![0.0f64; bins * bins];
+            for b in 0..n {
+                for a in 0..n {
+                    let u = Vec2::new((a as f32 + 0.5) / n as f32, (b as f32 + 0.5) / n as f32);
+                    let (p, d) = bilinear(u, c);
+                    assert!(
+                        (0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y),
+                        "{p}"
+                    );
+                    assert!((d - bilinear_density(c, p)).abs() < 1e-6);
+                    hist[(p.y * bins as f32) as usize * bins + (p.x * bins as f32) as usize] +=
+                        1.0 / (n * n) as f64;
+                }
+            }
+            for (k, &got) in hist.iter().enumerate() {
+                let (bx, by) = ((k % bins) as f32, (k / bins) as f32);
+                let mut want = 0.0f64;
+                for j in 0..8 {
+                    for i in 0..8 {
+                        let p = Vec2::new(
+                            (bx + (i as f32 + 0.5) / 8.0) / bins as f32,
+                            (by + (j as f32 + 0.5) / 8.0) / bins as f32,
+                        );
+                        want += bilinear_density(c, p) as f64 / (64 * bins * bins) as f64;
+                    }
+                }
+                assert!((got - want).abs() < 2e-3, "{c:?} bin {k}: {got} vs {want}");
+            }
+        }
+        // Monotone in each coordinate, and the ends map to the ends.
+        assert_eq!(linear(0.0, 0.0, 1.0), 0.0);
+        assert!(linear(1.0, 1.0, 3.0) > 0.999_999);
+        assert!(linear(0.3, 1.0, 1.0) == 0.3);
+        let xs: Vec<f32> = (0..=100)
+            .map(|i| linear(i as f32 / 100.0, 0.2, 7.0))
+            .collect();
+        assert!(xs.windows(2).all(|w| w[0] <= w[1]));
     }
 }

@@ -1,17 +1,14 @@
-//! Importance sampling of the environment map: a piecewise-constant 2D distribution over the
-//! map's texel cells, proportional to the mean luminance of the bilinear lookup over each cell
-//! × sin θ (the solid angle a cell spans), built once per render. Rows are picked by their
-//! marginal, then a cell within the row; the point inside the cell is uniform in (u, v).
-//! Each cdf carries a guide table (the cut-point method: one bucket of u per cell, holding
-//! the first cell that u can fall in), so a pick reads two or three entries where a binary
-//! search over a row would chain nine dependent loads: the same cell, the same image
+//! Importance sampling of the environment map, with a pdf proportional to the luminance of
+//! the bilinear lookup × sin θ of the patch's centre, so that a light sample's weight hardly
+//! varies across a sun. The map is cut into patches between texel centres: within one the
+//! lookup is a bilinear blend of four texels (half patches at the poles, where v clamps).
+//! A patch is picked by its weight (the mean of its four luminances × its area × sin θ):
+//! a row by the rows' marginal cdf, then a patch within the row; the point inside it is drawn
+//! from the bilinear blend of the four luminances (`sampling::bilinear`). Built once per
+//! render. Each cdf carries a guide table (the cut-point method: one bucket of u per patch,
+//! holding the first patch that u can fall in), so a pick reads two or three entries where a
+//! binary search over a row would chain nine dependent loads
 //! (`docs/design/environment-sampling.md`).
-//!
-//! The lookup interpolates between texel centres, so a cell's radiance also draws on its eight
-//! neighbours: weighing cells by their own texel alone gives the half-texel rim around a sun
-//! zero pdf and leaves it to BSDF samples (fireflies on diffuse surfaces: 3 % block noise
-//! where Mitsuba, whose sampling follows its bilinear lookup, has 1 %, at 256 spp in
-//! `tests/mitsuba_env.rs`).
 //!
 //! A constant environment is sampled uniformly over the sphere.
 
@@ -25,14 +22,16 @@ pub enum EnvSampler {
     Map(MapDistribution),
 }
 
-/// Row marginal and per-row conditional cdfs of a map.
+/// Row marginal and per-row conditional cdfs over a map's patches: `width` patches across
+/// (patch a between texel columns a and a + 1, wrapping) and `height + 1` rows (row b between
+/// texel rows b − 1 and b, clamped: the first and last are half rows at the poles).
 pub struct MapDistribution {
     width: usize,
     height: usize,
-    /// The rows: `cdf` is P(row ≤ j) (`pdf` the row's probability × height, not read).
+    /// The patch rows: `cdf` is P(row ≤ b) (`pdf` the row's probability, not read).
     rows: Vec<Cell>,
-    /// The texels, row by row: `cdf` cumulative within the row (normalised per row), `pdf`
-    /// the texel's density in (u, v) space (sums to width·height over the map).
+    /// The patches, row by row: `cdf` cumulative within the row (normalised per row), `pdf`
+    /// the patch's mean density in (u, v) space.
     cells: Vec<Cell>,
     /// Whether the guides are filled (not for a side over 65 536 texels: searched).
     guided: bool,
@@ -86,7 +85,7 @@ impl EnvSampler {
     #[inline]
     pub fn pdf(&self, env: &Environment, d: Vec3) -> f32 {
         match (self, env) {
-            (EnvSampler::Map(dist), Environment::Map(m)) => dist.pdf(m.uv(d), d),
+            (EnvSampler::Map(dist), Environment::Map(m)) => dist.pdf(m, m.uv(d), d),
             _ => UNIFORM_PDF,
         }
     }
@@ -98,7 +97,7 @@ impl EnvSampler {
         match (self, env) {
             (EnvSampler::Map(dist), Environment::Map(m)) => {
                 let uv = m.uv(d);
-                (m.lookup(uv), dist.pdf(uv, d))
+                (m.lookup(uv), dist.pdf(m, uv, d))
             }
             _ => (env.radiance(d), UNIFORM_PDF),
         }
@@ -106,62 +105,70 @@ impl EnvSampler {
 }
 
 /// Luminance weights (Rec. 709), as the distribution weighs texels.
+#[inline]
 fn luminance(c: Vec3) -> f32 {
     c.dot(Vec3::new(0.2126, 0.7152, 0.0722))
 }
 
-/// Weights of the texels before, at and after a cell along one axis in the mean of the
-/// bilinear lookup over that cell (∫ of the tent between neighbouring texel centres).
-const CELL_MEAN: [f32; 3] = [0.125, 0.75, 0.125];
+/// The texel rows above and below patch row `b` (clamped), and the patch's extent in v
+/// [texels]: half rows at the poles.
+#[inline]
+fn patch_row(b: usize, h: usize) -> (i64, i64, f32, f32) {
+    let (b, hf) = (b as i64, h as f32);
+    let y0 = (b as f32 - 0.5).max(0.0);
+    let y1 = (b as f32 + 0.5).min(hf);
+    (b - 1, b, y0, y1)
+}
 
-/// The mean luminance of [`EnvMap::lookup`] over each texel's cell (u wraps, v clamps, as
-/// the lookup does), handed to `row(j, cells)` row by row from the top. Separable: across
-/// each row, then down the columns from three rows filtered across, so that a large map costs
-/// no second table.
-fn cell_luminance(m: &EnvMap, mut row: impl FnMut(usize, &[f32])) {
-    let (w, h) = (m.width as usize, m.height as usize);
-    let across = |j: usize, out: &mut [f32]| {
-        let texel = |i: usize| luminance(m.texels[j * w + i % w]);
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = (0..3).map(|a| CELL_MEAN[a] * texel(i + w + a - 1)).sum();
-        }
-    };
-    // Rows j − 1 (clamped), j and j + 1 (clamped), filtered across.
-    let (mut above, mut here, mut below) = (vec![0.0f32; w], vec![0.0f32; w], vec![0.0f32; w]);
-    across(0, &mut here);
-    above.copy_from_slice(&here);
-    let mut cells = vec![0.0f32; w];
-    for j in 0..h {
-        if j + 1 < h {
-            across(j + 1, &mut below);
-        } else {
-            below.copy_from_slice(&here);
-        }
-        for (i, c) in cells.iter_mut().enumerate() {
-            *c = CELL_MEAN[0] * above[i] + CELL_MEAN[1] * here[i] + CELL_MEAN[2] * below[i];
-        }
-        row(j, &cells);
-        std::mem::swap(&mut above, &mut here);
-        std::mem::swap(&mut here, &mut below);
-    }
+/// The texels of patch (a, b) in [`crate::sampling::bilerp`]'s order, and their luminances.
+#[inline]
+fn corners(m: &EnvMap, a: i64, top: i64, bottom: i64) -> ([Vec3; 4], [f32; 4]) {
+    let t = [
+        m.texel(a, top),
+        m.texel(a + 1, top),
+        m.texel(a, bottom),
+        m.texel(a + 1, bottom),
+    ];
+    (t, t.map(luminance))
 }
 
 impl MapDistribution {
     fn new(m: &EnvMap) -> MapDistribution {
         let (w, h) = (m.width as usize, m.height as usize);
-        let sin_theta = |j: usize| (((j as f64 + 0.5) / h as f64) * std::f64::consts::PI).sin();
-        // Cell luminances into `pdf` first; turned into the density below.
-        let mut cells = vec![Cell::default(); w * h];
-        let mut row_weight = vec![0.0f64; h];
-        cell_luminance(m, |j, lum| {
-            let row = &mut cells[j * w..(j + 1) * w];
+        let rows_n = h + 1;
+        // Patch weights into `pdf` first; turned into the density below.
+        let mut cells = vec![Cell::default(); w * rows_n];
+        let mut row_weight = vec![0.0f64; rows_n];
+        // The luminances of the texel rows above and below the patch row, each row read once.
+        let texel_row = |j: i64, out: &mut [f32]| {
+            for (i, l) in out.iter_mut().enumerate() {
+                *l = luminance(m.texel(i as i64, j));
+            }
+        };
+        let (mut above, mut below) = (vec![0.0f32; w], vec![0.0f32; w]);
+        texel_row(0, &mut below);
+        for b in 0..rows_n {
+            let (_, bottom, y0, y1) = patch_row(b, h);
+            if b > 0 {
+                std::mem::swap(&mut above, &mut below);
+                texel_row(bottom.min(h as i64 - 1), &mut below);
+            } else {
+                above.copy_from_slice(&below);
+            }
+            let sin_theta = ((0.5 * (y0 + y1) as f64 / h as f64) * std::f64::consts::PI).sin();
+            let row = &mut cells[b * w..(b + 1) * w];
             let mut acc = 0.0f64;
-            for (c, &l) in row.iter_mut().zip(lum) {
-                c.pdf = l;
-                acc += l as f64 * sin_theta(j);
+            for (a, c) in row.iter_mut().enumerate() {
+                let next = (a + 1) % w;
+                // The same four luminances `corners` gives, summed in its order.
+                let l = [above[a], above[next], below[a], below[next]];
+                let mean = 0.25 * (l[0] as f64 + l[1] as f64 + l[2] as f64 + l[3] as f64);
+                let wt = mean * (y1 - y0) as f64 * sin_theta;
+                c.pdf = wt as f32;
+                acc += wt;
                 c.cdf = acc as f32;
             }
-            row_weight[j] = acc;
+            row_weight[b] = acc;
             if acc > 0.0 {
                 for c in row.iter_mut() {
                     c.cdf = (c.cdf as f64 / acc) as f32;
@@ -172,33 +179,35 @@ impl MapDistribution {
                     c.cdf = (i + 1) as f32 / w as f32;
                 }
             }
-        });
+        }
         let total: f64 = row_weight.iter().sum();
-        let mut rows = vec![Cell::default(); h];
+        let mut rows = vec![Cell::default(); rows_n];
         let mut acc = 0.0f64;
-        for j in 0..h {
-            acc += row_weight[j];
-            rows[j].cdf = if total > 0.0 {
-                (acc / total) as f32
+        for b in 0..rows_n {
+            let (_, _, y0, y1) = patch_row(b, h);
+            // A black map is sampled uniformly in (u, v): weights by area.
+            let row_w = if total > 0.0 {
+                row_weight[b]
             } else {
-                (j + 1) as f32 / h as f32
+                (y1 - y0) as f64
             };
-            rows[j].pdf = if total > 0.0 {
-                (row_weight[j] / total * h as f64) as f32
-            } else {
-                1.0
-            };
-            for c in &mut cells[j * w..(j + 1) * w] {
-                let wt = if total > 0.0 {
-                    c.pdf as f64 * sin_theta(j) / total
+            let all = if total > 0.0 { total } else { h as f64 };
+            acc += row_w;
+            rows[b].cdf = (acc / all) as f32;
+            rows[b].pdf = (row_w / all) as f32;
+            // The patch's probability over its area (y1 − y0) / (w·h) in (u, v).
+            let per_area = (w * h) as f64 / (y1 - y0) as f64;
+            for c in &mut cells[b * w..(b + 1) * w] {
+                let p = if total > 0.0 {
+                    c.pdf as f64 / total
                 } else {
-                    1.0 / (w * h) as f64
+                    row_w / all / w as f64
                 };
-                // Density in (u, v): the cell's probability over its area 1/(w·h).
-                c.pdf = (wt * (w * h) as f64) as f32;
+                c.pdf = (p * per_area) as f32;
             }
         }
-        let guided = w <= GUIDE_MAX && h <= GUIDE_MAX;
+        rows[rows_n - 1].cdf = 1.0;
+        let guided = w <= GUIDE_MAX && rows_n <= GUIDE_MAX;
         if guided {
             fill_guide(&mut rows);
             for row in cells.chunks_exact_mut(w) {
@@ -239,17 +248,19 @@ impl MapDistribution {
     }
 
     fn sample(&self, m: &EnvMap, u: Vec2) -> Option<(Vec3, f32, Vec3)> {
-        let (j, tv) = Self::pick(&self.rows, self.guided, u.y);
-        let row = &self.cells[j * self.width..(j + 1) * self.width];
-        let (i, tu) = Self::pick(row, self.guided, u.x);
-        let p = row[i].pdf;
+        let (w, h) = (self.width, self.height);
+        let (b, tv) = Self::pick(&self.rows, self.guided, u.y);
+        let row = &self.cells[b * w..(b + 1) * w];
+        let (a, tu) = Self::pick(row, self.guided, u.x);
+        let (top, bottom, y0, y1) = patch_row(b, h);
+        let (texels, lum) = corners(m, a as i64, top, bottom);
+        let (f, density) = crate::sampling::bilinear(Vec2::new(tu, tv), lum);
+        let p = row[a].pdf * density;
         if !(p > 0.0) {
             return None;
         }
-        let uv = Vec2::new(
-            (i as f32 + tu) / self.width as f32,
-            (j as f32 + tv) / self.height as f32,
-        );
+        let x = (a as f32 + 0.5 + f.x) / w as f32;
+        let uv = Vec2::new(x - x.floor(), (y0 + f.y * (y1 - y0)) / h as f32);
         let (d, sin_theta) = m.direction(uv);
         if sin_theta <= 0.0 {
             return None;
@@ -257,19 +268,25 @@ impl MapDistribution {
         Some((
             d,
             p / (2.0 * std::f32::consts::PI * std::f32::consts::PI * sin_theta),
-            m.lookup(uv),
+            crate::sampling::bilerp(texels, f),
         ))
     }
 
     /// The pdf of direction `d`, whose map coordinates are `uv`.
-    fn pdf(&self, uv: Vec2, d: Vec3) -> f32 {
-        let i = ((uv.x * self.width as f32) as usize).min(self.width - 1);
-        let j = ((uv.y * self.height as f32) as usize).min(self.height - 1);
+    fn pdf(&self, m: &EnvMap, uv: Vec2, d: Vec3) -> f32 {
+        let (w, h) = (self.width, self.height);
         let sin_theta = (1.0 - d.y * d.y).max(0.0).sqrt();
-        if sin_theta <= 0.0 {
+        let (x, y) = (uv.x * w as f32 - 0.5, uv.y * h as f32);
+        if !(sin_theta > 0.0 && x.is_finite() && y.is_finite()) {
             return 0.0;
         }
-        self.cells[j * self.width + i].pdf
+        let i = x.floor();
+        let a = (i as i64).rem_euclid(w as i64);
+        let b = ((y + 0.5).max(0.0) as usize).min(h);
+        let (top, bottom, y0, y1) = patch_row(b, h);
+        let (_, lum) = corners(m, a, top, bottom);
+        let f = Vec2::new(x - i, ((y - y0) / (y1 - y0)).clamp(0.0, 1.0));
+        self.cells[b * w + a as usize].pdf * crate::sampling::bilinear_density(lum, f)
             / (2.0 * std::f32::consts::PI * std::f32::consts::PI * sin_theta)
     }
 
@@ -384,12 +401,14 @@ mod tests {
     }
 
     #[test]
-    fn cells_weigh_the_mean_of_the_lookup_and_every_lit_direction_can_be_sampled() {
-        // Hot texels at a corner (the u wrap and the v clamp) and inside.
+    fn the_pdf_follows_the_lookup_so_light_samples_weigh_the_same_and_every_lit_direction_can_be_sampled(
+    ) {
+        // Hot texels at a corner (the u wrap and the v clamp) and inside, on a faint sky.
         let (w, h) = (8usize, 4usize);
         let mut texels = vec![Vec3::ZERO; w * h];
         texels[0] = Vec3::splat(3.0);
         texels[2 * w + 5] = Vec3::new(1.0, 4.0, 0.5);
+        texels[3 * w + 2] = Vec3::splat(0.01);
         let m = EnvMap {
             name: "two".into(),
             width: w as u32,
@@ -398,45 +417,35 @@ mod tests {
             strength: 1.0,
             rotation: 0.3,
         };
-        let mut cells = vec![0.0f32; w * h];
-        cell_luminance(&m, |j, row| cells[j * w..(j + 1) * w].copy_from_slice(row));
-        // The midpoint rule on 16 × 16 points per cell is exact for the lookup, which is
-        // bilinear on each quarter of a cell.
-        let n = 16;
-        for j in 0..h {
-            for i in 0..w {
-                let mut sum = 0.0f32;
-                for b in 0..n {
-                    for a in 0..n {
-                        let uv = Vec2::new(
-                            (i as f32 + (a as f32 + 0.5) / n as f32) / w as f32,
-                            (j as f32 + (b as f32 + 0.5) / n as f32) / h as f32,
-                        );
-                        sum += luminance(m.lookup(uv));
-                    }
-                }
-                let mean = sum / (n * n) as f32;
-                let got = cells[j * w + i];
-                assert!(
-                    (got - mean).abs() < 1e-4,
-                    "cell ({i}, {j}): {got} vs {mean}"
-                );
-            }
-        }
         let env = Environment::Map(Arc::new(m));
         let s = EnvSampler::new(&env);
         let Environment::Map(m) = &env else {
             unreachable!()
         };
-        for b in 0..64 {
-            for a in 0..128 {
-                let uv = Vec2::new((a as f32 + 0.5) / 128.0, (b as f32 + 0.5) / 64.0);
-                let (d, _) = m.direction(uv);
-                if luminance(env.radiance(d)) > 0.0 {
-                    assert!(s.pdf(&env, d) > 0.0, "lit but never sampled at {uv}");
+        // Luminance over pdf, up to sin θ over sin θ at its patch row's centre, is one
+        // constant wherever the map is lit: 2π² × the total weight / (w·h).
+        let mut ratio: Option<f32> = None;
+        let (nu, nv) = (160, 96);
+        for b in 0..nv {
+            for a in 0..nu {
+                let uv = Vec2::new((a as f32 + 0.5) / nu as f32, (b as f32 + 0.5) / nv as f32);
+                let (d, st) = m.direction(uv);
+                let (le, pdf) = s.radiance_and_pdf(&env, d);
+                let l = luminance(le);
+                if l <= 0.0 {
+                    continue;
                 }
+                assert!(pdf > 0.0, "lit but never sampled at {uv}");
+                let y = uv.y * h as f32;
+                let row = ((y + 0.5) as usize).min(h);
+                let (_, _, y0, y1) = patch_row(row, h);
+                let st_c = (0.5 * (y0 + y1) / h as f32 * std::f32::consts::PI).sin();
+                let r = l / pdf * st_c / st;
+                let want = *ratio.get_or_insert(r);
+                assert!((r - want).abs() < 1e-3 * want, "{r} vs {want} at {uv}");
             }
         }
+        assert!(ratio.is_some());
     }
 
     #[test]

@@ -167,27 +167,32 @@ impl EnvMap {
         (Vec3::new(c * x - s * z, ct, s * x + c * z), st)
     }
 
-    /// Bilinear lookup (u wraps around, v clamps at the poles), texel centres at (i + ½)/w as
+    /// Bilinear lookup (u wraps around, v clamps at the poles), texel centres at (i + ½)/w, as
     /// Cycles' Linear interpolation has them.
     #[inline]
     pub fn lookup(&self, uv: Vec2) -> Vec3 {
-        let (w, h) = (self.width as i64, self.height as i64);
-        let x = uv.x * w as f32 - 0.5;
-        let y = uv.y * h as f32 - 0.5;
+        let x = uv.x * self.width as f32 - 0.5;
+        let y = uv.y * self.height as f32 - 0.5;
         if !(x.is_finite() && y.is_finite()) {
             return Vec3::ZERO;
         }
         let (x0, y0) = (x.floor(), y.floor());
-        let (fx, fy) = (x - x0, y - y0);
         let (i, j) = (x0 as i64, y0 as i64);
-        let at = |i: i64, j: i64| {
-            let i = i.rem_euclid(w);
-            let j = j.clamp(0, h - 1);
-            self.texels[(j * w + i) as usize]
-        };
-        let top = at(i, j).lerp(at(i + 1, j), fx);
-        let bottom = at(i, j + 1).lerp(at(i + 1, j + 1), fx);
-        top.lerp(bottom, fy)
+        let c = [
+            self.texel(i, j),
+            self.texel(i + 1, j),
+            self.texel(i, j + 1),
+            self.texel(i + 1, j + 1),
+        ];
+        crate::sampling::bilerp(c, Vec2::new(x - x0, y - y0))
+    }
+
+    /// Texel column `i`, row `j` as the lookup reads it: `i` wraps around, `j` clamps at
+    /// the poles.
+    #[inline]
+    pub fn texel(&self, i: i64, j: i64) -> Vec3 {
+        let (w, h) = (self.width as i64, self.height as i64);
+        self.texels[(j.clamp(0, h - 1) * w + i.rem_euclid(w)) as usize]
     }
 }
 

@@ -10,6 +10,8 @@
 
 use glam::{Vec2, Vec3};
 
+use crate::sampling::{bilerp, Lerp};
+
 /// Largest image snell samples (either side, in texels): larger files are refused before their
 /// pixels are allocated.
 pub const MAX_SIDE: u32 = 16_384;
@@ -426,30 +428,10 @@ impl Texture {
                 let (x0, y0) = (x.floor(), y.floor());
                 let (fx, fy) = ((x - x0) as f32, (y - y0) as f32);
                 let (i, j) = (x0 as i64, y0 as i64);
-                let top = at(i, j).lerp(at(i + 1, j), fx);
-                let bottom = at(i, j + 1).lerp(at(i + 1, j + 1), fx);
-                top.lerp(bottom, fy)
+                let c = [at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)];
+                bilerp(c, Vec2::new(fx, fy))
             }
         }
-    }
-}
-
-/// What a texture stores per texel: filtered by linear interpolation.
-trait Lerp: Copy {
-    fn lerp(self, other: Self, t: f32) -> Self;
-}
-
-impl Lerp for Vec3 {
-    #[inline]
-    fn lerp(self, other: Self, t: f32) -> Self {
-        Vec3::lerp(self, other, t)
-    }
-}
-
-impl Lerp for f32 {
-    #[inline]
-    fn lerp(self, other: Self, t: f32) -> Self {
-        self + (other - self) * t
     }
 }
 
