@@ -28,7 +28,7 @@ pub enum EnvSampler {
 pub struct MapDistribution {
     width: usize,
     height: usize,
-    /// The patch rows: `cdf` is P(row ≤ b) (`pdf` the row's probability, not read).
+    /// The patch rows: `cdf` is P(row ≤ b) (their `pdf` stays 0: a patch's own holds it).
     rows: Vec<Cell>,
     /// The patches, row by row: `cdf` cumulative within the row (normalised per row), `pdf`
     /// the patch's mean density in (u, v) space.
@@ -194,7 +194,6 @@ impl MapDistribution {
             let all = if total > 0.0 { total } else { h as f64 };
             acc += row_w;
             rows[b].cdf = (acc / all) as f32;
-            rows[b].pdf = (row_w / all) as f32;
             // The patch's probability over its area (y1 − y0) / (w·h) in (u, v).
             let per_area = (w * h) as f64 / (y1 - y0) as f64;
             for c in &mut cells[b * w..(b + 1) * w] {
