@@ -777,9 +777,6 @@ fn exit_code(e: &anyhow::Error) -> ExitCode {
     }
 }
 
-#[global_allocator]
-static ALLOCATOR: snell::memory::LargePages = snell::memory::LargePages;
-
 fn main() -> ExitCode {
     snell::memory::return_large_frees_to_the_system();
     let cli = match Cli::try_parse() {

@@ -27,7 +27,9 @@ pub struct RayShear {
 
 impl RayShear {
     /// Precomputes the shear for direction `d` (need not be unit length, must be non-zero).
-    #[inline]
+    /// Always inlined, as every per-ray function (`crate::simd`): left to the compiler it was
+    /// a call compiled without the render loop's CPU features (3 % of a forest render).
+    #[inline(always)]
     pub fn new(d: Vec3) -> Self {
         let a = d.abs();
         let kz = if a.x > a.y {
