@@ -135,6 +135,16 @@ impl Cluster {
                 std::fs::read_to_string(&p).unwrap_or_default()
             );
         }
+        // The controller's view (requeues, dependencies, exit codes): the job logs alone do not
+        // say why a merge was cancelled.
+        let p = self.state.join("slurmctld.log");
+        let ctld = std::fs::read_to_string(&p).unwrap_or_default();
+        let lines: Vec<&str> = ctld.lines().collect();
+        s += &format!(
+            "--- {} (last 40 lines)\n{}\n",
+            p.display(),
+            lines[lines.len().saturating_sub(40)..].join("\n")
+        );
         s
     }
 }
