@@ -255,11 +255,15 @@ exec '{SNELL}' "$@"
     assert_eq!(cluster.state(&task).0, "RUNNING", "{}", cluster.logs(&work));
     let o = cluster.run("scontrol", &["requeue", &task]);
     assert!(o.status.success(), "scontrol requeue {task}: {}", text(&o));
-    // Slurm holds a requeued job back for two minutes (its begin time); start it now.
+    // Slurm holds a requeued job back for two minutes (its begin time); start it now, but not
+    // within two seconds of the requeue. The requeue revokes the task's credential as of its
+    // second, and slurmd refuses a launch whose credential is from that second or before
+    // ("Killing non-startable batch job: Job credential revoked"): the task fails, and
+    // `afterok` cancels the merge. That was this test's flake (docs/farm.md).
     let t = Instant::now();
     loop {
         let (s, reason) = cluster.state(&task);
-        if s == "PENDING" && reason == "BeginTime" {
+        if s == "PENDING" && reason == "BeginTime" && t.elapsed() >= Duration::from_secs(2) {
             let o = cluster.run(
                 "scontrol",
                 &["update", &format!("jobid={task}"), "StartTime=now"],
