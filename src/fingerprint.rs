@@ -241,8 +241,8 @@ pub fn scene(scene: &Scene) -> u64 {
         h.u32(t.height);
         h.u32(t.encoding as u32);
         h.len(t.texels.len());
-        for v in &t.texels {
-            h.vec3(*v);
+        for v in t.texels.iter() {
+            h.vec3(v);
         }
     }
     h.len(scene.lights.len());

@@ -640,7 +640,7 @@ fn texture(
         width: w,
         height: h,
         average: sum / (w * h) as f32,
-        texels,
+        texels: texels.into(),
         encoding,
         alphas,
     }

@@ -1036,7 +1036,7 @@ map_Pm -imfchan r red.png
     let lum = material(&s, "luminance");
     let t = &s.textures[lum.textures.metallic.unwrap().r.texture as usize];
     assert!(t.name.contains("luminance"), "{}", t.name);
-    assert!((t.texels[0].x - 0.2126).abs() < 1e-6);
+    assert!((t.texels.get(0).x - 0.2126).abs() < 1e-6);
     assert!(matches!(
         s.bsdf_at(lum, LEFT),
         Bsdf::Layered(..) | Bsdf::Diffuse { .. }
@@ -1300,7 +1300,10 @@ bump h.png
     assert_eq!(n.scale, 0.7);
     assert_eq!(s.textures[n.r.texture as usize].encoding, Encoding::Linear);
     // Data: 128/255 stored, not decoded.
-    assert_eq!(s.textures[n.r.texture as usize].texels[0].x, 128.0 / 255.0);
+    assert_eq!(
+        s.textures[n.r.texture as usize].texels.get(0).x,
+        128.0 / 255.0
+    );
     assert!(has_note(mapped, "strength 0.7"), "{:?}", mapped.notes);
     let mesh = |name: &str| s.meshes.iter().find(|m| m.name == name).unwrap();
     let q = mesh("obj_mapped");

@@ -433,8 +433,8 @@ pub fn texture(scene: &Scene, i: u32) -> Result<&Texture> {
 /// what it is given).
 fn linear(t: &Texture, k: usize) -> Vec3 {
     match t.encoding {
-        Encoding::Srgb => t.texels[k].map(srgb_to_linear),
-        Encoding::Linear => t.texels[k],
+        Encoding::Srgb => t.texels.get(k).map(srgb_to_linear),
+        Encoding::Linear => t.texels.get(k),
     }
 }
 
@@ -524,7 +524,7 @@ mod tests {
             height: h,
             alphas: None,
             average: Vec3::ZERO,
-            texels,
+            texels: texels.into(),
             encoding,
         }
     }
@@ -662,7 +662,7 @@ mod tests {
     #[test]
     fn bad_textures_are_errors() {
         let mut t = tex(2, 2, Encoding::Linear, |_, _| Vec3::ONE);
-        t.texels.pop();
+        t.texels.floats_mut().pop();
         let s = scene_with(t);
         assert!(Images::default()
             .colour(&s, &TextureRef::new(0), Vec3::ONE, true)
@@ -671,7 +671,7 @@ mod tests {
             .colour(&s, &TextureRef::new(7), Vec3::ONE, true)
             .is_err());
         let mut t = tex(2, 2, Encoding::Linear, |_, _| Vec3::ONE);
-        t.texels[0].x = f32::NAN;
+        t.texels.floats_mut()[0].x = f32::NAN;
         assert!(texture(&scene_with(t), 0).is_err());
     }
 }

@@ -1,9 +1,10 @@
-//! Image textures: decoded once at load time into linear RGB texels and sampled with the
-//! sampler's wrap modes, bilinearly unless the file asks for nearest texels.
+//! Image textures: decoded once at load time into RGB texels (an 8-bit image's bytes, f32
+//! for deeper ones) and sampled with the sampler's wrap modes, bilinearly unless the file asks
+//! for nearest texels.
 //!
 //! Colour textures (base colour, emission, MTL `map_Kd`) are stored sRGB-encoded by glTF and
 //! MTL; data textures (roughness, metalness, normals, MTL `map_d`) are read as stored
-//! ([`Texture::into_data`]). 8-bit images keep their encoded values and are decoded after
+//! ([`Texture::into_data`]). 8-bit images keep their encoded bytes and are decoded after
 //! filtering, as Cycles does with byte textures: a magnified texture then blends its texels the
 //! way Blender shows them (filtering linear values instead makes a dark/bright edge measurably
 //! brighter: +4 % over a magnified checker floor). Deeper images are decoded to linear once.
@@ -43,6 +44,70 @@ pub enum Encoding {
     Srgb,
 }
 
+/// Texel values as stored, row by row.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Texels {
+    /// An 8-bit image's bytes, R, G, B per texel, each `k` read as `k / 255`: a quarter of
+    /// the memory of f32 RGB (a 4096² image takes 50 MB, not 201 MB), decoded into place
+    /// (`docs/design/textures.md`).
+    Bytes(Vec<u8>),
+    /// A deeper image's values, or values computed at load time.
+    Float(Vec<Vec3>),
+}
+
+impl Texels {
+    /// Texel `k`'s value: for bytes, the f32 that `k / 255` rounds to.
+    #[inline]
+    pub fn get(&self, k: usize) -> Vec3 {
+        match self {
+            Texels::Bytes(b) => {
+                let p = &b[3 * k..3 * k + 3];
+                Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0
+            }
+            Texels::Float(v) => v[k],
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        match self {
+            Texels::Bytes(b) => b.len() / 3,
+            Texels::Float(v) => v.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Every texel's value, in order.
+    pub fn iter(&self) -> impl Iterator<Item = Vec3> + '_ {
+        (0..self.len()).map(|k| self.get(k))
+    }
+
+    /// The values as f32, for changing them in place (bytes are converted first).
+    pub fn floats_mut(&mut self) -> &mut Vec<Vec3> {
+        if let Texels::Bytes(_) = self {
+            *self = Texels::Float(self.iter().collect());
+        }
+        match self {
+            Texels::Float(v) => v,
+            Texels::Bytes(_) => unreachable!("converted above"),
+        }
+    }
+}
+
+impl From<Vec<Vec3>> for Texels {
+    fn from(v: Vec<Vec3>) -> Texels {
+        Texels::Float(v)
+    }
+}
+
+impl FromIterator<Vec3> for Texels {
+    fn from_iter<I: IntoIterator<Item = Vec3>>(iter: I) -> Texels {
+        Texels::Float(iter.into_iter().collect())
+    }
+}
+
 /// A decoded image, rows from the top of the image down (v = 0 is the top row, glTF's
 /// convention).
 #[derive(Clone, Debug)]
@@ -51,7 +116,7 @@ pub struct Texture {
     pub name: String,
     pub width: u32,
     pub height: u32,
-    pub texels: Vec<Vec3>,
+    pub texels: Texels,
     /// What `texels` hold; [`Texture::sample`] always returns linear values.
     pub encoding: Encoding,
     /// Mean texel value: light selection weighs textured emitters by it.
@@ -307,34 +372,39 @@ impl Texture {
         if width == 0 || height == 0 {
             return Err("the image is empty".into());
         }
-        let alphas = img.color().has_alpha().then(|| {
-            img.to_rgba32f()
+        // 8-bit alpha is read from its bytes: `to_rgba32f` would first make a copy of the whole
+        // image at 16 bytes per texel.
+        let alphas = img.color().has_alpha().then(|| match &img {
+            image::DynamicImage::ImageRgba8(b) => b.pixels().map(|p| byte_alpha(p[3])).collect(),
+            image::DynamicImage::ImageLumaA8(b) => b.pixels().map(|p| byte_alpha(p[1])).collect(),
+            _ => img
+                .to_rgba32f()
                 .pixels()
                 .map(|p| p[3].clamp(0.0, 1.0))
-                .collect()
+                .collect(),
         });
-        let (texels, encoding): (Vec<Vec3>, _) = match img {
+        let (texels, encoding) = match img {
             image::DynamicImage::ImageLuma8(_)
             | image::DynamicImage::ImageLumaA8(_)
             | image::DynamicImage::ImageRgb8(_)
             | image::DynamicImage::ImageRgba8(_) => (
-                img.to_rgb8()
-                    .pixels()
-                    .map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0)
-                    .collect(),
+                // An RGB image's buffer becomes the texels as it is, without a copy.
+                Texels::Bytes(img.into_rgb8().into_raw()),
                 Encoding::Srgb,
             ),
             _ => (
-                img.to_rgb32f()
-                    .pixels()
-                    .map(|p| Vec3::new(p[0], p[1], p[2]).map(srgb_to_linear))
-                    .collect(),
+                Texels::Float(
+                    img.to_rgb32f()
+                        .pixels()
+                        .map(|p| Vec3::new(p[0], p[1], p[2]).map(srgb_to_linear))
+                        .collect(),
+                ),
                 Encoding::Linear,
             ),
         };
-        let linear = |t: &Vec3| match encoding {
+        let linear = |t: Vec3| match encoding {
             Encoding::Srgb => t.map(srgb_to_linear),
-            Encoding::Linear => *t,
+            Encoding::Linear => t,
         };
         let sum: glam::DVec3 = texels.iter().map(|t| linear(t).as_dvec3()).sum();
         let average = (sum / texels.len() as f64).as_vec3();
@@ -353,7 +423,7 @@ impl Texture {
     /// from sRGB. Deep images were decoded when read, so they are encoded back.
     pub fn into_data(mut self) -> Texture {
         if self.encoding == Encoding::Linear {
-            for t in &mut self.texels {
+            for t in self.texels.floats_mut() {
                 *t = t.map(linear_to_srgb);
             }
         }
@@ -376,7 +446,7 @@ impl Texture {
     /// The stored (possibly encoded) value at `uv`, filtered.
     #[inline]
     fn filtered(&self, r: &TextureRef, uv: Vec2) -> Vec3 {
-        self.filter(r, uv, self.average, |k| self.texels[k])
+        self.filter(r, uv, self.average, |k| self.texels.get(k))
     }
 
     /// Channel `c` of the texture at `uv` (data textures: stored values).
@@ -435,6 +505,12 @@ impl Texture {
     }
 }
 
+/// An 8-bit alpha as `image`'s `to_rgba32f` gives it.
+#[inline]
+fn byte_alpha(a: u8) -> f32 {
+    a as f32 / 255.0
+}
+
 /// A texel index wrapped into `0..n`. Coordinates far outside the image (|uv| ≫ 1) saturate in
 /// the f64 → i64 cast, which every mode still maps into range.
 #[inline]
@@ -479,7 +555,8 @@ mod tests {
         let texels = (0..h)
             .flat_map(|j| (0..w).map(move |i| (i, j)))
             .map(|(i, j)| Vec3::splat(f(i, j)))
-            .collect();
+            .collect::<Vec<_>>()
+            .into();
         Texture {
             name: "t".into(),
             width: w,
@@ -488,6 +565,33 @@ mod tests {
             encoding: Encoding::Linear,
             average: Vec3::ZERO,
             alphas: None,
+        }
+    }
+
+    #[test]
+    fn bytes_read_as_the_f32_of_k_over_255_and_convert_to_floats_unchanged() {
+        let bytes: Vec<[u8; 3]> = (0..=255u8).map(|k| [k, 255 - k, k / 2]).collect();
+        let mut t = Texels::Bytes(bytes.concat());
+        assert_eq!(t.len(), 256);
+        for (k, b) in bytes.iter().enumerate() {
+            let want = Vec3::new(
+                b[0] as f32 / 255.0,
+                b[1] as f32 / 255.0,
+                b[2] as f32 / 255.0,
+            );
+            assert_eq!(t.get(k), want);
+        }
+        let before: Vec<Vec3> = t.iter().collect();
+        assert_eq!(t.floats_mut(), &before);
+        assert_eq!(t, Texels::Float(before));
+    }
+
+    #[test]
+    fn byte_alpha_is_what_to_rgba32f_gives() {
+        let img = image::RgbaImage::from_fn(256, 1, |i, _| image::Rgba([0, 0, 0, i as u8]));
+        let want = image::DynamicImage::ImageRgba8(img).to_rgba32f();
+        for (k, p) in want.pixels().enumerate() {
+            assert_eq!(byte_alpha(k as u8).to_bits(), p[3].to_bits(), "{k}");
         }
     }
 
@@ -568,6 +672,7 @@ mod tests {
         let t = decode(&png).unwrap();
         assert_eq!((t.width, t.height), (2, 2));
         assert_eq!(t.encoding, Encoding::Srgb);
+        assert_eq!(t.texels, Texels::Bytes([255, 128, 0].repeat(4)));
         let got = t.sample(&TextureRef::new(0), Vec2::splat(0.5));
         assert!((got.y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);
         assert!((t.average.y - srgb_to_linear(128.0 / 255.0)).abs() < 1e-6);

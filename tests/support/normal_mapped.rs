@@ -33,7 +33,7 @@ pub fn normal_mapped_plane() -> Scene {
         name: "bumps".into(),
         width: 32,
         height: 32,
-        texels,
+        texels: texels.into(),
         encoding: snell::scene::texture::Encoding::Linear,
         average: Vec3::splat(0.5),
         alphas: None,

@@ -367,7 +367,7 @@ impl<'r> Images<'r> {
 
 /// A data texture's luminance in every channel (alpha kept).
 fn luminance(mut t: Texture) -> Texture {
-    for c in &mut t.texels {
+    for c in t.texels.floats_mut() {
         *c = Vec3::splat(c.dot(LUMINANCE));
     }
     t.average = Vec3::splat(t.average.dot(LUMINANCE));
