@@ -48,8 +48,8 @@ pub enum Encoding {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Texels {
     /// An 8-bit image's bytes, R, G, B per texel, each `k` read as `k / 255`: a quarter of
-    /// the memory of f32 RGB (a 4096² image takes 50 MB, not 201 MB), decoded into place
-    /// (`docs/design/textures.md`).
+    /// the memory of f32 RGB (a 4096² image takes 50 MB, not 201 MB), the decoder's buffer
+    /// as it is (`docs/design/textures.md`).
     Bytes(Vec<u8>),
     /// A deeper image's values, or values computed at load time.
     Float(Vec<Vec3>),
