@@ -259,7 +259,7 @@ exec '{SNELL}' "$@"
     // within two seconds of the requeue. The requeue revokes the task's credential as of its
     // second, and slurmd refuses a launch whose credential is from that second or before
     // ("Killing non-startable batch job: Job credential revoked"): the task fails, and
-    // `afterok` cancels the merge. That was this test's flake (docs/farm.md).
+    // `afterok` cancels the merge (docs/farm.md).
     let t = Instant::now();
     loop {
         let (s, reason) = cluster.state(&task);
