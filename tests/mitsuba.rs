@@ -29,6 +29,8 @@ use snell::scene::{
     NormalMap, Pbr, RoughGlass, Scene, Sphere, SpotLight, Texture, TextureRef,
 };
 
+#[path = "support/geometry.rs"]
+mod geometry;
 #[path = "support/metrics.rs"]
 mod metrics;
 #[path = "support/mitsuba.rs"]
@@ -365,6 +367,116 @@ fn every_feature(label: &str, setup: Setup) {
     let dir = work_dir(label);
     let snell = snell_passes_in_process(&setup, 1, &dir);
     let mitsuba = mitsuba_passes_of_export(&setup, setup.spp, &dir);
+    let a = agreement(label, &dir, &snell, &mitsuba);
+    assert_agree(label, &a);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Instances: shared meshes placed several times (turned, stretched, mirrored), exported as
+// Mitsuba `shapegroup`s and `instance`s.
+
+/// A white room lit by two lamps that share one emissive quad (world meshes: each is a light),
+/// with a flat box placed three times, a glass box twice and a smooth sphere mesh twice, under
+/// non-uniform scales and a mirror, so that Mitsuba carries both normals through its instances
+/// as snell does.
+fn instanced_room_setup(width: u32, height: u32, spp: u32) -> Setup {
+    use glam::{DMat4, DQuat, DVec3};
+    use snell::scene::builder::SphereHint;
+    let mut b = geometry::builder();
+    let diffuse = |v| Bsdf::Diffuse {
+        albedo: Vec3::splat(v),
+    };
+    let white = b.add_material(material("white", diffuse(0.7), Vec3::ZERO, true));
+    let tan = b.add_material(material(
+        "tan",
+        Bsdf::Diffuse {
+            albedo: Vec3::new(0.7, 0.5, 0.3),
+        },
+        Vec3::ZERO,
+        true,
+    ));
+    let glass = b.add_material(material(
+        "glass",
+        Bsdf::Dielectric {
+            ior: 1.5,
+            tint: Vec3::ONE,
+        },
+        Vec3::ZERO,
+        true,
+    ));
+    let light = b.add_material(material("lamp", diffuse(0.0), Vec3::splat(8.0), false));
+    let (lo, hi) = (DVec3::new(-2.0, -1.0, -2.0), DVec3::new(2.0, 3.0, 2.0));
+    let room = geometry::cuboid(lo, hi, white, true);
+    b.add_mesh(room, DMat4::IDENTITY, "room", SphereHint::Detect);
+    // Facing down (u × v = −y).
+    let lamp = geometry::quad([-0.3, 2.99, -0.3], [0.6, 0.0, 0.0], [0.0, 0.0, 0.6], light);
+    for x in [-0.8, 0.8] {
+        let at = DMat4::from_translation(DVec3::new(x, 0.0, 0.0));
+        b.add_mesh(lamp.clone(), at, "lamp", SphereHint::Detect);
+    }
+    let unit = |m| geometry::cuboid(DVec3::splat(-0.5), DVec3::splat(0.5), m, false);
+    let (boxes, glass_box) = (unit(tan), unit(glass));
+    let place = |scale: [f64; 3], turn: f64, at: [f64; 3]| {
+        DMat4::from_scale_rotation_translation(
+            DVec3::from(scale),
+            DQuat::from_rotation_y(turn),
+            DVec3::from(at),
+        )
+    };
+    for xf in [
+        place([1.0; 3], 0.0, [-1.0, -0.5, -1.0]),
+        place([0.5, 1.5, 0.7], 0.6, [1.0, -0.25, -1.0]),
+        place([-0.6, 0.6, 0.6], -0.3, [0.0, -0.7, 0.0]),
+    ] {
+        b.add_mesh(boxes.clone(), xf, "box", SphereHint::Detect);
+    }
+    for x in [-0.6, 0.7] {
+        let xf = place([0.4; 3], 0.5, [x, 0.6, 0.5]);
+        b.add_mesh(glass_box.clone(), xf, "glass box", SphereHint::Detect);
+    }
+    let ball = geometry::uv_mesh(0.3, 32, 16, white);
+    for (scale, at) in [
+        ([1.6, 0.8, 1.0], [-1.2, -0.75, 0.6]),
+        ([-1.0, 1.4, 1.0], [1.2, -0.4, 0.4]),
+    ] {
+        b.add_mesh(
+            ball.clone(),
+            place(scale, 0.4, at),
+            "ball",
+            SphereHint::Detect,
+        );
+    }
+    let scene = b.finish().unwrap();
+    assert_eq!(
+        (
+            scene.prototypes.len(),
+            scene.instances.len(),
+            scene.meshes.len()
+        ),
+        (3, 7, 3),
+        "the boxes, the glass boxes and the balls are instances; the room and both lamps not"
+    );
+    let off = scene.world_offset.as_vec3();
+    let cam = camera(
+        Vec3::new(0.0, 1.0, 1.9) - off,
+        Vec3::new(0.0, 0.0, -0.5) - off,
+        70.0,
+    );
+    path_setup(scene, cam, width, height, spp)
+}
+
+#[test]
+fn instanced_room_path() {
+    let setup = instanced_room_setup(128, 96, 256);
+    let _ = mitsuba_python();
+    let label = "instanced_room_path";
+    eprintln!("{label}:");
+    let dir = work_dir(label);
+    let snell = snell_passes_in_process(&setup, 1, &dir);
+    let mitsuba = mitsuba_passes_of_export(&setup, setup.spp, &dir);
+    let xml = std::fs::read_to_string(dir.join("export/scene.xml")).unwrap();
+    assert_eq!(xml.matches("<shape type=\"shapegroup\"").count(), 3);
+    assert_eq!(xml.matches("<shape type=\"instance\">").count(), 7);
     let a = agreement(label, &dir, &snell, &mitsuba);
     assert_agree(label, &a);
 }

@@ -24,6 +24,12 @@ const REF_SEED: u64 = 0x0005_eed0_f4ef;
 /// The names `--scenes` accepts, in the order they run.
 const SCENES: &str = "room-whitted, room-path, room-emissive, mesh-1m, product, interior, forest";
 
+/// The most instances a scene may have for Mitsuba's `llvm_ad_rgb` to render it: its JIT traces
+/// each instance into the kernel, so the first render of a tree of 100 k triangles placed 250,
+/// 500 and 1 000 times took 8, 19 and 50 s at 64², and the forest's 20 000 had used 15 GB
+/// after 11 minutes (`docs/design/instancing.md`); `scalar_rgb` has no such cost.
+const JIT_MAX_INSTANCES: usize = 1_000;
+
 /// One benchmark scene of the render ladder.
 pub struct BenchScene {
     pub name: &'static str,
@@ -36,6 +42,9 @@ pub struct BenchScene {
     pub ref_spp: u32,
     /// Render it with Mitsuba too (Mitsuba's Whitted is a Python integrator: not timed).
     pub mitsuba: bool,
+    /// Render it with Mitsuba's JIT (`llvm_*`) variants too: not for scenes of more than
+    /// [`JIT_MAX_INSTANCES`] instances.
+    pub mitsuba_jit: bool,
     /// Render it with Cycles too (path-traced scenes: Cycles has no Whitted integrator).
     pub cycles: bool,
     /// For a scene made in Blender, the directory its generator wrote: the `.blend` Cycles
@@ -312,6 +321,7 @@ pub(super) fn scene_list(
             ladder: ladder.to_vec(),
             ref_spp,
             mitsuba,
+            mitsuba_jit: true,
             cycles: integrator == IntegratorKind::Path,
             made_in: None,
             baseline: true,
@@ -366,8 +376,8 @@ pub(super) fn scene_list(
             Err(e) => return Err(e),
         }
     }
-    // The forest only when asked for: Mitsuba would get every tree as a copy (the export
-    // writes no instances), and older snells have no such scene.
+    // The forest only when asked for: it adds minutes of Mitsuba and Cycles (each renders
+    // it through instances, as snell does), and older snells have no such scene.
     if want.as_ref().is_some_and(|w| w.contains(&"forest")) {
         let t = Instant::now();
         let trees = scenes::forest_scene(
@@ -377,7 +387,7 @@ pub(super) fn scene_list(
         )?;
         let load = t.elapsed().as_secs_f64();
         #[rustfmt::skip]
-        let mut forest = scene("forest", trees, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, false);
+        let mut forest = scene("forest", trees, load, Path, cfg.mesh_size, &cfg.mesh_ladder, cfg.mesh_ref_spp, true);
         (forest.baseline, forest.own_peak) = (false, true);
         list.push(forest);
     }
@@ -390,6 +400,16 @@ pub(super) fn scene_list(
         list.retain(|bs| want.contains(&bs.name));
     }
     for bs in &mut list {
+        let placed = bs.scene.instances.len();
+        if bs.mitsuba && placed > JIT_MAX_INSTANCES {
+            bs.mitsuba_jit = false;
+            notes.push(format!(
+                "{}: Mitsuba's llvm_ad_rgb was left out. Its JIT traces every instance into \
+                 the kernel (mitsuba3 issue 1017), and the scene has {placed} \
+                 (docs/design/instancing.md).",
+                bs.name
+            ));
+        }
         if let Some(l) = &opts.ladder {
             bs.ladder = l.clone();
         }
@@ -528,6 +548,10 @@ fn bench_scene(
         let setup = bs.setup(1, 0, opts.sampler)?;
         crate::export::mitsuba::export(&setup, &mi_dir)?;
         for v in &m.variants {
+            if v.starts_with("llvm") && !bs.mitsuba_jit {
+                eprintln!("  mitsuba {v}: left out, {JIT_MAX_INSTANCES}+ instances");
+                continue;
+            }
             match m.render(
                 v,
                 &mi_dir.join("scene.xml"),

@@ -55,13 +55,6 @@ pub const RR_DEPTH: u32 = 5;
 pub fn export_limits(setup: &Setup) -> Vec<String> {
     let mut out = Vec::new();
     let scene = &setup.scene;
-    if !scene.instances.is_empty() {
-        out.push(format!(
-            "the {} instances of {} shared meshes are written as copies, one PLY each",
-            scene.instances.len(),
-            scene.prototypes.len()
-        ));
-    }
     // Materials with 8-bit colour textures: one line for all.
     let mut encoded = Vec::new();
     for (i, m) in scene.materials.iter().enumerate() {
@@ -133,7 +126,8 @@ pub fn export_limits(setup: &Setup) -> Vec<String> {
 /// Glass objects that do not enclose a volume (a one-sheet pane): Mitsuba scales radiance by
 /// 1/η² inside glass and snell, as Cycles, does not (`docs/design/thin-glass.md`), so what is
 /// seen through them renders 1/η² as bright in Mitsuba. The meshes of one object (one glTF
-/// node: its primitives, one per material) are checked together.
+/// node: its primitives, one per material) are checked together, and so is a shared mesh
+/// (in its object space: whether it closes up does not depend on where it is placed).
 fn open_glass_limits(scene: &Scene) -> Vec<String> {
     let transmits = |m: &Material| {
         models(scene, m)
@@ -142,7 +136,11 @@ fn open_glass_limits(scene: &Scene) -> Vec<String> {
             .any(|b| b.transmits())
     };
     let mut objects: BTreeMap<&str, Vec<&Mesh>> = BTreeMap::new();
-    for mesh in &scene.meshes {
+    for mesh in scene
+        .meshes
+        .iter()
+        .chain(placed_prototypes(scene).map(|(_, p)| p))
+    {
         if scene
             .materials
             .get(mesh.material as usize)
@@ -274,11 +272,24 @@ fn texture_limits(setup: &Setup, i: usize, m: &Material) -> Vec<String> {
         }
     }
     if t.normal.is_some() {
+        // As placed: a mirroring instance flips its prototype's bitangent signs.
+        let mirrored_in = |mesh: &Mesh, flip: bool| -> usize {
+            if mesh.material as usize != i {
+                return 0;
+            }
+            mesh.tangents.iter().filter(|t| (t.w < 0.0) != flip).count()
+        };
         let mirrored: usize = scene
             .meshes
             .iter()
-            .filter(|mesh| mesh.material as usize == i)
-            .map(|mesh| mesh.tangents.iter().filter(|t| t.w < 0.0).count())
+            .map(|mesh| mirrored_in(mesh, false))
+            .chain(scene.instances.iter().map(|inst| {
+                let flip = inst.to_world.matrix3.determinant() < 0.0;
+                scene
+                    .prototypes
+                    .get(inst.mesh as usize)
+                    .map_or(0, |p| mirrored_in(p, flip))
+            }))
             .sum();
         if mirrored > 0 {
             out.push(format!(
@@ -322,13 +333,15 @@ fn transparent_film(setup: &Setup) -> bool {
         && !setup.scene.materials.iter().any(|m| m.is_emissive())
 }
 
-/// Writes `dir/scene.xml`, `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`) and
-/// the images textured materials read (`dir/textures/`).
+/// Writes `dir/scene.xml`, `dir/meshes/mesh_N.ply` (N = index into `setup.scene.meshes`),
+/// `dir/meshes/shared_N.ply` (N = index into `setup.scene.prototypes`, in object space, for
+/// Mitsuba's `shapegroup` and `instance`) and the images textured materials read
+/// (`dir/textures/`).
 ///
 /// Every file is written atomically, `scene.xml` last; `dir`, `dir/meshes` and `dir/textures`
 /// are created when missing.
 pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
-    let setup = &*baked(setup)?;
+    let setup = &*emitters_baked(setup);
     let (xml, images) = build(setup)?;
     let mesh_dir = dir.join("meshes");
     std::fs::create_dir_all(&mesh_dir).map_err(|e| Error::io(&mesh_dir, e))?;
@@ -341,6 +354,9 @@ pub fn export(setup: &Setup, dir: &Path) -> Result<()> {
                 ply_bytes(&back_copy(&setup.scene, mesh))?,
             ));
         }
+    }
+    for (i, mesh) in placed_prototypes(&setup.scene) {
+        files.push((format!("meshes/{}", shared_file_name(i)), ply_bytes(mesh)?));
     }
     if !images.list.is_empty() {
         let tex_dir = dir.join(images::DIR);
@@ -415,6 +431,21 @@ fn mesh_file_name(i: usize) -> String {
     format!("mesh_{i}.ply")
 }
 
+fn shared_file_name(i: usize) -> String {
+    format!("shared_{i}.ply")
+}
+
+/// The prototypes that at least one instance places, with their indices.
+fn placed_prototypes(scene: &Scene) -> impl Iterator<Item = (usize, &Mesh)> {
+    let mut placed = vec![false; scene.prototypes.len()];
+    for inst in &scene.instances {
+        if let Some(p) = placed.get_mut(inst.mesh as usize) {
+            *p = true;
+        }
+    }
+    (scene.prototypes.iter().enumerate()).filter(move |(i, _)| placed[*i])
+}
+
 fn back_file_name(i: usize) -> String {
     format!("mesh_{i}_back.ply")
 }
@@ -464,34 +495,31 @@ fn back_copy(scene: &Scene, mesh: &Mesh) -> Mesh {
 /// The `scene.xml` text of [`export`]; meshes are referenced as `meshes/mesh_N.ply`, images
 /// as `textures/…` (not written by this function).
 pub fn export_xml_string(setup: &Setup) -> Result<String> {
-    build(&*baked(setup)?).map(|(xml, _)| xml)
+    build(&emitters_baked(setup)).map(|(xml, _)| xml)
 }
 
-/// The most triangles an export writes for the copies of instanced meshes: the copies are
-/// written out (Mitsuba's `shapegroup` is not used), so a scattered forest would not fit.
-pub const MAX_BAKED_TRIANGLES: usize = 50_000_000;
-
-/// `setup` with its instances copied into world space, which is how the export writes them.
-fn baked(setup: &Setup) -> Result<std::borrow::Cow<'_, Setup>> {
-    if setup.scene.instances.is_empty() {
-        return Ok(std::borrow::Cow::Borrowed(setup));
+/// `setup` with the instances of emitting prototypes copied into world space: Mitsuba's
+/// `shapegroup` holds no emitters. snell's loaders never make such prototypes (every copy of
+/// an emitting mesh is a light of its own, `docs/design/instancing.md`); a scene built
+/// otherwise still exports.
+fn emitters_baked(setup: &Setup) -> std::borrow::Cow<'_, Setup> {
+    let emits = |mesh: &Mesh| {
+        (setup.scene.materials.get(mesh.material as usize)).is_some_and(|m| m.is_emissive())
+    };
+    let placed_emitter = (setup.scene.instances.iter()).any(|i| {
+        setup
+            .scene
+            .prototypes
+            .get(i.mesh as usize)
+            .is_some_and(emits)
+    });
+    if !placed_emitter {
+        return std::borrow::Cow::Borrowed(setup);
     }
-    let seen = setup.scene.seen_triangle_count();
-    if seen > MAX_BAKED_TRIANGLES {
-        return Err(Error::bad(
-            &setup.scene.source,
-            "instances",
-            format!(
-                "the export writes every instance as a copy, and the {} instances make {seen} \
-                 triangles, more than the {MAX_BAKED_TRIANGLES} it writes",
-                setup.scene.instances.len()
-            ),
-        ));
-    }
-    Ok(std::borrow::Cow::Owned(Setup {
-        scene: setup.scene.baked(),
+    std::borrow::Cow::Owned(Setup {
+        scene: setup.scene.baked_where(emits),
         ..setup.clone()
-    }))
+    })
 }
 
 /// How a material appears on one shape. snell reads textures at a hit's texture coordinates,
@@ -587,6 +615,17 @@ fn build(setup: &Setup) -> Result<(String, Images)> {
     for (i, s) in scene.spheres.iter().enumerate() {
         sphere_forms.push(uses(s.material, &format!("sphere {i}"), false, false)?);
     }
+    let mut shared_forms = Vec::new();
+    for (i, mesh) in placed_prototypes(scene) {
+        let what = format!("shared mesh {i}");
+        let form = uses(
+            mesh.material,
+            &what,
+            !mesh.uvs.is_empty(),
+            !mesh.tangents.is_empty(),
+        )?;
+        shared_forms.push((i, form));
+    }
 
     // ---- materials, referenced by id ----
     for (i, m) in scene.materials.iter().enumerate() {
@@ -624,6 +663,24 @@ fn build(setup: &Setup) -> Result<(String, Images)> {
             material_id(s.material, sphere_forms[i])
         ));
         area_emitter(&mut x, &mut cx, m, sphere_forms[i])?;
+        x.close("</shape>");
+    }
+    // Each shared mesh once, in its object space, and its placements as instances (whose
+    // normals Mitsuba, like snell, carries by the inverse transpose).
+    for &(i, form) in &shared_forms {
+        let mesh = &scene.prototypes[i];
+        let m = material_of(scene, mesh.material, &format!("shared mesh {i}"))?;
+        x.comment(&format!("shared mesh {i}: {}", mesh.name));
+        x.open(&format!("<shape type=\"shapegroup\" id=\"shared_{i}\">"));
+        ply_shape(&mut x, &mut cx, &shared_file_name(i), mesh, m, form)?;
+        x.close("</shape>");
+    }
+    for inst in &scene.instances {
+        x.open("<shape type=\"instance\">");
+        x.line(&format!("<ref id=\"shared_{}\"/>", inst.mesh));
+        x.open("<transform name=\"to_world\">");
+        x.line(&format!("<matrix value=\"{}\"/>", matrix(&inst.to_world)));
+        x.close("</transform>");
         x.close("</shape>");
     }
 
@@ -672,12 +729,35 @@ fn check_finite(setup: &Setup) -> Result<()> {
     {
         return bad(format!("camera '{}'", c.name));
     }
-    for (i, m) in scene.meshes.iter().enumerate() {
-        let ok = m.positions.iter().all(|p| p.is_finite())
+    let finite = |m: &Mesh| {
+        m.positions.iter().all(|p| p.is_finite())
             && m.normals.iter().all(|n| n.is_finite())
-            && m.uvs.iter().all(|t| t.is_finite());
-        if !ok {
+            && m.uvs.iter().all(|t| t.is_finite())
+    };
+    for (i, m) in scene.meshes.iter().enumerate() {
+        if !finite(m) {
             return bad(format!("mesh {i} '{}'", m.name));
+        }
+    }
+    for (i, m) in scene.prototypes.iter().enumerate() {
+        if !finite(m) {
+            return bad(format!("shared mesh {i} '{}'", m.name));
+        }
+    }
+    for (i, inst) in scene.instances.iter().enumerate() {
+        if inst.mesh as usize >= scene.prototypes.len() {
+            return Err(Error::bad(
+                &scene.source,
+                format!("instance {i} '{}'", inst.name),
+                format!(
+                    "shared mesh {} out of range ({} shared meshes)",
+                    inst.mesh,
+                    scene.prototypes.len()
+                ),
+            ));
+        }
+        if !inst.to_world.is_finite() {
+            return bad(format!("instance {i} '{}'", inst.name));
         }
     }
     for (i, s) in scene.spheres.iter().enumerate() {
@@ -1535,6 +1615,16 @@ fn punctual(x: &mut Xml, images: &mut Images, light: &Light) -> Result<()> {
     Ok(())
 }
 
+/// An affine map as Mitsuba's `matrix` value: 4×4, row by row.
+fn matrix(a: &glam::Affine3A) -> String {
+    let m = glam::Mat4::from(*a);
+    (0..4)
+        .flat_map(|r| m.row(r).to_array())
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 fn xyz(v: Vec3) -> String {
     format!("x=\"{}\" y=\"{}\" z=\"{}\"", v.x, v.y, v.z)
 }
@@ -2081,6 +2171,67 @@ mod tests {
         assert!(dir.join("meshes/mesh_0.ply").is_file());
         assert!(dir.join("meshes/mesh_1.ply").is_file());
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Shared meshes become one `shapegroup` each and their placements `instance`s whose
+    /// matrix is the placement; an emitting shared mesh (which Mitsuba cannot group) is
+    /// written as copies, and a bad placement is an error.
+    #[test]
+    fn instances_become_shapegroups_except_emitters() {
+        let mut s = setup(IntegratorKind::Path);
+        let (floor, lamp) = (s.scene.meshes[0].clone(), s.scene.meshes[1].clone());
+        s.scene.prototypes = vec![floor, lamp];
+        let turn = glam::Affine3A::from_scale_rotation_translation(
+            Vec3::new(-0.5, 1.0, 2.0),
+            glam::Quat::from_rotation_y(0.3),
+            Vec3::new(0.1, 0.2, 0.3),
+        );
+        let place = |name: &str, mesh, to_world| crate::scene::Instance {
+            name: name.into(),
+            mesh,
+            to_world,
+        };
+        s.scene.instances = vec![
+            place("a", 0, glam::Affine3A::IDENTITY),
+            place("b", 0, turn),
+            place("lamp a", 1, glam::Affine3A::from_translation(Vec3::X)),
+            place("lamp b", 1, glam::Affine3A::from_translation(Vec3::NEG_X)),
+        ];
+        let xml = export_xml_string(&s).unwrap();
+        assert_eq!(xml.matches("<shape type=\"shapegroup\"").count(), 1);
+        assert_eq!(xml.matches("<shape type=\"instance\">").count(), 2);
+        assert!(xml.contains("meshes/shared_0.ply"));
+        assert!(
+            !xml.contains("shared_1"),
+            "the lamp's copies are world meshes"
+        );
+        // The two world meshes, then the lamp's two copies.
+        assert!(xml.contains("meshes/mesh_3.ply") && !xml.contains("meshes/mesh_4.ply"));
+        // Row by row, read back to the same placement.
+        let values: Vec<f32> = xml
+            .lines()
+            .filter_map(|l| l.trim().strip_prefix("<matrix value=\""))
+            .nth(1)
+            .unwrap()
+            .trim_end_matches("\"/>")
+            .split(' ')
+            .map(|v| v.parse().unwrap())
+            .collect();
+        let back = glam::Mat4::from_cols_array(&values.try_into().unwrap()).transpose();
+        assert_eq!(back, glam::Mat4::from(turn));
+
+        let dir = std::env::temp_dir().join(format!("snell-mi-shared-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        export(&s, &dir).unwrap();
+        assert!(dir.join("meshes/shared_0.ply").is_file());
+        assert!(!dir.join("meshes/shared_1.ply").exists());
+        let _ = std::fs::remove_dir_all(&dir);
+
+        s.scene.instances[1].mesh = 7;
+        assert!(export_xml_string(&s).is_err());
+        s.scene.instances[1].mesh = 0;
+        s.scene.instances[1].to_world.translation.x = f32::NAN;
+        assert!(export_xml_string(&s).is_err());
     }
 
     #[test]

@@ -674,15 +674,27 @@ impl Scene {
                 .sum::<usize>()
     }
 
-    /// The same scene with every instance copied into world space as a mesh of its own (what
-    /// an exporter without instances writes, and the oracle of the instancing tests).
+    /// The same scene with every instance copied into world space as a mesh of its own (the
+    /// oracle of the instancing tests).
     pub fn baked(&self) -> Scene {
-        let mut s = Scene {
+        Scene {
             prototypes: Vec::new(),
-            instances: Vec::new(),
+            ..self.baked_where(|_| true)
+        }
+    }
+
+    /// The same scene with the instances of the prototypes `bake` picks copied into world
+    /// space, each as a mesh of its own; the other instances stay, and so do the prototypes.
+    pub fn baked_where(&self, bake: impl Fn(&Mesh) -> bool) -> Scene {
+        let (copied, kept): (Vec<&Instance>, Vec<&Instance>) = self
+            .instances
+            .iter()
+            .partition(|i| self.prototypes.get(i.mesh as usize).is_some_and(&bake));
+        let mut s = Scene {
+            instances: kept.into_iter().cloned().collect(),
             ..self.clone()
         };
-        for inst in &self.instances {
+        for inst in copied {
             let m = &self.prototypes[inst.mesh as usize];
             let xf = inst.to_world;
             let normal_xf = glam::Mat3::from(xf.matrix3).inverse().transpose();
