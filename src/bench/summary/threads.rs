@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 
 use super::Summary;
 use crate::bench::stats::min_max;
+use crate::bench::threads::CEILING;
 use crate::bench::Results;
 
 /// The share of a perfect n× speed-up the target asks for.
@@ -20,7 +21,9 @@ pub(super) fn section(s: &mut Summary, res: &Results) {
         s.md,
         "\n## Thread scaling ({} spp, render time only)\n\n\
          1 and {n} threads alternate {} times; samples/s are medians, the speed-up is the median of \
-         each pair's ratio (its range in brackets).\n\n\
+         each pair's ratio (its range in brackets). The {CEILING} (millions of iterations per \
+         second, no memory touched) is what the host gave {n} threads of pure arithmetic in \
+         the same minutes.\n\n\
          | scene | size | 1 thread M samples/s | {n} threads M samples/s | speed-up |\n\
          |---|---:|---:|---:|---:|",
         first.spp,
@@ -28,12 +31,16 @@ pub(super) fn section(s: &mut Summary, res: &Results) {
     );
     for r in &res.threads {
         let (lo, hi) = min_max(&r.ratios);
+        let size = if r.scene == CEILING {
+            "–".to_string()
+        } else {
+            format!("{}²", r.size)
+        };
         let _ = writeln!(
             s.md,
-            "| {} ({}) | {}² | {:.3} | {:.3} | {:.2}× ({:.2}–{:.2}) |",
+            "| {} ({}) | {size} | {:.3} | {:.3} | {:.2}× ({:.2}–{:.2}) |",
             r.scene,
             r.integrator,
-            r.size,
             r.one / 1e6,
             r.many / 1e6,
             r.speedup(),
@@ -43,20 +50,22 @@ pub(super) fn section(s: &mut Summary, res: &Results) {
     }
     s.md.push('\n');
     let want = EFFICIENCY * n as f64;
-    let worst = res
-        .threads
-        .iter()
-        .min_by(|a, b| a.speedup().total_cmp(&b.speedup()))
-        .expect("not empty");
+    let ceiling = res.threads.iter().find(|r| r.scene == CEILING);
+    let scenes = || res.threads.iter().filter(|r| r.scene != CEILING);
+    let Some(worst) = scenes().min_by(|a, b| a.speedup().total_cmp(&b.speedup())) else {
+        return;
+    };
+    let host = ceiling.map_or(String::new(), |c| {
+        format!("; the {CEILING} got {:.2}× from the host", c.speedup())
+    });
     s.target(
         format!("{n} threads give ≥ {want:.2}× the samples/s of 1 thread on every scene"),
         Some(worst.speedup() >= want),
         format!(
-            "worst {:.2}× ({}); {}",
+            "worst {:.2}× ({}); {}{host}",
             worst.speedup(),
             worst.scene,
-            res.threads
-                .iter()
+            scenes()
                 .map(|r| format!("{} {:.2}×", r.scene, r.speedup()))
                 .collect::<Vec<_>>()
                 .join(", ")
@@ -99,9 +108,18 @@ mod tests {
             let t = s.targets.pop().expect("a target");
             (t.pass, t.detail, s.md)
         };
-        let (pass, detail, md) = verdict(vec![result("a", 1.0, 1.95), result("b", 2.0, 3.7)]);
+        let (pass, detail, md) = verdict(vec![
+            result(CEILING, 1.0, 1.8),
+            result("a", 1.0, 1.95),
+            result("b", 2.0, 3.7),
+        ]);
         assert_eq!(pass, Some(false));
         assert!(detail.starts_with("worst 1.85× (b)"), "{detail}");
+        assert!(
+            detail.ends_with("a 1.95×, b 1.85×; the register-only loop got 1.80× from the host"),
+            "the loop is reported beside the scenes, not judged: {detail}"
+        );
+        assert!(md.contains("| register-only loop (path) | – |"), "{md}");
         assert!(
             md.contains("| b (path) | 64² | 2.000 | 3.700 | 1.85× (1.85–1.85) |"),
             "{md}"
