@@ -18,8 +18,8 @@ pub const MIN_RUNS: u32 = 5;
 /// The name of the register-only loop's row.
 pub const CEILING: &str = "register-only loop";
 
-/// Iterations of the register-only loop per thread: about 0.4 s on the bench host, as long as
-/// the scenes' renders.
+/// Iterations of the register-only loop per thread: 0.57 s on the bench host (348 M per s), as
+/// long as the scenes' renders (`docs/design/thread-scaling.md`).
 const CEILING_ITERATIONS: u64 = 200_000_000;
 
 /// One scene's samples per second on one thread and on `threads`.
