@@ -4,8 +4,9 @@
 //! 1. renders (or reuses from `OUT/refs/`) a high-spp snell reference of every benchmark scene;
 //! 2. renders each scene with snell (Whitted where it applies, path), with the `--baseline`
 //!    snell executable if given, with Mitsuba 3 (`scalar_rgb`, and `llvm_ad_rgb` when
-//!    Dr.Jit finds `libLLVM-19.so` and the scene has at most 1 000 instances) and with Cycles (Blender 5's `bpy`, on the path-traced
-//!    scenes) at a ladder of spp, every rung `runs` times with the renderers interleaved, and
+//!    Dr.Jit finds `libLLVM-19.so` and the scene has at most 1 000 instances) and with Cycles
+//!    (Blender 5's `bpy`, on the path-traced scenes) at a ladder of spp, every rung `runs`
+//!    times with the renderers interleaved, and
 //!    measures each image against the reference with [`crate::compare`] (relMSE, 8×8 block
 //!    error) (`ladder`, `baseline`, `mitsuba`, `cycles`);
 //! 3. renders every ladder scene on one thread and on all of them, for the speed-up per
