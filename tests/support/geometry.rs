@@ -1,6 +1,8 @@
-//! Scene-building helpers shared by `tests/stability.rs` and `examples/stability_charts.rs`
-//! (both include this file with `#[path]`): quads, boxes, UV-sphere meshes, icospheres, mesh welding and closure checks, ray targets, spheres modelled
-//! analytically or as triangles, and a builder that leaves sphere detection off.
+//! Scene-building helpers shared by `tests/stability.rs`, `tests/environment.rs`,
+//! `tests/mitsuba.rs` and `examples/stability_charts.rs` (each includes this file with
+//! `#[path]`): quads, boxes, UV-sphere meshes, icospheres, mesh welding and closure checks, ray
+//! targets, spheres modelled analytically or as triangles, and a builder that leaves sphere
+//! detection off.
 
 #![allow(dead_code)]
 
