@@ -43,7 +43,8 @@ def text_mapping(binary):
     elf = subprocess.run(["readelf", "-lW", binary], capture_output=True, text=True).stdout
     for line in elf.splitlines():
         f = line.split()
-        if f and f[0] == "LOAD" and "E" in f[-2:-1] + f[-3:-2]:
+        # LOAD offset vaddr paddr filesz memsz FLAGS… align, the flags one token per letter group
+        if f and f[0] == "LOAD" and "E" in f[6:-1]:
             return int(f[2], 16) - int(f[1], 16)
     raise SystemExit(f"{binary}: no executable LOAD segment")
 
